@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: MIT
+cmake_minimum_required(VERSION 3.25)
+project(Relief VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(RELIEF_BUILD_TESTS "Build the unit, GL and golden-image tests" ON)
+option(RELIEF_BUILD_BENCHMARKS "Build the benchmarks (needs OpenCV and libnoise for the peers)" OFF)
+option(RELIEF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
+option(RELIEF_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+
+# Warnings for our own targets only (third-party headers come in as SYSTEM).
+add_library(relief_warnings INTERFACE)
+target_compile_options(relief_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RELIEF_WARNINGS_AS_ERRORS}>:-Werror>)
+if(RELIEF_ENABLE_ASAN)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(glfw3 3.3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(assimp REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
+pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
+pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3f)
+
+include(cmake/Glad.cmake)
+include(cmake/ReliefHelpers.cmake)
+
+# Paths come in as compile definitions, never relative to the working directory.
+set(RELIEF_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+set(RELIEF_CONTENT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/content")
+
+add_subdirectory(core)
+add_subdirectory(maps)
+add_subdirectory(mesh)
+add_subdirectory(renderer)
+add_subdirectory(app)
+
+if(RELIEF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RELIEF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

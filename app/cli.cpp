@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: MIT
+#include "app/cli.h"
+
+#include "core/error.h"
+
+#include <charconv>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+namespace relief::app {
+
+std::string ParsedArgs::get(const std::string& flag, const std::string& fallback) const {
+    auto it = values_.find(flag);
+    return it == values_.end() || it->second.empty() ? fallback : it->second.back();
+}
+
+std::vector<std::string> ParsedArgs::get_all(const std::string& flag) const {
+    auto it = values_.find(flag);
+    return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+int ParsedArgs::get_int(const std::string& flag, int fallback, int lo, int hi) const {
+    if (!has(flag)) return fallback;
+    const std::string s = get(flag);
+    int v = 0;
+    auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || p != s.data() + s.size()) throw UsageError("--" + flag + ": '" + s + "' is not an integer");
+    if (v < lo || v > hi) {
+        throw UsageError("--" + flag + ": " + s + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    }
+    return v;
+}
+
+double ParsedArgs::get_double(const std::string& flag, double fallback, double lo, double hi) const {
+    if (!has(flag)) return fallback;
+    const std::string s = get(flag);
+    char* end = nullptr;
+    const double v = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end != '\0') throw UsageError("--" + flag + ": '" + s + "' is not a number");
+    if (!(v >= lo && v <= hi)) {
+        std::ostringstream os;
+        os << "--" << flag << ": " << s << " is out of range [" << lo << ", " << hi << "]";
+        throw UsageError(os.str());
+    }
+    return v;
+}
+
+std::pair<int, int> ParsedArgs::get_size(const std::string& flag, std::pair<int, int> fallback, int lo, int hi) const {
+    if (!has(flag)) return fallback;
+    const std::string s = get(flag);
+    int w = 0, h = 0;
+    const size_t x = s.find('x');
+    auto parse = [&](std::string_view part, int& out) {
+        auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+        return ec == std::errc() && p == part.data() + part.size();
+    };
+    const bool ok = x == std::string::npos ? (parse(s, w) && (h = w, true))
+                                           : (parse(std::string_view(s).substr(0, x), w) && parse(std::string_view(s).substr(x + 1), h));
+    if (!ok) throw UsageError("--" + flag + ": '" + s + "' is not a size (WxH or N)");
+    if (w < lo || w > hi || h < lo || h > hi) {
+        throw UsageError("--" + flag + ": " + s + " is out of range (each side " + std::to_string(lo) + ".." + std::to_string(hi) + ")");
+    }
+    return {w, h};
+}
+
+ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& args) {
+    ParsedArgs out;
+    for (size_t i = 0; i < args.size(); ++i) {
+        const std::string& a = args[i];
+        if (a.size() > 2 && a.rfind("--", 0) == 0) {
+            std::string name = a.substr(2), value;
+            const size_t eq = name.find('=');
+            const bool inline_value = eq != std::string::npos;
+            if (inline_value) {
+                value = name.substr(eq + 1);
+                name = name.substr(0, eq);
+            }
+            const FlagSpec* flag = nullptr;
+            for (const FlagSpec& f : spec.flags)
+                if (f.name == name) flag = &f;
+            if (!flag) throw UsageError("unknown flag --" + name + " for '" + spec.name + "'");
+            if (flag->value_name.empty()) {
+                if (inline_value) throw UsageError("--" + name + " takes no value");
+            } else if (!inline_value) {
+                if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value (" + flag->value_name + ")");
+                value = args[++i];
+            }
+            auto& slot = out.values_[name];
+            if (!slot.empty() && !flag->repeatable) throw UsageError("--" + name + " given more than once");
+            slot.push_back(value);
+        } else {
+            out.positionals_.push_back(a);
+        }
+    }
+    const int n = int(out.positionals_.size());
+    if (n < spec.min_positionals || n > spec.max_positionals) {
+        if (spec.max_positionals == 0) throw UsageError("'" + spec.name + "' takes no arguments, got '" + out.positionals_[0] + "'");
+        throw UsageError("'" + spec.name + "' expects " +
+                         (spec.min_positionals == spec.max_positionals ? std::to_string(spec.min_positionals)
+                                                                       : std::to_string(spec.min_positionals) + ".." + std::to_string(spec.max_positionals)) +
+                         " arguments, got " + std::to_string(n));
+    }
+    return out;
+}
+
+std::string command_help(const CommandSpec& spec) {
+    std::ostringstream os;
+    os << "usage: " << spec.synopsis << "\n\n" << spec.summary << "\n";
+    if (!spec.description.empty()) os << "\n" << spec.description << "\n";
+    os << "\nflags:\n";
+    for (const FlagSpec& f : spec.flags) {
+        std::string left = "--" + f.name + (f.value_name.empty() ? "" : " " + f.value_name);
+        os << "  " << left;
+        for (size_t i = left.size(); i < 26; ++i) os << ' ';
+        os << " " << f.help << (f.repeatable ? " (repeatable)" : "") << "\n";
+    }
+    os << "  --help                     this text\n";
+    return os.str();
+}
+
+namespace {
+std::string main_usage(const std::vector<CommandSpec>& commands) {
+    std::ostringstream os;
+    os << "usage: relief <command> [flags]   (relief <command> --help for its flags)\n\ncommands:\n";
+    for (const CommandSpec& c : commands) {
+        os << "  " << c.name;
+        for (size_t i = c.name.size(); i < 10; ++i) os << ' ';
+        os << " " << c.summary << "\n";
+    }
+    return os.str();
+}
+}  // namespace
+
+int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::string>& args) {
+    if (args.empty()) {
+        // `relief` alone runs the viewer where there is one, as the README promises.
+        for (const CommandSpec& c : commands)
+            if (c.name == "view") return run_main(commands, {"view"});
+        std::cerr << main_usage(commands);
+        return 2;
+    }
+    if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+        std::cout << main_usage(commands);
+        return 0;
+    }
+    const CommandSpec* spec = nullptr;
+    for (const CommandSpec& c : commands)
+        if (c.name == args[0]) spec = &c;
+    if (!spec) {
+        std::cerr << "relief: unknown command '" << args[0] << "'\n" << main_usage(commands);
+        return 2;
+    }
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    for (const std::string& a : rest) {
+        if (a == "--help" || a == "-h") {
+            std::cout << command_help(*spec);
+            return 0;
+        }
+    }
+    try {
+        const ParsedArgs parsed = parse_args(*spec, rest);
+        return spec->run(parsed);
+    } catch (const UsageError& e) {
+        std::cerr << "relief " << spec->name << ": " << e.what() << "\n" << command_help(*spec);
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "relief " << spec->name << ": " << e.what() << "\n";
+        return 1;
+    }
+}
+
+}  // namespace relief::app

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+#include "app/commands.h"
+
+namespace relief::app {
+
+std::vector<CommandSpec> all_commands() {
+    return {
+        render_command(),
+        compare_command(),
+        info_command(),
+    };
+}
+
+}  // namespace relief::app

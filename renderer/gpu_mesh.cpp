@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: MIT
+#include "renderer/gpu_mesh.h"
+
+#include "shaders/common/shared_layout.h"
+
+#include <cstddef>
+
+namespace relief::renderer {
+
+GpuMesh::GpuMesh(const mesh::Mesh& mesh)
+    : vertices_(gl::create_buffer(mesh.name + ".vertices")),
+      indices_(gl::create_buffer(mesh.name + ".indices")),
+      vao_(gl::create_vertex_array(mesh.name)),
+      index_count_(GLsizei(mesh.indices.size())) {
+    glNamedBufferStorage(vertices_.id(), GLsizeiptr(mesh.vertices.size() * sizeof(mesh::Vertex)), mesh.vertices.data(), 0);
+    glNamedBufferStorage(indices_.id(), GLsizeiptr(mesh.indices.size() * sizeof(std::uint32_t)), mesh.indices.data(), 0);
+    glVertexArrayVertexBuffer(vao_.id(), 0, vertices_.id(), 0, sizeof(mesh::Vertex));
+    glVertexArrayElementBuffer(vao_.id(), indices_.id());
+    struct Attr {
+        GLuint location;
+        GLint size;
+        GLuint offset;
+    };
+    const Attr attrs[] = {{RELIEF_ATTR_POSITION, 3, offsetof(mesh::Vertex, position)},
+                          {RELIEF_ATTR_NORMAL, 3, offsetof(mesh::Vertex, normal)},
+                          {RELIEF_ATTR_UV, 2, offsetof(mesh::Vertex, uv)},
+                          {RELIEF_ATTR_TANGENT, 4, offsetof(mesh::Vertex, tangent)}};
+    for (const Attr& a : attrs) {
+        glEnableVertexArrayAttrib(vao_.id(), a.location);
+        glVertexArrayAttribFormat(vao_.id(), a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);
+        glVertexArrayAttribBinding(vao_.id(), a.location, 0);
+    }
+}
+
+void GpuMesh::draw(GLenum mode) const {
+    glBindVertexArray(vao_.id());
+    glDrawElements(mode, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+}  // namespace relief::renderer

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs every Debian package Relief needs to build, test and benchmark. Idempotent: packages already
+# present are skipped by apt, and apt-get update runs only when something is missing.
+set -euo pipefail
+PACKAGES=(
+  cmake ninja-build g++ pkg-config git
+  libglfw3-dev libglm-dev libassimp-dev libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev
+  python3-glad libegl-dev libgles-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
+  libembree-dev libtbb-dev libgtest-dev libbenchmark-dev
+  libtiff-dev libopenexr-dev libfftw3-dev
+  glslang-tools xvfb xauth mesa-utils imagemagick xdotool
+)
+# Benchmark-only peers (OpenCV, libnoise) are installed with --bench.
+if [[ "${1:-}" == "--bench" ]]; then
+  PACKAGES+=(libopencv-dev libnoise-dev)
+fi
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

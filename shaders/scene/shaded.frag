@@ -1,0 +1,26 @@
+#version 450 core
+// Flat (face normal from screen-space derivatives) or smooth (interpolated vertex normal) shading.
+// Variant: SHADING_FLAT.
+#include "common/lighting.glsl"
+#include "common/color.glsl"
+
+in VertexData {
+    vec3 world_position;
+    vec3 normal;
+    vec2 uv;
+    vec4 tangent;
+} fs_in;
+
+layout(location = 0) out vec4 out_color;
+
+void main() {
+#ifdef SHADING_FLAT
+    // Screen-space derivatives of the position span the triangle's plane and their cross product faces the eye.
+    vec3 n = normalize(cross(dFdx(fs_in.world_position), dFdy(fs_in.world_position)));
+#else
+    vec3 n = normalize(fs_in.normal);
+    if (!gl_FrontFacing) n = -n;
+#endif
+    vec3 color = shade(n, fs_in.world_position, object.base_color.rgb, 1.0);
+    out_color = vec4(linear_to_srgb(color), 1.0);
+}

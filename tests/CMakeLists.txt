@@ -1,0 +1,17 @@
+# Tests. Labels: `cpu` (no GL), `gl` (headless EGL context), `golden` (image references), `cli` (runs the
+# relief binary), `viewer` (a GLFW window under Xvfb).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(relief_test_support INTERFACE)
+target_include_directories(relief_test_support INTERFACE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(relief_test_support INTERFACE
+  RELIEF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  RELIEF_TEST_OUTPUT_DIR="${PROJECT_BINARY_DIR}/test-output"
+  RELIEF_BINARY="$<TARGET_FILE:relief>")
+target_link_libraries(relief_test_support INTERFACE GTest::gtest)
+
+relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file.cpp
+  DEPS relief_maps LABELS cpu)
+relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
+relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
