@@ -1,0 +1,15 @@
+// SPDX-License-Identifier: MIT
+#include "renderer/program_catalog.h"
+
+#include "renderer/basic_scene.h"
+
+namespace relief::renderer {
+
+std::vector<ProgramDesc> all_programs() {
+    std::vector<ProgramDesc> all;
+    auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
+    add(basic_scene_programs());
+    return all;
+}
+
+}  // namespace relief::renderer

@@ -1,0 +1,13 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Every GL program Relief can build, with every variant: the shader test compiles and links all of them
+// against the real driver. A new program (a technique's, the viewer's) must be listed here.
+#include "renderer/shader_loader.h"
+
+#include <vector>
+
+namespace relief::renderer {
+
+std::vector<ProgramDesc> all_programs();
+
+}  // namespace relief::renderer
