@@ -1,0 +1,109 @@
+// SPDX-License-Identifier: MIT
+// `relief gen`: runs a pipeline of map operations (maps/operations.h) in one command.
+#include "app/commands.h"
+#include "core/error.h"
+#include "maps/operations.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+namespace relief::app {
+
+namespace {
+
+// A one-line progress bar on stderr, redrawn at most every 100 ms.
+class ProgressBar {
+public:
+    explicit ProgressBar(bool enabled) : enabled_(enabled) {}
+    maps::ProgressFn callback(const std::string& label, int step, int steps) {
+        if (!enabled_) return {};
+        return [this, label, step, steps](float f) {
+            const auto now = std::chrono::steady_clock::now();
+            if (f < 1.0f && now - last_ < std::chrono::milliseconds(100)) return true;
+            last_ = now;
+            const int width = 30, filled = int(f * float(width) + 0.5f);
+            std::fprintf(stderr, "\r[%d/%d] %-18s [%s%s] %3d%%", step, steps, label.c_str(), std::string(size_t(filled), '#').c_str(),
+                         std::string(size_t(width - filled), ' ').c_str(), int(f * 100.0f + 0.5f));
+            std::fflush(stderr);
+            drawn_ = true;
+            return true;
+        };
+    }
+    void finish() {
+        if (drawn_) std::fprintf(stderr, "\n");
+        drawn_ = false;
+    }
+
+private:
+    bool enabled_;
+    bool drawn_ = false;
+    std::chrono::steady_clock::time_point last_{};
+};
+
+}  // namespace
+
+CommandSpec gen_command() {
+    CommandSpec c;
+    c.name = "gen";
+    c.summary = "make height, normal and other maps with a pipeline of operations (--list shows them)";
+    c.synopsis = "relief gen [--in FILE]... STEP... --out FILE [--bits 8|16]   (STEP = name or name:key=value,...)";
+    c.description =
+        "Runs the steps left to right on the --in images (a generator such as perlin starts without one).\n"
+        "Examples:\n"
+        "  relief gen --in bricks.jpg grayscale median:r=1 blur:r=2 normal:method=sobel,strength=2 --out n.png\n"
+        "  relief gen perlin:size=512,octaves=4 normal --out n.png\n"
+        "  relief gen --in l.png --in r.png --in t.png --in b.png photometric:elevation=45 --out n.png\n"
+        "Normal maps are written with the 8-bit encoding whose flat normal is exactly (128,128,255)\n"
+        "(n = (code - 128)/127; 16-bit: n = (code - 32768)/32767) and their green convention in a PNG tEXt chunk.";
+    c.flags = {{"in", "FILE", "an input image (PNG/JPEG/TGA/BMP/TIFF/EXR/.hgt)", true},
+               {"out", "FILE", "the result (.png or .exr); written atomically"},
+               {"bits", "8|16", "bits per sample for PNG output (default 8)"},
+               {"list", "", "list every operation with its parameters, ranges and defaults"},
+               {"progress", "", "draw the progress bar even when stderr is not a terminal"},
+               {"quiet", "", "no progress bar and no report"}};
+    c.min_positionals = 0;
+    c.max_positionals = 1000;
+    c.run = [](const ParsedArgs& args) {
+        const std::vector<maps::OperationSpec> ops = maps::all_operations();
+        if (args.has("list")) {
+            std::cout << maps::describe_operations(ops);
+            return 0;
+        }
+        if (args.positionals().empty()) throw UsageError("no steps given (relief gen --list shows the operations)");
+        if (!args.has("out")) throw UsageError("--out is required");
+        const int bits = args.get_int("bits", 8, 8, 16);
+        if (bits != 8 && bits != 16) throw UsageError("--bits: " + std::to_string(bits) + " is not 8 or 16");
+        // Parse and check every step before any work, so a typo in the last one costs nothing.
+        std::vector<maps::PipelineStep> steps;
+        for (const std::string& text : args.positionals()) {
+            maps::PipelineStep s = maps::parse_step(text);
+            const maps::OperationSpec* spec = maps::find_operation(ops, s.operation);
+            if (!spec) throw Error("unknown operation '" + s.operation + "' (relief gen --list shows them)");
+            maps::resolve_params(*spec, s.params);
+            steps.push_back(std::move(s));
+        }
+        std::vector<maps::Map> current;
+        for (const std::string& path : args.get_all("in")) current.push_back(maps::load_map(path));
+        const bool quiet = args.has("quiet");
+        ProgressBar bar(!quiet && (args.has("progress") || isatty(STDERR_FILENO)));
+        for (size_t i = 0; i < steps.size(); ++i) {
+            std::vector<std::string> report;
+            maps::Map out = maps::run_operation(steps[i].operation, current, steps[i].params,
+                                                bar.callback(steps[i].operation, int(i + 1), int(steps.size())), &report);
+            bar.finish();
+            if (!quiet)
+                for (const std::string& line : report) std::printf("%s: %s\n", steps[i].operation.c_str(), line.c_str());
+            current = {std::move(out)};
+        }
+        if (current.size() != 1) throw Error("the pipeline ends with " + std::to_string(current.size()) + " images; add a step that combines them");
+        maps::save_map(args.get("out"), current[0], bits);
+        if (!quiet) std::printf("wrote %s (%dx%d)\n", args.get("out").c_str(), current[0].image.width, current[0].image.height);
+        return 0;
+    };
+    return c;
+}
+
+}  // namespace relief::app

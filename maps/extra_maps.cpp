@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: MIT
+#include "maps/extra_maps.h"
+
+#include "core/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <vector>
+
+namespace relief::maps {
+
+namespace {
+float h0(const ImageF& img, int x, int y) { return img.pixels[img.index(x, y)]; }
+}  // namespace
+
+ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& o, const ProgressFn& progress) {
+    if (height.empty()) throw Error("ao: the input image is empty");
+    if (o.radius < 1 || o.radius > 256) throw Error("ao: radius is out of range [1, 256]");
+    if (o.directions < 1 || o.directions > 64) throw Error("ao: directions is out of range [1, 64]");
+    const int w = height.width, h = height.height;
+    ImageF out(w, h, 1);
+    std::vector<float> dx(size_t(o.directions)), dy(size_t(o.directions));
+    for (int d = 0; d < o.directions; ++d) {
+        const float a = 2.0f * std::numbers::pi_v<float> * float(d) / float(o.directions);
+        dx[size_t(d)] = std::cos(a);
+        dy[size_t(d)] = std::sin(a);
+    }
+    for_rows(h, progress, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float hp = h0(height, x, y) * o.depth;
+                float occlusion = 0;
+                for (int d = 0; d < o.directions; ++d) {
+                    float best = 0;  // tangent of the horizon angle
+                    for (int s = 1; s <= o.radius; ++s) {
+                        const int qx = edge_index(x + int(std::lround(dx[size_t(d)] * float(s))), w, o.edge);
+                        const int qy = edge_index(y + int(std::lround(dy[size_t(d)] * float(s))), h, o.edge);
+                        best = std::max(best, (h0(height, qx, qy) * o.depth - hp) / float(s));
+                    }
+                    occlusion += best / std::sqrt(1.0f + best * best);
+                }
+                out.at(x, y) = 1.0f - occlusion / float(o.directions);
+            }
+    });
+    return out;
+}
+
+ImageF cone_map(const ImageF& height, int radius, const ProgressFn& progress) {
+    if (height.empty()) throw Error("cone: the input image is empty");
+    if (radius < 1 || radius > 512) throw Error("cone: radius is out of range [1, 512]");
+    const int w = height.width, h = height.height;
+    const float texel = 1.0f / float(w);
+    ImageF out(w, h, 2);
+    for_rows(h, progress, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float hp = h0(height, x, y);
+                // Anything outside the radius is at least radius texels away and rises at most 1 - hp.
+                float ratio = hp < 1.0f ? float(radius) * texel / (1.0f - hp) : 1.0f;
+                for (int qy = std::max(0, y - radius); qy <= std::min(h - 1, y + radius); ++qy)
+                    for (int qx = std::max(0, x - radius); qx <= std::min(w - 1, x + radius); ++qx) {
+                        const float rise = h0(height, qx, qy) - hp;
+                        if (rise <= 0) continue;
+                        const float ddx = float(qx - x), ddy = float(qy - y);
+                        ratio = std::min(ratio, std::sqrt(ddx * ddx + ddy * ddy) * texel / rise);
+                    }
+                out.at(x, y, 0) = hp;
+                out.at(x, y, 1) = std::min(ratio, 1.0f);
+            }
+    });
+    return out;
+}
+
+ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height) {
+    if (normals.width != height.width || normals.height != height.height) throw Error("alpha: the normal and height maps differ in size");
+    ImageF out(normals.width, normals.height, 4);
+    for (int y = 0; y < normals.height; ++y)
+        for (int x = 0; x < normals.width; ++x) {
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = normals.at(x, y, c);
+            out.at(x, y, 3) = height.at(x, y, 0);
+        }
+    return out;
+}
+
+ImageF quantize_height(const ImageF& height, int bits) {
+    if (bits < 1 || bits > 32) throw Error("quantize: bits is out of range [1, 32]");
+    const double levels = std::ldexp(1.0, bits) - 1.0;
+    ImageF out = height;
+    for (float& v : out.pixels) v = float(std::round(std::clamp(double(v), 0.0, 1.0) * levels) / levels);
+    return out;
+}
+
+Image8 pack_height_bytes(const ImageF& height, int bits) {
+    if (bits != 8 && bits != 16 && bits != 24 && bits != 32) throw Error("pack: bits must be 8, 16, 24 or 32");
+    const int bytes = bits / 8;
+    const double levels = std::ldexp(1.0, bits) - 1.0;
+    Image8 out(height.width, height.height, bytes);
+    const size_t n = size_t(height.width) * size_t(height.height);
+    for (size_t i = 0; i < n; ++i) {
+        const auto code = std::uint64_t(std::llround(std::clamp(double(height.pixels[i * size_t(height.channels)]), 0.0, 1.0) * levels));
+        for (int b = 0; b < bytes; ++b) out.pixels[i * size_t(bytes) + size_t(b)] = std::uint8_t(code >> (8 * (bytes - 1 - b)));
+    }
+    return out;
+}
+
+ImageF unpack_height_bytes(const Image8& packed) {
+    const int bytes = packed.channels;
+    const double levels = std::ldexp(1.0, 8 * bytes) - 1.0;
+    ImageF out(packed.width, packed.height, 1);
+    const size_t n = size_t(packed.width) * size_t(packed.height);
+    for (size_t i = 0; i < n; ++i) {
+        std::uint64_t code = 0;
+        for (int b = 0; b < bytes; ++b) code = (code << 8) | packed.pixels[i * size_t(bytes) + size_t(b)];
+        out.pixels[i] = float(double(code) / levels);
+    }
+    return out;
+}
+
+MapCheck check_map(const ImageF& img, bool normals_decoded) {
+    MapCheck r;
+    if (img.empty()) return r;
+    const int w = img.width, h = img.height, ch = img.channels;
+    if (normals_decoded && ch >= 3) {
+        r.is_normal_map = true;
+        double sum = 0;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const float* p = &img.pixels[img.index(x, y)];
+                const double e = std::abs(std::sqrt(double(p[0]) * p[0] + double(p[1]) * p[1] + double(p[2]) * p[2]) - 1.0);
+                sum += e;
+                r.normal_length_error_max = std::max(r.normal_length_error_max, e);
+            }
+        r.normal_length_error_mean = sum / (double(w) * h);
+    }
+    auto diff = [&](int x0, int y0, int x1, int y1) {
+        double d = 0;
+        for (int c = 0; c < ch; ++c) d += std::abs(double(img.at(x0, y0, c)) - img.at(x1, y1, c));
+        return d / ch;
+    };
+    if (w > 1) {
+        double seam = 0, inner = 0;
+        for (int y = 0; y < h; ++y) {
+            seam += diff(w - 1, y, 0, y);
+            for (int x = 0; x + 1 < w; ++x) inner += diff(x, y, x + 1, y);
+        }
+        r.seam_error_x = seam / h;
+        r.interior_step_x = inner / (double(h) * (w - 1));
+    }
+    if (h > 1) {
+        double seam = 0, inner = 0;
+        for (int x = 0; x < w; ++x) {
+            seam += diff(x, h - 1, x, 0);
+            for (int y = 0; y + 1 < h; ++y) inner += diff(x, y, x, y + 1);
+        }
+        r.seam_error_y = seam / w;
+        r.interior_step_y = inner / (double(w) * (h - 1));
+    }
+    std::vector<int> histogram(256, 0);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            float v = img.at(x, y, 0);
+            if (normals_decoded && ch >= 3) v = v * 0.5f + 0.5f;
+            ++histogram[size_t(std::clamp(std::lround(v * 255.0f), 0L, 255L))];
+        }
+    int lo = 0, hi = 255;
+    while (lo < 255 && histogram[size_t(lo)] == 0) ++lo;
+    while (hi > 0 && histogram[size_t(hi)] == 0) --hi;
+    int gap = 0;
+    for (int i = lo; i <= hi; ++i) {
+        if (histogram[size_t(i)] > 0) {
+            ++r.levels_used;
+            gap = 0;
+        } else {
+            ++r.histogram_gaps;
+            r.largest_gap = std::max(r.largest_gap, ++gap);
+        }
+    }
+    return r;
+}
+
+std::string describe(const MapCheck& c) {
+    char buf[512];
+    std::string s;
+    if (c.is_normal_map) {
+        std::snprintf(buf, sizeof buf, "normal length error: mean %.5f, max %.5f\n", c.normal_length_error_mean, c.normal_length_error_max);
+        s += buf;
+    }
+    auto ratio = [](double seam, double inner) { return inner > 0 ? seam / inner : (seam > 0 ? INFINITY : 1.0); };
+    std::snprintf(buf, sizeof buf, "tiling seam: x %.5f (%.2fx the interior step), y %.5f (%.2fx)\n", c.seam_error_x,
+                  ratio(c.seam_error_x, c.interior_step_x), c.seam_error_y, ratio(c.seam_error_y, c.interior_step_y));
+    s += buf;
+    std::snprintf(buf, sizeof buf, "histogram (channel 0, 8-bit): %d levels used, %d empty levels inside the range, largest gap %d\n",
+                  c.levels_used, c.histogram_gaps, c.largest_gap);
+    s += buf;
+    return s;
+}
+
+}  // namespace relief::maps

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Maps derived from a height map for the renderer's techniques, and checks that report a map's problems.
+#include "maps/filters.h"
+#include "maps/image.h"
+#include "maps/progress.h"
+
+#include <string>
+
+namespace relief::maps {
+
+struct AmbientOcclusionOptions {
+    int radius = 16;       ///< texels searched along each direction
+    int directions = 8;    ///< evenly spaced azimuths
+    float depth = 8;       ///< the height range [0,1] spans this many texels (the relief's scale)
+    Edge edge = Edge::Clamp;
+};
+/// Horizon-based ambient occlusion: along each direction, the highest horizon elevation angle a within the
+/// radius; AO = 1 - mean(sin a). 1 = fully open, 0 = fully occluded. One channel.
+ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& options, const ProgressFn& progress = {});
+
+/// A cone map for cone step mapping: channel 0 = height, channel 1 = cone ratio (horizontal distance in
+/// texture units over height rise, the widest cone from the texel's top that no texel pierces), clamped
+/// to [0,1]. The search is limited to `radius` texels; beyond it the bound radius/width / (1 - h) is used,
+/// which is never wider than the true cone (conservative, so marching never overshoots).
+ImageF cone_map(const ImageF& height, int radius = 32, const ProgressFn& progress = {});
+
+/// Normal map (3 channels, [-1,1]) plus height in a 4th channel ([0,1]), for parallax techniques.
+ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height);
+
+/// Heights quantised to 2^bits levels (1..32), computed in double: the banding an N-bit map shows.
+ImageF quantize_height(const ImageF& height, int bits);
+
+/// The seed's packing (3.2): the height as an integer of `bits` (8, 16, 24 or 32) bits spread over 1-4
+/// 8-bit channels, most significant byte in R. The inverse is unpack_height_bytes.
+Image8 pack_height_bytes(const ImageF& height, int bits);
+ImageF unpack_height_bytes(const Image8& packed);
+
+struct MapCheck {
+    // Normal maps (3+ channels, decoded): | |n| - 1 |
+    bool is_normal_map = false;
+    double normal_length_error_mean = 0, normal_length_error_max = 0;
+    // Tiling: mean absolute difference across the wrap edges (right->left column, bottom->top row), and the
+    // same across interior neighbours. A seamless map has ratios near 1; a seam shows as a ratio >> 1.
+    double seam_error_x = 0, seam_error_y = 0, interior_step_x = 0, interior_step_y = 0;
+    // Banding (channel 0 as 8-bit codes): levels used, unused codes between the lowest and highest used, the largest gap.
+    int levels_used = 0, histogram_gaps = 0, largest_gap = 0;
+};
+/// Checks a map. `normals_decoded` says the first three channels are [-1,1] normals.
+MapCheck check_map(const ImageF& image, bool normals_decoded);
+/// A few lines of text for a MapCheck.
+std::string describe(const MapCheck& check);
+
+}  // namespace relief::maps

@@ -1,0 +1,468 @@
+// SPDX-License-Identifier: MIT
+#include "maps/operations.h"
+
+#include "core/error.h"
+#include "maps/extra_maps.h"
+#include "maps/filters.h"
+#include "maps/height_generators.h"
+#include "maps/image_io.h"
+#include "maps/normal_maps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace relief::maps {
+
+namespace {
+
+std::string format_number(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.10g", v);
+    return buf;
+}
+
+ParamSpec p_int(std::string name, int lo, int hi, int def, std::string help) {
+    return {std::move(name), ParamType::Int, double(lo), double(hi), std::to_string(def), {}, std::move(help)};
+}
+ParamSpec p_float(std::string name, double lo, double hi, double def, std::string help) {
+    return {std::move(name), ParamType::Float, lo, hi, format_number(def), {}, std::move(help)};
+}
+ParamSpec p_bool(std::string name, bool def, std::string help) {
+    return {std::move(name), ParamType::Bool, 0, 1, def ? "1" : "0", {}, std::move(help)};
+}
+ParamSpec p_choice(std::string name, std::vector<std::string> choices, std::string help) {
+    std::string def = choices.front();
+    return {std::move(name), ParamType::Choice, 0, 0, def, std::move(choices), std::move(help)};
+}
+ParamSpec p_size() { return p_int("size", 1, kMaxImageDimension, 512, "output width = height in texels"); }
+ParamSpec p_seed() { return p_int("seed", 0, 2147483647, 0, "random seed (perlin: 0 = Ken Perlin's permutation)"); }
+ParamSpec p_edge() { return p_choice("edge", {"clamp", "wrap"}, "beyond the border: repeat the edge, or wrap (tileable)"); }
+
+Edge edge_of(const ParamValues& v) { return v.choice("edge") == "wrap" ? Edge::Wrap : Edge::Clamp; }
+
+NormalMethod method_of(const std::string& s) {
+    if (s == "gradient") return NormalMethod::Gradient;
+    if (s == "scharr") return NormalMethod::Scharr;
+    if (s == "prewitt") return NormalMethod::Prewitt;
+    return NormalMethod::Sobel;
+}
+
+Map make(ImageF img, MapKind kind) {
+    Map m;
+    img.color_space = ColorSpace::Linear;
+    m.image = std::move(img);
+    m.kind = kind;
+    m.bits_per_sample = 32;
+    return m;
+}
+
+// A height view of any input: heights as they are, photos grayscaled with the seed's average, a normal
+// map's 4th channel (its height) when it has one.
+ImageF as_height(const Map& m) {
+    if (m.kind == MapKind::Normal) {
+        if (m.image.channels < 4) throw Error("the input is a normal map without height; integrate it with 'height' first");
+        ImageF h(m.image.width, m.image.height, 1);
+        for (size_t i = 0; i < h.pixels.size(); ++i) h.pixels[i] = m.image.pixels[i * 4 + 3];
+        return h;
+    }
+    if (m.image.channels == 1) return m.image;
+    return grayscale(m.image, GrayscaleMethod::Average);
+}
+
+// A normal view of any input: decoded normals as they are, loaded images decoded from their codes.
+ImageF as_normals(const Map& m) {
+    if (m.kind == MapKind::Normal) return m.image;
+    if (m.image.channels < 3) throw Error("the input is not a normal map (it has " + std::to_string(m.image.channels) + " channel(s))");
+    return decode_normals(m.image, m.bits_per_sample);
+}
+
+std::vector<OperationSpec> build_table() {
+    std::vector<OperationSpec> ops;
+    using Inputs = std::vector<Map>;
+    using Report = std::vector<std::string>;
+
+    // ---- generators -------------------------------------------------------------------------------------
+    ops.push_back({"perlin", "improved Perlin noise fBm (seed 3.4.2): octaves of doubling frequency", 0,
+                   {p_size(), p_float("frequency", 0.001, 4096, 4, "lattice cells across the image at the first octave"),
+                    p_int("octaves", 1, 16, 4, "frequencies summed (the seed shows 1 vs 4)"),
+                    p_float("lacunarity", 1, 4, 2, "frequency factor per octave"),
+                    p_float("gain", 0.01, 1, 0.5, "amplitude factor per octave"), p_seed(),
+                    p_bool("tileable", true, "whole cells per octave, wrapped lattice: the map tiles"),
+                    p_bool("normalize", true, "stretch to exactly [0,1]")},
+                   [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       FbmOptions o;
+                       o.width = o.height = v.integer("size");
+                       o.frequency = v.number("frequency");
+                       o.octaves = v.integer("octaves");
+                       o.lacunarity = v.number("lacunarity");
+                       o.gain = v.number("gain");
+                       o.seed = std::uint64_t(v.integer("seed"));
+                       o.tileable = v.flag("tileable");
+                       o.normalize = v.flag("normalize");
+                       return make(perlin_fbm(o, pr), MapKind::Height);
+                   }});
+    ops.push_back({"diamond-square", "diamond-square plasma fractal (seed 3.4.2, figure 3.5)", 0,
+                   {p_size(), p_float("roughness", 0.05, 1, 0.5, "amplitude factor per halving of the step"), p_seed(),
+                    p_bool("tileable", false, "wrap the grid (needs a power-of-two size)")},
+                   [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       DiamondSquareOptions o;
+                       o.width = o.height = v.integer("size");
+                       o.roughness = v.number("roughness");
+                       o.seed = std::uint64_t(v.integer("seed"));
+                       o.tileable = v.flag("tileable");
+                       return make(diamond_square(o, pr), MapKind::Height);
+                   }});
+    ops.push_back({"bricks", "bricks with mortar, bevel and per-brick variation (tiles when rows is even)", 0,
+                   {p_size(), p_int("rows", 1, 1024, 8, "brick rows over the height"),
+                    p_int("columns", 1, 1024, 4, "bricks per row"),
+                    p_float("offset", 0, 1, 0.5, "shift of every other row, in bricks"),
+                    p_float("mortar", 0, 0.9, 0.08, "joint width, fraction of the brick height"),
+                    p_float("mortar_depth", 0, 1, 0.5, "mortar height below the tops"),
+                    p_float("bevel", 0, 1, 0.1, "rounded edge width, fraction of the brick height"),
+                    p_float("variation", 0, 1, 0.15, "random per-brick lowering, fraction of mortar_depth"), p_seed()},
+                   [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       BrickOptions o;
+                       o.width = o.height = v.integer("size");
+                       o.rows = v.integer("rows");
+                       o.columns = v.integer("columns");
+                       o.offset = v.number("offset");
+                       o.mortar = v.number("mortar");
+                       o.mortar_depth = v.number("mortar_depth");
+                       o.bevel = v.number("bevel");
+                       o.variation = v.number("variation");
+                       o.seed = std::uint64_t(v.integer("seed"));
+                       return make(bricks(o, pr), MapKind::Height);
+                   }});
+    ops.push_back({"flat", "a constant height map", 0, {p_size(), p_float("level", 0, 1, 0.5, "the height")},
+                   [](const Inputs&, const ParamValues& v, const ProgressFn&, Report&) {
+                       const int s = v.integer("size");
+                       return make(ImageF(s, s, 1, float(v.number("level"))), MapKind::Height);
+                   }});
+
+    // ---- photo to height ----------------------------------------------------------------------------------
+    ops.push_back({"grayscale", "one channel: the seed's (r+g+b)/3, or Rec.709 luminance of linear light", 1,
+                   {p_choice("method", {"average", "rec709"}, "average: the seed's; rec709: sRGB decoded, then 0.2126/0.7152/0.0722")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       return make(grayscale(in[0].image, v.choice("method") == "rec709" ? GrayscaleMethod::Rec709 : GrayscaleMethod::Average, pr),
+                                   MapKind::Height);
+                   }});
+    ops.push_back({"blur", "Gaussian blur (seed 5.4.2: before Sobel it removes noise)", 1,
+                   {p_float("r", 0, 256, 1, "standard deviation in texels (kernel reaches 3r)"), p_edge()},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       Map m = in[0];
+                       m.image = gaussian_blur(in[0].image, float(v.number("r")), edge_of(v), pr);
+                       return m;
+                   }});
+    ops.push_back({"median", "median filter over a (2r+1)^2 square (seed 5.4.2)", 1,
+                   {p_int("r", 0, 16, 1, "radius in texels"), p_edge()},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       Map m = in[0];
+                       m.image = median_filter(in[0].image, v.integer("r"), edge_of(v), pr);
+                       return m;
+                   }});
+    ops.push_back({"levels", "input range, gamma, output range (per colour channel)", 1,
+                   {p_float("in_black", 0, 1, 0, "input value mapped to out_black"),
+                    p_float("in_white", 0, 1, 1, "input value mapped to out_white"), p_float("gamma", 0.01, 10, 1, "midtone gamma"),
+                    p_float("out_black", 0, 1, 0, "lowest output"), p_float("out_white", 0, 1, 1, "highest output")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
+                       LevelsOptions o{float(v.number("in_black")), float(v.number("in_white")), float(v.number("gamma")),
+                                       float(v.number("out_black")), float(v.number("out_white"))};
+                       Map m = in[0];
+                       m.image = levels(in[0].image, o);
+                       return m;
+                   }});
+    ops.push_back({"contrast", "(v - 0.5) * amount + 0.5", 1, {p_float("amount", 0, 10, 1.5, "contrast factor")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
+                       Map m = in[0];
+                       m.image = contrast(in[0].image, float(v.number("amount")));
+                       return m;
+                   }});
+    ops.push_back({"invert", "1 - v", 1, {}, [](const Inputs& in, const ParamValues&, const ProgressFn&, Report&) {
+                       Map m = in[0];
+                       m.image = invert(in[0].image);
+                       return m;
+                   }});
+    ops.push_back({"normalize", "stretch each channel to [0,1]", 1, {}, [](const Inputs& in, const ParamValues&, const ProgressFn&, Report&) {
+                       Map m = in[0];
+                       m.image = normalize(in[0].image);
+                       return m;
+                   }});
+    ops.push_back({"height-from-photo", "multi-scale photo -> height: weighted band-pass layers (CrazyBump-like)", 1,
+                   {p_int("bands", 1, 10, 5, "octave bands (blur sigma 1, 2, 4, ...)"),
+                    p_float("fine", 0, 10, 1, "weight of the finest band"), p_float("coarse", 0, 10, 1, "weight of the coarsest band"), p_edge()},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       HeightFromPhotoOptions o;
+                       o.bands = v.integer("bands");
+                       o.fine_weight = float(v.number("fine"));
+                       o.coarse_weight = float(v.number("coarse"));
+                       o.edge = edge_of(v);
+                       return make(height_from_photo(in[0].image, o, pr), MapKind::Height);
+                   }});
+
+    // ---- normal maps --------------------------------------------------------------------------------------
+    ops.push_back({"normal", "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)", 1,
+                   {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "derivative filter (gradient and sobel as in the seed)"),
+                    p_float("strength", 0, 1000, 2, "slope scale s: n ~ (-s dh/dx, -s dh/dup, 1)"), p_edge(),
+                    p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
+                    p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       NormalOptions o;
+                       o.method = method_of(v.choice("method"));
+                       o.strength = float(v.number("strength"));
+                       o.edge = edge_of(v);
+                       o.green = v.choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       const ImageF h = as_height(in[0]);
+                       ImageF n = height_to_normals(h, o, pr);
+                       if (v.flag("alpha")) n = pack_height_in_alpha(n, h);
+                       Map m = make(std::move(n), MapKind::Normal);
+                       m.green = o.green;
+                       return m;
+                   }});
+    ops.push_back({"height", "normal map -> height by Frankot-Chellappa integration (FFT; tileable)", 1,
+                   {p_float("strength", 0.001, 1000, 2, "the strength the normals were made with"),
+                    p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "the filter they were made with"),
+                    p_choice("green", {"opengl", "directx"}, "the map's green convention"),
+                    p_bool("normalize", true, "stretch to [0,1]")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       IntegrateOptions o;
+                       o.strength = float(v.number("strength"));
+                       o.method = method_of(v.choice("method"));
+                       o.green = v.choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       o.normalize = v.flag("normalize");
+                       return make(normals_to_height(as_normals(in[0]), o, pr), MapKind::Height);
+                   }});
+    ops.push_back({"overlay", "the seed's four-photo recipe (5.4.1); inputs: left, right, top, bottom", 4,
+                   {p_choice("blue", {"seed", "reconstruct"}, "seed: blue 128 as printed; reconstruct: z = sqrt(1 - x^2 - y^2)")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
+                       Map m;
+                       m.image = overlay_four_photos(in[0].image, in[1].image, in[2].image, in[3].image, v.choice("blue") == "reconstruct");
+                       m.kind = MapKind::Color;  // 8-bit codes; decoded like a loaded normal map
+                       m.bits_per_sample = 8;
+                       return m;
+                   }});
+    ops.push_back({"photometric", "least-squares photometric stereo; inputs: photos lit from left, right, top, bottom", 4,
+                   {p_float("elevation", 1, 89, 45, "the lights' angle above the surface, degrees"),
+                    p_choice("output", {"normals", "albedo"}, "which result to pass on")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       std::vector<ImageF> photos;
+                       for (const Map& m : in) photos.push_back(m.image.channels == 1 ? m.image : grayscale(m.image, GrayscaleMethod::Rec709));
+                       PhotometricResult r = photometric_stereo(photos, four_side_lights(float(v.number("elevation"))), pr);
+                       if (v.choice("output") == "albedo") return make(std::move(r.albedo), MapKind::Data);
+                       return make(std::move(r.normals), MapKind::Normal);
+                   }});
+
+    // ---- extra maps and checks ----------------------------------------------------------------------------
+    ops.push_back({"ao", "horizon-based ambient occlusion from height", 1,
+                   {p_int("radius", 1, 256, 16, "texels searched per direction"), p_int("directions", 1, 64, 8, "azimuths"),
+                    p_float("depth", 0, 4096, 8, "height range [0,1] in texels"), p_edge()},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       AmbientOcclusionOptions o;
+                       o.radius = v.integer("radius");
+                       o.directions = v.integer("directions");
+                       o.depth = float(v.number("depth"));
+                       o.edge = edge_of(v);
+                       return make(ambient_occlusion(as_height(in[0]), o, pr), MapKind::Data);
+                   }});
+    ops.push_back({"cone", "cone map for cone step mapping: R = height, G = cone ratio", 1,
+                   {p_int("radius", 1, 512, 32, "search radius in texels (beyond it a conservative bound)")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       return make(cone_map(as_height(in[0]), v.integer("radius"), pr), MapKind::Data);
+                   }});
+    ops.push_back({"quantize", "heights rounded to 2^bits levels (shows banding)", 1,
+                   {p_int("bits", 1, 32, 8, "bits per height")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
+                       return make(quantize_height(as_height(in[0]), v.integer("bits")), MapKind::Height);
+                   }});
+    ops.push_back({"pack", "height as an 8/16/24/32-bit integer over 1-4 bytes, high byte in R (seed 3.2)", 1,
+                   {p_choice("bits", {"24", "8", "16", "32"}, "bits of the packed height")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
+                       const Image8 packed = pack_height_bytes(as_height(in[0]), std::stoi(v.choice("bits")));
+                       Map m = make(to_float(packed), MapKind::Data);
+                       m.bits_per_sample = 8;
+                       return m;
+                   }});
+    ops.push_back({"check", "report normal length error, tiling seams and histogram gaps; passes the image on", 1, {},
+                   [](const Inputs& in, const ParamValues&, const ProgressFn&, Report& report) {
+                       const bool normals = in[0].kind == MapKind::Normal || (in[0].kind == MapKind::Color && in[0].image.channels >= 3);
+                       const ImageF img = normals ? as_normals(in[0]) : in[0].image;
+                       std::istringstream lines(describe(check_map(img, normals)));
+                       for (std::string line; std::getline(lines, line);) report.push_back(line);
+                       return in[0];
+                   }});
+    return ops;
+}
+
+}  // namespace
+
+double ParamValues::number(const std::string& name) const {
+    auto it = numbers_.find(name);
+    if (it == numbers_.end()) throw Error("internal: no numeric parameter '" + name + "'");
+    return it->second;
+}
+
+const std::string& ParamValues::choice(const std::string& name) const {
+    auto it = raw_.find(name);
+    if (it == raw_.end()) throw Error("internal: no parameter '" + name + "'");
+    return it->second;
+}
+
+std::vector<OperationSpec> all_operations() { return build_table(); }
+
+const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::string_view name) {
+    for (const OperationSpec& op : ops)
+        if (op.name == name) return &op;
+    return nullptr;
+}
+
+ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given) {
+    for (const auto& [key, value] : given) {
+        bool known = false;
+        for (const ParamSpec& p : spec.params) known = known || p.name == key;
+        if (!known) {
+            std::string names;
+            for (const ParamSpec& p : spec.params) names += (names.empty() ? "" : ", ") + p.name;
+            throw Error(spec.name + ": unknown parameter '" + key + "'" + (names.empty() ? " (it takes none)" : " (known: " + names + ")"));
+        }
+    }
+    ParamValues out;
+    for (const ParamSpec& p : spec.params) {
+        auto it = given.find(p.name);
+        const std::string text = it == given.end() ? p.default_value : it->second;
+        const std::string where = spec.name + ": " + p.name + "=" + text;
+        out.raw_[p.name] = text;
+        if (p.type == ParamType::Choice) {
+            if (std::find(p.choices.begin(), p.choices.end(), text) == p.choices.end()) {
+                std::string list;
+                for (const std::string& c : p.choices) list += (list.empty() ? "" : "|") + c;
+                throw Error(where + " is not one of " + list);
+            }
+            continue;
+        }
+        double v = 0;
+        if (p.type == ParamType::Bool) {
+            if (text == "1" || text == "true" || text == "yes" || text == "on") v = 1;
+            else if (text == "0" || text == "false" || text == "no" || text == "off") v = 0;
+            else throw Error(where + " is not a boolean (0/1)");
+        } else {
+            char* end = nullptr;
+            v = std::strtod(text.c_str(), &end);
+            if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + " is not a number");
+            if (p.type == ParamType::Int && v != std::floor(v)) throw Error(where + " is not an integer");
+            if (v < p.min || v > p.max) throw Error(where + " is out of range [" + format_number(p.min) + ", " + format_number(p.max) + "]");
+        }
+        out.numbers_[p.name] = v;
+    }
+    return out;
+}
+
+PipelineStep parse_step(const std::string& text) {
+    PipelineStep step;
+    const size_t colon = text.find(':');
+    step.operation = text.substr(0, colon);
+    if (step.operation.empty()) throw Error("'" + text + "': missing operation name");
+    if (colon == std::string::npos) return step;
+    std::string rest = text.substr(colon + 1);
+    size_t start = 0;
+    while (start <= rest.size()) {
+        const size_t comma = std::min(rest.find(',', start), rest.size());
+        const std::string item = rest.substr(start, comma - start);
+        const size_t eq = item.find('=');
+        if (item.empty() || eq == std::string::npos || eq == 0) {
+            throw Error(step.operation + ": '" + item + "' is not key=value (in '" + text + "')");
+        }
+        const std::string key = item.substr(0, eq);
+        if (step.params.count(key)) throw Error(step.operation + ": parameter '" + key + "' given twice");
+        step.params[key] = item.substr(eq + 1);
+        start = comma + 1;
+    }
+    return step;
+}
+
+Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
+                  const ProgressFn& progress, std::vector<std::string>* report) {
+    const std::vector<OperationSpec> ops = all_operations();
+    const OperationSpec* spec = find_operation(ops, name);
+    if (!spec) throw Error("unknown operation '" + std::string(name) + "' (relief gen --list shows them)");
+    const ParamValues values = resolve_params(*spec, params);
+    if (int(inputs.size()) != spec->inputs) {
+        if (spec->inputs == 0) throw Error(spec->name + ": creates an image, so it must come first (no --in and no earlier step)");
+        throw Error(spec->name + ": needs " + std::to_string(spec->inputs) + " input image(s), has " + std::to_string(inputs.size()));
+    }
+    for (const Map& m : inputs)
+        if (m.image.empty()) throw Error(spec->name + ": an input image is empty");
+    std::vector<std::string> local;
+    try {
+        return spec->run(inputs, values, progress, report ? *report : local);
+    } catch (const OperationCancelled&) {
+        throw;
+    } catch (const Error& e) {
+        // Name the operation once: messages from the library usually start with it already.
+        const std::string what = e.what();
+        if (what.rfind(spec->name + ":", 0) == 0) throw;
+        throw Error(spec->name + ": " + what);
+    }
+}
+
+std::string describe_operations(const std::vector<OperationSpec>& ops) {
+    std::ostringstream os;
+    for (const OperationSpec& op : ops) {
+        os << op.name << "  (" << (op.inputs == 0 ? "creates an image" : op.inputs == 1 ? "1 input" : std::to_string(op.inputs) + " inputs")
+           << ")\n    " << op.summary << "\n";
+        for (const ParamSpec& p : op.params) {
+            std::string range;
+            switch (p.type) {
+            case ParamType::Int: range = "int " + format_number(p.min) + ".." + format_number(p.max); break;
+            case ParamType::Float: range = "float " + format_number(p.min) + ".." + format_number(p.max); break;
+            case ParamType::Bool: range = "0|1"; break;
+            case ParamType::Choice:
+                for (const std::string& c : p.choices) range += (range.empty() ? "" : "|") + c;
+                break;
+            }
+            std::string left = "    " + p.name + "=" + p.default_value;
+            os << left;
+            for (size_t i = left.size(); i < 26; ++i) os << ' ';
+            os << " [" << range << "] " << p.help << "\n";
+        }
+    }
+    return os.str();
+}
+
+Map load_map(const std::string& path) {
+    LoadedImage loaded = load_image(path);
+    Map m;
+    const bool photo = loaded.bits_per_sample == 8 && loaded.image.channels >= 3;
+    loaded.image.color_space = photo ? ColorSpace::Srgb : ColorSpace::Linear;
+    for (float v : loaded.image.pixels)
+        if (!std::isfinite(v)) throw file_error(path, "contains NaN or Inf samples");
+    m.image = std::move(loaded.image);
+    m.bits_per_sample = loaded.bits_per_sample;
+    m.kind = m.image.channels == 1 ? MapKind::Height : MapKind::Color;
+    return m;
+}
+
+void save_map(const std::string& path, const Map& map, int bits) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (map.image.empty()) throw file_error(path, "nothing to save (empty image)");
+    if (ext == ".exr") {
+        save_exr(path, map.image);
+        return;
+    }
+    if (ext != ".png") throw file_error(path, "unsupported output format '" + ext + "' (use .png or .exr)");
+    if (bits != 8 && bits != 16) throw file_error(path, "PNG holds 8 or 16 bits per sample, not " + std::to_string(bits));
+    if (map.kind == MapKind::Normal) {
+        // The green convention goes into the file (tEXt), so viewers need not guess from the name.
+        const PngText text = {{"Relief.NormalConvention", map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)"},
+                              {"Relief.NormalEncoding", bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
+        if (bits == 16) save_png16(path, encode_normals16(map.image), text);
+        else save_png(path, encode_normals8(map.image), text);
+        return;
+    }
+    if (bits == 16) save_png16(path, to_16bit(map.image));
+    else save_png(path, to_8bit(map.image));
+}
+
+}  // namespace relief::maps

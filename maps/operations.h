@@ -1,0 +1,104 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The map operation registry: every generator and filter of maps/ as data (name, inputs, parameters with
+// type, range, default and help), and one function to run an operation on images. `relief gen --list`,
+// the `relief gen` pipeline parser and the viewer's map panel all read this table; nothing else lists
+// operations. A new operation: write the function in its maps/ file, then add one entry in operations.cpp.
+#include "maps/image.h"
+#include "maps/normal_maps.h"
+#include "maps/progress.h"
+
+#include <functional>
+#include <map>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace relief::maps {
+
+/// What an image in a pipeline holds; decides how it is encoded on save.
+enum class MapKind {
+    Color,   ///< a photo or anything loaded (samples as stored, sRGB or linear as tagged)
+    Height,  ///< one channel, [0,1], linear
+    Normal,  ///< 3 channels in [-1,1] (+ height in a 4th, [0,1]), linear; encoded with normal_encoding.h on save
+    Data,    ///< other linear data (AO, cone map, packed bytes as c/255)
+};
+
+struct Map {
+    ImageF image;
+    MapKind kind = MapKind::Color;
+    int bits_per_sample = 8;  ///< of the file it came from (decoding a loaded normal map needs it)
+    GreenAxis green = GreenAxis::OpenGL;  ///< for normal maps
+};
+
+enum class ParamType { Int, Float, Bool, Choice };
+
+struct ParamSpec {
+    std::string name;
+    ParamType type = ParamType::Float;
+    double min = 0, max = 1;           ///< inclusive range for Int and Float
+    std::string default_value;         ///< as it would be written on the command line
+    std::vector<std::string> choices;  ///< for Choice
+    std::string help;
+};
+
+/// Parameter values of one call, complete (defaults filled in) and validated.
+class ParamValues {
+public:
+    double number(const std::string& name) const;
+    int integer(const std::string& name) const { return int(number(name)); }
+    bool flag(const std::string& name) const { return number(name) != 0; }
+    const std::string& choice(const std::string& name) const;
+    const std::map<std::string, std::string>& raw() const { return raw_; }
+
+private:
+    friend ParamValues resolve_params(const struct OperationSpec&, const std::map<std::string, std::string>&);
+    std::map<std::string, std::string> raw_;
+    std::map<std::string, double> numbers_;
+};
+
+struct OperationSpec {
+    std::string name;
+    std::string summary;  ///< one line for --list and the viewer
+    int inputs = 1;       ///< images consumed: 0 for generators, 1 for filters, 4 for the four-photo methods
+    std::vector<ParamSpec> params;
+    /// Runs the operation; `report` collects text lines (e.g. the check operation's findings).
+    std::function<Map(const std::vector<Map>& inputs, const ParamValues& values, const ProgressFn& progress,
+                      std::vector<std::string>& report)>
+        run;
+};
+
+/// Every operation, in the order --list shows them (a fresh table per call: no global registry).
+std::vector<OperationSpec> all_operations();
+/// The operation called `name` in `ops`, or nullptr.
+const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::string_view name);
+
+/// Checks the given values against the spec (unknown name, bad number, out of range, unknown choice) and
+/// fills defaults. Throws relief::Error "op: param=value is out of range [lo, hi]" and the like.
+ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given);
+
+/// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value".
+struct PipelineStep {
+    std::string operation;
+    std::map<std::string, std::string> params;
+};
+/// Parses a step; throws relief::Error naming the step on bad syntax (no unknown-name check here).
+PipelineStep parse_step(const std::string& text);
+
+/// Runs one operation by name with parameters given as text: the entry point for the viewer and the CLI.
+/// Throws relief::Error for an unknown operation, bad parameters or the wrong number of inputs, and
+/// OperationCancelled when `progress` returns false.
+Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
+                  const ProgressFn& progress = {}, std::vector<std::string>* report = nullptr);
+
+/// The --list text: every operation with its parameters, types, ranges and defaults.
+std::string describe_operations(const std::vector<OperationSpec>& ops);
+
+/// Loads an image file as a pipeline input (kind Color; photos with 3-4 8-bit channels are tagged sRGB,
+/// everything else linear). Rejects NaN/Inf samples.
+Map load_map(const std::string& path);
+/// Saves a map: .png (8 or 16 bits per sample) or .exr (32-bit float, normals stored as [-1,1]).
+/// Normal maps are encoded with normal_encoding.h; DirectX-style maps get "-dx" noted by the caller's name.
+void save_map(const std::string& path, const Map& map, int bits = 8);
+
+}  // namespace relief::maps
