@@ -223,6 +223,18 @@ LoadedImage load_image(const std::string& path, ColorSpace color_space) {
         special.image.color_space = color_space;
         return special;
     }
+    // stb refuses huge PNGs with a vague "unknown image type": read the PNG header's size first, so the
+    // error says what is wrong.
+    static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (starts_with(path, kPng, 8)) {
+        std::ifstream in(path, std::ios::binary);
+        unsigned char head[24] = {};
+        in.read(reinterpret_cast<char*>(head), 24);
+        if (in.gcount() == 24 && std::memcmp(head + 12, "IHDR", 4) == 0) {
+            auto be32 = [](const unsigned char* p) { return (long long)p[0] << 24 | p[1] << 16 | p[2] << 8 | p[3]; };
+            check_dimensions(path, be32(head + 16), be32(head + 20));
+        }
+    }
     int w = 0, h = 0, c = 0;
     if (!stbi_info(path.c_str(), &w, &h, &c)) {
         throw file_error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");

@@ -15,3 +15,9 @@ relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
 relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
+
+# maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
+relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
+  DEPS relief_maps LABELS cpu)
+relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// `relief gen` end to end, in-process: pipelines, --list, exit codes, and no partial output on failure.
+#include "app/cli.h"
+#include "app/commands.h"
+#include "maps/image_io.h"
+#include "tests/support/test_paths.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace relief;
+
+namespace {
+int gen(std::vector<std::string> args) {
+    args.insert(args.begin(), "gen");
+    return app::run_main(app::all_commands(), args);
+}
+}  // namespace
+
+TEST(GenCli, PerlinToNormalMapPipeline) {
+    const std::string out = test::output_dir("gen_cli") + "/n.png";
+    std::filesystem::remove(out);
+    ASSERT_EQ(gen({"perlin:size=64,octaves=4", "normal:strength=8,edge=wrap", "--out", out, "--quiet"}), 0);
+    const maps::LoadedImage img = maps::load_image(out);
+    EXPECT_EQ(img.image.width, 64);
+    EXPECT_EQ(img.image.channels, 3);
+}
+
+TEST(GenCli, PhotoPipelineFromTheIssue) {
+    const std::string dir = test::output_dir("gen_cli");
+    ASSERT_EQ(gen({"bricks:size=64", "--out", dir + "/bricks.png", "--quiet"}), 0);
+    ASSERT_EQ(gen({"--in", dir + "/bricks.png", "grayscale", "median:r=1", "blur:r=2", "normal:method=sobel,strength=2", "--out",
+                   dir + "/bricks_n.png", "--bits", "16", "--quiet"}),
+              0);
+    EXPECT_EQ(maps::load_image(dir + "/bricks_n.png").bits_per_sample, 16);
+    ASSERT_EQ(gen({"flat:size=8", "normal", "--out", dir + "/flat.png", "--quiet"}), 0);
+    const maps::Image8 flat = maps::to_8bit(maps::load_image(dir + "/flat.png").image);
+    EXPECT_EQ(flat.pixels[0], 128);
+    EXPECT_EQ(flat.pixels[1], 128);
+    EXPECT_EQ(flat.pixels[2], 255);
+}
+
+TEST(GenCli, ListAndErrorsExitCodes) {
+    EXPECT_EQ(gen({"--list"}), 0);
+    const std::string out = test::output_dir("gen_cli") + "/must-not-exist.png";
+    std::filesystem::remove(out);
+    EXPECT_EQ(gen({"perlin:size=99999", "--out", out}), 1);  // out-of-range parameter
+    EXPECT_EQ(gen({"sharpen", "--out", out}), 1);            // unknown operation
+    EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/truncated.png", "blur", "--out", out}), 1);
+    EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/nan.exr", "normal", "--out", out}), 1);
+    EXPECT_EQ(gen({"perlin:size=16", "--out", test::output_dir("gen_cli") + "/x.bmp"}), 1);  // unsupported format
+    EXPECT_EQ(gen({"perlin:size=16"}), 2);                    // usage: no --out
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
