@@ -5,6 +5,9 @@
 #include "maps/normal_encoding.h"
 
 #include <fftw3.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -36,18 +39,14 @@ void check_height(const ImageF& h, const char* what) {
     if (h.width < 1 || h.height < 1 || h.channels < 1) throw Error(std::string(what) + ": the input image is empty");
 }
 
-// One output row, interior columns [x0, x1): the hot loop. Rows t, m, b are the rows above, at and below
-// (already edge-resolved); the three source rows are contiguous single-channel floats. Compiled for AVX2
-// too (runtime dispatch), since the library is built for baseline x86-64.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void normal_row_interior(const float* __restrict t, const float* __restrict m, const float* __restrict b,
-                         std::uint8_t* __restrict out, int x0, int x1, float ka, float kb, float sy) {
+// One output row, interior columns [x0, x1): the hot loop, portable version. Rows t, m, b are the rows
+// above, at and below (already edge-resolved), contiguous single-channel floats.
+void normal_row_interior_portable(const float* __restrict t, const float* __restrict m, const float* __restrict b,
+                                  std::uint8_t* __restrict out, int x0, int x1, float ka, float kb, float sy) {
     for (int x = x0; x < x1; ++x) {
         const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
         const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
-        const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = -1 (OpenGL) or 1 (DirectX)
+        const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = 1 (OpenGL) or -1 (DirectX)
         const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
         // encode_normal_component: round(128 + 127 n); here n in (-1, 1) so 128.5 + 127 n > 1 and truncation
         // rounds (half away from zero, as lround does for positive values).
@@ -55,6 +54,64 @@ void normal_row_interior(const float* __restrict t, const float* __restrict m, c
         out[3 * x + 1] = std::uint8_t(int(128.5f + 127.0f * (ny * inv)));
         out[3 * x + 2] = std::uint8_t(int(128.5f + 127.0f * inv));
     }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RELIEF_MAPS_HAVE_AVX2 1
+// The same row, 8 texels per step with AVX2 + FMA (chosen at run time; the library targets baseline x86-64).
+// 1/sqrt is rsqrt refined by one Newton step (relative error ~1e-7, far below the half-code step of 1/254),
+// and the three 8-byte code vectors are interleaved to RGB with two byte shuffles.
+__attribute__((target("avx2,fma"))) void normal_row_interior_avx2(const float* __restrict t, const float* __restrict m,
+                                                                   const float* __restrict b, std::uint8_t* __restrict out, int x0,
+                                                                   int x1, float ka, float kb, float sy) {
+    const __m256 vka = _mm256_set1_ps(ka), vkb = _mm256_set1_ps(kb), vsy = _mm256_set1_ps(sy);
+    const __m256 one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f), three = _mm256_set1_ps(3.0f);
+    const __m256 k127 = _mm256_set1_ps(127.0f), k1285 = _mm256_set1_ps(128.5f);
+    // RG register: bytes 0-7 R, 8-15 G; B register: bytes 0-7 B. Output texels 0-4 and R of 5 / the rest.
+    const __m128i rg_lo = _mm_setr_epi8(0, 8, -1, 1, 9, -1, 2, 10, -1, 3, 11, -1, 4, 12, -1, 5);
+    const __m128i b_lo = _mm_setr_epi8(-1, -1, 0, -1, -1, 1, -1, -1, 2, -1, -1, 3, -1, -1, 4, -1);
+    const __m128i rg_hi = _mm_setr_epi8(13, -1, 6, 14, -1, 7, 15, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+    const __m128i b_hi = _mm_setr_epi8(-1, 5, -1, -1, 6, -1, -1, 7, -1, -1, -1, -1, -1, -1, -1, -1);
+    int x = x0;
+    for (; x + 8 <= x1; x += 8) {
+        const __m256 tl = _mm256_loadu_ps(t + x - 1), tc = _mm256_loadu_ps(t + x), tr = _mm256_loadu_ps(t + x + 1);
+        const __m256 ml = _mm256_loadu_ps(m + x - 1), mr = _mm256_loadu_ps(m + x + 1);
+        const __m256 bl = _mm256_loadu_ps(b + x - 1), bc = _mm256_loadu_ps(b + x), br = _mm256_loadu_ps(b + x + 1);
+        const __m256 gx = _mm256_fmadd_ps(vka, _mm256_add_ps(_mm256_sub_ps(tr, tl), _mm256_sub_ps(br, bl)), _mm256_mul_ps(vkb, _mm256_sub_ps(mr, ml)));
+        const __m256 gu = _mm256_fmadd_ps(vka, _mm256_add_ps(_mm256_sub_ps(tl, bl), _mm256_sub_ps(tr, br)), _mm256_mul_ps(vkb, _mm256_sub_ps(tc, bc)));
+        const __m256 ny = _mm256_mul_ps(vsy, gu);
+        const __m256 len2 = _mm256_fmadd_ps(gx, gx, _mm256_fmadd_ps(ny, ny, one));
+        __m256 inv = _mm256_rsqrt_ps(len2);
+        // Newton: inv * (3 - len2 * inv^2) / 2
+        inv = _mm256_mul_ps(_mm256_mul_ps(half, inv), _mm256_fnmadd_ps(_mm256_mul_ps(len2, inv), inv, three));
+        const __m256i r = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(gx, inv), k1285));
+        const __m256i g = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(ny, inv), k1285));
+        const __m256i bz = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, inv, k1285));
+        const __m128i r16 = _mm_packs_epi32(_mm256_castsi256_si128(r), _mm256_extracti128_si256(r, 1));
+        const __m128i g16 = _mm_packs_epi32(_mm256_castsi256_si128(g), _mm256_extracti128_si256(g, 1));
+        const __m128i b16 = _mm_packs_epi32(_mm256_castsi256_si128(bz), _mm256_extracti128_si256(bz, 1));
+        const __m128i rg8 = _mm_packus_epi16(r16, g16);
+        const __m128i b8 = _mm_packus_epi16(b16, b16);
+        const __m128i lo = _mm_or_si128(_mm_shuffle_epi8(rg8, rg_lo), _mm_shuffle_epi8(b8, b_lo));
+        const __m128i hi = _mm_or_si128(_mm_shuffle_epi8(rg8, rg_hi), _mm_shuffle_epi8(b8, b_hi));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x), lo);
+        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + 3 * x + 16), hi);
+    }
+    normal_row_interior_portable(t, m, b, out, x, x1, ka, kb, sy);
+}
+
+#endif
+
+using RowKernel = void (*)(const float*, const float*, const float*, std::uint8_t*, int, int, float, float, float);
+RowKernel pick_row_kernel(NormalKernel wanted) {
+#ifdef RELIEF_MAPS_HAVE_AVX2
+    // An AVX-512 version (16 texels, one VBMI byte permute) measured no faster on this Zen 4 machine and
+    // trips GCC 12's -Wmaybe-uninitialized inside its own intrinsics headers, so AVX2 is the widest.
+    if (wanted != NormalKernel::Portable && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return normal_row_interior_avx2;
+#else
+    (void)wanted;
+#endif
+    return normal_row_interior_portable;
 }
 
 // The same formula for any column, with edge handling (the first and last columns, or narrow images).
@@ -119,6 +176,7 @@ void height_to_normal_map8(const ImageF& height, const NormalOptions& o, Image8&
     const Kernel k = kernel_for(o.method);
     const float ka = -o.strength * k.ka, kb = -o.strength * k.kb;
     const float sy = o.green == GreenAxis::OpenGL ? 1.0f : -1.0f;
+    const RowKernel normal_row_interior = pick_row_kernel(o.kernel);
     for_rows(hh, progress, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             const float* t = h + size_t(edge_index(y - 1, hh, o.edge)) * size_t(w);

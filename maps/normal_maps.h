@@ -25,11 +25,16 @@ enum class NormalMethod {
 };
 enum class GreenAxis { OpenGL, DirectX };  ///< +Y green = up (+v), or -Y (DirectX)
 
+/// Which inner loop height_to_normal_map8 uses (all give the same codes to +-1): Auto picks the widest the
+/// CPU has; the others exist so tests and benchmarks can check each one. Unsupported choices fall back.
+enum class NormalKernel { Auto, Portable, Avx2 };
+
 struct NormalOptions {
     NormalMethod method = NormalMethod::Sobel;
     float strength = 2;  ///< s above; the seed's Z intensity k corresponds to s = 255/k for 8-bit heights
     Edge edge = Edge::Clamp;  ///< Wrap for tileable inputs: the normal map is then seamless
     GreenAxis green = GreenAxis::OpenGL;
+    NormalKernel kernel = NormalKernel::Auto;  ///< height_to_normal_map8 only
 };
 
 /// Normals in [-1,1], 3 channels (unit length).

@@ -71,17 +71,21 @@ TEST(NormalMaps, EveryMethodEqualsTheReferenceWithinOneCode) {
         NormalOptions o;
         o.method = m;
         o.strength = 12;
-        const Image8 fast = height_to_normal_map8(h, o);
         const Image8 from_float = encode_normals8(height_to_normals(h, o));
         int worst = 0;
-        for (int y = 0; y < h.height; ++y)
-            for (int x = 0; x < h.width; ++x) {
-                const auto ref = reference_normal_code(h, x, y, m, 12);
-                for (int c = 0; c < 3; ++c) {
-                    worst = std::max(worst, std::abs(int(fast.at(x, y, c)) - ref[size_t(c)]));
-                    worst = std::max(worst, std::abs(int(from_float.at(x, y, c)) - ref[size_t(c)]));
+        // Every inner loop the CPU can run (each falls back to a narrower one when it cannot).
+        for (NormalKernel k : {NormalKernel::Portable, NormalKernel::Avx2, NormalKernel::Auto}) {
+            o.kernel = k;
+            const Image8 fast = height_to_normal_map8(h, o);
+            for (int y = 0; y < h.height; ++y)
+                for (int x = 0; x < h.width; ++x) {
+                    const auto ref = reference_normal_code(h, x, y, m, 12);
+                    for (int c = 0; c < 3; ++c) {
+                        worst = std::max(worst, std::abs(int(fast.at(x, y, c)) - ref[size_t(c)]));
+                        worst = std::max(worst, std::abs(int(from_float.at(x, y, c)) - ref[size_t(c)]));
+                    }
                 }
-            }
+        }
         // +-1 code: float vs double arithmetic can move a value across a rounding boundary.
         EXPECT_LE(worst, 1) << "method " << int(m);
     }
@@ -111,7 +115,8 @@ TEST(NormalMaps, FlatHeightGivesExactly128_128_255) {
                 o.method = m;
                 o.edge = e;
                 o.strength = 50;
-                const ImageF flat(17, 9, 1, level);
+                o.kernel = e == Edge::Wrap ? NormalKernel::Portable : NormalKernel::Auto;  // both inner loops
+                const ImageF flat(37, 9, 1, level);  // wide enough for 8-texel blocks plus a remainder
                 const Image8 fast = height_to_normal_map8(flat, o);
                 const Image8 slow = encode_normals8(height_to_normals(flat, o));
                 for (size_t i = 0; i < fast.pixels.size(); i += 3) {
