@@ -11,5 +11,8 @@ function(relief_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} relief_test_support GTest::gtest_main relief_warnings)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${ARG_LABELS}")
+  # gtest_discover_tests flattens list-valued properties, so several labels become one joined by '-'
+  # ("gl-golden"); `ctest -L` takes a regex, so -L gl and -L golden both select it.
+  list(JOIN ARG_LABELS "-" labels)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
 endfunction()

@@ -15,7 +15,9 @@ namespace {
 void GLAPIENTRY on_debug_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei,
                                  const GLchar* message, const void* user) {
     auto* counters = static_cast<DebugCounters*>(const_cast<void*>(user));
-    (void)source;
+    // Compiler diagnostics arrive through ShaderError with file:line mapped; here they would be duplicates
+    // with raw source-string numbers.
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     if (type == GL_DEBUG_TYPE_ERROR) {
         ++counters->errors;
         counters->last_error = message;
