@@ -22,7 +22,9 @@ void write_file_atomically(const std::string& path, const std::function<void(con
     if (access(dir.c_str(), W_OK) != 0) throw file_error(path, "directory '" + dir.string() + "' is not writable");
     if (fs::is_directory(target, ec)) throw file_error(path, "is a directory");
     // The temporary name is unique per process so parallel writers of different files cannot collide.
-    const fs::path temp = dir / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    std::string temp_name = ".";
+    temp_name.append(target.filename().string()).append(".tmp").append(std::to_string(getpid()));
+    const fs::path temp = dir / temp_name;
     try {
         write(temp.string());
     } catch (...) {

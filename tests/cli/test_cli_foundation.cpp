@@ -61,7 +61,9 @@ TEST(CliInfo, ReportsCoreProfileAndTimerTrust) {
     EXPECT_NE(r.out.find(" core)"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("max level"), std::string::npos);
     EXPECT_NE(r.out.find("GPU timer queries:"), std::string::npos);
-    if (r.out.find("llvmpipe") != std::string::npos) EXPECT_NE(r.out.find("NOT trustworthy"), std::string::npos);
+    if (r.out.find("llvmpipe") != std::string::npos) {
+        EXPECT_NE(r.out.find("NOT trustworthy"), std::string::npos);
+    }
 }
 
 TEST(CliInfo, WindowWithoutDisplayIsOneClearLine) {
