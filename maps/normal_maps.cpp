@@ -59,47 +59,41 @@ void normal_row_interior_portable(const float* __restrict t, const float* __rest
 #if defined(__x86_64__) && defined(__GNUC__)
 #define RELIEF_MAPS_HAVE_AVX2 1
 // The same row, 8 texels per step with AVX2 + FMA (chosen at run time; the library targets baseline x86-64).
-// 1/sqrt is rsqrt refined by one Newton step (relative error ~1e-7, far below the half-code step of 1/254),
-// and the three 8-byte code vectors are interleaved to RGB with two byte shuffles.
+// 1/sqrt is rsqrt refined by one Newton step (relative error ~1e-7, far below the half-code step of 1/254).
+// Packing: per 128-bit lane, [r0-3 g0-3 b0-3 b0-3] bytes, one in-lane shuffle to r0 g0 b0 r1 ..., and two
+// 16-byte stores of which the last 4 bytes are scratch, overwritten by the next step or the scalar tail
+// (so the loop stops 2 texels early and never writes past the row).
 __attribute__((target("avx2,fma"))) void normal_row_interior_avx2(const float* __restrict t, const float* __restrict m,
                                                                    const float* __restrict b, std::uint8_t* __restrict out, int x0,
                                                                    int x1, float ka, float kb, float sy) {
     const __m256 vka = _mm256_set1_ps(ka), vkb = _mm256_set1_ps(kb), vsy = _mm256_set1_ps(sy);
     const __m256 one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f), three = _mm256_set1_ps(3.0f);
     const __m256 k127 = _mm256_set1_ps(127.0f), k1285 = _mm256_set1_ps(128.5f);
-    // RG register: bytes 0-7 R, 8-15 G; B register: bytes 0-7 B. Output texels 0-4 and R of 5 / the rest.
-    const __m128i rg_lo = _mm_setr_epi8(0, 8, -1, 1, 9, -1, 2, 10, -1, 3, 11, -1, 4, 12, -1, 5);
-    const __m128i b_lo = _mm_setr_epi8(-1, -1, 0, -1, -1, 1, -1, -1, 2, -1, -1, 3, -1, -1, 4, -1);
-    const __m128i rg_hi = _mm_setr_epi8(13, -1, 6, 14, -1, 7, 15, -1, -1, -1, -1, -1, -1, -1, -1, -1);
-    const __m128i b_hi = _mm_setr_epi8(-1, 5, -1, -1, 6, -1, -1, 7, -1, -1, -1, -1, -1, -1, -1, -1);
+    const __m256i interleave = _mm256_setr_epi8(0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1,  //
+                                                0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1);
     int x = x0;
-    for (; x + 8 <= x1; x += 8) {
+    for (; x + 10 <= x1; x += 8) {
         const __m256 tl = _mm256_loadu_ps(t + x - 1), tc = _mm256_loadu_ps(t + x), tr = _mm256_loadu_ps(t + x + 1);
         const __m256 ml = _mm256_loadu_ps(m + x - 1), mr = _mm256_loadu_ps(m + x + 1);
         const __m256 bl = _mm256_loadu_ps(b + x - 1), bc = _mm256_loadu_ps(b + x), br = _mm256_loadu_ps(b + x + 1);
-        const __m256 gx = _mm256_fmadd_ps(vka, _mm256_add_ps(_mm256_sub_ps(tr, tl), _mm256_sub_ps(br, bl)), _mm256_mul_ps(vkb, _mm256_sub_ps(mr, ml)));
-        const __m256 gu = _mm256_fmadd_ps(vka, _mm256_add_ps(_mm256_sub_ps(tl, bl), _mm256_sub_ps(tr, br)), _mm256_mul_ps(vkb, _mm256_sub_ps(tc, bc)));
+        // (tr - tl) + (br - bl) = d1 + d2 and (tl - bl) + (tr - br) = d1 - d2 with d1 = tr - bl, d2 = br - tl.
+        const __m256 d1 = _mm256_sub_ps(tr, bl), d2 = _mm256_sub_ps(br, tl);
+        const __m256 gx = _mm256_fmadd_ps(vka, _mm256_add_ps(d1, d2), _mm256_mul_ps(vkb, _mm256_sub_ps(mr, ml)));
+        const __m256 gu = _mm256_fmadd_ps(vka, _mm256_sub_ps(d1, d2), _mm256_mul_ps(vkb, _mm256_sub_ps(tc, bc)));
         const __m256 ny = _mm256_mul_ps(vsy, gu);
         const __m256 len2 = _mm256_fmadd_ps(gx, gx, _mm256_fmadd_ps(ny, ny, one));
         __m256 inv = _mm256_rsqrt_ps(len2);
-        // Newton: inv * (3 - len2 * inv^2) / 2
-        inv = _mm256_mul_ps(_mm256_mul_ps(half, inv), _mm256_fnmadd_ps(_mm256_mul_ps(len2, inv), inv, three));
+        inv = _mm256_mul_ps(_mm256_mul_ps(half, inv), _mm256_fnmadd_ps(_mm256_mul_ps(len2, inv), inv, three));  // Newton
         const __m256i r = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(gx, inv), k1285));
         const __m256i g = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(ny, inv), k1285));
         const __m256i bz = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, inv, k1285));
-        const __m128i r16 = _mm_packs_epi32(_mm256_castsi256_si128(r), _mm256_extracti128_si256(r, 1));
-        const __m128i g16 = _mm_packs_epi32(_mm256_castsi256_si128(g), _mm256_extracti128_si256(g, 1));
-        const __m128i b16 = _mm_packs_epi32(_mm256_castsi256_si128(bz), _mm256_extracti128_si256(bz, 1));
-        const __m128i rg8 = _mm_packus_epi16(r16, g16);
-        const __m128i b8 = _mm_packus_epi16(b16, b16);
-        const __m128i lo = _mm_or_si128(_mm_shuffle_epi8(rg8, rg_lo), _mm_shuffle_epi8(b8, b_lo));
-        const __m128i hi = _mm_or_si128(_mm_shuffle_epi8(rg8, rg_hi), _mm_shuffle_epi8(b8, b_hi));
-        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x), lo);
-        _mm_storel_epi64(reinterpret_cast<__m128i*>(out + 3 * x + 16), hi);
+        const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(r, g), _mm256_packs_epi32(bz, bz));
+        const __m256i rgb = _mm256_shuffle_epi8(bytes, interleave);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x), _mm256_castsi256_si128(rgb));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x + 12), _mm256_extracti128_si256(rgb, 1));
     }
     normal_row_interior_portable(t, m, b, out, x, x1, ka, kb, sy);
 }
-
 #endif
 
 using RowKernel = void (*)(const float*, const float*, const float*, std::uint8_t*, int, int, float, float, float);
