@@ -2,6 +2,7 @@
 // `relief gen` end to end, in-process: pipelines, --list, exit codes, and no partial output on failure.
 #include "app/cli.h"
 #include "app/commands.h"
+#include "core/atomic_file.h"
 #include "maps/image_io.h"
 #include "tests/support/test_paths.h"
 
@@ -39,6 +40,36 @@ TEST(GenCli, PhotoPipelineFromTheIssue) {
     EXPECT_EQ(flat.pixels[0], 128);
     EXPECT_EQ(flat.pixels[1], 128);
     EXPECT_EQ(flat.pixels[2], 255);
+}
+
+TEST(GenCli, GreenConventionIsWrittenIntoThePng) {
+    const std::string dir = test::output_dir("gen_cli");
+    ASSERT_EQ(gen({"perlin:size=16", "normal:green=directx", "--out", dir + "/dx.png", "--quiet"}), 0);
+    ASSERT_EQ(gen({"perlin:size=16", "normal", "--out", dir + "/gl.png", "--quiet"}), 0);
+    const std::string dx = read_text_file(dir + "/dx.png"), gl = read_text_file(dir + "/gl.png");
+    EXPECT_NE(dx.find(std::string("Relief.NormalConvention\0directx", 31)), std::string::npos);
+    EXPECT_NE(gl.find(std::string("Relief.NormalConvention\0opengl", 30)), std::string::npos);
+    EXPECT_EQ(maps::load_image(dir + "/dx.png").image.width, 16);  // still a plain PNG to every reader
+}
+
+TEST(GenCli, FourPhotoMethodsTakeFourInputs) {
+    const std::string dir = test::output_dir("gen_cli");
+    for (const char* name : {"l", "r", "t", "b"}) ASSERT_EQ(gen({"flat:size=16,level=0.6", "--out", dir + "/" + name + ".png", "--quiet"}), 0);
+    const std::vector<std::string> ins = {"--in", dir + "/l.png", "--in", dir + "/r.png", "--in", dir + "/t.png", "--in", dir + "/b.png"};
+    std::vector<std::string> args = ins;
+    args.insert(args.end(), {"photometric:elevation=45", "--out", dir + "/ps.png", "--quiet"});
+    ASSERT_EQ(gen(args), 0);
+    // Equal light from four sides: the surface faces straight up.
+    const maps::Image8 ps = maps::to_8bit(maps::load_image(dir + "/ps.png").image);
+    EXPECT_EQ(ps.pixels[0], 128);
+    EXPECT_EQ(ps.pixels[1], 128);
+    EXPECT_EQ(ps.pixels[2], 255);
+    args = ins;
+    args.insert(args.end(), {"overlay", "--out", dir + "/ov.png", "--quiet"});
+    EXPECT_EQ(gen(args), 0);
+    args = ins;
+    args.insert(args.end(), {"blur", "--out", dir + "/bad.png", "--quiet"});
+    EXPECT_EQ(gen(args), 1);  // blur takes one image, not four
 }
 
 TEST(GenCli, ListAndErrorsExitCodes) {
