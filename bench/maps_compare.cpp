@@ -39,19 +39,23 @@ int main(int argc, char** argv) {
     std::vector<float> copy(h.pixels.size());
     bench::relief_sobel(h, ours);
     peer.run(m);
-    std::vector<double> t_ours, t_cv, t_copy;
+    std::vector<double> t_ours, t_ours1, t_cv, t_copy;
     for (int i = 0; i < reps; ++i) {
         t_ours.push_back(time_ms([&] { bench::relief_sobel(h, ours); }));
+        {
+            tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+            t_ours1.push_back(time_ms([&] { bench::relief_sobel(h, ours); }));
+        }
         t_cv.push_back(time_ms([&] { peer.run(m); }));
         t_copy.push_back(time_ms([&] { std::memcpy(copy.data(), h.pixels.data(), h.pixels.size() * sizeof(float)); }));
     }
     // Same work: the two outputs must agree (+-1 code: float rounding, OpenCV's saturate_cast rounds half to even).
     int worst = 0;
     for (size_t i = 0; i < ours.pixels.size(); ++i) worst = std::max(worst, std::abs(int(ours.pixels[i]) - int(peer.out.data[i])));
-    const double a = median(t_ours), b = median(t_cv), c = median(t_copy);
-    std::printf("sobel 4096^2 float->RGB8: relief %.1f ms, opencv %.1f ms, memcpy(64 MiB) %.1f ms | opencv/relief %.2fx (target >= 4), "
-                "relief/memcpy %.2fx (target <= 2) | max code difference %d\n",
-                a, b, c, b / a, a / c, worst);
+    const double a = median(t_ours), a1 = median(t_ours1), b = median(t_cv), c = median(t_copy);
+    std::printf("sobel 4096^2 float->RGB8: relief %.1f ms (1 thread %.1f ms), opencv %.1f ms, memcpy(64 MiB, 1 thread) %.1f ms | "
+                "opencv/relief %.2fx (target >= 4), relief/memcpy %.2fx (target <= 2; 1 thread %.2fx) | max code difference %d\n",
+                a, a1, b, c, b / a, a / c, a1 / c, worst);
 
     // --- fBm, 8 octaves, 2048^2 ---
     std::vector<double> t1, t2, tn;

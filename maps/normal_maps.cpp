@@ -66,9 +66,10 @@ void normal_row_interior_portable(const float* __restrict t, const float* __rest
 __attribute__((target("avx2,fma"))) void normal_row_interior_avx2(const float* __restrict t, const float* __restrict m,
                                                                    const float* __restrict b, std::uint8_t* __restrict out, int x0,
                                                                    int x1, float ka, float kb, float sy) {
-    const __m256 vka = _mm256_set1_ps(ka), vkb = _mm256_set1_ps(kb), vsy = _mm256_set1_ps(sy);
-    const __m256 one = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f), three = _mm256_set1_ps(3.0f);
-    const __m256 k127 = _mm256_set1_ps(127.0f), k1285 = _mm256_set1_ps(128.5f);
+    // sy folded into the vertical weights; 127 folded into the Newton step.
+    const __m256 vka = _mm256_set1_ps(ka), vkb = _mm256_set1_ps(kb), vkay = _mm256_set1_ps(sy * ka), vkby = _mm256_set1_ps(sy * kb);
+    const __m256 one = _mm256_set1_ps(1.0f), three = _mm256_set1_ps(3.0f);
+    const __m256 k635 = _mm256_set1_ps(63.5f), k1285 = _mm256_set1_ps(128.5f);
     const __m256i interleave = _mm256_setr_epi8(0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1,  //
                                                 0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1);
     int x = x0;
@@ -79,14 +80,14 @@ __attribute__((target("avx2,fma"))) void normal_row_interior_avx2(const float* _
         // (tr - tl) + (br - bl) = d1 + d2 and (tl - bl) + (tr - br) = d1 - d2 with d1 = tr - bl, d2 = br - tl.
         const __m256 d1 = _mm256_sub_ps(tr, bl), d2 = _mm256_sub_ps(br, tl);
         const __m256 gx = _mm256_fmadd_ps(vka, _mm256_add_ps(d1, d2), _mm256_mul_ps(vkb, _mm256_sub_ps(mr, ml)));
-        const __m256 gu = _mm256_fmadd_ps(vka, _mm256_sub_ps(d1, d2), _mm256_mul_ps(vkb, _mm256_sub_ps(tc, bc)));
-        const __m256 ny = _mm256_mul_ps(vsy, gu);
+        const __m256 ny = _mm256_fmadd_ps(vkay, _mm256_sub_ps(d1, d2), _mm256_mul_ps(vkby, _mm256_sub_ps(tc, bc)));
         const __m256 len2 = _mm256_fmadd_ps(gx, gx, _mm256_fmadd_ps(ny, ny, one));
-        __m256 inv = _mm256_rsqrt_ps(len2);
-        inv = _mm256_mul_ps(_mm256_mul_ps(half, inv), _mm256_fnmadd_ps(_mm256_mul_ps(len2, inv), inv, three));  // Newton
-        const __m256i r = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(gx, inv), k1285));
-        const __m256i g = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, _mm256_mul_ps(ny, inv), k1285));
-        const __m256i bz = _mm256_cvttps_epi32(_mm256_fmadd_ps(k127, inv, k1285));
+        // y = rsqrt(len2); Newton y' = y (3 - len2 y^2) / 2; scale = 127 y' = 63.5 y (3 - len2 y^2).
+        const __m256 y = _mm256_rsqrt_ps(len2);
+        const __m256 scale = _mm256_mul_ps(_mm256_mul_ps(k635, y), _mm256_fnmadd_ps(_mm256_mul_ps(len2, y), y, three));
+        const __m256i r = _mm256_cvttps_epi32(_mm256_fmadd_ps(gx, scale, k1285));
+        const __m256i g = _mm256_cvttps_epi32(_mm256_fmadd_ps(ny, scale, k1285));
+        const __m256i bz = _mm256_cvttps_epi32(_mm256_add_ps(scale, k1285));
         const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(r, g), _mm256_packs_epi32(bz, bz));
         const __m256i rgb = _mm256_shuffle_epi8(bytes, interleave);
         _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x), _mm256_castsi256_si128(rgb));
