@@ -433,6 +433,7 @@ std::string describe_operations(const std::vector<OperationSpec>& ops) {
 Map load_map(const std::string& path) {
     LoadedImage loaded = load_image(path);
     Map m;
+    // 8-bit colour files are photos (sRGB); 16-bit and float files and single channels are data (linear).
     const bool photo = loaded.bits_per_sample == 8 && loaded.image.channels >= 3;
     loaded.image.color_space = photo ? ColorSpace::Srgb : ColorSpace::Linear;
     for (float v : loaded.image.pixels)
@@ -448,7 +449,17 @@ void save_map(const std::string& path, const Map& map, int bits) {
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (map.image.empty()) throw file_error(path, "nothing to save (empty image)");
     if (ext == ".exr") {
-        save_exr(path, map.image);
+        // EXR holds linear light: an sRGB-tagged photo is decoded first (alpha, the 2nd/4th channel, is not).
+        if (map.image.color_space == ColorSpace::Srgb) {
+            ImageF linear = map.image;
+            const int colour = (linear.channels == 2 || linear.channels == 4) ? linear.channels - 1 : linear.channels;
+            for (size_t i = 0; i < linear.pixels.size(); ++i)
+                if (int(i % size_t(linear.channels)) < colour) linear.pixels[i] = srgb_to_linear(linear.pixels[i]);
+            linear.color_space = ColorSpace::Linear;
+            save_exr(path, linear);
+        } else {
+            save_exr(path, map.image);
+        }
         return;
     }
     if (ext != ".png") throw file_error(path, "unsupported output format '" + ext + "' (use .png or .exr)");

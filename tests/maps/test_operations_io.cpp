@@ -152,6 +152,15 @@ TEST(FileFormats, TiffExrHgtAnd16BitPngLoad) {
     const ImageF decoded = decode_normals(back.image, 16);
     EXPECT_EQ(decoded.pixels[0], 0.0f);
     EXPECT_EQ(decoded.pixels[2], 1.0f);
+    // Colour spaces: an 8-bit RGB PNG loads as an sRGB photo, and EXR (linear light) gets it decoded.
+    Image8 photo(2, 1, 3, 128);
+    save_png(dir + "/photo.png", photo);
+    Map p = load_map(dir + "/photo.png");
+    EXPECT_EQ(p.image.color_space, ColorSpace::Srgb);
+    save_map(dir + "/photo.exr", p);
+    EXPECT_NEAR(load_image(dir + "/photo.exr").image.pixels[0], srgb_to_linear(128.0f / 255.0f), 1e-6f);
+    save_map(dir + "/photo_again.png", p);  // PNG keeps the stored codes
+    EXPECT_EQ(to_8bit(load_image(dir + "/photo_again.png").image).pixels[0], 128);
 }
 
 TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
