@@ -43,16 +43,29 @@ void check_height(const ImageF& h, const char* what) {
 // above, at and below (already edge-resolved), contiguous single-channel floats.
 void normal_row_interior_portable(const float* __restrict t, const float* __restrict m, const float* __restrict b,
                                   std::uint8_t* __restrict out, int x0, int x1, float ka, float kb, float sy) {
-    for (int x = x0; x < x1; ++x) {
-        const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
-        const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
-        const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = 1 (OpenGL) or -1 (DirectX)
-        const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
-        // encode_normal_component: round(128 + 127 n); here n in (-1, 1) so 128.5 + 127 n > 1 and truncation
-        // rounds (half away from zero, as lround does for positive values).
-        out[3 * x + 0] = std::uint8_t(int(128.5f + 127.0f * (nx * inv)));
-        out[3 * x + 1] = std::uint8_t(int(128.5f + 127.0f * (ny * inv)));
-        out[3 * x + 2] = std::uint8_t(int(128.5f + 127.0f * inv));
+    // Blocks of planar codes first (a loop GCC vectorises: no stride-3 stores), then one interleave.
+    constexpr int kBlock = 256;
+    std::uint8_t rr[kBlock], gg[kBlock], bb[kBlock];
+    for (int start = x0; start < x1; start += kBlock) {
+        const int n = std::min(kBlock, x1 - start);
+        for (int i = 0; i < n; ++i) {
+            const int x = start + i;
+            const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
+            const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
+            const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = 1 (OpenGL) or -1 (DirectX)
+            const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
+            // encode_normal_component: round(128 + 127 n); here n in (-1, 1) so 128.5 + 127 n > 1 and
+            // truncation rounds (half away from zero, as lround does for positive values).
+            rr[i] = std::uint8_t(int(128.5f + 127.0f * (nx * inv)));
+            gg[i] = std::uint8_t(int(128.5f + 127.0f * (ny * inv)));
+            bb[i] = std::uint8_t(int(128.5f + 127.0f * inv));
+        }
+        std::uint8_t* dst = out + 3 * start;
+        for (int i = 0; i < n; ++i) {
+            dst[3 * i] = rr[i];
+            dst[3 * i + 1] = gg[i];
+            dst[3 * i + 2] = bb[i];
+        }
     }
 }
 
