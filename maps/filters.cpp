@@ -17,12 +17,13 @@ template <class F>
 ImageF map_colour(const ImageF& src, F f) {
     ImageF out = src;
     const int cc = color_channels(src);
-    const size_t n = size_t(src.width) * size_t(src.height);
-    for (size_t i = 0; i < n; ++i)
-        for (int c = 0; c < cc; ++c) {
-            float& v = out.pixels[i * size_t(src.channels) + size_t(c)];
-            v = f(v);
-        }
+    for_rows(src.height, {}, [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(src.width); i < size_t(y1) * size_t(src.width); ++i)
+            for (int c = 0; c < cc; ++c) {
+                float& v = out.pixels[i * size_t(src.channels) + size_t(c)];
+                v = f(v);
+            }
+    });
     return out;
 }
 }  // namespace

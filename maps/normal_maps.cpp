@@ -281,12 +281,14 @@ ImageF normals_to_height(const ImageF& normals, const IntegrateOptions& o, const
     ComplexBuffer Q(static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * size_t(h) * size_t(wc))), fftwf_free);
     if (!p || !q || !P || !Q) throw Error("height: out of memory");
     const float sy = o.green == GreenAxis::OpenGL ? 1.0f : -1.0f;
-    for (size_t i = 0; i < n; ++i) {
-        const float* v = &normals.pixels[i * size_t(normals.channels)];
-        const float nz = std::max(v[2], 1e-3f);  // grazing normals would give unbounded slopes
-        p.get()[i] = -v[0] / (o.strength * nz);
-        q.get()[i] = sy * v[1] / (o.strength * nz);  // ny = -s dh/dup = s dh/drow (OpenGL)
-    }
+    for_rows(h, sub_progress(progress, 0.0f, 0.2f), [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(w); i < size_t(y1) * size_t(w); ++i) {
+            const float* v = &normals.pixels[i * size_t(normals.channels)];
+            const float nz = std::max(v[2], 1e-3f);  // grazing normals would give unbounded slopes
+            p.get()[i] = -v[0] / (o.strength * nz);
+            q.get()[i] = sy * v[1] / (o.strength * nz);  // ny = -s dh/dup = s dh/drow (OpenGL)
+        }
+    });
     report(progress, 0.2f);
     fftwf_plan forward_p, forward_q, inverse;
     {
@@ -301,23 +303,25 @@ ImageF normals_to_height(const ImageF& normals, const IntegrateOptions& o, const
     // The filters' frequency responses: derivative j*sin(w) along the axis times the cross smoothing.
     const Kernel k = kernel_for(o.method);
     const float two_pi = 2.0f * std::numbers::pi_v<float>;
-    for (int ky = 0; ky < h; ++ky) {
-        const float wy = two_pi * float(ky) / float(h);
-        for (int kx = 0; kx < wc; ++kx) {
-            const float wx = two_pi * float(kx) / float(w);
-            // Gx = ka*(row above + row below) + kb*(middle) applied to (r - l): response 2j sin(wx) * S(wy)
-            const float sx = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wy)) * std::sin(wx);
-            const float sq = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wx)) * std::sin(wy);
-            // Our p is dh/dx = Gx / 1 when the filter is normalised to a derivative: Gx = j*sx*H. q likewise
-            // (down axis). Least squares: H = -j (sx P + sq Q) / (sx^2 + sq^2).
-            const size_t i = size_t(ky) * size_t(wc) + size_t(kx);
-            const float d = sx * sx + sq * sq;
-            std::complex<float> pv(P.get()[i][0], P.get()[i][1]), qv(Q.get()[i][0], Q.get()[i][1]);
-            std::complex<float> hv = d > 1e-8f ? std::complex<float>(0, -1) * (sx * pv + sq * qv) / d : 0.0f;
-            P.get()[i][0] = hv.real();
-            P.get()[i][1] = hv.imag();
+    for_rows(h, sub_progress(progress, 0.5f, 0.7f), [&](int ky0, int ky1) {
+        for (int ky = ky0; ky < ky1; ++ky) {
+            const float wy = two_pi * float(ky) / float(h);
+            for (int kx = 0; kx < wc; ++kx) {
+                const float wx = two_pi * float(kx) / float(w);
+                // Gx = ka*(row above + row below) + kb*(middle) applied to (r - l): response 2j sin(wx) * S(wy),
+                // so Gx = j*sx*H; q likewise along the down axis.
+                const float sx = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wy)) * std::sin(wx);
+                const float sq = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wx)) * std::sin(wy);
+                // Least squares: H = -j (sx P + sq Q) / (sx^2 + sq^2); frequencies the filter removes stay 0.
+                const size_t i = size_t(ky) * size_t(wc) + size_t(kx);
+                const float d = sx * sx + sq * sq;
+                std::complex<float> pv(P.get()[i][0], P.get()[i][1]), qv(Q.get()[i][0], Q.get()[i][1]);
+                std::complex<float> hv = d > 1e-8f ? std::complex<float>(0, -1) * (sx * pv + sq * qv) / d : 0.0f;
+                P.get()[i][0] = hv.real();
+                P.get()[i][1] = hv.imag();
+            }
         }
-    }
+    });
     fftwf_execute(inverse);
     {
         std::lock_guard<std::mutex> lock(fftw_planner_mutex());
