@@ -213,3 +213,28 @@ TEST(Bricks, MortarIsLowBrickTopsHighAndRowsAreOffset) {
     // Even rows: the pattern tiles.
     EXPECT_LT(seam_ratio_y(img), 1.0);  // the top and bottom rows are both mortar
 }
+
+TEST(Generators, SameSeedSameBytesAcrossRunsAndBuilds) {
+    // FNV-1a of the float bytes, recorded once (dev and ci builds agree: no fast-math, no FMA contraction
+    // in baseline x86-64 code). A change here means saved maps would differ from before: regenerate only
+    // on purpose.
+    auto fnv = [](const ImageF& img) {
+        std::uint64_t h = 1469598103934665603ull;
+        const auto* p = reinterpret_cast<const unsigned char*>(img.pixels.data());
+        for (size_t i = 0; i < img.pixels.size() * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
+        return h;
+    };
+    FbmOptions f;
+    f.width = f.height = 64;
+    f.octaves = 5;
+    f.seed = 42;
+    DiamondSquareOptions d;
+    d.width = d.height = 64;
+    d.seed = 42;
+    BrickOptions b;
+    b.width = b.height = 64;
+    b.seed = 42;
+    EXPECT_EQ(fnv(perlin_fbm(f)), 0x49a6b909ce56c3d6ull);
+    EXPECT_EQ(fnv(diamond_square(d)), 0xd048514b6e308250ull);
+    EXPECT_EQ(fnv(bricks(b)), 0xbff4ffbd95fca97bull);
+}
