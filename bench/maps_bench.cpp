@@ -16,6 +16,7 @@ const maps::ImageF& height4096() {
 }
 
 void BM_SobelNormal_Relief(benchmark::State& state) {
+    tbb::global_control threads(tbb::global_control::max_allowed_parallelism, size_t(state.range(0)));
     const maps::ImageF& h = height4096();
     maps::Image8 out;
     bench::relief_sobel(h, out);  // warm: allocate once
@@ -60,7 +61,7 @@ void BM_Fbm8_libnoise(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_SobelNormal_Relief)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SobelNormal_Relief)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SobelNormal_OpenCV)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Memcpy_HeightBytes)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Fbm8_Relief)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

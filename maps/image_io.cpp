@@ -9,6 +9,7 @@
 #include <ImfHeader.h>
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
+#include <ImfStringAttribute.h>
 #include <stb_image.h>
 #include <stb_image_write.h>
 #include <tiffio.h>
@@ -346,13 +347,14 @@ void save_png16(const std::string& path, const Image16& image, const PngText& te
     write_bytes_atomically(path, png);
 }
 
-void save_exr(const std::string& path, const ImageF& image) {
+void save_exr(const std::string& path, const ImageF& image, const PngText& text) {
     check_savable(path, image.width, image.height, image.channels);
     static const char* const kNames[5][4] = {{}, {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
     write_file_atomically(path, [&](const std::string& temp) {
         try {
             Imf::Header header(image.width, image.height);
             header.compression() = Imf::ZIP_COMPRESSION;
+            for (const auto& [key, value] : text) header.insert(key, Imf::StringAttribute(value));
             for (int c = 0; c < image.channels; ++c) header.channels().insert(kNames[image.channels][c], Imf::Channel(Imf::FLOAT));
             Imf::OutputFile file(temp.c_str(), header);
             Imf::FrameBuffer fb;

@@ -33,7 +33,8 @@ using PngText = std::vector<std::pair<std::string, std::string>>;
 void save_png(const std::string& path, const Image8& image, const PngText& text = {});
 /// Saves a 16-bit PNG atomically.
 void save_png16(const std::string& path, const Image16& image, const PngText& text = {});
-/// Saves a 32-bit float OpenEXR (channels Y, YA, RGB or RGBA; ZIP compression) atomically.
-void save_exr(const std::string& path, const ImageF& image);
+/// Saves a 32-bit float OpenEXR (channels Y, YA, RGB or RGBA; ZIP compression) atomically; `text` becomes
+/// string attributes of the header.
+void save_exr(const std::string& path, const ImageF& image, const PngText& text = {});
 
 }  // namespace relief::maps

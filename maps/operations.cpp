@@ -448,6 +448,12 @@ void save_map(const std::string& path, const Map& map, int bits) {
     std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (map.image.empty()) throw file_error(path, "nothing to save (empty image)");
+    // The green convention goes into the file (PNG tEXt, EXR attribute), so viewers need not guess from the name.
+    const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
+    if (ext == ".exr" && map.kind == MapKind::Normal) {
+        save_exr(path, map.image, {{"Relief.NormalConvention", convention}, {"Relief.NormalEncoding", "float n in [-1,1]"}});
+        return;
+    }
     if (ext == ".exr") {
         // EXR holds linear light: an sRGB-tagged photo is decoded first (alpha, the 2nd/4th channel, is not).
         if (map.image.color_space == ColorSpace::Srgb) {
@@ -465,8 +471,7 @@ void save_map(const std::string& path, const Map& map, int bits) {
     if (ext != ".png") throw file_error(path, "unsupported output format '" + ext + "' (use .png or .exr)");
     if (bits != 8 && bits != 16) throw file_error(path, "PNG holds 8 or 16 bits per sample, not " + std::to_string(bits));
     if (map.kind == MapKind::Normal) {
-        // The green convention goes into the file (tEXt), so viewers need not guess from the name.
-        const PngText text = {{"Relief.NormalConvention", map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)"},
+        const PngText text = {{"Relief.NormalConvention", convention},
                               {"Relief.NormalEncoding", bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
         if (bits == 16) save_png16(path, encode_normals16(map.image), text);
         else save_png(path, encode_normals8(map.image), text);

@@ -50,6 +50,9 @@ TEST(GenCli, GreenConventionIsWrittenIntoThePng) {
     EXPECT_NE(dx.find(std::string("Relief.NormalConvention\0directx", 31)), std::string::npos);
     EXPECT_NE(gl.find(std::string("Relief.NormalConvention\0opengl", 30)), std::string::npos);
     EXPECT_EQ(maps::load_image(dir + "/dx.png").image.width, 16);  // still a plain PNG to every reader
+    ASSERT_EQ(gen({"perlin:size=16", "normal:green=directx", "--out", dir + "/dx.exr", "--quiet"}), 0);
+    EXPECT_NE(read_text_file(dir + "/dx.exr").find("directx"), std::string::npos);
+    EXPECT_LT(maps::load_image(dir + "/dx.exr").image.pixels[0], 1.0f);  // float normals, not codes
 }
 
 TEST(GenCli, FourPhotoMethodsTakeFourInputs) {
