@@ -24,3 +24,9 @@ relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_renderer LA
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)
+
+# maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
+relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
+  DEPS relief_maps LABELS cpu)
+relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
