@@ -1,0 +1,2 @@
+# tests/mesh: tangents, mesh loading.
+relief_add_test(test_mesh_tangents SOURCES test_tangents.cpp DEPS relief_mesh LABELS cpu)
