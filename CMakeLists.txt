@@ -45,6 +45,7 @@ set(RELIEF_CONTENT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/content")
 add_subdirectory(core)
 add_subdirectory(maps)
 add_subdirectory(mesh)
+add_subdirectory(bake)
 add_subdirectory(renderer)
 add_subdirectory(app)
 

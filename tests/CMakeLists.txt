@@ -16,3 +16,4 @@ relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file
 relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
 relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
 add_subdirectory(mesh)
+add_subdirectory(bake)

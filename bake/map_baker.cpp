@@ -1,0 +1,454 @@
+// SPDX-License-Identifier: MIT
+#include "bake/map_baker.h"
+
+#include "bake/ray_scene.h"
+#include "core/error.h"
+#include "mesh/tangents.h"
+
+#include <glm/gtc/constants.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <unordered_map>
+
+namespace relief::bake {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct UvTriangle {
+    glm::vec2 p[3];  ///< texel coordinates: x = u*W, y = (1-v)*H
+    float area2;     ///< twice the signed area
+};
+
+/// Barycentric weights of q in triangle t (may be negative outside).
+glm::vec3 barycentric(const UvTriangle& t, glm::vec2 q) {
+    const glm::vec2 a = t.p[0], b = t.p[1], c = t.p[2];
+    const float w1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / t.area2;
+    const float w2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / t.area2;
+    return glm::vec3(1.0f - w1 - w2, w1, w2);
+}
+
+glm::vec2 closest_on_segment(glm::vec2 q, glm::vec2 a, glm::vec2 b) {
+    const glm::vec2 ab = b - a;
+    const float len2 = glm::dot(ab, ab);
+    const float s = len2 > 0.0f ? std::clamp(glm::dot(q - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+    return a + s * ab;
+}
+
+/// Barycentric weights of the point of triangle t nearest to q, and that distance (0 inside).
+glm::vec3 clamped_barycentric(const UvTriangle& t, glm::vec2 q, float* distance) {
+    const glm::vec3 w = barycentric(t, q);
+    if (w.x >= 0.0f && w.y >= 0.0f && w.z >= 0.0f) {
+        if (distance) *distance = 0.0f;
+        return w;
+    }
+    float best = std::numeric_limits<float>::max();
+    glm::vec2 nearest = t.p[0];
+    for (int e = 0; e < 3; ++e) {
+        const glm::vec2 c = closest_on_segment(q, t.p[e], t.p[(e + 1) % 3]);
+        const float d = glm::distance(c, q);
+        if (d < best) {
+            best = d;
+            nearest = c;
+        }
+    }
+    if (distance) *distance = best;
+    glm::vec3 cw = glm::clamp(barycentric(t, nearest), 0.0f, 1.0f);
+    return cw / std::max(cw.x + cw.y + cw.z, 1e-12f);
+}
+
+/// Which low-poly triangle each texel belongs to (conservative: every texel within half a texel diagonal
+/// of a triangle), preferring a triangle that contains the texel centre, else the nearest one.
+struct TexelOwners {
+    std::vector<std::int32_t> triangle;  ///< -1: not in the layout
+    size_t covered = 0;
+    size_t overlapping = 0;
+};
+
+TexelOwners rasterise_uv_layout(const std::vector<UvTriangle>& tris, int width, int height) {
+    TexelOwners out;
+    const size_t n = size_t(width) * size_t(height);
+    out.triangle.assign(n, -1);
+    std::vector<float> distance(n, std::numeric_limits<float>::max());
+    std::vector<std::uint8_t> inside_count(n, 0);
+    constexpr float kReach = 0.70710678f;  // half a texel diagonal
+    constexpr float kInsideEps = 1e-4f;    // strictly inside: shared edges do not count as overlap
+    for (size_t f = 0; f < tris.size(); ++f) {
+        const UvTriangle& t = tris[f];
+        if (t.area2 == 0.0f) continue;
+        const glm::vec2 lo = glm::min(t.p[0], glm::min(t.p[1], t.p[2])) - kReach;
+        const glm::vec2 hi = glm::max(t.p[0], glm::max(t.p[1], t.p[2])) + kReach;
+        const int x0 = std::max(0, int(std::floor(lo.x - 0.5f))), x1 = std::min(width - 1, int(std::ceil(hi.x - 0.5f)));
+        const int y0 = std::max(0, int(std::floor(lo.y - 0.5f))), y1 = std::min(height - 1, int(std::ceil(hi.y - 0.5f)));
+        for (int y = y0; y <= y1; ++y)
+            for (int x = x0; x <= x1; ++x) {
+                const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
+                float d = 0.0f;
+                clamped_barycentric(t, c, &d);
+                if (d > kReach) continue;
+                const size_t i = size_t(y) * size_t(width) + size_t(x);
+                const glm::vec3 w = barycentric(t, c);
+                if (std::min({w.x, w.y, w.z}) > kInsideEps && inside_count[i] < 255) ++inside_count[i];
+                // Later triangles win ties, as in the seed's dice example ("the last triangle wins").
+                if (d <= distance[i]) {
+                    distance[i] = d;
+                    out.triangle[i] = std::int32_t(f);
+                }
+            }
+    }
+    for (size_t i = 0; i < n; ++i) {
+        out.covered += out.triangle[i] >= 0;
+        out.overlapping += inside_count[i] >= 2;
+    }
+    return out;
+}
+
+/// Low-poly edges whose two triangles have different normals at a shared position (split normals).
+size_t count_hard_edges(const mesh::Mesh& m) {
+    const auto less = [](glm::vec3 a, glm::vec3 b) {
+        return a.x != b.x ? a.x < b.x : a.y != b.y ? a.y < b.y : a.z < b.z;
+    };
+    struct Side {
+        glm::vec3 na, nb;
+    };
+    std::map<std::pair<std::array<float, 3>, std::array<float, 3>>, std::vector<Side>> edges;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+        for (int e = 0; e < 3; ++e) {
+            const mesh::Vertex& va = m.vertices[m.indices[t + size_t(e)]];
+            const mesh::Vertex& vb = m.vertices[m.indices[t + size_t((e + 1) % 3)]];
+            const bool swap = less(vb.position, va.position);
+            const glm::vec3 pa = swap ? vb.position : va.position, pb = swap ? va.position : vb.position;
+            edges[{{pa.x, pa.y, pa.z}, {pb.x, pb.y, pb.z}}].push_back({swap ? vb.normal : va.normal, swap ? va.normal : vb.normal});
+        }
+    size_t hard = 0;
+    constexpr float kCos = 0.9998f;  // about 1 degree
+    for (const auto& [key, sides] : edges) {
+        bool split = false;
+        for (size_t i = 1; i < sides.size() && !split; ++i)
+            split = glm::dot(sides[0].na, sides[i].na) < kCos || glm::dot(sides[0].nb, sides[i].nb) < kCos;
+        hard += split;
+    }
+    return hard;
+}
+
+float bounds_diagonal(const mesh::Mesh& m) { return glm::length(mesh::compute_bounds(m).extent()); }
+
+/// Small deterministic hash -> [0,1) for AO directions.
+float hash01(std::uint32_t x) {
+    x ^= x >> 16;
+    x *= 0x7feb352du;
+    x ^= x >> 15;
+    x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return float(x >> 8) * (1.0f / 16777216.0f);
+}
+
+glm::vec3 cosine_direction(glm::vec3 n, float r1, float r2) {
+    const glm::vec3 a = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 t = glm::normalize(glm::cross(a, n)), b = glm::cross(n, t);
+    const float phi = glm::two_pi<float>() * r1, r = std::sqrt(r2);
+    return glm::normalize(r * std::cos(phi) * t + r * std::sin(phi) * b + std::sqrt(std::max(0.0f, 1.0f - r2)) * n);
+}
+
+}  // namespace
+
+glm::vec3 to_tangent_space(glm::vec3 n, glm::vec3 N, glm::vec3 T, float w) {
+    const glm::vec3 B = w * glm::cross(N, T);
+    const glm::mat3 tbn(T, B, N);
+    if (std::abs(glm::determinant(tbn)) < 1e-20f) return glm::vec3(0, 0, 1);
+    const glm::vec3 t = glm::inverse(tbn) * n;
+    const float len = glm::length(t);
+    return len > 0.0f ? t / len : glm::vec3(0, 0, 1);
+}
+
+glm::vec3 from_tangent_space(glm::vec3 t, glm::vec3 N, glm::vec3 T, float w) {
+    const glm::vec3 B = w * glm::cross(N, T);
+    return glm::normalize(t.x * T + t.y * B + t.z * N);
+}
+
+void dilate(maps::ImageF& image, maps::Image8& valid, int iterations) {
+    const int w = image.width, h = image.height, c = image.channels;
+    for (int it = 0; it < iterations; ++it) {
+        maps::Image8 next = valid;
+        maps::ImageF out = image;
+        bool changed = false;
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                if (valid.at(x, y)) continue;
+                float sum[4] = {0, 0, 0, 0};
+                int count = 0;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const int nx = x + dx, ny = y + dy;
+                        if (nx < 0 || ny < 0 || nx >= w || ny >= h || !valid.at(nx, ny)) continue;
+                        for (int k = 0; k < c; ++k) sum[k] += image.at(nx, ny, k);
+                        ++count;
+                    }
+                if (!count) continue;
+                for (int k = 0; k < c; ++k) out.at(x, y, k) = sum[k] / float(count);
+                next.at(x, y) = 255;
+                changed = true;
+            }
+        image = std::move(out);
+        valid = std::move(next);
+        if (!changed) break;
+    }
+}
+
+std::string MapBakeReport::summary() const {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(2);
+    s << "bake: " << width << "x" << height << ", " << texels_covered << " texels in the UV layout, " << texels_missed
+      << " missed (" << 100.0 * missed_share << "% of the UV area)\n";
+    s.precision(3);
+    s << "bake: BVH build " << bvh_build_seconds << " s, bake " << bake_seconds << " s, " << rays << " rays, ";
+    s.precision(2);
+    s << rays_per_second() / 1e6 << " Mrays/s; front " << front_distance << ", back " << back_distance;
+    for (const std::string& w : warnings) s << "\nwarning: " << w;
+    return s.str();
+}
+
+MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const MapBakeSettings& settings) {
+    const int W = settings.width, H = settings.height;
+    if (W < 1 || H < 1 || W > 16384 || H > 16384) throw Error("--size: must be 1..16384 per side");
+    if (settings.samples_per_texel != 1 && settings.samples_per_texel != 4 && settings.samples_per_texel != 16)
+        throw Error("--samples: must be 1, 4 or 16");
+    if (settings.dilation < 0) throw Error("--dilation: must be >= 0");
+    if (low_in.indices.empty()) throw Error("low-poly: no triangles");
+    if (high.indices.empty()) throw Error("high-poly: no triangles");
+    if (!low_in.has_uvs) throw Error("low-poly: has no UVs (needed for baking onto its UV layout)");
+    if (settings.cage) {
+        const mesh::Mesh& cage = *settings.cage;
+        if (cage.indices.size() != low_in.indices.size() || cage.vertices.size() != low_in.vertices.size() ||
+            cage.indices != low_in.indices)
+            throw Error("cage: topology differs from the low-poly (" + std::to_string(cage.vertices.size()) + " vertices, " +
+                        std::to_string(cage.triangle_count()) + " triangles vs " + std::to_string(low_in.vertices.size()) +
+                        " vertices, " + std::to_string(low_in.triangle_count()) + " triangles)");
+    }
+    const auto start = Clock::now();
+    MapBakeResult result;
+    MapBakeReport& report = result.report;
+    report.width = W;
+    report.height = H;
+
+    // The low-poly in the renderer's tangent basis. compute_tangents may split vertices but keeps the
+    // triangle order, so triangle f of the copy is triangle f of the input (and of the cage).
+    mesh::Mesh low = low_in;
+    mesh::compute_tangents(low);
+    const size_t tri_count = low.triangle_count();
+    std::vector<UvTriangle> uv(tri_count);
+    for (size_t f = 0; f < tri_count; ++f) {
+        for (int k = 0; k < 3; ++k) {
+            const glm::vec2 t = low.vertices[low.indices[f * 3 + size_t(k)]].uv;
+            uv[f].p[k] = glm::vec2(t.x * float(W), (1.0f - t.y) * float(H));
+        }
+        const glm::vec2 a = uv[f].p[0], b = uv[f].p[1], c = uv[f].p[2];
+        uv[f].area2 = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+        if (std::abs(uv[f].area2) < 1e-9f * float(W) * float(H)) {
+            uv[f].area2 = 0.0f;
+            ++report.zero_area_uv_triangles;
+        }
+    }
+    if (report.zero_area_uv_triangles == tri_count) throw Error("low-poly: every UV triangle has zero area (no UV layout to bake into)");
+    if (report.zero_area_uv_triangles)
+        report.warnings.push_back(std::to_string(report.zero_area_uv_triangles) +
+                                  " low-poly triangles have zero UV area and get no texels");
+
+    const float low_diag = bounds_diagonal(low_in);
+    const float front = settings.front_distance > 0.0f ? settings.front_distance : 0.05f * low_diag;
+    const float back = settings.back_distance > 0.0f ? settings.back_distance : front;
+    const float ao_distance = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * bounds_diagonal(high);
+    const float offset = 1e-5f * low_diag;  // ray start behind the surface point, against self-misses
+    report.front_distance = front;
+    report.back_distance = back;
+
+    const TexelOwners owners = rasterise_uv_layout(uv, W, H);
+    report.texels_covered = owners.covered;
+    report.overlapping_texels = owners.overlapping;
+    if (owners.overlapping)
+        report.warnings.push_back(std::to_string(owners.overlapping) +
+                                  " texels lie in two or more UV triangles: overlapping UV islands, the last triangle "
+                                  "wins (the seed's dice example)");
+    report.hard_edges = count_hard_edges(low_in);
+    if (report.hard_edges && !settings.cage)
+        report.warnings.push_back(std::to_string(report.hard_edges) +
+                                  " low-poly edges have split normals (hard edges): rays diverge there and can leave "
+                                  "gaps (the seed's figures 5.15-5.16); use a cage or averaged normals");
+
+    const auto bvh_start = Clock::now();
+    const RayScene scene(high);
+    report.bvh_build_seconds = scene.build_seconds();
+    const auto bvh_time = Clock::now() - bvh_start;
+
+    result.normal = maps::ImageF(W, H, 3, 0.0f);
+    result.height = maps::ImageF(W, H, 1, 0.0f);
+    result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
+    result.coverage = maps::Image8(W, H, 1, 0);
+    result.miss_mask = maps::Image8(W, H, 1, 0);
+    maps::Image8 hit_mask(W, H, 1, 0);
+
+    const int grid = settings.samples_per_texel == 16 ? 4 : settings.samples_per_texel == 4 ? 2 : 1;
+    std::atomic<size_t> rays{0}, rows_done{0}, missed{0};
+    std::mutex progress_mutex;
+    int last_percent = -1;
+    const bool want_normals = settings.bake_normals, want_height = settings.bake_height,
+               want_ao = settings.bake_ambient_occlusion;
+    const int ao_per_sample = std::max(1, settings.ao_rays / (grid * grid));
+
+    tbb::parallel_for(0, H, [&](int y) {
+        size_t local_rays = 0;
+        for (int x = 0; x < W; ++x) {
+            const size_t i = size_t(y) * size_t(W) + size_t(x);
+            const std::int32_t f = owners.triangle[i];
+            if (f < 0) continue;
+            result.coverage.at(x, y) = 255;
+            const std::uint32_t* idx = &low.indices[size_t(f) * 3];
+            const mesh::Vertex& v0 = low.vertices[idx[0]];
+            const mesh::Vertex& v1 = low.vertices[idx[1]];
+            const mesh::Vertex& v2 = low.vertices[idx[2]];
+            glm::vec3 normal_sum(0.0f), object_normal_sum(0.0f);
+            float height_sum = 0.0f, ao_sum = 0.0f;
+            int hits = 0, ao_count = 0;
+            for (int sy = 0; sy < grid; ++sy)
+                for (int sx = 0; sx < grid; ++sx) {
+                    const glm::vec2 q(float(x) + (float(sx) + 0.5f) / float(grid), float(y) + (float(sy) + 0.5f) / float(grid));
+                    const glm::vec3 b = clamped_barycentric(uv[size_t(f)], q, nullptr);
+                    const glm::vec3 P = b.x * v0.position + b.y * v1.position + b.z * v2.position;
+                    const glm::vec3 N = b.x * v0.normal + b.y * v1.normal + b.z * v2.normal;
+                    const glm::vec3 T = b.x * glm::vec3(v0.tangent) + b.y * glm::vec3(v1.tangent) + b.z * glm::vec3(v2.tangent);
+                    const float w = v0.tangent.w;  // constant over a triangle after compute_tangents
+                    const float nlen = glm::length(N);
+                    if (!(nlen > 0.0f)) continue;
+                    const glm::vec3 dir = N / nlen;
+                    RayHit hit;
+                    float signed_distance = 0.0f;
+                    bool from_cage = false;
+                    if (settings.cage) {
+                        const mesh::Mesh& cage = *settings.cage;
+                        const std::uint32_t* ci = &cage.indices[size_t(f) * 3];
+                        const glm::vec3 C = b.x * cage.vertices[ci[0]].position + b.y * cage.vertices[ci[1]].position +
+                                            b.z * cage.vertices[ci[2]].position;
+                        const float len = glm::distance(C, P);
+                        if (len > 1e-7f * low_diag) {
+                            from_cage = true;
+                            const glm::vec3 d = (P - C) / len;
+                            hit = scene.intersect(C - d * offset, d, 0.0f, len + back + offset);
+                            hit.t -= offset;
+                            ++local_rays;
+                            signed_distance = len - hit.t;
+                        }
+                    }
+                    if (!from_cage) {
+                        // Both ways from the surface; the nearer hit wins.
+                        // Each ray starts a hair behind P so that a surface through P itself is hit.
+                        RayHit out = scene.intersect(P - dir * offset, dir, 0.0f, front + offset);
+                        RayHit in = scene.intersect(P + dir * offset, -dir, 0.0f, back + offset);
+                        out.t -= offset;
+                        in.t -= offset;
+                        local_rays += 2;
+                        if (out.hit && (!in.hit || std::abs(out.t) <= std::abs(in.t))) {
+                            hit = out;
+                            signed_distance = out.t;
+                        } else if (in.hit) {
+                            hit = in;
+                            signed_distance = -in.t;
+                        }
+                    }
+                    if (!hit.hit) continue;
+                    ++hits;
+                    const glm::vec3 nh = scene.normal_at(hit);
+                    if (want_normals) {
+                        if (settings.normal_space == NormalSpace::Tangent) normal_sum += to_tangent_space(nh, N, T, w);
+                        else object_normal_sum += nh;
+                    }
+                    height_sum += signed_distance;
+                    if (want_ao) {
+                        const glm::vec3 hp = scene.position_at(hit);
+                        const glm::vec3 origin = hp + nh * (1e-4f * low_diag);
+                        for (int r = 0; r < ao_per_sample; ++r) {
+                            const std::uint32_t seed = std::uint32_t(i * 977u + std::uint32_t((sy * grid + sx) * 131 + r) * 7919u);
+                            const glm::vec3 d = cosine_direction(nh, hash01(seed), hash01(seed ^ 0x9e3779b9u));
+                            ao_sum += scene.occluded(origin, d, 0.0f, ao_distance) ? 0.0f : 1.0f;
+                            ++ao_count;
+                            ++local_rays;
+                        }
+                    }
+                }
+            if (hits == 0) {
+                result.miss_mask.at(x, y) = 255;
+                missed.fetch_add(1, std::memory_order_relaxed);
+                // Misses keep the neutral value: flat in tangent space, the low-poly normal in object space.
+                glm::vec3 flat(0, 0, 1);
+                if (settings.normal_space == NormalSpace::Object) {
+                    const glm::vec3 b = clamped_barycentric(uv[size_t(f)], glm::vec2(float(x) + 0.5f, float(y) + 0.5f), nullptr);
+                    flat = glm::normalize(b.x * v0.normal + b.y * v1.normal + b.z * v2.normal);
+                }
+                for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = flat[k];
+                continue;
+            }
+            hit_mask.at(x, y) = 255;
+            glm::vec3 n = settings.normal_space == NormalSpace::Tangent ? normal_sum : object_normal_sum;
+            n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+            for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = n[k];
+            result.height.at(x, y) = height_sum / float(hits);
+            if (ao_count) result.ambient_occlusion.at(x, y) = ao_sum / float(ao_count);
+        }
+        rays.fetch_add(local_rays, std::memory_order_relaxed);
+        const size_t done = rows_done.fetch_add(1) + 1;
+        if (settings.progress) {
+            const int percent = int(100 * done / size_t(H));
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            if (percent > last_percent) {
+                last_percent = percent;
+                settings.progress(double(done) / double(H));
+            }
+        }
+    });
+
+    report.texels_missed = missed.load();
+    report.missed_share = report.texels_covered ? double(report.texels_missed) / double(report.texels_covered) : 0.0;
+    report.rays = rays.load();
+    if (report.texels_missed)
+        report.warnings.push_back(std::to_string(report.texels_missed) + " texels missed the high-poly; raise --front/--back or use a cage (see the miss mask)");
+
+    if (settings.dilation > 0) {
+        // Dilate from the texels that hit into the gutters; missed texels in the layout keep their
+        // neutral value (they stay visible in the miss mask).
+        const auto run = [&](maps::ImageF& img) {
+            const maps::ImageF before = img;
+            maps::Image8 v = hit_mask;
+            dilate(img, v, settings.dilation);
+            for (size_t i = 0; i < result.miss_mask.pixels.size(); ++i)
+                if (result.miss_mask.pixels[i])
+                    for (int k = 0; k < img.channels; ++k) img.pixels[i * size_t(img.channels) + size_t(k)] = before.pixels[i * size_t(img.channels) + size_t(k)];
+        };
+        if (want_normals) {
+            run(result.normal);
+            for (size_t i = 0; i < result.normal.pixels.size(); i += 3) {
+                glm::vec3 n(result.normal.pixels[i], result.normal.pixels[i + 1], result.normal.pixels[i + 2]);
+                n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+                for (int k = 0; k < 3; ++k) result.normal.pixels[i + size_t(k)] = n[k];
+            }
+        }
+        if (want_height) run(result.height);
+        if (want_ao) run(result.ambient_occlusion);
+    }
+    // Texels never reached by dilation: flat normal.
+    if (want_normals)
+        for (size_t i = 0; i < result.normal.pixels.size(); i += 3)
+            if (result.normal.pixels[i] == 0.0f && result.normal.pixels[i + 1] == 0.0f && result.normal.pixels[i + 2] == 0.0f)
+                result.normal.pixels[i + 2] = 1.0f;
+    report.bake_seconds = std::chrono::duration<double>(Clock::now() - start - bvh_time).count();
+    return result;
+}
+
+}  // namespace relief::bake

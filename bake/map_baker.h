@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// High-poly -> low-poly baking (SEED-NOTES 5.4.4): for every texel of the low-poly's UV layout a ray
+// leaves the low-poly surface along its interpolated normal (or runs from an explicit cage towards the
+// low-poly) and the high-poly's interpolated vertex normal at the hit is stored, in the low-poly's
+// tangent space (mesh::compute_tangents, the basis the renderer uses) or in object space. Also bakes
+// height (signed distance along the ray) and ambient occlusion. CPU only: Embree 3 + TBB.
+//
+// Tangent-space convention (MikkTSpace's "per-pixel" form; the shader must do the same): at a point,
+// N and T are the barycentric interpolations of the vertex normal and tangent.xyz WITHOUT normalising,
+// B = tangent.w * cross(N, T), and a tangent-space normal t decodes as normalize(t.x*T + t.y*B + t.z*N).
+// The baker stores t = normalize(inverse([T B N]) * n_high), which that decode inverts exactly.
+#include "maps/image.h"
+#include "mesh/mesh.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace relief::bake {
+
+enum class NormalSpace { Tangent, Object };
+
+struct MapBakeSettings {
+    int width = 1024;
+    int height = 1024;
+    int samples_per_texel = 1;   ///< 1, 4 or 16 (a 1x1, 2x2 or 4x4 grid inside the texel)
+    float front_distance = 0.0f; ///< how far rays reach outside the low-poly; <= 0: 5% of its bounds' diagonal
+    float back_distance = 0.0f;  ///< how far inside; <= 0: same as the front distance
+    const mesh::Mesh* cage = nullptr;  ///< same topology as the low-poly: rays run from cage to low-poly, then on by back_distance
+    NormalSpace normal_space = NormalSpace::Tangent;
+    bool bake_normals = true;
+    bool bake_height = false;
+    bool bake_ambient_occlusion = false;
+    int ao_rays = 16;            ///< per texel, cosine-distributed around the high-poly normal
+    float ao_distance = 0.0f;    ///< <= 0: 10% of the high-poly's bounds' diagonal
+    int dilation = 4;            ///< texels of gutter filled around each UV island
+    /// Called with the finished fraction in [0,1], at most ~100 times, serialised (from worker threads).
+    std::function<void(double)> progress;
+};
+
+struct MapBakeReport {
+    int width = 0, height = 0;
+    size_t texels_covered = 0;      ///< texels of the UV layout (conservative coverage)
+    size_t texels_missed = 0;       ///< covered texels where no sample hit the high-poly
+    double missed_share = 0.0;      ///< texels_missed / texels_covered (the share of the UV area)
+    size_t overlapping_texels = 0;  ///< texel centres inside two or more UV triangles
+    size_t zero_area_uv_triangles = 0;
+    size_t hard_edges = 0;          ///< low-poly edges whose two sides have different normals
+    size_t rays = 0;
+    float front_distance = 0.0f, back_distance = 0.0f;
+    double bvh_build_seconds = 0.0;
+    double bake_seconds = 0.0;      ///< rasterisation + rays + dilation, without the BVH build
+    std::vector<std::string> warnings;
+    double rays_per_second() const { return bake_seconds > 0.0 ? double(rays) / bake_seconds : 0.0; }
+    std::string summary() const;  ///< a few lines for the CLI
+};
+
+struct MapBakeResult {
+    maps::ImageF normal;     ///< 3 channels in [-1,1]; flat (0,0,1) (tangent) or the low-poly normal (object) where missed
+    maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside)
+    maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded
+    maps::Image8 coverage;   ///< 255 where the texel is part of the UV layout
+    maps::Image8 miss_mask;  ///< 255 where a covered texel missed the high-poly
+    MapBakeReport report;
+};
+
+/// Bakes `high` onto `low`'s UV layout. `low` needs UVs (and gets tangents from mesh::compute_tangents on
+/// a copy, so its own tangents are ignored). Throws relief::Error for a low-poly without UVs or with no
+/// UV area, a cage whose topology differs, empty meshes, and settings out of range.
+MapBakeResult bake_maps(const mesh::Mesh& low, const mesh::Mesh& high, const MapBakeSettings& settings);
+
+/// Fills up to `iterations` texels of gutter around the valid texels: each pass gives every invalid
+/// texel with a valid 8-neighbour the mean of those neighbours. `valid` is updated.
+void dilate(maps::ImageF& image, maps::Image8& valid, int iterations);
+
+/// Tangent-space normal (the convention above) of object-space `n` at a point whose interpolated,
+/// unnormalised normal, tangent and handedness are N, T, w.
+glm::vec3 to_tangent_space(glm::vec3 n, glm::vec3 N, glm::vec3 T, float w);
+/// The decode the shader does: normalize(t.x*T + t.y*B + t.z*N), B = w*cross(N, T).
+glm::vec3 from_tangent_space(glm::vec3 t, glm::vec3 N, glm::vec3 T, float w);
+
+}  // namespace relief::bake

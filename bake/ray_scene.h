@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// A triangle mesh in an Embree 3 BVH, for the bakers' ray queries. Each RayScene owns its own Embree device
+// (nothing global). Queries are thread-safe; the mesh must outlive the scene (its vertex and index
+// buffers are shared with Embree, not copied).
+#include "mesh/mesh.h"
+
+#include <embree3/rtcore.h>
+
+namespace relief::bake {
+
+struct RayHit {
+    bool hit = false;
+    float t = 0.0f;            ///< distance along the (unit) direction
+    std::uint32_t triangle = 0;
+    glm::vec3 barycentric{0};  ///< weights of the triangle's corners 0, 1, 2
+};
+
+class RayScene {
+public:
+    /// Builds the BVH (quality MEDIUM, Embree's default). Throws relief::Error if Embree fails.
+    explicit RayScene(const mesh::Mesh& mesh);
+    ~RayScene();
+    RayScene(const RayScene&) = delete;
+    RayScene& operator=(const RayScene&) = delete;
+
+    /// Nearest hit along origin + t*direction for t in [t_near, t_far]; `direction` must be unit length.
+    RayHit intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
+    /// True if anything is hit within [t_near, t_far].
+    bool occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
+
+    /// Interpolated unit vertex normal at a hit.
+    glm::vec3 normal_at(const RayHit& hit) const;
+    glm::vec3 position_at(const RayHit& hit) const;
+
+    const mesh::Mesh& mesh() const { return *mesh_; }
+    double build_seconds() const { return build_seconds_; }
+
+private:
+    const mesh::Mesh* mesh_;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+    double build_seconds_ = 0.0;
+};
+
+}  // namespace relief::bake

@@ -1,0 +1,46 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Mesh files: glTF/GLB through tinygltf, OBJ/FBX/PLY/DAE/STL (and whatever else Assimp reads) through
+// Assimp. Everything is triangulated and merged into one Mesh in the file's world space (node transforms
+// applied). What the file has is kept; what it lacks is reported, and normals are computed when missing.
+// UV convention: Relief's v = 1 is the top image row. OBJ/FBX/PLY/DAE already use it; glTF's v runs the
+// other way and is flipped on load and save (its tangent.w flips with it).
+#include "mesh/mesh.h"
+
+#include <string>
+#include <vector>
+
+namespace relief::mesh {
+
+/// What a loaded file had.
+struct MeshReport {
+    std::string format;  ///< "glTF", "GLB" or Assimp's name of the importer's extension ("obj", ...)
+    size_t source_meshes = 0;
+    size_t triangles = 0;
+    size_t vertices = 0;
+    bool had_normals = false;   ///< every part had normals (else: computed)
+    bool had_uvs = false;       ///< every part had texture coordinates
+    bool had_tangents = false;  ///< every part had tangents
+    size_t dropped_primitives = 0;  ///< points and lines, which carry no surface
+    /// One line, e.g. "obj: 1 mesh, 1200 triangles, 620 vertices; normals computed (file had none); no UVs".
+    std::string summary() const;
+};
+
+struct LoadedMesh {
+    Mesh mesh;
+    MeshReport report;
+};
+
+/// Loads a mesh file. Throws relief::Error "path: problem" for a missing or unreadable file, an unknown
+/// format, a file without triangles, and non-finite (NaN/inf) positions, normals or UVs.
+LoadedMesh load_mesh(const std::string& path);
+
+/// Throws relief::Error "path: has no UVs (needed for PURPOSE)" unless the mesh has texture coordinates.
+void require_uvs(const LoadedMesh& loaded, const std::string& path, const std::string& purpose);
+
+/// Writes Wavefront OBJ (v, vt, vn, f with 1-based shared indices) atomically.
+void save_obj(const std::string& path, const Mesh& mesh);
+/// Writes glTF 2.0 atomically: ".glb" binary, otherwise ".gltf" JSON with the buffer embedded as a data URI.
+void save_gltf(const std::string& path, const Mesh& mesh);
+
+}  // namespace relief::mesh

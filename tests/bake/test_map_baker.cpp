@@ -1,0 +1,266 @@
+// SPDX-License-Identifier: MIT
+// High -> low baking: normals (tangent and object space), height, AO, coverage, misses, warnings.
+#include "bake/map_baker.h"
+#include "bake_test_meshes.h"
+#include "core/error.h"
+#include "mesh/tangents.h"
+
+#include <gtest/gtest.h>
+
+using namespace relief;
+using namespace relief::bake;
+
+namespace {
+
+MapBakeSettings small(int size = 64) {
+    MapBakeSettings s;
+    s.width = s.height = size;
+    s.front_distance = s.back_distance = 0.5f;
+    s.dilation = 0;
+    return s;
+}
+
+glm::vec3 texel_normal(const MapBakeResult& r, int x, int y) {
+    return glm::vec3(r.normal.at(x, y, 0), r.normal.at(x, y, 1), r.normal.at(x, y, 2));
+}
+
+}  // namespace
+
+TEST(MapBaker, PlaneOntoItselfIsFlatWithZeroHeightAndNoMisses) {
+    const mesh::Mesh plane = mesh::make_plane(2.0f, 4);
+    MapBakeSettings s = small();
+    s.bake_height = true;
+    const MapBakeResult r = bake_maps(plane, plane, s);
+    EXPECT_EQ(r.report.texels_covered, 64u * 64u) << "the plane's UVs cover [0,1]^2";
+    EXPECT_EQ(r.report.texels_missed, 0u);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            EXPECT_NEAR(glm::distance(texel_normal(r, x, y), glm::vec3(0, 0, 1)), 0.0f, 1e-5f);
+            EXPECT_NEAR(r.height.at(x, y), 0.0f, 1e-5f);
+        }
+}
+
+TEST(MapBaker, SlopedHighPolyGivesTheAnalyticTangentSpaceNormalAndHeight) {
+    // High: y = 0.1 + 0.2 x over the plane. In the plane's frame (T = +X, B = -Z, N = +Y) its normal
+    // (-0.2, 1, 0)/|.| has tangent-space coordinates (-0.2, 0, 1)/|.|; the height is 0.1 + 0.2 x.
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    const mesh::Mesh high = test::displaced_plane(8, [](float x, float) { return 0.1f + 0.2f * x; },
+                                                  [](float, float) { return glm::vec2(0.2f, 0.0f); });
+    MapBakeSettings s = small();
+    s.bake_height = true;
+    const MapBakeResult r = bake_maps(low, high, s);
+    const glm::vec3 expected = glm::normalize(glm::vec3(-0.2f, 0.0f, 1.0f));
+    for (int y = 0; y < 64; ++y)
+        for (int x = 1; x < 63; ++x) {  // the outermost columns' rays can pass the high-poly's edge
+            ASSERT_EQ(r.miss_mask.at(x, y), 0);
+            EXPECT_NEAR(glm::distance(texel_normal(r, x, y), expected), 0.0f, 1e-5f) << x << "," << y;
+            const float px = (float(x) + 0.5f) / 64.0f * 2.0f - 1.0f;
+            EXPECT_NEAR(r.height.at(x, y), 0.1f + 0.2f * px, 1e-5f) << x << "," << y;
+        }
+    s.normal_space = NormalSpace::Object;
+    const MapBakeResult o = bake_maps(low, high, s);
+    EXPECT_NEAR(glm::distance(texel_normal(o, 32, 32), glm::normalize(glm::vec3(-0.2f, 1.0f, 0.0f))), 0.0f, 1e-5f);
+}
+
+TEST(MapBaker, TangentSpaceDecodesBackToTheHighNormalOnAMirroredLayout) {
+    // Left half of the strip has mirrored UVs (tangent.w = -1). Decoding the baked normal with the
+    // same frame (the shader's convention) must give the high-poly normal on both halves.
+    // Two separate UV islands: the left quad (x in [-1,0]) has u = -x (mirrored), the right one u = x.
+    mesh::Mesh low;
+    for (int side = 0; side < 2; ++side) {
+        mesh::Mesh q = mesh::make_plane(1.0f, 2);
+        for (mesh::Vertex& v : q.vertices) {
+            v.position.x += side == 0 ? -0.5f : 0.5f;
+            v.uv = glm::vec2(std::abs(v.position.x), 0.5f * (0.5f - v.position.z) + (side == 0 ? 0.0f : 0.5f));
+        }
+        const auto base = std::uint32_t(low.vertices.size());
+        low.vertices.insert(low.vertices.end(), q.vertices.begin(), q.vertices.end());
+        for (std::uint32_t i : q.indices) low.indices.push_back(base + i);
+    }
+    low.has_normals = low.has_uvs = true;
+    const mesh::Mesh high = test::displaced_plane(8, [](float x, float z) { return 0.1f * x + 0.05f * z; },
+                                                  [](float, float) { return glm::vec2(0.1f, 0.05f); });
+    mesh::Mesh framed = low;
+    mesh::compute_tangents(framed);
+    size_t left = 0;
+    for (const mesh::Vertex& v : framed.vertices) left += v.tangent.w < 0.0f;
+    ASSERT_GT(left, 0u) << "the test needs a mirrored half";
+    const glm::vec3 n_high = glm::normalize(glm::vec3(-0.1f, 1.0f, -0.05f));
+    // Decode at each triangle's centroid in UV space.
+    MapBakeSettings s = small(128);
+    const MapBakeResult r = bake_maps(low, high, s);
+    int checked = 0;
+    for (size_t t = 0; t < framed.indices.size(); t += 3) {
+        const mesh::Vertex& a = framed.vertices[framed.indices[t]];
+        const mesh::Vertex& b = framed.vertices[framed.indices[t + 1]];
+        const mesh::Vertex& c = framed.vertices[framed.indices[t + 2]];
+        const glm::vec2 uv = (a.uv + b.uv + c.uv) / 3.0f;
+        const int x = int(uv.x * 128.0f), y = int((1.0f - uv.y) * 128.0f);
+        const glm::vec3 N = (a.normal + b.normal + c.normal) / 3.0f;
+        const glm::vec3 T = (glm::vec3(a.tangent) + glm::vec3(b.tangent) + glm::vec3(c.tangent)) / 3.0f;
+        const glm::vec3 decoded = from_tangent_space(texel_normal(r, x, y), N, T, a.tangent.w);
+        EXPECT_NEAR(glm::distance(decoded, n_high), 0.0f, 1e-4f) << "triangle " << t / 3 << " w=" << a.tangent.w;
+        ++checked;
+    }
+    EXPECT_EQ(checked, 16);
+}
+
+TEST(MapBaker, TangentSpaceRoundTripWithUnnormalisedFrames) {
+    const glm::vec3 N(0.1f, 0.9f, 0.2f), T(0.95f, -0.05f, 0.1f);
+    for (float w : {1.0f, -1.0f})
+        for (glm::vec3 n : {glm::vec3(0, 1, 0), glm::normalize(glm::vec3(0.3f, 0.8f, -0.2f))}) {
+            const glm::vec3 t = to_tangent_space(n, N, T, w);
+            EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
+            EXPECT_NEAR(glm::distance(from_tangent_space(t, N, T, w), n), 0.0f, 1e-5f);
+        }
+}
+
+TEST(MapBaker, SupersamplingCountsRaysAndAgreesOnSmoothInput) {
+    const mesh::Mesh low = mesh::make_uv_sphere(1.0f, 16, 8);
+    const mesh::Mesh high = mesh::make_uv_sphere(1.0f, 64, 32);
+    MapBakeSettings s = small(32);
+    s.front_distance = s.back_distance = 0.2f;
+    const MapBakeResult one = bake_maps(low, high, s);
+    s.samples_per_texel = 4;
+    const MapBakeResult four = bake_maps(low, high, s);
+    s.samples_per_texel = 16;
+    const MapBakeResult sixteen = bake_maps(low, high, s);
+    // Two rays (outward and inward) per sample.
+    EXPECT_EQ(one.report.rays, 2 * one.report.texels_covered);
+    EXPECT_EQ(four.report.rays, 8 * four.report.texels_covered);
+    EXPECT_EQ(sixteen.report.rays, 32 * sixteen.report.texels_covered);
+    float worst = 0.0f;
+    for (int y = 2; y < 30; ++y)  // away from the poles
+        for (int x = 0; x < 32; ++x) worst = std::max(worst, glm::distance(texel_normal(one, x, y), texel_normal(sixteen, x, y)));
+    // The normals vary smoothly: within a texel they differ by less than the texel's angular size
+    // (2*pi/32 ~ 0.2 rad) and the averages agree much more closely than that.
+    EXPECT_LT(worst, 0.1f);
+    EXPECT_EQ(four.report.texels_missed, 0u);
+}
+
+TEST(MapBaker, MissesAreMaskedReportedAndFlat) {
+    // The high-poly covers only x in [-0.5, 0.5] of the low-poly plane.
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    const mesh::Mesh high = mesh::make_plane(1.0f, 2);
+    const MapBakeResult r = bake_maps(low, high, small());
+    EXPECT_NEAR(r.report.missed_share, 0.75, 0.05) << "3/4 of the UV area sees nothing";
+    EXPECT_EQ(r.report.texels_missed, size_t(std::count(r.miss_mask.pixels.begin(), r.miss_mask.pixels.end(), 255)));
+    EXPECT_EQ(r.miss_mask.at(2, 2), 255);
+    EXPECT_EQ(r.miss_mask.at(32, 32), 0);
+    EXPECT_EQ(texel_normal(r, 2, 2), glm::vec3(0, 0, 1));
+    EXPECT_FALSE(r.report.warnings.empty());
+}
+
+TEST(MapBaker, WarnsAboutOverlappingUvIslands) {
+    // Two quads side by side in space with the same UVs (the seed's dice example).
+    mesh::Mesh a = mesh::make_plane(1.0f, 1), b = a;
+    for (mesh::Vertex& v : a.vertices) v.position.x -= 0.6f;
+    for (mesh::Vertex& v : b.vertices) v.position.x += 0.6f;
+    mesh::Mesh both = a;
+    for (std::uint32_t i : b.indices) both.indices.push_back(i + std::uint32_t(a.vertices.size()));
+    both.vertices.insert(both.vertices.end(), b.vertices.begin(), b.vertices.end());
+    const MapBakeResult r = bake_maps(both, both, small(32));
+    EXPECT_GT(r.report.overlapping_texels, 32u * 32u * 9u / 10u);
+    bool warned = false;
+    for (const std::string& w : r.report.warnings) warned |= w.find("overlapping UV islands") != std::string::npos;
+    EXPECT_TRUE(warned);
+    const MapBakeResult single = bake_maps(a, a, small(32));
+    EXPECT_EQ(single.report.overlapping_texels, 0u) << "shared edges inside one island are not overlaps";
+}
+
+TEST(MapBaker, WarnsAboutHardEdges) {
+    const mesh::Mesh cube = mesh::make_cube(1.0f, 1);
+    const MapBakeResult r = bake_maps(cube, mesh::make_uv_sphere(0.8f, 32, 16), small(32));
+    EXPECT_EQ(r.report.hard_edges, 12u) << "a cube with per-face normals has 12 split edges";
+    bool warned = false;
+    for (const std::string& w : r.report.warnings) warned |= w.find("hard edges") != std::string::npos;
+    EXPECT_TRUE(warned);
+    const MapBakeResult smooth = bake_maps(mesh::make_uv_sphere(1.0f, 16, 8), mesh::make_uv_sphere(0.8f, 32, 16), small(32));
+    EXPECT_EQ(smooth.report.hard_edges, 0u);
+}
+
+TEST(MapBaker, CageRaysRunFromTheCageToTheLowPoly) {
+    // Cage = low plane lifted by 0.5; high = plane at +0.3. Rays from the cage hit the high plane first.
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    mesh::Mesh cage = low, high = mesh::make_plane(2.0f, 2);
+    for (mesh::Vertex& v : cage.vertices) v.position.y += 0.5f;
+    for (mesh::Vertex& v : high.vertices) v.position.y += 0.3f;
+    MapBakeSettings s = small(16);
+    s.cage = &cage;
+    s.bake_height = true;
+    const MapBakeResult r = bake_maps(low, high, s);
+    EXPECT_EQ(r.report.texels_missed, 0u);
+    EXPECT_NEAR(r.height.at(8, 8), 0.3f, 1e-5f);
+    EXPECT_EQ(r.report.rays, r.report.texels_covered) << "one ray per sample with a cage";
+    mesh::Mesh wrong = mesh::make_plane(2.0f, 3);
+    s.cage = &wrong;
+    try {
+        bake_maps(low, high, s);
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).rfind("cage: topology differs from the low-poly", 0), 0u) << e.what();
+    }
+}
+
+TEST(MapBaker, AmbientOcclusionIsOneInTheOpenAndLowerInAGroove) {
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    MapBakeSettings s = small(16);
+    s.bake_ambient_occlusion = true;
+    s.ao_rays = 64;
+    s.ao_distance = 1.0f;
+    const MapBakeResult open = bake_maps(low, low, s);
+    EXPECT_EQ(open.ambient_occlusion.at(8, 8), 1.0f);
+    // A V groove y = |x|: walls at 45 degrees block part of the hemisphere at the bottom.
+    const mesh::Mesh groove = test::displaced_plane(16, [](float x, float) { return std::abs(x) - 0.2f; },
+                                                    [](float x, float) { return glm::vec2(x < 0 ? -1.0f : 1.0f, 0.0f); });
+    s.front_distance = s.back_distance = 1.0f;
+    const MapBakeResult g = bake_maps(low, groove, s);
+    EXPECT_LT(g.ambient_occlusion.at(7, 8), 0.9f);
+    EXPECT_GT(g.ambient_occlusion.at(7, 8), 0.2f);
+}
+
+TEST(MapBaker, DilationFillsTheGutterByNTexels) {
+    // A quad whose UVs cover only the left half of the map.
+    mesh::Mesh low = mesh::make_plane(1.8f, 2);  // inside the high-poly, so that every covered texel hits
+    for (mesh::Vertex& v : low.vertices) v.uv.x *= 0.5f;
+    MapBakeSettings s = small(32);
+    const mesh::Mesh high = test::displaced_plane(4, [](float x, float) { return 0.1f * x; },
+                                                  [](float, float) { return glm::vec2(0.1f, 0.0f); });
+    s.dilation = 3;
+    const MapBakeResult r = bake_maps(low, high, s);
+    const glm::vec3 sloped = texel_normal(r, 10, 10);
+    ASSERT_GT(glm::distance(sloped, glm::vec3(0, 0, 1)), 0.05f);
+    // Coverage reaches column 16 (conservative: the texel straddling u = 0.5 is in); 3 more are filled.
+    EXPECT_EQ(r.coverage.at(16, 10), 255);
+    EXPECT_EQ(r.coverage.at(17, 10), 0);
+    for (int x = 17; x <= 19; ++x) EXPECT_NEAR(glm::distance(texel_normal(r, x, 10), sloped), 0.0f, 1e-4f) << x;
+    EXPECT_EQ(texel_normal(r, 20, 10), glm::vec3(0, 0, 1)) << "beyond the dilation: flat";
+}
+
+TEST(MapBaker, BadInputIsOneClearError) {
+    const mesh::Mesh plane = mesh::make_plane(2.0f, 2);
+    mesh::Mesh no_uv = plane;
+    no_uv.has_uvs = false;
+    EXPECT_THROW(bake_maps(no_uv, plane, small()), Error);
+    EXPECT_THROW(bake_maps(mesh::Mesh{}, plane, small()), Error);
+    EXPECT_THROW(bake_maps(plane, mesh::Mesh{}, small()), Error);
+    MapBakeSettings s = small();
+    s.samples_per_texel = 3;
+    EXPECT_THROW(bake_maps(plane, plane, s), Error);
+    mesh::Mesh flat_uv = plane;
+    for (mesh::Vertex& v : flat_uv.vertices) v.uv = glm::vec2(0.5f);
+    try {
+        bake_maps(flat_uv, plane, small());
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_STREQ(e.what(), "low-poly: every UV triangle has zero area (no UV layout to bake into)");
+    }
+    // Some zero-area UV triangles: a warning, not an error.
+    mesh::Mesh partly = plane;
+    partly.vertices.push_back(partly.vertices[0]);
+    partly.indices.insert(partly.indices.end(), {0, std::uint32_t(partly.vertices.size() - 1), 1});
+    partly.vertices.back().uv = partly.vertices[0].uv;
+    partly.vertices.back().position += glm::vec3(0.0f, 0.0f, 0.1f);
+    const MapBakeResult r = bake_maps(partly, plane, small());
+    EXPECT_EQ(r.report.zero_area_uv_triangles, 1u);
+}
