@@ -8,6 +8,7 @@ std::vector<CommandSpec> all_commands() {
         render_command(),
         compare_command(),
         info_command(),
+        bake_command(),
     };
 }
 

@@ -265,6 +265,8 @@ LoadedMesh load_with_assimp(const std::string& path) {
     if (!scene) {
         const std::string e = importer.GetErrorString();
         if (e.find("No suitable reader") != std::string::npos) throw file_error(path, "unknown mesh format");
+        if (e.find("No meshes remaining") != std::string::npos || e.find("no meshes") != std::string::npos)
+            throw file_error(path, "no triangles (the file holds no faces, or only points and lines)");
         throw file_error(path, first_line(e));
     }
     LoadedMesh result;

@@ -1,7 +1,7 @@
 # renderer/: everything that talks to GL. Uploads what maps/ and mesh/ make.
 relief_add_library(relief_renderer
   SOURCES gl_context.cpp egl_context.cpp glfw_context.cpp shader_loader.cpp gpu_mesh.cpp render_target.cpp
-          scene.cpp basic_scene.cpp program_catalog.cpp
-  DEPS relief_maps relief_mesh glad glfw OpenGL::OpenGL)
+          scene.cpp basic_scene.cpp program_catalog.cpp depth_height_map.cpp
+  DEPS relief_maps relief_mesh relief_bake glad glfw OpenGL::OpenGL)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
                                                   RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")
