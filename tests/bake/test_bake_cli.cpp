@@ -18,7 +18,9 @@ struct CliRun {
 };
 
 CliRun run_relief(const std::string& args) {
-    const std::string err_path = relief::test::output_dir("bake_cli") + "/stderr.txt";
+    // One stderr file per test case: ctest runs the cases in parallel processes.
+    const std::string err_path = relief::test::output_dir("bake_cli") + "/stderr_" +
+                                 ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
     const std::string cmd = std::string(RELIEF_BINARY) + " " + args + " 2>" + err_path;
     std::FILE* p = popen(cmd.c_str(), "r");
     std::string out;
