@@ -4,3 +4,4 @@ relief_add_test(test_bake_cpu SOURCES test_height_from_model.cpp test_map_baker.
 relief_add_test(test_bake_gl SOURCES test_depth_height.cpp DEPS relief_renderer relief_bake LABELS gl)
 relief_add_test(test_bake_cli SOURCES test_bake_cli.cpp DEPS relief_mesh relief_maps LABELS cli)
 add_dependencies(test_bake_cli relief)
+relief_add_test(test_bake_render SOURCES test_bake_render.cpp DEPS relief_renderer relief_bake LABELS gl)

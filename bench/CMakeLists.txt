@@ -1,0 +1,2 @@
+# Benchmarks (RELIEF_BUILD_BENCHMARKS, preset `bench`). Each area has its own subdirectory.
+add_subdirectory(bake)
