@@ -30,3 +30,5 @@ relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
+add_subdirectory(mesh)
+add_subdirectory(bake)
