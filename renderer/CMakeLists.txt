@@ -2,6 +2,9 @@
 relief_add_library(relief_renderer
   SOURCES gl_context.cpp egl_context.cpp glfw_context.cpp shader_loader.cpp gpu_mesh.cpp render_target.cpp
           scene.cpp basic_scene.cpp program_catalog.cpp
+          technique.cpp technique_scene.cpp technique_maps.cpp
+          techniques/shader_technique.cpp techniques/registry.cpp
+          techniques/flat/flat.cpp techniques/phong/phong.cpp
   DEPS relief_maps relief_mesh glad glfw OpenGL::OpenGL)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
                                                   RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")

@@ -2,6 +2,7 @@
 #include "renderer/program_catalog.h"
 
 #include "renderer/basic_scene.h"
+#include "renderer/techniques/registry.h"
 
 namespace relief::renderer {
 
@@ -9,6 +10,7 @@ std::vector<ProgramDesc> all_programs() {
     std::vector<ProgramDesc> all;
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
+    add(technique_programs());
     return all;
 }
 

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The one scene every technique pane draws: a mesh, its view (camera, light, material, height scale s) and
+// the maps made from one height map (height at the chosen quantisation, tangent-space normal map,
+// object-space normal map), on the CPU and uploaded to GL. Techniques only read it.
+#include "maps/image.h"
+#include "mesh/mesh.h"
+#include "renderer/gpu_mesh.h"
+#include "renderer/scene.h"
+#include "renderer/technique.h"
+
+#include <string>
+
+namespace relief::renderer {
+
+/// The scene's own parameters (`--set scene.key=value`): quantisation, height scale, map size, specular model.
+const TechniqueInfo& scene_param_info();
+
+/// GLSL uniform names every technique program may declare (shaders/techniques/common/surface.glsl); the
+/// scene sets them on each program with bind_maps().
+struct HeightEncoding {
+    int bits = 16;  ///< 8: R8, 16: R16 (hardware-filtered); 24: RGB8, 32: RGBA8 packed (seed 3.2), filtered in the shader
+};
+
+/// How the scene's meshes carry UVs: the height map repeats `uv_tiles` times over the mesh's UV range
+/// [0, uv_tiles]; the object-space map covers the whole range once.
+struct SceneMeshInfo {
+    std::string name;
+    glm::vec2 uv_tiles{1.0f};
+};
+
+class TechniqueScene {
+public:
+    /// `mesh_name`: a built-in mesh (plane, sphere, cube, torus) or "mirrored-plane" (right half's u mirrored,
+    /// for the handedness test). `scene_params` must come from scene_param_info(). Needs a current context.
+    TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params);
+
+    const std::string& mesh_name() const { return mesh_info_.name; }
+    const SceneMeshInfo& mesh_info() const { return mesh_info_; }
+    const mesh::Mesh& cpu_mesh() const { return cpu_mesh_; }
+    /// The scene mesh at `density` times the subdivision (same UV layout); density 1 = cpu_mesh().
+    mesh::Mesh make_mesh(int density) const;
+    const GpuMesh& gpu_mesh() const { return gpu_mesh_; }
+
+    SceneView& view() { return view_; }
+    const SceneView& view() const { return view_; }
+    float height_scale() const { return view_.height_scale; }
+
+    /// The heights every technique and the ground truth use, already quantised to height_bits (single
+    /// channel, row 0 = top = v 1, repeating).
+    const maps::ImageF& heights() const { return heights_; }
+    int height_bits() const { return encoding_.bits; }
+    /// Bilinear sample with GL_REPEAT/GL_LINEAR semantics (matches the GPU's sampling of the height map).
+    float sample_height(glm::vec2 uv) const;
+
+    const maps::Image8& tangent_normal_map() const { return tangent_normals_; }
+    const maps::Image8& object_normal_map() const { return object_normals_; }
+
+    /// Binds the maps `needs` asks for at the units of shared_layout.h and sets the surface uniforms
+    /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
+    void bind_maps(GLuint program, unsigned needs) const;
+    /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
+    const std::string& cache_key() const { return cache_key_; }
+    /// Uploads the frame/object uniform blocks for a width x height target and binds them.
+    void bind_uniforms(int width, int height) const;
+
+private:
+    SceneMeshInfo mesh_info_;
+    mesh::Mesh cpu_mesh_;
+    GpuMesh gpu_mesh_;
+    SceneView view_;
+    HeightEncoding encoding_;
+    maps::ImageF heights_;
+    maps::Image8 tangent_normals_, object_normals_;
+    gl::Texture height_texture_, tangent_normal_texture_, object_normal_texture_;
+    SceneUniforms uniforms_;
+    std::string cache_key_;
+};
+
+}  // namespace relief::renderer

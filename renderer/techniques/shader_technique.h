@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The common shape of a technique: one or more programs (variants picked from the parameter values), the
+// scene's maps bound, parameter uniforms set, one mesh drawn. Each technique unit fills a Config; the
+// unusual parts (its own dense or displaced mesh, a triangle-count estimate) are hooks.
+#include "renderer/gpu_mesh.h"
+#include "renderer/pipeline_state.h"
+#include "renderer/technique.h"
+#include "renderer/technique_scene.h"
+
+#include <functional>
+
+namespace relief::renderer {
+
+class ShaderTechnique : public Technique {
+public:
+    struct Config {
+        TechniqueInfo info;
+        std::vector<ProgramDesc> programs;
+        /// Which program to use for these values (default: the first).
+        std::function<size_t(const ParamValues&)> choose_program;
+        PipelineState state{};
+        /// For MeshForm::Dense / GroundTruth: makes the mesh to draw from the scene and the values; it is
+        /// cached until mesh_key(scene, values) changes.
+        std::function<mesh::Mesh(const TechniqueScene&, const ParamValues&)> make_mesh;
+        std::function<std::string(const ParamValues&)> mesh_key;
+        /// Triangles rasterised per submitted triangle (GS/tessellation amplification); default 1.
+        std::function<double(const ParamValues&)> amplification;
+    };
+
+    explicit ShaderTechnique(Config config);
+    const TechniqueInfo& info() const override { return config_.info; }
+    std::vector<ProgramDesc> programs() const override { return config_.programs; }
+    void build(const ShaderLibrary& shaders) override;
+    DrawStats draw(const DrawInputs& inputs) override;
+
+private:
+    Config config_;
+    std::vector<gl::Program> built_;
+    GpuMesh own_mesh_;
+    std::string own_mesh_key_;
+};
+
+/// The vertex stage most techniques share (scene/mesh.vert: world position, normal, uv, tangent).
+inline constexpr const char* kMeshVertexShader = "scene/mesh.vert";
+
+}  // namespace relief::renderer
