@@ -4,7 +4,8 @@ relief_add_library(relief_renderer
           scene.cpp basic_scene.cpp program_catalog.cpp
           technique.cpp technique_scene.cpp technique_maps.cpp
           techniques/shader_technique.cpp techniques/registry.cpp
-          techniques/flat/flat.cpp techniques/phong/phong.cpp
-  DEPS relief_maps relief_mesh glad glfw OpenGL::OpenGL)
+          techniques/flat/flat.cpp techniques/phong/phong.cpp techniques/truth/truth.cpp
+          comparison.cpp text_overlay.cpp
+  DEPS relief_maps relief_mesh glad glfw OpenGL::OpenGL PkgConfig::STB)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
                                                   RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")

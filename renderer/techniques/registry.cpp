@@ -14,12 +14,14 @@ namespace relief::renderer {
     std::unique_ptr<Technique> make_##name();
 RELIEF_TECHNIQUE(flat)
 RELIEF_TECHNIQUE(phong)
+RELIEF_TECHNIQUE(truth)
 #undef RELIEF_TECHNIQUE
 
 std::vector<TechniqueEntry> technique_registry() {
     return {
         {flat_info, make_flat},
         {phong_info, make_phong},
+        {truth_info, make_truth},
     };
 }
 
