@@ -5,6 +5,10 @@ relief_add_library(relief_renderer
           technique.cpp technique_scene.cpp technique_maps.cpp
           techniques/shader_technique.cpp techniques/registry.cpp
           techniques/flat/flat.cpp techniques/phong/phong.cpp techniques/truth/truth.cpp
+          techniques/bump/bump.cpp techniques/sgbump/sgbump.cpp techniques/normal/normal.cpp
+          techniques/objnormal/objnormal.cpp techniques/parallax/parallax.cpp techniques/steep/steep.cpp
+          techniques/pom/pom.cpp techniques/relief/relief.cpp techniques/vs/vs.cpp techniques/gs/gs.cpp
+          techniques/tess/tess.cpp
           comparison.cpp text_overlay.cpp
   DEPS relief_maps relief_mesh glad glfw OpenGL::OpenGL PkgConfig::STB)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"

@@ -307,13 +307,13 @@ void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>&
 std::vector<std::string> pane_label_lines(const Pane& p) {
     std::vector<std::string> lines;
     lines.push_back(p.label);
-    lines.push_back(format("%.2f ms ", p.frame_ms) + timing_source_name(p.timing_source) + format(" (cpu %.2f)", p.cpu_submit_ms));
+    lines.push_back(format("%.2f ms ", p.frame_ms) + timing_source_name(p.timing_source));
     if (p.error.measured)
-        lines.push_back(format("err %.4f", p.error.mean_abs_linear) + format("  >thr %.1f%%", 100.0 * p.error.share_over) +
-                        format("  sil %.1f%%", 100.0 * p.error.silhouette_mismatch));
+        lines.push_back(format("err %.4f", p.error.mean_abs_linear) + format(" >%.1f%%", 100.0 * p.error.share_over) +
+                        format(" sil %.1f%%", 100.0 * p.error.silhouette_mismatch));
     else
-        lines.push_back("reference");
-    lines.push_back(count_text(p.stats.triangles_drawn) + " tris");
+        lines.push_back("reference (ground truth)");
+    lines.push_back(count_text(p.stats.triangles_drawn) + " tris" + format("  cpu %.2f ms", p.cpu_submit_ms));
     return lines;
 }
 
@@ -327,13 +327,13 @@ maps::Image8 compose_layout(Layout layout, const std::vector<Pane>& panes, const
         if (options.heat_map && truth) return error_heat_map(p.image, *truth);
         return p.image;
     };
-    const int scale = std::max(1, std::min(width, height) / 360);
     if (layout == Layout::Wipe) {
         if (panes.size() != 2) throw Error("--layout wipe: needs exactly two techniques");
         const int divider = std::clamp(int(std::lround(options.wipe_position * width)), 0, width);
         blit(out, image_of(panes[0]), 0, 0, 0, divider);
         blit(out, image_of(panes[1]), 0, 0, divider, width);
         fill_rect(out, divider - 1, 0, 2, height, {255, 255, 255, 255});
+        const int scale = width >= 800 ? 2 : 1;
         if (options.labels) {
             draw_label(out, 4, 4, pane_label_lines(panes[0]), scale);
             const std::vector<std::string> right = pane_label_lines(panes[1]);
@@ -344,14 +344,16 @@ maps::Image8 compose_layout(Layout layout, const std::vector<Pane>& panes, const
         return out;
     }
     const LayoutGeometry g = layout_geometry(layout, int(panes.size()), width, height);
+    const int scale = g.pane_width >= 400 ? 2 : 1;
     for (size_t i = 0; i < panes.size(); ++i) {
         const int px = int(i % size_t(g.columns)) * g.pane_width, py = int(i / size_t(g.columns)) * g.pane_height;
-        blit(out, image_of(panes[i]), px, py);
+        maps::Image8 pane = image_of(panes[i]);
+        if (options.labels) draw_label(pane, 3, 3, pane_label_lines(panes[i]), scale);  // clipped to the pane
+        blit(out, pane, px, py);
         if (g.columns * g.rows > 1) {  // thin separators
             fill_rect(out, px, py, g.pane_width, 1, {90, 90, 90, 255});
             fill_rect(out, px, py, 1, g.pane_height, {90, 90, 90, 255});
         }
-        if (options.labels) draw_label(out, px + 3, py + 3, pane_label_lines(panes[i]), scale);
         if (layout == Layout::Single) break;
     }
     return out;

@@ -14,6 +14,17 @@ namespace relief::renderer {
     std::unique_ptr<Technique> make_##name();
 RELIEF_TECHNIQUE(flat)
 RELIEF_TECHNIQUE(phong)
+RELIEF_TECHNIQUE(bump)
+RELIEF_TECHNIQUE(sgbump)
+RELIEF_TECHNIQUE(normal)
+RELIEF_TECHNIQUE(objnormal)
+RELIEF_TECHNIQUE(parallax)
+RELIEF_TECHNIQUE(steep)
+RELIEF_TECHNIQUE(pom)
+RELIEF_TECHNIQUE(relief)
+RELIEF_TECHNIQUE(vs)
+RELIEF_TECHNIQUE(gs)
+RELIEF_TECHNIQUE(tess)
 RELIEF_TECHNIQUE(truth)
 #undef RELIEF_TECHNIQUE
 
@@ -21,6 +32,17 @@ std::vector<TechniqueEntry> technique_registry() {
     return {
         {flat_info, make_flat},
         {phong_info, make_phong},
+        {bump_info, make_bump},
+        {sgbump_info, make_sgbump},
+        {normal_info, make_normal},
+        {objnormal_info, make_objnormal},
+        {parallax_info, make_parallax},
+        {steep_info, make_steep},
+        {pom_info, make_pom},
+        {relief_info, make_relief},
+        {vs_info, make_vs},
+        {gs_info, make_gs},
+        {tess_info, make_tess},
         {truth_info, make_truth},
     };
 }

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: MIT
+// Height-map bump mapping, the seed's formulation (3.5.1).
+#include "renderer/techniques/shader_technique.h"
+
+namespace relief::renderer {
+
+TechniqueInfo bump_info() {
+    TechniqueInfo i;
+    i.id = "bump";
+    i.display_name = "Bump mapping (seed 3.5.1)";
+    i.short_name = "Bump";
+    i.explanation =
+        "The height map is read at the four neighbours of the pixel's texel; their differences give two slope "
+        "vectors whose cross product is a tilted normal, which the seed adds to the interpolated vertex normal. "
+        "Only the lighting changes: the surface stays flat, so there is no parallax, no occlusion and a smooth "
+        "silhouette. Adding the two normals halves the tilt (combine=seed); combine=tilt uses the tilted normal "
+        "alone. It costs four height reads per pixel and needs per-vertex tangents.";
+    i.params = {
+        {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "multiplies the height differences H and V",
+         "u_bump_strength", {}},
+        {"combine", "Combine", ParamType::Choice, 0, 0, 1, 1,
+         "seed: N = normalize(N_interp + Nh); tilt: N = Nh (the surface's own slope)", "u_bump_combine", {"seed", "tilt"}},
+    };
+    i.maps = kNeedsHeight;
+    return i;
+}
+
+std::unique_ptr<Technique> make_bump() {
+    ShaderTechnique::Config c;
+    c.info = bump_info();
+    c.programs = {{"technique.bump", kMeshVertexShader, "", "", "", "techniques/bump/bump.frag", {}}};
+    return std::make_unique<ShaderTechnique>(std::move(c));
+}
+
+}  // namespace relief::renderer

@@ -1,0 +1,33 @@
+// SPDX-License-Identifier: MIT
+// Geometry-shader displacement (seed 3.5.2).
+#include "renderer/techniques/shader_technique.h"
+
+namespace relief::renderer {
+
+TechniqueInfo gs_info() {
+    TechniqueInfo i;
+    i.id = "gs";
+    i.display_name = "Geometry-shader displacement (seed 3.5.2)";
+    i.short_name = "GS displace";
+    i.explanation =
+        "The geometry shader splits each triangle into level^2 smaller ones and moves every new point along the "
+        "interpolated normal by the height map, p' = p + n*s*(h-1), as the seed describes. Real geometry again, "
+        "but the amount of subdivision is capped by the geometry shader's output limit (level 7 here) and is the "
+        "same everywhere; geometry shaders amplifying this much are slow on most GPUs, which is why tessellation "
+        "replaced them.";
+    i.params = {{"level", "Subdivision level", ParamType::Int, 4, 1, 7, 1, "each triangle becomes level^2 triangles",
+                 "u_gs_level", {}}};
+    i.maps = kNeedsHeight;
+    return i;
+}
+
+std::unique_ptr<Technique> make_gs() {
+    ShaderTechnique::Config c;
+    c.info = gs_info();
+    c.programs = {{"technique.gs", kMeshVertexShader, "", "", "techniques/gs/subdivide.geom",
+                   "techniques/common/height_normal.frag", {}}};
+    c.amplification = [](const ParamValues& v) { return double(v.get_int("level") * v.get_int("level")); };
+    return std::make_unique<ShaderTechnique>(std::move(c));
+}
+
+}  // namespace relief::renderer

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: MIT
+// Parallax occlusion mapping.
+#include "renderer/techniques/parallax/family.h"
+
+namespace relief::renderer {
+
+TechniqueInfo pom_info() {
+    TechniqueInfo i;
+    i.id = "pom";
+    i.display_name = "Parallax occlusion mapping";
+    i.short_name = "POM";
+    i.explanation =
+        "Like steep parallax, the view ray is marched down in layers until it passes under the height field, "
+        "but the number of layers grows towards grazing views (min_steps head-on, max_steps at the horizon) and "
+        "the hit is refined by intersecting the ray with the straight line between the last two samples. "
+        "The result shows occlusion and parallax close to real geometry, optionally with self-shadowing, at the "
+        "cost of tens of height reads per pixel; the silhouette stays the polygon's unless silhouette clipping is "
+        "on.";
+    i.params = {
+        {"min_steps", "Min steps", ParamType::Int, 8, 1, 256, 1, "samples when looking straight at the surface", "u_min_steps", {}},
+        {"max_steps", "Max steps", ParamType::Int, 48, 1, 256, 1, "samples at grazing views", "u_max_steps", {}},
+    };
+    for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
+    i.maps = kNeedsHeight;
+    return i;
+}
+
+std::unique_ptr<Technique> make_pom() { return parallax::make(pom_info(), parallax::Method::Occlusion); }
+
+}  // namespace relief::renderer

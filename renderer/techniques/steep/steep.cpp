@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: MIT
+// Steep parallax mapping.
+#include "renderer/techniques/parallax/family.h"
+
+namespace relief::renderer {
+
+TechniqueInfo steep_info() {
+    TechniqueInfo i;
+    i.id = "steep";
+    i.display_name = "Steep parallax mapping";
+    i.short_name = "Steep";
+    i.explanation =
+        "The view ray is marched down through the relief in equal depth layers and stops at the first layer "
+        "under the height field. It shows occlusion (bricks hide the mortar behind them) but without refinement "
+        "the result snaps to the layers: at grazing angles the relief looks sliced into steps. Cost grows with "
+        "the number of layers, one height read each.";
+    i.params = {{"steps", "Layers", ParamType::Int, 32, 2, 256, 1, "depth layers of the linear search", "u_max_steps", {}}};
+    for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
+    i.maps = kNeedsHeight;
+    return i;
+}
+
+std::unique_ptr<Technique> make_steep() { return parallax::make(steep_info(), parallax::Method::Steep); }
+
+}  // namespace relief::renderer

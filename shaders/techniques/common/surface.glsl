@@ -1,0 +1,58 @@
+// The surface every technique models (common/height_convention.h: p' = p + n*s*(h-1)) and its maps:
+// height sampling at the scene's quantisation, height gradients, uv frames from derivatives, and the normal
+// of the displaced surface. Uniforms are set by TechniqueScene::bind_maps.
+#include "common/shared_layout.h"
+#include "common/height_convention.h"
+#include "common/normal_encoding.glsl"
+
+layout(binding = RELIEF_TEX_HEIGHT) uniform sampler2D height_map;
+layout(binding = RELIEF_TEX_NORMAL) uniform sampler2D normal_map;
+layout(binding = RELIEF_TEX_OBJECT_NORMAL) uniform sampler2D object_normal_map;
+
+uniform int u_height_bits;    // 8, 16: R8/R16, hardware-filtered; 24, 32: packed RGB(A)8 (seed 3.2), filtered here
+uniform vec2 u_height_size;   // texels of one tile
+uniform vec2 u_uv_tiles;      // the height map repeats this often over the mesh's uv range
+uniform float u_height_scale; // s, world units
+
+float decode_packed_height(vec4 t) {
+    vec4 b = round(t * 255.0);
+    if (u_height_bits == 24) return dot(b.rgb, vec3(65536.0, 256.0, 1.0)) / 16777215.0;
+    return dot(b, vec4(16777216.0, 65536.0, 256.0, 1.0)) / 4294967295.0;
+}
+
+float packed_texel(ivec2 i) {
+    ivec2 size = ivec2(u_height_size);
+    return decode_packed_height(texelFetch(height_map, ((i % size) + size) % size, 0));
+}
+
+// h in [0,1] at uv (tiles repeat), bilinear, level 0.
+float height_at(vec2 uv) {
+    if (u_height_bits <= 16) return textureLod(height_map, uv, 0.0).r;
+    vec2 x = uv * u_height_size - 0.5;
+    vec2 f = fract(x);
+    ivec2 i = ivec2(floor(x));
+    float a = mix(packed_texel(i), packed_texel(i + ivec2(1, 0)), f.x);
+    float b = mix(packed_texel(i + ivec2(0, 1)), packed_texel(i + ivec2(1, 1)), f.x);
+    return mix(a, b, f.y);
+}
+
+// (dh/du, dh/dv) per uv unit, central differences one texel apart (as the CPU normal map generator).
+vec2 height_gradient(vec2 uv) {
+    vec2 d = 1.0 / u_height_size;
+    return vec2(height_at(uv + vec2(d.x, 0.0)) - height_at(uv - vec2(d.x, 0.0)),
+                height_at(uv + vec2(0.0, d.y)) - height_at(uv - vec2(0.0, d.y))) / (2.0 * d);
+}
+
+// The normal of p' = p + n*s*(h-1) given the uv frame at p and the height gradient (the curvature term
+// s*(h-1)*dn/du is left out: it is small for s much smaller than the radius of curvature).
+vec3 displaced_normal(vec3 n, vec3 dpdu, vec3 dpdv, vec2 grad) {
+    dpdu -= n * dot(n, dpdu);
+    dpdv -= n * dot(n, dpdv);
+    vec3 t = dpdu + n * (u_height_scale * grad.x);
+    vec3 b = dpdv + n * (u_height_scale * grad.y);
+    vec3 m = cross(t, b);
+    float len = length(m);
+    if (len < 1e-20) return n;
+    m /= len;
+    return dot(m, n) < 0.0 ? -m : m;
+}

@@ -1,0 +1,54 @@
+#version 450 core
+// Geometry-shader displacement (seed 3.5.2): each input triangle is subdivided into u_gs_level^2 triangles
+// and every new point moves along the interpolated normal by the height map, p' = p + n*s*(h-1).
+// Output is limited by GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS (1024 on Mesa): 15 components per vertex,
+// level <= 7 (63 vertices).
+#include "techniques/common/surface.glsl"
+
+#define GS_MAX_LEVEL 7
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 63) out;
+
+in VertexData {
+    vec3 world_position;
+    vec3 normal;
+    vec2 uv;
+    vec4 tangent;
+} gs_in[];
+
+out DisplacedData {
+    vec3 world_position;
+    vec3 base_position;
+    vec3 normal;
+    vec2 uv;
+} gs_out;
+
+uniform int u_gs_level;
+
+void emit_point(vec3 bary) {
+    vec3 base = bary.x * gs_in[0].world_position + bary.y * gs_in[1].world_position + bary.z * gs_in[2].world_position;
+    vec3 n = normalize(bary.x * gs_in[0].normal + bary.y * gs_in[1].normal + bary.z * gs_in[2].normal);
+    vec2 uv = bary.x * gs_in[0].uv + bary.y * gs_in[1].uv + bary.z * gs_in[2].uv;
+    vec3 displaced = displace_point(base, n, height_at(uv), u_height_scale);
+    gs_out.world_position = displaced;
+    gs_out.base_position = base;
+    gs_out.normal = n;
+    gs_out.uv = uv;
+    gl_Position = frame.view_projection * vec4(displaced, 1.0);
+    EmitVertex();
+}
+
+void main() {
+    int level = clamp(u_gs_level, 1, GS_MAX_LEVEL);
+    float inv = 1.0 / float(level);
+    // One triangle strip per row between barycentric z = row/level and (row+1)/level.
+    for (int row = 0; row < level; ++row) {
+        int count = level - row;  // points on the row's lower edge: count + 1; on its upper edge: count
+        // From the vertex-1 end to the vertex-0 end, so the first triangle keeps the input's winding.
+        for (int i = count; i >= 0; --i) {
+            emit_point(vec3(float(level - row - i), float(i), float(row)) * inv);
+            if (i > 0) emit_point(vec3(float(level - row - i), float(i - 1), float(row + 1)) * inv);
+        }
+        EndPrimitive();
+    }
+}
