@@ -26,6 +26,9 @@ const TechniqueInfo& scene_param_info() {
             {"height_scale", "Height scale s", ParamType::Float, 0.06, 0.0, 0.25, 0.005,
              "depth of the relief in world units: p' = p + n*s*(h-1)", "", {}},
             {"map_size", "Map size", ParamType::Int, 512, 64, 2048, 64, "height map resolution (square, one tile)", "", {}},
+            {"heightmap", "Height map", ParamType::Choice, 0, 0, 1, 1,
+             "bricks (running bond, bevelled) or flat (h = 1 everywhere: every technique must equal Phong)", "",
+             {"bricks", "flat"}},
             {"specular", "Specular", ParamType::Choice, 0, 0, 1, 1, "Blinn-Phong (half vector) or classic Phong (reflected vector)",
              "", {"blinn-phong", "phong"}},
         };
@@ -157,7 +160,7 @@ TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& 
     encoding_.bits = std::stoi(scene_params.get_choice("height_bits"));
 
     const int size = scene_params.get_int("map_size");
-    heights_ = make_brick_heights(size);
+    heights_ = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
     for (float& h : heights_.pixels) h = quantise(h, encoding_.bits);
     tangent_normals_ = tangent_normals_from_heights(heights_, view_.height_scale / built.uv_world_scale);
     object_normals_ = bake_object_normals(cpu_mesh_, tangent_normals_, mesh_info_.uv_tiles);

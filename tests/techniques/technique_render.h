@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// Renders one technique pane for tests: the scene, parameters from `--set`-style strings, an optional camera.
+#include "renderer/comparison.h"
+#include "renderer/render_target.h"
+#include "renderer/technique_scene.h"
+#include "renderer/techniques/registry.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace relief::test {
+
+struct PaneRequest {
+    std::string mesh = "plane";
+    std::vector<std::string> sets;  ///< "pom.steps=32", "scene.heightmap=flat"
+    int width = 160, height = 120;
+    std::optional<renderer::Camera> camera;
+};
+
+/// The pane of technique `id` (RGBA8, alpha = coverage). Needs a current context.
+inline maps::Image8 render_technique(const std::string& id, const PaneRequest& r) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments(r.sets, values);
+    renderer::TechniqueScene scene(r.mesh, values.at("scene"));
+    if (r.camera) scene.view().camera = *r.camera;
+    const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
+    std::unique_ptr<renderer::Technique> t = renderer::make_technique(id);
+    t->build(shaders);
+    renderer::RenderTarget target(r.width, r.height, "test.pane");
+    target.bind();
+    renderer::draw_pane(*t, scene, values.at(id), r.width, r.height);
+    maps::Image8 img = target.read_rgba8();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return img;
+}
+
+/// Mean |a - b| (linear RGB) over pixels covered by either, against the ground truth rendered the same way.
+inline double error_vs_truth(const std::string& id, const PaneRequest& r, double threshold = 0.05) {
+    return renderer::measure_error(render_technique(id, r), render_technique("truth", r), threshold).mean_abs_linear;
+}
+
+/// A low camera over the default plane: the grazing view where parallax methods matter.
+inline renderer::Camera grazing_plane_camera() {
+    renderer::Camera c;
+    c.position = {0.0f, 0.45f, 1.9f};
+    c.target = {0.0f, -0.05f, 0.0f};
+    return c;
+}
+
+}  // namespace relief::test
