@@ -7,6 +7,7 @@ std::vector<CommandSpec> all_commands() {
     return {
         render_command(),
         compare_command(),
+        bench_command(),
         info_command(),
     };
 }
