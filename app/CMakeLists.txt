@@ -8,6 +8,7 @@ relief_add_library(relief_app_lib
     cmd_compare.cpp
     cmd_gen.cpp
     cmd_bake.cpp
-  DEPS relief_renderer relief_maps relief_mesh relief_bake)
+    cmd_bench.cpp
+  DEPS relief_renderer relief_maps relief_mesh relief_bake nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)

@@ -12,6 +12,7 @@ CommandSpec render_command();
 CommandSpec compare_command();
 CommandSpec gen_command();
 CommandSpec bake_command();
+CommandSpec bench_command();
 
 /// Every command, in the order `relief --help` lists them.
 std::vector<CommandSpec> all_commands();
