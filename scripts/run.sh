@@ -10,5 +10,6 @@ if [[ -n "${DISPLAY:-}" ]] && ./build/app/relief --help | grep -q '^  view'; the
   exec ./build/app/relief view "$@"
 fi
 mkdir -p out
-./build/app/relief render --scene sphere --shading blinn-phong --size 512 --out out/relief-comparison.png "$@"
+./build/app/relief render --techniques flat,phong,bump,normal,gs,tess,pom,truth --layout grid --size 1280x720 \
+  --out out/relief-comparison.png "$@"
 echo "No display: wrote the built-in comparison to $(pwd)/out/relief-comparison.png"
