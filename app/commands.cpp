@@ -8,6 +8,8 @@ std::vector<CommandSpec> all_commands() {
         render_command(),
         compare_command(),
         gen_command(),
+        bake_command(),
+        bench_command(),
         info_command(),
     };
 }

@@ -2,6 +2,8 @@
 #include "renderer/program_catalog.h"
 
 #include "renderer/basic_scene.h"
+#include "renderer/depth_height_map.h"
+#include "renderer/techniques/registry.h"
 
 namespace relief::renderer {
 
@@ -9,6 +11,8 @@ std::vector<ProgramDesc> all_programs() {
     std::vector<ProgramDesc> all;
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
+    add(depth_height_programs());
+    add(technique_programs());
     return all;
 }
 

@@ -15,6 +15,7 @@ relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
 relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
+relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS cpu)
 
 add_library(relief_golden_support STATIC support/golden.cpp)
 target_link_libraries(relief_golden_support PUBLIC relief_maps relief_test_support PRIVATE relief_warnings)
@@ -30,3 +31,7 @@ relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
+add_subdirectory(mesh)
+add_subdirectory(bake)
+relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
+relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")

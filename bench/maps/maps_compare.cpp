@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Side by side: each case and its peer run alternately, N times, in one process; prints medians and the
-// ratios the targets name (docs/BENCHMARKS.md). Run: build-bench/bench/bench_maps_compare [repetitions]
-#include "maps_peers.h"
+// ratios the targets name (docs/BENCHMARKS.md). Run: build-bench/bench/maps/bench_maps_compare [repetitions]
+#include "bench/maps/maps_peers.h"
 
 #include <tbb/global_control.h>
 #include <tbb/info.h>

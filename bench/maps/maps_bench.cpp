@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Google Benchmark cases for maps/ (docs/BENCHMARKS.md, "Map generators"). Run:
-//   cmake --preset bench && cmake --build build-bench -j2 && build-bench/bench/bench_maps
-#include "maps_peers.h"
+//   cmake --preset bench && cmake --build build-bench -j2 && build-bench/bench/maps/bench_maps
+#include "bench/maps/maps_peers.h"
 
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
