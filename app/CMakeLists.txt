@@ -1,6 +1,13 @@
 # app/: the `relief` executable; thin commands over the libraries.
+find_package(Threads REQUIRED)
+# The viewer (app/viewer/): window loop, ImGui panels, cameras; `relief view` is its command.
+relief_add_library(relief_viewer
+  SOURCES viewer/cameras.cpp viewer/settings.cpp viewer/layout.cpp viewer/frame_stats.cpp viewer/hot_program.cpp
+          viewer/map_textures.cpp viewer/default_maps.cpp viewer/pane_source.cpp viewer/viewer.cpp viewer/viewer_ui.cpp
+          viewer/headless_host.cpp viewer/window_loop.cpp
+  DEPS relief_renderer relief_maps relief_mesh PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
 relief_add_library(relief_app_lib
-  SOURCES cli.cpp commands.cpp cmd_info.cpp cmd_render.cpp cmd_compare.cpp
-  DEPS relief_renderer relief_maps relief_mesh)
+  SOURCES cli.cpp commands.cpp cmd_info.cpp cmd_render.cpp cmd_compare.cpp cmd_view.cpp
+  DEPS relief_renderer relief_maps relief_mesh relief_viewer)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)

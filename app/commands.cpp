@@ -5,6 +5,7 @@ namespace relief::app {
 
 std::vector<CommandSpec> all_commands() {
     return {
+        view_command(),
         render_command(),
         compare_command(),
         info_command(),

@@ -10,6 +10,7 @@ namespace relief::app {
 CommandSpec info_command();
 CommandSpec render_command();
 CommandSpec compare_command();
+CommandSpec view_command();
 
 /// Every command, in the order `relief --help` lists them.
 std::vector<CommandSpec> all_commands();

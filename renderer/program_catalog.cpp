@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "renderer/program_catalog.h"
 
+#include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
 
 namespace relief::renderer {
@@ -9,6 +10,7 @@ std::vector<ProgramDesc> all_programs() {
     std::vector<ProgramDesc> all;
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
+    add(viewer::viewer_programs());
     return all;
 }
 

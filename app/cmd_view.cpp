@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#include "app/commands.h"
+#include "app/viewer/hosts.h"
+#include "app/viewer/map_textures.h"
+#include "core/error.h"
+#include "mesh/primitives.h"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace relief::app {
+
+namespace {
+
+void require_file(const std::string& flag, const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) throw Error(path + ": file not found (" + flag + ")");
+    if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file (" + flag + ")");
+}
+
+}  // namespace
+
+CommandSpec view_command() {
+    const auto started = std::chrono::steady_clock::now();
+    CommandSpec c;
+    c.name = "view";
+    c.summary = "the interactive viewer: every technique and map generator live, with frame costs (needs a display)";
+    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [flags]";
+    c.description =
+        "Opens a window (X11, or Xvfb). FILEs are opened as if dropped on the window: models by extension, images as "
+        "height, normal or albedo maps by name. Settings (window size, panes, light, ...) are remembered in a JSON file. "
+        "With --frames N the viewer renders N frames, writes --screenshot if given, and exits.";
+    c.flags = {{"mesh", "NAME|PATH", "built-in mesh (plane, sphere, cube, torus) or a model file"},
+               {"height", "PNG", "height map"},
+               {"normal", "PNG", "tangent-space normal map"},
+               {"albedo", "PNG", "colour map (sRGB)"},
+               {"pane", "ID", "show this technique (in order)", true},
+               {"layout", "NAME", "single, grid or wipe"},
+               {"set", "ID.KEY=VALUE", "set a technique parameter", true},
+               {"size", "WxH", "window size (default: remembered, else 1280x720)"},
+               {"frames", "N", "render N frames, then exit (1..100000)"},
+               {"screenshot", "OUT.png", "with --frames: save the last frame to OUT.png"},
+               {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
+               {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"}};
+    c.max_positionals = 8;
+    c.run = [started](const ParsedArgs& args) {
+        viewer::WindowRunOptions run;
+        run.started = started;
+        viewer::ViewerOptions& v = run.viewer;
+        v.settings_path = args.get("settings", viewer::default_settings_path());
+        if (args.has("mesh")) {
+            const std::string m = args.get("mesh");
+            const auto names = mesh::builtin_mesh_names();
+            if (std::find(names.begin(), names.end(), m) == names.end()) require_file("--mesh", m);
+            v.mesh = m;
+        }
+        for (const char* flag : {"height", "normal", "albedo"}) {
+            if (!args.has(flag)) continue;
+            require_file(std::string("--") + flag, args.get(flag));
+        }
+        if (args.has("height")) v.height_map = args.get("height");
+        if (args.has("normal")) v.normal_map = args.get("normal");
+        if (args.has("albedo")) v.albedo_map = args.get("albedo");
+        for (const std::string& f : args.positionals()) {
+            require_file("FILE", f);
+            if (viewer::is_model_path(f)) v.mesh = f;
+            else if (viewer::is_image_path(f)) {
+                const viewer::MapKind kind = viewer::guess_map_kind(f);
+                (kind == viewer::MapKind::Height ? v.height_map : kind == viewer::MapKind::Normal ? v.normal_map : v.albedo_map) = f;
+            } else {
+                throw Error(f + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+            }
+        }
+        v.panes = args.get_all("pane");
+        if (args.has("layout")) {
+            const std::string l = args.get("layout");
+            if (l == "single") v.layout = viewer::PaneLayout::Single;
+            else if (l == "grid") v.layout = viewer::PaneLayout::Grid;
+            else if (l == "wipe") v.layout = viewer::PaneLayout::Wipe;
+            else throw UsageError("--layout: unknown layout '" + l + "' (valid: single, grid, wipe)");
+        }
+        v.parameter_overrides = args.get_all("set");
+        v.deterministic = args.has("deterministic");
+        if (args.has("size")) run.size = args.get_size("size", {1280, 720}, 64, 8192);
+        run.frames = args.get_int("frames", 0, 1, 100000);
+        run.screenshot_path = args.get("screenshot");
+        if (!run.screenshot_path.empty() && run.frames == 0) throw UsageError("--screenshot needs --frames N");
+        return viewer::run_viewer_window(run);
+    };
+    return c;
+}
+
+}  // namespace relief::app

@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/hosts.h"
+
+#include "renderer/render_target.h"
+
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+namespace relief::viewer {
+
+struct HeadlessHost::Impl {
+    ImGuiContext* context = nullptr;
+    renderer::RenderTarget target;
+};
+
+void apply_viewer_style() {
+    ImGui::StyleColorsDark();
+    ImGuiStyle& style = ImGui::GetStyle();
+    style.WindowRounding = 0.0f;
+    style.FrameRounding = 3.0f;
+    style.GrabRounding = 3.0f;
+    style.WindowBorderSize = 0.0f;
+    style.ItemSpacing = ImVec2(6.0f, 5.0f);
+    style.Colors[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.10f, 0.12f, 0.97f);
+    style.Colors[ImGuiCol_Header] = ImVec4(0.20f, 0.30f, 0.45f, 0.85f);
+}
+
+HeadlessHost::HeadlessHost(int width, int height) : width_(width), height_(height), impl_(std::make_unique<Impl>()) {
+    IMGUI_CHECKVERSION();
+    impl_->context = ImGui::CreateContext();
+    ImGui::SetCurrentContext(impl_->context);
+    ImGui::GetIO().IniFilename = nullptr;  // settings live in the viewer's JSON, not imgui.ini
+    apply_viewer_style();
+    ImGui_ImplOpenGL3_Init("#version 450");
+    impl_->target = renderer::RenderTarget(width, height, "viewer.headless");
+}
+
+HeadlessHost::~HeadlessHost() {
+    ImGui::SetCurrentContext(impl_->context);
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui::DestroyContext(impl_->context);
+}
+
+maps::Image8 HeadlessHost::render(Viewer& viewer, FrameInput input) {
+    ImGui::SetCurrentContext(impl_->context);
+    ImGuiIO& io = ImGui::GetIO();
+    io.DisplaySize = ImVec2(float(width_), float(height_));
+    io.DeltaTime = float(input.dt_seconds > 0 ? input.dt_seconds : 1.0 / 60.0);
+    io.MousePos = ImVec2(input.mouse.x, input.mouse.y);
+    io.MouseDown[0] = input.mouse_left;
+    io.MouseDown[1] = input.mouse_right;
+    io.MouseDown[2] = input.mouse_middle;
+    io.MouseWheel = input.wheel;
+    input.framebuffer_width = width_;
+    input.framebuffer_height = height_;
+    input.output_framebuffer = impl_->target.framebuffer();
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    viewer.frame(input);
+    ImGui::Render();
+    impl_->target.bind();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return read_framebuffer_rgb(impl_->target.framebuffer(), width_, height_);
+}
+
+maps::Image8 read_framebuffer_rgb(GLuint framebuffer, int width, int height) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
+    if (framebuffer == 0) glReadBuffer(GL_BACK);
+    const maps::Image8 rgba = renderer::read_pixels_rgba8(0, 0, width, height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    maps::Image8 rgb(width, height, 3, 0, maps::ColorSpace::Srgb);
+    for (size_t i = 0, n = size_t(width) * size_t(height); i < n; ++i) {
+        for (int c = 0; c < 3; ++c) rgb.pixels[i * 3 + size_t(c)] = rgba.pixels[i * 4 + size_t(c)];
+    }
+    return rgb;
+}
+
+}  // namespace relief::viewer

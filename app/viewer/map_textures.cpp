@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/map_textures.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+
+namespace relief::viewer {
+
+const char* to_string(MapKind kind) {
+    switch (kind) {
+        case MapKind::Height: return "height";
+        case MapKind::Normal: return "normal";
+        case MapKind::Albedo: return "albedo";
+    }
+    return "?";
+}
+
+namespace {
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+std::string extension(const std::string& path) { return lower(std::filesystem::path(path).extension().string()); }
+
+}  // namespace
+
+renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::string_view label) {
+    namespace gl = renderer::gl;
+    gl::Texture tex = gl::create_texture(GL_TEXTURE_2D, label);
+    const int w = image.width, h = image.height, c = image.channels;
+    const int levels = 1 + int(std::floor(std::log2(double(std::max(w, h)))));
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (kind == MapKind::Height) {
+        std::vector<float> texels(size_t(w) * size_t(h));
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                float v = image.at(x, y, 0);
+                if (c >= 3) v = (image.at(x, y, 0) + image.at(x, y, 1) + image.at(x, y, 2)) / 3.0f;
+                texels[size_t(h - 1 - y) * size_t(w) + size_t(x)] = v;
+            }
+        }
+        glTextureStorage2D(tex.id(), levels, GL_R32F, w, h);
+        glTextureSubImage2D(tex.id(), 0, 0, 0, w, h, GL_RED, GL_FLOAT, texels.data());
+        const GLint swizzle[] = {GL_RED, GL_RED, GL_RED, GL_ONE};
+        glTextureParameteriv(tex.id(), GL_TEXTURE_SWIZZLE_RGBA, swizzle);
+    } else {
+        std::vector<std::uint8_t> texels(size_t(w) * size_t(h) * 4);
+        for (int y = 0; y < h; ++y) {
+            for (int x = 0; x < w; ++x) {
+                std::uint8_t* out = &texels[(size_t(h - 1 - y) * size_t(w) + size_t(x)) * 4];
+                for (int k = 0; k < 4; ++k) {
+                    float v = k < c ? image.at(x, y, k) : (k == 3 ? 1.0f : image.at(x, y, 0));
+                    if (c == 2 && k == 1) v = image.at(x, y, 0);  // grey + alpha
+                    if (c == 2 && k == 3) v = image.at(x, y, 1);
+                    out[k] = std::uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+                }
+            }
+        }
+        glTextureStorage2D(tex.id(), levels, kind == MapKind::Albedo ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h);
+        glTextureSubImage2D(tex.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
+    }
+    glGenerateTextureMipmap(tex.id());
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return tex;
+}
+
+MapKind guess_map_kind(const std::string& path) {
+    const std::string name = lower(std::filesystem::path(path).filename().string());
+    for (const char* n : {"normal", "nrm", "_n."})
+        if (name.find(n) != std::string::npos) return MapKind::Normal;
+    for (const char* a : {"albedo", "color", "colour", "diffuse", "basecolor"})
+        if (name.find(a) != std::string::npos) return MapKind::Albedo;
+    return MapKind::Height;
+}
+
+bool is_image_path(const std::string& path) {
+    const std::string e = extension(path);
+    return e == ".png" || e == ".jpg" || e == ".jpeg" || e == ".tga" || e == ".bmp";
+}
+
+bool is_model_path(const std::string& path) {
+    const std::string e = extension(path);
+    return e == ".obj" || e == ".fbx" || e == ".gltf" || e == ".glb" || e == ".ply" || e == ".dae" || e == ".stl";
+}
+
+}  // namespace relief::viewer

@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The viewer itself, independent of any window: state, input handling, the ImGui panels and the scene
+// render for one frame. The host (window_loop.cpp for GLFW under X, headless_host.cpp for tests into an
+// FBO) owns the GL context and the ImGui backends, and calls frame() between ImGui::NewFrame() and
+// ImGui::Render().
+#include "app/viewer/background_job.h"
+#include "app/viewer/cameras.h"
+#include "app/viewer/frame_stats.h"
+#include "app/viewer/hot_program.h"
+#include "app/viewer/layout.h"
+#include "app/viewer/map_textures.h"
+#include "app/viewer/pane_source.h"
+#include "app/viewer/settings.h"
+#include "renderer/gpu_mesh.h"
+#include "renderer/render_target.h"
+#include "renderer/scene.h"
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace relief::viewer {
+
+/// Keys the viewer reacts to (the host maps its own key codes to these).
+enum class Key { W, A, S, D, Q, E, F, R, Tab, F12, F5, Shift, Count };
+
+struct FrameInput {
+    int framebuffer_width = 0, framebuffer_height = 0;  ///< 0 x 0 while minimised: nothing is drawn
+    GLuint output_framebuffer = 0;  ///< where the frame goes: 0 = the window, or the headless host's FBO
+    double dt_seconds = 1.0 / 60.0;
+    glm::vec2 mouse{0.0f};        ///< framebuffer pixels, y down
+    glm::vec2 mouse_delta{0.0f};
+    bool mouse_left = false, mouse_right = false, mouse_middle = false;
+    float wheel = 0.0f;
+    bool key_down[int(Key::Count)] = {};
+    bool key_pressed[int(Key::Count)] = {};  ///< went down this frame
+    std::vector<std::string> dropped_files;
+    bool down(Key k) const { return key_down[int(k)]; }
+    bool pressed(Key k) const { return key_pressed[int(k)]; }
+};
+
+struct ViewerOptions {
+    std::string settings_path;    ///< where settings are read and written; empty = neither
+    std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
+    std::optional<std::string> height_map, normal_map, albedo_map;
+    std::vector<std::string> panes;   ///< pane ids (overrides settings)
+    std::optional<PaneLayout> layout;
+    std::vector<std::string> parameter_overrides;  ///< "technique.key=value"
+    /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
+    /// same command gives the same pixels.
+    bool deterministic = false;
+};
+
+enum class MessageLevel { Info, Warning, Error };
+struct Message {
+    MessageLevel level;
+    std::string text;
+    double time_seconds;
+};
+
+class Viewer {
+public:
+    /// Needs a current GL context and a current ImGui context. Throws relief::Error for bad options
+    /// (unknown pane id, bad --set); files that fail to load become on-screen messages instead.
+    Viewer(ViewerOptions options, const renderer::ShaderLibrary& library);
+    ~Viewer();
+
+    /// Handles input, builds the UI and renders the panes into the default framebuffer (or whatever
+    /// framebuffer 0 means to the host). Call between ImGui::NewFrame() and ImGui::Render().
+    void frame(const FrameInput& input);
+
+    /// A screenshot the user asked for this frame (key F12 or the button), to be read after the UI is drawn.
+    std::optional<std::string> take_screenshot_request();
+    /// Called by the host once a screenshot is written (or failed): shows a message.
+    void report_screenshot(const std::string& path, const std::string& error);
+
+    bool quit_requested() const { return quit_requested_; }
+    const ViewerSettings& settings() const { return settings_; }
+    /// Saves the settings file (no-op without a settings path). Errors become a message.
+    void save_settings_now();
+    /// Loads a file as it would be if dropped on the window.
+    void open_file(const std::string& path);
+    void add_message(MessageLevel level, std::string text);
+    const std::deque<Message>& messages() const { return messages_; }
+    /// Triangles drawn in the last frame, over all panes.
+    size_t last_frame_triangles() const { return last_triangles_; }
+    /// True while a background job (map stack, bake) runs.
+    bool busy() const;
+    /// The pane ids currently shown.
+    std::vector<std::string> pane_ids() const;
+
+private:
+    struct Pane {
+        PaneSource* source = nullptr;
+        renderer::RenderTarget target;
+        renderer::RenderTarget heat;
+        SmoothedCost cost;
+        std::string cost_source;
+        size_t triangles = 0;
+    };
+
+    // scene
+    void load_mesh(const std::string& name_or_path);
+    void load_map(MapKind kind, const std::string& path);
+    void make_default_maps();
+    void set_map(MapKind kind, maps::ImageF image, std::string source);
+    SceneMap& map_slot(MapKind kind);
+    renderer::SceneView scene_view(float aspect) const;
+    void fit(int which);  // 0 above, 1 front, 2 any angle
+
+    // per frame
+    void handle_input(const FrameInput& in, Rect scene_area);
+    void update_light(double dt);
+    void render_scene(const FrameInput& in, Rect scene_area);
+    void render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view);
+    void draw_debug_view(const PaneDrawContext& c);
+    void draw_overlays(const PaneDrawContext& c);
+    void rebuild_panes();
+    void poll_hot_reload(double now);
+
+    // UI (viewer_ui.cpp)
+    void draw_ui(const FrameInput& in, Rect scene_area);
+    void draw_scene_section();
+    void draw_light_section();
+    void draw_panes_section();
+    void draw_maps_section();
+    void draw_debug_section();
+    void draw_profiler_section(const FrameInput& in);
+    void draw_messages_section();
+    void draw_pane_labels(Rect scene_area);
+    void draw_toasts(Rect scene_area);
+    bool draw_light_gizmo();
+
+    ViewerOptions options_;
+    const renderer::ShaderLibrary& library_;
+    ViewerSettings settings_;
+    std::vector<std::unique_ptr<PaneSource>> sources_;
+    std::vector<Pane> panes_;
+
+    mesh::Mesh mesh_;
+    renderer::GpuMesh gpu_mesh_;
+    float scene_radius_ = 1.0f;
+    SceneMap height_, normal_, albedo_;
+    renderer::SceneUniforms uniforms_;
+
+    OrbitCamera orbit_;
+    FlyCamera fly_;
+    bool dragging_wipe_ = false;
+
+    std::vector<HotProgram> debug_programs_;  // indexed by DebugView (Off unused)
+    HotProgram lines_program_, solid_program_, heat_program_;
+    renderer::gl::VertexArray empty_vao_;
+    double next_reload_check_ = 0.0;
+
+    FrameHistory frame_history_;
+    float last_cpu_ms_ = 0.0f;
+    size_t last_triangles_ = 0;
+    bool timer_queries_trustworthy_ = false;
+    double clock_seconds_ = 0.0;
+    std::chrono::steady_clock::time_point last_frame_start_{};
+
+    std::deque<Message> messages_;
+    std::optional<std::string> screenshot_request_;
+    int screenshot_counter_ = 0;
+    bool quit_requested_ = false;
+    char path_input_[4][512] = {};
+    int selected_source_ = 0;
+};
+
+/// The pane ids shown when neither the command line nor the settings name any.
+std::vector<std::string> default_pane_ids(const std::vector<std::unique_ptr<PaneSource>>& sources);
+
+}  // namespace relief::viewer

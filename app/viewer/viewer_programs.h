@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The viewer's own GL programs (debug views, lines, wireframe, heat map), listed here once so that
+// renderer/program_catalog.cpp can hand them to the shader test without linking the viewer. Header-only on
+// purpose: renderer/ must not depend on app/ at link time.
+#include "renderer/shader_loader.h"
+
+#include <vector>
+
+namespace relief::viewer {
+
+/// Debug-surface variants, in the order of DebugView after Off (settings.h).
+inline std::vector<renderer::ProgramDesc> debug_surface_programs() {
+    std::vector<renderer::ProgramDesc> out;
+    for (const char* variant : {"UV_CHECKER", "WORLD_NORMAL", "TANGENT", "BITANGENT", "TBN_BASE", "HEIGHT_MAP", "NORMAL_MAP"}) {
+        out.push_back({std::string("viewer.debug.") + variant, "scene/mesh.vert", "", "", "", "viewer/debug_surface.frag",
+                       {std::string("DEBUG_") + variant}});
+    }
+    return out;
+}
+inline renderer::ProgramDesc debug_lines_program() {
+    return {"viewer.debug_lines", "viewer/debug_lines.vert", "", "", "viewer/debug_lines.geom", "viewer/debug_lines.frag", {}};
+}
+inline renderer::ProgramDesc wireframe_program() {
+    return {"viewer.wireframe", "scene/mesh.vert", "", "", "", "viewer/solid.frag", {}};
+}
+inline renderer::ProgramDesc heat_map_program() {
+    return {"viewer.heat_map", "viewer/fullscreen.vert", "", "", "", "viewer/heat_map.frag", {}};
+}
+
+inline std::vector<renderer::ProgramDesc> viewer_programs() {
+    std::vector<renderer::ProgramDesc> all = debug_surface_programs();
+    all.push_back(debug_lines_program());
+    all.push_back(wireframe_program());
+    all.push_back(heat_map_program());
+    return all;
+}
+
+}  // namespace relief::viewer

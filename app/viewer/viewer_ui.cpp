@@ -1,0 +1,377 @@
+// SPDX-License-Identifier: MIT
+// The viewer's ImGui panels: one side panel of collapsing sections (scene, light, panes and their
+// parameters, maps, debug views, profiler, messages), labels over each pane, and message toasts.
+#include "app/viewer/viewer.h"
+
+#include "mesh/primitives.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+namespace relief::viewer {
+
+namespace {
+
+ImU32 message_colour(MessageLevel level) {
+    switch (level) {
+        case MessageLevel::Info: return IM_COL32(200, 220, 255, 255);
+        case MessageLevel::Warning: return IM_COL32(255, 210, 90, 255);
+        case MessageLevel::Error: return IM_COL32(255, 110, 100, 255);
+    }
+    return IM_COL32_WHITE;
+}
+
+void help_marker(const char* text) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered()) {
+        ImGui::BeginTooltip();
+        ImGui::PushTextWrapPos(ImGui::GetFontSize() * 30.0f);
+        ImGui::TextUnformatted(text);
+        ImGui::PopTextWrapPos();
+        ImGui::EndTooltip();
+    }
+}
+
+}  // namespace
+
+void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
+    if (settings_.ui_visible) {
+        ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+        ImGui::SetNextWindowSize(ImVec2(float(scene_area.x), float(in.framebuffer_height)));
+        ImGui::Begin("Relief", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
+        ImGui::TextWrapped("Drag: turn  Shift/middle drag: pan  Wheel: zoom  Tab: hide panel  F12: screenshot  F: fit");
+        if (ImGui::Button("Screenshot")) screenshot_request_ = "";
+        ImGui::SameLine();
+        if (ImGui::Button("Save settings")) save_settings_now();
+        ImGui::SameLine();
+        if (ImGui::Button("Reload shaders")) {
+            for (auto& s : sources_) s->reload_changed_shaders();
+            for (HotProgram& p : debug_programs_) p.rebuild();
+            for (HotProgram* p : {&lines_program_, &solid_program_, &heat_program_}) p->rebuild();
+        }
+        draw_scene_section();
+        draw_light_section();
+        draw_panes_section();
+        draw_maps_section();
+        draw_debug_section();
+        draw_profiler_section(in);
+        draw_messages_section();
+        ImGui::End();
+    }
+    draw_pane_labels(scene_area);
+    draw_toasts(scene_area);
+}
+
+void Viewer::draw_scene_section() {
+    if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const std::vector<std::string> names = mesh::builtin_mesh_names();
+    if (ImGui::BeginCombo("Mesh", settings_.mesh.c_str())) {
+        for (const std::string& n : names) {
+            if (ImGui::Selectable(n.c_str(), n == settings_.mesh)) load_mesh(n);
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::InputTextWithHint("##model", "model path (obj, fbx, gltf, glb)", path_input_[3], sizeof path_input_[3]);
+    ImGui::SameLine();
+    if (ImGui::Button("Load##model") && path_input_[3][0]) load_mesh(path_input_[3]);
+    ImGui::Text("%zu vertices, %zu triangles", mesh_.vertices.size(), mesh_.triangle_count());
+    ImGui::TextDisabled("or drop a model or an image on the window");
+    ImGui::TextUnformatted("Fit view:");
+    ImGui::SameLine();
+    if (ImGui::Button("Above")) fit(0);
+    ImGui::SameLine();
+    if (ImGui::Button("Front")) fit(1);
+    ImGui::SameLine();
+    if (ImGui::Button("This angle")) fit(2);
+    int mode = int(settings_.camera_mode);
+    ImGui::TextUnformatted("Camera:");
+    ImGui::SameLine();
+    bool changed = ImGui::RadioButton("Orbit", &mode, int(CameraMode::Orbit));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("Free fly", &mode, int(CameraMode::Fly));
+    if (changed && CameraMode(mode) != settings_.camera_mode) {
+        if (CameraMode(mode) == CameraMode::Fly) fly_ = fly_from_orbit(orbit_);
+        settings_.camera_mode = CameraMode(mode);
+    }
+    if (settings_.camera_mode == CameraMode::Fly) ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
+}
+
+bool Viewer::draw_light_gizmo() {
+    // The light's direction seen from above: the centre is straight up, the rim the horizon. Drag the dot.
+    const float radius = 48.0f;
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    const ImVec2 centre(origin.x + radius + 4.0f, origin.y + radius + 4.0f);
+    ImGui::InvisibleButton("light_gizmo", ImVec2(2.0f * radius + 8.0f, 2.0f * radius + 8.0f));
+    bool changed = false;
+    if (ImGui::IsItemActive()) {
+        const ImVec2 m = ImGui::GetIO().MousePos;
+        float dx = (m.x - centre.x) / radius, dy = (m.y - centre.y) / radius;
+        const float r = std::sqrt(dx * dx + dy * dy);
+        if (r > 1.0f) {
+            dx /= r;
+            dy /= r;
+        }
+        // Screen right = +X, screen down = +Z (looking down from +Y with -Z away from the viewer).
+        settings_.light.azimuth_degrees = glm::degrees(std::atan2(dx, dy));
+        settings_.light.elevation_degrees = glm::degrees(std::acos(std::min(1.0f, std::sqrt(dx * dx + dy * dy))));
+        changed = true;
+    }
+    ImDrawList* dl = ImGui::GetWindowDrawList();
+    dl->AddCircleFilled(centre, radius, IM_COL32(40, 44, 52, 255), 48);
+    dl->AddCircle(centre, radius, IM_COL32(120, 120, 130, 255), 48);
+    dl->AddCircle(centre, radius * std::cos(glm::radians(45.0f)), IM_COL32(80, 80, 90, 255), 48);
+    const float az = glm::radians(settings_.light.azimuth_degrees), el = glm::radians(settings_.light.elevation_degrees);
+    const ImVec2 dot(centre.x + radius * std::cos(el) * std::sin(az), centre.y + radius * std::cos(el) * std::cos(az));
+    const glm::vec3 c = glm::clamp(settings_.light.color, 0.0f, 1.0f);
+    dl->AddLine(centre, dot, IM_COL32(200, 200, 120, 255), 1.5f);
+    dl->AddCircleFilled(dot, 6.0f, IM_COL32(int(255 * c.r), int(255 * c.g), int(255 * c.b), 255));
+    dl->AddText(ImVec2(centre.x - 4.0f, centre.y - radius - 2.0f), IM_COL32(150, 150, 160, 255), "-Z");
+    return changed;
+}
+
+void Viewer::draw_light_section() {
+    if (!ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::BeginGroup();
+    draw_light_gizmo();
+    ImGui::EndGroup();
+    ImGui::SameLine();
+    ImGui::BeginGroup();
+    ImGui::PushItemWidth(130.0f);
+    ImGui::SliderFloat("Azimuth", &settings_.light.azimuth_degrees, -180.0f, 180.0f, "%.0f deg");
+    ImGui::SliderFloat("Elevation", &settings_.light.elevation_degrees, -10.0f, 90.0f, "%.0f deg");
+    ImGui::SliderFloat("Intensity", &settings_.light.intensity, 0.0f, 4.0f, "%.2f");
+    ImGui::PopItemWidth();
+    ImGui::Checkbox("Animate", &settings_.light.animate);
+    ImGui::EndGroup();
+    if (settings_.light.animate) ImGui::SliderFloat("Speed", &settings_.light.animation_degrees_per_second, -180.0f, 180.0f, "%.0f deg/s");
+    int kind = settings_.light.point_light ? 1 : 0;
+    ImGui::RadioButton("Directional", &kind, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("Point", &kind, 1);
+    settings_.light.point_light = kind == 1;
+    if (settings_.light.point_light) ImGui::SliderFloat("Distance", &settings_.light.point_distance, 0.5f, 10.0f, "%.1f x radius");
+    ImGui::ColorEdit3("Colour", &settings_.light.color.x);
+}
+
+void Viewer::draw_panes_section() {
+    if (!ImGui::CollapsingHeader("Techniques", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    int layout = int(settings_.layout);
+    ImGui::TextUnformatted("Layout:");
+    ImGui::SameLine();
+    ImGui::RadioButton("Single", &layout, int(PaneLayout::Single));
+    ImGui::SameLine();
+    ImGui::RadioButton("Grid", &layout, int(PaneLayout::Grid));
+    ImGui::SameLine();
+    ImGui::RadioButton("Wipe", &layout, int(PaneLayout::Wipe));
+    settings_.layout = PaneLayout(layout);
+    ImGui::TextDisabled(settings_.layout == PaneLayout::Wipe ? "Drag the divider to compare the first two panes"
+                                                             : "Tick the techniques to show, in order");
+    bool changed = false;
+    for (size_t i = 0; i < sources_.size(); ++i) {
+        PaneSource& s = *sources_[i];
+        bool shown = std::find(settings_.panes.begin(), settings_.panes.end(), s.id()) != settings_.panes.end();
+        ImGui::PushID(int(i));
+        if (ImGui::Checkbox("##shown", &shown)) {
+            if (shown) settings_.panes.push_back(s.id());
+            else settings_.panes.erase(std::remove(settings_.panes.begin(), settings_.panes.end(), s.id()), settings_.panes.end());
+            changed = true;
+        }
+        ImGui::SameLine();
+        if (ImGui::Selectable(s.name().c_str(), selected_source_ == int(i))) selected_source_ = int(i);
+        if (!s.error().empty()) {
+            ImGui::SameLine();
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "shader error");
+        }
+        ImGui::PopID();
+    }
+    if (changed) rebuild_panes();
+    if (selected_source_ >= 0 && selected_source_ < int(sources_.size())) {
+        PaneSource& s = *sources_[size_t(selected_source_)];
+        ImGui::Separator();
+        ImGui::Text("%s  (%s)", s.name().c_str(), s.id().c_str());
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(s.explanation().c_str());
+        ImGui::PopTextWrapPos();
+        if (!s.draw_parameter_controls()) {
+        }
+        if (!s.error().empty()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", s.error().c_str());
+            ImGui::PopTextWrapPos();
+        }
+    }
+    ImGui::Separator();
+    bool has_truth = false;
+    for (auto& s : sources_) has_truth |= s->is_ground_truth();
+    if (!has_truth) ImGui::BeginDisabled();
+    ImGui::Checkbox("Error heat map against ground truth", &settings_.error_heat_map);
+    if (!has_truth) {
+        ImGui::EndDisabled();
+        help_marker("Needs a ground-truth technique (really displaced geometry) in the technique registry.");
+    } else {
+        help_marker("Each pane shows |pane - ground truth| per pixel: black = equal, red, yellow, white = 64 codes or more.");
+    }
+}
+
+void Viewer::draw_maps_section() {
+    if (!ImGui::CollapsingHeader("Maps", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    const MapKind kinds[] = {MapKind::Height, MapKind::Normal, MapKind::Albedo};
+    const float preview = 72.0f;
+    for (int i = 0; i < 3; ++i) {
+        SceneMap& m = map_slot(kinds[i]);
+        ImGui::PushID(i);
+        if (m.present()) {
+            // Textures are stored bottom row first; flip v so the preview shows the image upright.
+            ImGui::Image(reinterpret_cast<ImTextureID>(std::uintptr_t(m.texture.id())), ImVec2(preview, preview), ImVec2(0, 1), ImVec2(1, 0));
+        } else {
+            ImGui::Button("none", ImVec2(preview, preview));
+        }
+        ImGui::SameLine();
+        ImGui::BeginGroup();
+        ImGui::Text("%s map", to_string(kinds[i]));
+        if (m.present()) ImGui::TextDisabled("%dx%d  %s", m.image.width, m.image.height, m.source.c_str());
+        ImGui::SetNextItemWidth(170.0f);
+        ImGui::InputTextWithHint("##path", "path to PNG/JPG/TGA", path_input_[i], sizeof path_input_[i]);
+        ImGui::SameLine();
+        if (ImGui::Button("Load") && path_input_[i][0]) load_map(kinds[i], path_input_[i]);
+        ImGui::EndGroup();
+        ImGui::PopID();
+    }
+    if (ImGui::Button("Restore default maps")) {
+        make_default_maps();
+        albedo_ = SceneMap{};
+        settings_.height_map.clear();
+        settings_.normal_map.clear();
+        settings_.albedo_map.clear();
+    }
+}
+
+void Viewer::draw_debug_section() {
+    if (!ImGui::CollapsingHeader("Debug views")) return;
+    if (ImGui::BeginCombo("Surface", label(settings_.debug_view))) {
+        for (int v = 0; v <= int(DebugView::NormalMap); ++v) {
+            if (ImGui::Selectable(label(DebugView(v)), int(settings_.debug_view) == v)) settings_.debug_view = DebugView(v);
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::Checkbox("Wireframe", &settings_.wireframe);
+    ImGui::Checkbox("Normals (blue)", &settings_.show_normals);
+    ImGui::SameLine();
+    ImGui::Checkbox("Tangents (red)", &settings_.show_tangents);
+    ImGui::Checkbox("Bitangents (green)", &settings_.show_bitangents);
+    ImGui::SliderFloat("Line length", &settings_.debug_line_length, 0.005f, 0.3f, "%.3f x radius", ImGuiSliderFlags_Logarithmic);
+}
+
+void Viewer::draw_profiler_section(const FrameInput& in) {
+    (void)in;
+    if (!ImGui::CollapsingHeader("Profiler", settings_.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+    if (options_.deterministic) {
+        ImGui::TextDisabled("timings hidden (--deterministic)");
+        ImGui::Text("triangles: %zu   panes: %zu", last_triangles_, panes_.size());
+        return;
+    }
+    std::array<float, FrameHistory::kCapacity> values{};
+    const size_t n = frame_history_.copy_to(values);
+    char overlay[96];
+    std::snprintf(overlay, sizeof overlay, "frame %.1f ms (%.0f fps), max %.1f", frame_history_.average(),
+                  frame_history_.average() > 0 ? 1000.0f / frame_history_.average() : 0.0f, frame_history_.max());
+    ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(frame_history_.max() * 1.1f, 1.0f),
+                     ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
+    ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", last_cpu_ms_, last_triangles_);
+    if (ImGui::BeginTable("panes", 3, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
+        ImGui::TableSetupColumn("pane");
+        ImGui::TableSetupColumn("ms");
+        ImGui::TableSetupColumn("triangles");
+        ImGui::TableHeadersRow();
+        for (const Pane& p : panes_) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(p.source->name().c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.2f", p.cost.milliseconds);
+            ImGui::TableNextColumn();
+            ImGui::Text("%zu", p.triangles);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::Checkbox("Per-pane glFinish", &settings_.precise_pane_timing);
+    help_marker(timer_queries_trustworthy_
+                    ? "Pane costs: CPU clock around each pane with glFinish before and after, so each number is that pane's own GPU work."
+                    : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so pane costs are "
+                      "measured with the CPU clock around each pane, with glFinish before and after. Without glFinish the numbers "
+                      "show only the CPU's submit time.");
+}
+
+void Viewer::draw_messages_section() {
+    if (!ImGui::CollapsingHeader("Messages")) return;
+    for (auto it = messages_.rbegin(); it != messages_.rend(); ++it) {
+        ImGui::PushStyleColor(ImGuiCol_Text, message_colour(it->level));
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextUnformatted(it->text.c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::PopStyleColor();
+    }
+}
+
+void Viewer::draw_pane_labels(Rect scene_area) {
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
+    for (size_t i = 0; i < placements.size(); ++i) {
+        const Pane& p = panes_[i];
+        const Rect& v = placements[i].visible;
+        if (v.width < 40) continue;
+        char line[200];
+        if (options_.deterministic || !p.cost.valid) {
+            std::snprintf(line, sizeof line, "%s\n%zu tris", p.source->name().c_str(), p.triangles);
+        } else {
+            std::snprintf(line, sizeof line, "%s\n%.2f ms (%s)  %zu tris", p.source->name().c_str(), p.cost.milliseconds,
+                          p.cost_source.c_str(), p.triangles);
+        }
+        const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
+        const ImVec2 size = ImGui::CalcTextSize(line);
+        dl->AddRectFilled(ImVec2(pos.x - 3, pos.y - 2), ImVec2(pos.x + size.x + 3, pos.y + size.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);
+        dl->AddText(pos, IM_COL32(235, 235, 235, 255), line);
+        if (!p.source->error().empty()) {
+            dl->AddText(ImVec2(pos.x, pos.y + size.y + 6.0f), IM_COL32(255, 110, 100, 255), "shader error: last good program in use");
+        }
+    }
+    if (settings_.layout == PaneLayout::Wipe && placements.size() >= 2) {
+        const float x = float(placements[1].visible.x);
+        dl->AddLine(ImVec2(x, float(scene_area.y)), ImVec2(x, float(scene_area.y + scene_area.height)), IM_COL32(255, 255, 255, 200), 2.0f);
+        const float mid = float(scene_area.y) + 0.5f * float(scene_area.height);
+        dl->AddCircleFilled(ImVec2(x, mid), 7.0f, IM_COL32(255, 255, 255, 220));
+    }
+}
+
+void Viewer::draw_toasts(Rect scene_area) {
+    // Errors and warnings of the last 8 seconds (and shader errors while they last) at the scene's bottom.
+    std::vector<std::pair<ImU32, std::string>> lines;
+    for (const Message& m : messages_) {
+        if (clock_seconds_ - m.time_seconds < 8.0) lines.emplace_back(message_colour(m.level), m.text);
+    }
+    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
+    for (const HotProgram& p : debug_programs_) own.push_back(&p);
+    for (const HotProgram* p : own)
+        if (!p->error().empty()) lines.emplace_back(message_colour(MessageLevel::Error), p->error());
+    for (const auto& s : sources_)
+        if (!s->error().empty()) lines.emplace_back(message_colour(MessageLevel::Error), s->error());
+    if (lines.empty()) return;
+    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    const float wrap = float(scene_area.width) - 24.0f;
+    float y = float(scene_area.y + scene_area.height) - 8.0f;
+    for (auto it = lines.rbegin(); it != lines.rend() && y > float(scene_area.y) + 40.0f; ++it) {
+        const ImVec2 size = ImGui::CalcTextSize(it->second.c_str(), nullptr, false, wrap);
+        y -= size.y + 8.0f;
+        const ImVec2 pos(float(scene_area.x) + 12.0f, y);
+        dl->AddRectFilled(ImVec2(pos.x - 4, pos.y - 3), ImVec2(pos.x + size.x + 4, pos.y + size.y + 3), IM_COL32(0, 0, 0, 190), 3.0f);
+        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), pos, it->first, it->second.c_str(), nullptr, wrap);
+    }
+}
+
+}  // namespace relief::viewer
