@@ -23,9 +23,14 @@ std::vector<std::string> program_files(const renderer::ShaderLibrary& library, c
     return files;
 }
 
-HotProgram::HotProgram(const renderer::ShaderLibrary& library, renderer::ProgramDesc desc)
+HotProgram::HotProgram(const renderer::ShaderLibrary& library, renderer::ProgramDesc desc, bool lazy)
     : library_(&library), desc_(std::move(desc)) {
-    rebuild();
+    if (!lazy) rebuild();
+}
+
+bool HotProgram::ensure_built() {
+    if (!built_) rebuild();
+    return ok();
 }
 
 void HotProgram::record_files() {
@@ -39,6 +44,7 @@ void HotProgram::record_files() {
 
 void HotProgram::rebuild() {
     if (!library_) return;
+    built_ = true;
     record_files();
     try {
         renderer::gl::Program fresh = library_->build(desc_);
@@ -50,7 +56,7 @@ void HotProgram::rebuild() {
 }
 
 bool HotProgram::reload_if_changed() {
-    if (!library_) return false;
+    if (!library_ || !built_) return false;
     for (size_t i = 0; i < files_.size(); ++i) {
         std::error_code ec;
         const auto t = fs::last_write_time(fs::path(library_->root) / files_[i], ec);

@@ -14,10 +14,15 @@ namespace relief::viewer {
 class HotProgram {
 public:
     HotProgram() = default;
-    HotProgram(const renderer::ShaderLibrary& library, renderer::ProgramDesc desc);
+    /// Builds now, or on the first ensure_built() when `lazy` (programs only some views need stay unbuilt,
+    /// which keeps the time to first frame short).
+    HotProgram(const renderer::ShaderLibrary& library, renderer::ProgramDesc desc, bool lazy = false);
 
+    /// Builds the program if it was never built; returns ok().
+    bool ensure_built();
     GLuint id() const { return program_.id(); }
     bool ok() const { return bool(program_); }
+    bool built() const { return built_; }
     const std::string& error() const { return error_; }  ///< empty when the last build succeeded
     const renderer::ProgramDesc& desc() const { return desc_; }
     /// Every file the program was built from (stage files and their includes), relative to the shader root.
@@ -31,6 +36,7 @@ public:
 private:
     void record_files();
     const renderer::ShaderLibrary* library_ = nullptr;
+    bool built_ = false;
     renderer::ProgramDesc desc_;
     renderer::gl::Program program_;
     std::string error_;

@@ -52,13 +52,12 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (!options_.panes.empty()) settings_.panes = options_.panes;
 
     sources_ = make_basic_pane_sources(library_);
-    for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library_, d);
-    lines_program_ = HotProgram(library_, debug_lines_program());
-    solid_program_ = HotProgram(library_, wireframe_program());
-    heat_program_ = HotProgram(library_, heat_map_program());
+    // Built on first use: most sessions never open most debug views.
+    for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library_, d, true);
+    lines_program_ = HotProgram(library_, debug_lines_program(), true);
+    solid_program_ = HotProgram(library_, wireframe_program(), true);
+    heat_program_ = HotProgram(library_, heat_map_program(), true);
     empty_vao_ = renderer::gl::create_vertex_array("viewer.empty");
-    for (const HotProgram* p : {&lines_program_, &solid_program_, &heat_program_})
-        if (!p->error().empty()) add_message(MessageLevel::Error, p->error());
 
     // Command-line pane ids and --set overrides are checked strictly (a typo is a one-line error);
     // the ones remembered in the settings file only produce a message.
@@ -132,8 +131,7 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         const std::vector<glm::vec3> points = positions_of(mesh_);
         scene_radius_ = bounding_radius(points);
         orbit_ = OrbitCamera{};
-        fit_any_angle(orbit_, points, 16.0f / 9.0f);
-        fly_ = fly_from_orbit(orbit_);
+        pending_fit_ = 2;  // at the first frame, when the panes' aspect is known
     } catch (const Error& e) {
         add_message(MessageLevel::Error, e.what());
         if (!gpu_mesh_) load_mesh("sphere");
@@ -196,7 +194,7 @@ renderer::SceneView Viewer::scene_view(float aspect) const {
 
 void Viewer::fit(int which) {
     const std::vector<glm::vec3> points = positions_of(mesh_);
-    const float aspect = 16.0f / 9.0f;
+    const float aspect = pane_aspect_;
     if (which == 0) fit_from_above(orbit_, points, aspect);
     else if (which == 1) fit_front(orbit_, points, aspect);
     else fit_any_angle(orbit_, points, aspect);
@@ -271,6 +269,13 @@ void Viewer::frame(const FrameInput& in) {
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
     for (const std::string& f : in.dropped_files) open_file(f);
+    if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
+        pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
+    }
+    if (pending_fit_ >= 0) {
+        fit(pending_fit_);
+        pending_fit_ = -1;
+    }
     handle_input(in, scene_area);
     update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
     poll_hot_reload(clock_seconds_);
@@ -278,6 +283,7 @@ void Viewer::frame(const FrameInput& in) {
 
     double gpu_wait_ms = 0.0;
     render_scene(in, scene_area);
+    draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
     for (const Pane& p : panes_) gpu_wait_ms += p.cost.valid ? p.cost.milliseconds : 0.0;
     const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
     last_cpu_ms_ = float(std::max(0.0, total - (settings_.precise_pane_timing ? gpu_wait_ms : 0.0)));
@@ -289,11 +295,7 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
         if (in.pressed(Key::Tab)) settings_.ui_visible = !settings_.ui_visible;
         if (in.pressed(Key::F12)) screenshot_request_ = "";
         if (in.pressed(Key::F)) fit(2);
-        if (in.pressed(Key::F5)) {
-            for (auto& s : sources_) s->reload_changed_shaders();
-            for (HotProgram& p : debug_programs_) p.rebuild();
-            for (HotProgram* p : {&lines_program_, &solid_program_, &heat_program_}) p->rebuild();
-        }
+        if (in.pressed(Key::F5)) reload_all_shaders();
         if (settings_.camera_mode == CameraMode::Fly) {
             glm::vec3 move(0.0f);
             if (in.down(Key::W)) move.z += 1.0f;
@@ -333,6 +335,17 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
 void Viewer::update_light(double dt) {
     if (!settings_.light.animate) return;
     settings_.light.azimuth_degrees = std::fmod(settings_.light.azimuth_degrees + float(dt) * settings_.light.animation_degrees_per_second + 540.0f, 360.0f) - 180.0f;
+}
+
+void Viewer::reload_all_shaders() {
+    for (auto& s : sources_) s->reload_changed_shaders();
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
+    for (HotProgram& p : debug_programs_) own.push_back(&p);
+    for (HotProgram* p : own) {
+        if (!p->built()) continue;
+        p->rebuild();
+        if (!p->error().empty()) add_message(MessageLevel::Error, p->error());
+    }
 }
 
 void Viewer::poll_hot_reload(double now) {
@@ -414,8 +427,8 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
 }
 
 void Viewer::draw_debug_view(const PaneDrawContext& c) {
-    const HotProgram& program = debug_programs_[size_t(int(settings_.debug_view) - 1)];
-    if (!program.ok()) return;
+    HotProgram& program = debug_programs_[size_t(int(settings_.debug_view) - 1)];
+    if (!program.ensure_built()) return;
     renderer::apply(renderer::PipelineState{});
     glUseProgram(program.id());
     c.gpu_mesh.draw();
@@ -423,7 +436,7 @@ void Viewer::draw_debug_view(const PaneDrawContext& c) {
 }
 
 void Viewer::draw_overlays(const PaneDrawContext& c) {
-    if (settings_.wireframe && solid_program_.ok()) {
+    if (settings_.wireframe && solid_program_.ensure_built()) {
         renderer::apply(renderer::PipelineState{.depth_write = false, .wireframe = true});
         glDepthFunc(GL_LEQUAL);
         glEnable(GL_POLYGON_OFFSET_LINE);
@@ -437,7 +450,7 @@ void Viewer::draw_overlays(const PaneDrawContext& c) {
     const bool tbn = settings_.debug_view == DebugView::TbnBasis;
     const int mask = (settings_.show_normals || tbn ? 1 : 0) | (settings_.show_tangents || tbn ? 2 : 0) |
                      (settings_.show_bitangents || tbn ? 4 : 0);
-    if (mask && lines_program_.ok()) {
+    if (mask && lines_program_.ensure_built()) {
         renderer::apply(renderer::PipelineState{.cull_back_faces = false});
         glUseProgram(lines_program_.id());
         glProgramUniform1i(lines_program_.id(), 0, mask);

@@ -121,6 +121,7 @@ private:
     void draw_overlays(const PaneDrawContext& c);
     void rebuild_panes();
     void poll_hot_reload(double now);
+    void reload_all_shaders();
 
     // UI (viewer_ui.cpp)
     void draw_ui(const FrameInput& in, Rect scene_area);
@@ -131,6 +132,7 @@ private:
     void draw_debug_section();
     void draw_profiler_section(const FrameInput& in);
     void draw_messages_section();
+    void draw_overlay_ui(Rect scene_area);
     void draw_pane_labels(Rect scene_area);
     void draw_toasts(Rect scene_area);
     bool draw_light_gizmo();
@@ -150,6 +152,8 @@ private:
     OrbitCamera orbit_;
     FlyCamera fly_;
     bool dragging_wipe_ = false;
+    int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
+    float pane_aspect_ = 16.0f / 9.0f;
 
     std::vector<HotProgram> debug_programs_;  // indexed by DebugView (Off unused)
     HotProgram lines_program_, solid_program_, heat_program_;

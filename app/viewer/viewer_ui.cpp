@@ -50,11 +50,7 @@ void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
         ImGui::SameLine();
         if (ImGui::Button("Save settings")) save_settings_now();
         ImGui::SameLine();
-        if (ImGui::Button("Reload shaders")) {
-            for (auto& s : sources_) s->reload_changed_shaders();
-            for (HotProgram& p : debug_programs_) p.rebuild();
-            for (HotProgram* p : {&lines_program_, &solid_program_, &heat_program_}) p->rebuild();
-        }
+        if (ImGui::Button("Reload shaders")) reload_all_shaders();
         draw_scene_section();
         draw_light_section();
         draw_panes_section();
@@ -64,6 +60,9 @@ void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
         draw_messages_section();
         ImGui::End();
     }
+}
+
+void Viewer::draw_overlay_ui(Rect scene_area) {
     draw_pane_labels(scene_area);
     draw_toasts(scene_area);
 }

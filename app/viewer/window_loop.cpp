@@ -74,7 +74,12 @@ int run_viewer_window(const WindowRunOptions& options) {
     ctx_options.window_height = options.size ? options.size->second : remembered.window_height;
     ctx_options.window_title = "Relief viewer";
     ctx_options.vsync = options.frames == 0;  // scripted runs go as fast as they can
+    const auto since_start = [&options] {
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - options.started).count();
+    };
+    const double before_window_ms = since_start();
     auto context = renderer::create_window_context(ctx_options);
+    const double window_ms = since_start();
     GLFWwindow* window = context->window();
     DropBox drops;
     glfwSetWindowUserPointer(window, &drops);
@@ -83,6 +88,7 @@ int run_viewer_window(const WindowRunOptions& options) {
 
     const renderer::ShaderLibrary library{renderer::default_shader_root()};
     Viewer viewer(options.viewer, library);
+    const double viewer_ms = since_start();
 
     bool previous[int(Key::Count)] = {};
     double last_time = glfwGetTime();
@@ -152,8 +158,9 @@ int run_viewer_window(const WindowRunOptions& options) {
         context->swap_buffers();
         if (frames_done == 1) {
             glFinish();
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - options.started).count();
-            std::printf("relief view: first frame after %.0f ms\n", ms);
+            const double ms = since_start();
+            std::printf("relief view: first frame after %.0f ms (start-up %.0f, window + GL %.0f, viewer set-up %.0f, first frame %.0f)\n",
+                        ms, before_window_ms, window_ms - before_window_ms, viewer_ms - window_ms, ms - viewer_ms);
             std::fflush(stdout);
         }
         if (last_scripted_frame) break;
