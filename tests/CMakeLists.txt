@@ -24,3 +24,9 @@ relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_renderer LA
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)
+
+# The viewer (app/viewer/): GL-free parts, headless UI goldens (EGL + FBO), and the real window under Xvfb.
+relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS cpu)
+relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEPS relief_viewer relief_golden_support LABELS "gl;golden")
+relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "viewer;golden")
+add_dependencies(test_viewer_window relief)

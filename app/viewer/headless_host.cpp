@@ -63,6 +63,17 @@ maps::Image8 HeadlessHost::render(Viewer& viewer, FrameInput input) {
     return read_framebuffer_rgb(impl_->target.framebuffer(), width_, height_);
 }
 
+void HeadlessHost::render_minimised(Viewer& viewer) {
+    ImGui::SetCurrentContext(impl_->context);
+    ImGui::GetIO().DisplaySize = ImVec2(0.0f, 0.0f);
+    ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui::NewFrame();
+    viewer.frame(FrameInput{});
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
 maps::Image8 read_framebuffer_rgb(GLuint framebuffer, int width, int height) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer);
     if (framebuffer == 0) glReadBuffer(GL_BACK);

@@ -40,6 +40,8 @@ public:
     /// Renders one frame of `viewer` with `input` (its size and output framebuffer are filled in) and
     /// returns the picture, UI included.
     maps::Image8 render(Viewer& viewer, FrameInput input = {});
+    /// A frame with a 0 x 0 framebuffer, as a minimised window gives.
+    void render_minimised(Viewer& viewer);
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -203,15 +203,18 @@ void Viewer::fit(int which) {
 
 void Viewer::rebuild_panes() {
     panes_.clear();
+    std::vector<std::string> known;
     for (const std::string& id : settings_.panes) {
         for (auto& s : sources_) {
             if (s->id() == id) {
                 Pane p;
                 p.source = s.get();
                 panes_.push_back(std::move(p));
+                known.push_back(id);
             }
         }
     }
+    settings_.panes = known;
 }
 
 std::vector<std::string> Viewer::pane_ids() const {
@@ -269,6 +272,7 @@ void Viewer::frame(const FrameInput& in) {
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
     for (const std::string& f : in.dropped_files) open_file(f);
+    if (pane_ids() != settings_.panes) rebuild_panes();
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }

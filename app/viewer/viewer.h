@@ -80,6 +80,10 @@ public:
 
     bool quit_requested() const { return quit_requested_; }
     const ViewerSettings& settings() const { return settings_; }
+    /// The UI edits these; hosts and tests may too (changes apply from the next frame).
+    ViewerSettings& edit_settings() { return settings_; }
+    /// Rebuilds every program whose files changed on disk now (frames do it every 0.5 s).
+    void check_shaders_now() { next_reload_check_ = 0.0; poll_hot_reload(clock_seconds_); }
     /// Saves the settings file (no-op without a settings path). Errors become a message.
     void save_settings_now();
     /// Loads a file as it would be if dropped on the window.

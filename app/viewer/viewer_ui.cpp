@@ -354,12 +354,17 @@ void Viewer::draw_toasts(Rect scene_area) {
     for (const Message& m : messages_) {
         if (clock_seconds_ - m.time_seconds < 8.0) lines.emplace_back(message_colour(m.level), m.text);
     }
+    // Shader errors stay on screen while they last, once each.
+    const auto add_lasting = [&lines](const std::string& error) {
+        if (error.empty()) return;
+        for (const auto& l : lines)
+            if (l.second == error) return;
+        lines.emplace_back(message_colour(MessageLevel::Error), error);
+    };
     std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
     for (const HotProgram& p : debug_programs_) own.push_back(&p);
-    for (const HotProgram* p : own)
-        if (!p->error().empty()) lines.emplace_back(message_colour(MessageLevel::Error), p->error());
-    for (const auto& s : sources_)
-        if (!s->error().empty()) lines.emplace_back(message_colour(MessageLevel::Error), s->error());
+    for (const HotProgram* p : own) add_lasting(p->error());
+    for (const auto& s : sources_) add_lasting(s->error());
     if (lines.empty()) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     const float wrap = float(scene_area.width) - 24.0f;

@@ -1,0 +1,209 @@
+// SPDX-License-Identifier: MIT
+// The viewer with its UI, rendered headless into an FBO (EGL, ImGui's OpenGL3 backend, no X server):
+// panel goldens, every debug view, shader hot reload with a broken file, broken files dropped, minimising.
+#include "app/viewer/hosts.h"
+#include "app/viewer/viewer.h"
+#include "core/error.h"
+#include "maps/image_compare.h"
+#include "maps/image_io.h"
+#include "mesh/primitives.h"
+#include "tests/support/gl_test.h"
+#include "tests/support/golden.h"
+#include "tests/support/test_paths.h"
+
+#include <filesystem>
+#include <fstream>
+
+using namespace relief;
+using namespace relief::viewer;
+namespace fs = std::filesystem;
+
+namespace {
+
+// llvmpipe gives byte-identical frames (UI text included) run after run; the slack is for other
+// rasterisers' edge rounding, as in the scene goldens. A moved panel or a changed shading moves far more.
+constexpr test::GoldenTolerance kUiTolerance{.pixel_threshold = 3, .max_share = 0.5, .max_mean = 0.25};
+
+ViewerOptions deterministic_options() {
+    ViewerOptions o;
+    o.deterministic = true;  // no settings file: defaults only, and no timing figures on screen
+    o.panes = {"basic.flat", "basic.blinn-phong"};
+    return o;
+}
+
+// Mean absolute difference over the scene area (right of the panel, rows y0..y1), in codes.
+double scene_difference(const maps::Image8& a, const maps::Image8& b, int panel_width, int y0 = 0, int y1 = -1) {
+    double sum = 0.0;
+    long n = 0;
+    for (int y = y0; y < (y1 < 0 ? a.height : y1); ++y)
+        for (int x = panel_width; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c, ++n) sum += std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c)));
+    return sum / double(n);
+}
+
+bool any_message_contains(const Viewer& v, const std::string& text, MessageLevel level) {
+    for (const Message& m : v.messages())
+        if (m.level == level && m.text.find(text) != std::string::npos) return true;
+    return false;
+}
+
+class ViewerHeadless : public test::GlTest {
+protected:
+    renderer::ShaderLibrary library{renderer::default_shader_root()};
+};
+
+}  // namespace
+
+TEST_F(ViewerHeadless, PanelsAndPanesMatchGolden) {
+    HeadlessHost host(800, 450);
+    Viewer viewer(deterministic_options(), library);
+    host.render(viewer);  // the first frame fits the camera to the panes' aspect
+    const maps::Image8 frame = host.render(viewer);
+    EXPECT_TRUE(test::matches_golden("viewer", "headless_ui_800x450", frame, kUiTolerance));
+    EXPECT_EQ(viewer.last_frame_triangles(), 2 * mesh::make_builtin("sphere").triangle_count());
+}
+
+TEST_F(ViewerHeadless, WipeAndSingleLayoutsMatchGolden) {
+    HeadlessHost host(640, 360);
+    ViewerOptions o = deterministic_options();
+    o.layout = PaneLayout::Wipe;
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().wipe_position = 0.4f;
+    host.render(viewer);
+    EXPECT_TRUE(test::matches_golden("viewer", "wipe_640x360", host.render(viewer), kUiTolerance));
+    viewer.edit_settings().layout = PaneLayout::Single;
+    EXPECT_TRUE(test::matches_golden("viewer", "single_640x360", host.render(viewer), kUiTolerance));
+}
+
+TEST_F(ViewerHeadless, EveryDebugViewDrawsSomethingOfItsOwn) {
+    HeadlessHost host(320, 180);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"basic.blinn-phong"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    const maps::Image8 shaded = host.render(viewer);
+    std::vector<maps::Image8> seen{shaded};
+    for (int v = 1; v <= int(DebugView::NormalMap); ++v) {
+        viewer.edit_settings().debug_view = DebugView(v);
+        const maps::Image8 img = host.render(viewer);
+        for (const maps::Image8& other : seen) {
+            // Each view colours the sphere differently; 2 codes of mean difference is far above noise (0 here).
+            EXPECT_GT(scene_difference(img, other, 0), 2.0) << "debug view " << to_string(DebugView(v)) << " looks like another view";
+        }
+        seen.push_back(img);
+    }
+    viewer.edit_settings().debug_view = DebugView::Off;
+    viewer.edit_settings().wireframe = true;
+    viewer.edit_settings().show_normals = viewer.edit_settings().show_tangents = viewer.edit_settings().show_bitangents = true;
+    EXPECT_GT(scene_difference(host.render(viewer), shaded, 0), 1.0) << "wireframe and lines show over the shading";
+    for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
+}
+
+TEST_F(ViewerHeadless, HotReloadShowsTheErrorAndKeepsTheLastGoodProgram) {
+    // A private copy of the shader tree, so the test can break a file.
+    const fs::path root = fs::path(test::output_dir("viewer")) / "hot_reload_shaders";
+    fs::remove_all(root);
+    fs::copy(renderer::default_shader_root(), root, fs::copy_options::recursive);
+    const renderer::ShaderLibrary copy{root.string()};
+    HeadlessHost host(480, 360);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"basic.blinn-phong"};
+    Viewer viewer(o, copy);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    const maps::Image8 good = host.render(viewer);
+
+    const fs::path frag = root / "scene" / "shaded.frag";
+    const std::string original = [&] {
+        std::ifstream in(frag);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    const auto rewrite = [&](const std::string& text) {
+        const auto stamp = fs::last_write_time(frag);
+        std::ofstream(frag) << text;
+        fs::last_write_time(frag, stamp + std::chrono::seconds(2));  // coarse file systems: make the change visible
+    };
+    rewrite(original + "\nvoid broken() { undeclared_thing = 1; }\n");
+    viewer.check_shaders_now();
+    EXPECT_TRUE(any_message_contains(viewer, "scene/shaded.frag:", MessageLevel::Error)) << "the error names file:line";
+    const maps::Image8 after_error = host.render(viewer);
+    maps::save_png(test::output_dir("viewer") + "/hot_reload_error.png", after_error);
+    // The middle of the pane shows the scene as before (the last good program stays in use); the pane's
+    // label above it and the error messages below it (file:line, on screen) are new.
+    EXPECT_EQ(scene_difference(after_error, good, 0, 60, 190), 0.0) << "the last good program stays in use";
+    EXPECT_GT(scene_difference(after_error, good, 0, 240, 360), 1.0) << "the compile error shows on screen";
+
+    // Fixing the file brings a rebuilt program; a visible change proves it is the new one.
+    std::string brighter = original;
+    const std::string marker = "out_color = vec4(linear_to_srgb(color), 1.0);";
+    ASSERT_NE(brighter.find(marker), std::string::npos);
+    brighter.replace(brighter.find(marker), marker.size(), "out_color = vec4(linear_to_srgb(color * 0.5), 1.0);");
+    rewrite(brighter);
+    viewer.check_shaders_now();
+    EXPECT_TRUE(any_message_contains(viewer, "shaders reloaded", MessageLevel::Info));
+    EXPECT_GT(scene_difference(host.render(viewer), good, 0), 2.0);
+}
+
+TEST_F(ViewerHeadless, BrokenFilesBecomeMessagesNotCrashes) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(deterministic_options(), library);
+    const std::string dir = test::output_dir("viewer");
+    std::ofstream(dir + "/broken.png") << "this is not a PNG";
+    std::ofstream(dir + "/empty_normal.png");
+    FrameInput in;
+    in.dropped_files = {dir + "/broken.png", dir + "/empty_normal.png", dir + "/missing.obj", dir + "/notes.txt"};
+    host.render(viewer, in);
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/broken.png: not a readable image", MessageLevel::Error));
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/empty_normal.png: file is empty", MessageLevel::Error));
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/missing.obj: file not found", MessageLevel::Error));
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/notes.txt: not a model", MessageLevel::Error));
+    // The scene still renders with what it had.
+    const maps::Image8 img = host.render(viewer);
+    EXPECT_GT(scene_difference(img, maps::Image8(img.width, img.height, 3, 0), 0), 5.0);
+}
+
+TEST_F(ViewerHeadless, MinimisedFramesAndBadOptions) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(deterministic_options(), library);
+    host.render_minimised(viewer);  // 0 x 0: nothing drawn, nothing created, no GL error (checked by GlTest)
+    host.render_minimised(viewer);
+    EXPECT_FALSE(host.render(viewer).empty());
+
+    ViewerOptions bad_pane = deterministic_options();
+    bad_pane.panes = {"no-such-technique"};
+    try {
+        Viewer v(bad_pane, library);
+        FAIL() << "an unknown --pane must be an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("--pane: unknown pane 'no-such-technique' (valid: basic.flat"), std::string::npos) << e.what();
+    }
+    ViewerOptions bad_set = deterministic_options();
+    bad_set.parameter_overrides = {"basic.flat.nothing=1"};
+    EXPECT_THROW(Viewer(bad_set, library), Error);
+}
+
+TEST_F(ViewerHeadless, SettingsFileIsReadAndWritten) {
+    const std::string path = test::output_dir("viewer") + "/headless_settings.json";
+    fs::remove(path);
+    HeadlessHost host(400, 240);
+    {
+        ViewerOptions o = deterministic_options();
+        o.settings_path = path;
+        o.layout = PaneLayout::Single;
+        Viewer viewer(o, library);
+        viewer.edit_settings().light.intensity = 1.5f;
+        host.render(viewer);
+        viewer.save_settings_now();
+    }
+    const ViewerSettings s = load_settings(path, nullptr);
+    EXPECT_EQ(s.window_width, 400) << "the window size is remembered";
+    EXPECT_EQ(s.layout, PaneLayout::Single);
+    EXPECT_EQ(s.light.intensity, 1.5f);
+    ViewerOptions o;
+    o.settings_path = path;
+    Viewer again(o, library);
+    EXPECT_EQ(again.settings().light.intensity, 1.5f);
+    EXPECT_EQ(again.pane_ids(), (std::vector<std::string>{"basic.flat", "basic.blinn-phong"}));
+}
