@@ -3,6 +3,7 @@
 
 #include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
+#include "renderer/techniques/registry.h"
 
 namespace relief::renderer {
 
@@ -10,6 +11,7 @@ std::vector<ProgramDesc> all_programs() {
     std::vector<ProgramDesc> all;
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
+    add(technique_programs());
     add(viewer::viewer_programs());
     return all;
 }
