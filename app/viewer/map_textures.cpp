@@ -31,7 +31,9 @@ renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::s
     namespace gl = renderer::gl;
     gl::Texture tex = gl::create_texture(GL_TEXTURE_2D, label);
     const int w = image.width, h = image.height, c = image.channels;
-    const int levels = 1 + int(std::floor(std::log2(double(std::max(w, h)))));
+    // One level: these textures feed previews and debug views, and llvmpipe takes ~0.2 s to build the
+    // mipmaps of a 512² map, which the time to first frame cannot afford.
+    const int levels = 1;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (kind == MapKind::Height) {
         std::vector<float> texels(size_t(w) * size_t(h));
@@ -62,8 +64,7 @@ renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::s
         glTextureStorage2D(tex.id(), levels, kind == MapKind::Albedo ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h);
         glTextureSubImage2D(tex.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
     }
-    glGenerateTextureMipmap(tex.id());
-    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);

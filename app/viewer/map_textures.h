@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The scene's maps on the CPU and as GL textures. Uploading flips rows (image row 0 is the top, v = 1), sets
-// mipmaps and repeat wrapping, and picks formats by kind: height R32F (first channel, or the (r+g+b)/3 grey
+// linear filtering and repeat wrapping, and picks formats by kind: height R32F (first channel, or the (r+g+b)/3 grey
 // of a colour file, seed 3.4.3), normal RGBA8 codes (decoded by shaders/common/normal_encoding.glsl), albedo
-// SRGB8_ALPHA8 (the sampler linearises). Height textures swizzle R to RGB so previews show grey.
+// SRGB8_ALPHA8 (the sampler linearises). Height textures swizzle R to RGB so previews show grey. No mipmaps.
 #include "maps/image.h"
 #include "renderer/gl/objects.h"
 

@@ -2,57 +2,70 @@
 #include "app/viewer/pane_source.h"
 
 #include "app/viewer/hot_program.h"
-#include "core/error.h"
 #include "renderer/basic_scene.h"
-#include "renderer/pipeline_state.h"
+#include "renderer/comparison.h"
+#include "renderer/techniques/registry.h"
+
+#include <algorithm>
 
 namespace relief::viewer {
 
-void PaneSource::set_parameter(const std::string& key, const std::string&) {
-    throw Error("--set: '" + id() + "' has no parameter '" + key + "'");
+namespace fs = std::filesystem;
+
+TechniquePane::TechniquePane(const renderer::ShaderLibrary& library, const renderer::TechniqueInfo& info)
+    : library_(library), info_(info) {}
+
+bool TechniquePane::ensure_built() {
+    if (!built_) rebuild();
+    return ready();
 }
 
-namespace {
-
-class BasicPane final : public PaneSource {
-public:
-    BasicPane(const renderer::ShaderLibrary& library, std::string id, std::string name, std::string text,
-              renderer::ProgramDesc desc)
-        : id_(std::move(id)), name_(std::move(name)), text_(std::move(text)), program_(library, std::move(desc)) {}
-    std::string id() const override { return id_; }
-    std::string name() const override { return name_; }
-    std::string explanation() const override { return text_; }
-    void draw(const PaneDrawContext& c) override {
-        if (!program_.ok()) return;
-        renderer::apply(renderer::PipelineState{});
-        glUseProgram(program_.id());
-        c.gpu_mesh.draw();
-        glUseProgram(0);
+void TechniquePane::record_files() {
+    files_.clear();
+    stamps_.clear();
+    for (const renderer::ProgramDesc& d : renderer::make_technique(info_.id)->programs()) {
+        for (const std::string& f : program_files(library_, d))
+            if (std::find(files_.begin(), files_.end(), f) == files_.end()) files_.push_back(f);
     }
-    std::string error() const override { return program_.error(); }
-    void reload_changed_shaders() override { program_.reload_if_changed(); }
+    for (const std::string& f : files_) {
+        std::error_code ec;
+        stamps_.push_back(fs::last_write_time(fs::path(library_.root) / f, ec));
+    }
+}
 
-private:
-    std::string id_, name_, text_;
-    HotProgram program_;
-};
+void TechniquePane::rebuild() {
+    built_ = true;
+    record_files();
+    try {
+        std::unique_ptr<renderer::Technique> fresh = renderer::make_technique(info_.id);
+        fresh->build(library_);
+        technique_ = std::move(fresh);
+        error_.clear();
+    } catch (const renderer::ShaderError& e) {
+        error_ = e.what();  // technique_ keeps the last good build
+    }
+}
 
-}  // namespace
+bool TechniquePane::reload_if_changed() {
+    if (!built_) return false;
+    for (size_t i = 0; i < files_.size(); ++i) {
+        std::error_code ec;
+        if (fs::last_write_time(fs::path(library_.root) / files_[i], ec) != stamps_[i]) {
+            rebuild();
+            return true;
+        }
+    }
+    return false;
+}
 
-std::vector<std::unique_ptr<PaneSource>> make_basic_pane_sources(const renderer::ShaderLibrary& library) {
-    const std::vector<renderer::ProgramDesc> programs = renderer::basic_scene_programs();
-    std::vector<std::unique_ptr<PaneSource>> out;
-    out.push_back(std::make_unique<BasicPane>(
-        library, "basic.flat", "Flat shading",
-        "One normal per triangle, from the screen-space derivatives of the position: every facet shows. "
-        "No maps are used; this is the mesh as the GPU sees it.",
-        programs[0]));
-    out.push_back(std::make_unique<BasicPane>(
-        library, "basic.blinn-phong", "Smooth shading (Blinn-Phong)",
-        "Vertex normals interpolated across each triangle and lit with the Blinn-Phong model (half vector). "
-        "No maps: the baseline every surface-detail technique starts from.",
-        programs[1]));
-    return out;
+renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width,
+                                        int height) {
+    if (!technique_) {
+        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        return {};
+    }
+    return renderer::draw_pane(*technique_, scene, values, width, height);
 }
 
 }  // namespace relief::viewer

@@ -39,7 +39,7 @@ struct ViewerSettings {
     bool ui_visible = true;
     std::string mesh = "sphere";       ///< a built-in mesh name, or a model path
     PaneLayout layout = PaneLayout::Grid;
-    std::vector<std::string> panes;     ///< pane ids, in order; empty = the default selection
+    std::vector<std::string> panes;     ///< technique ids, in order; empty = the default selection
     float wipe_position = 0.5f;         ///< wipe: the divider's place across the scene area, 0..1
     CameraMode camera_mode = CameraMode::Orbit;
     LightSettings light;
@@ -49,9 +49,8 @@ struct ViewerSettings {
     float debug_line_length = 0.05f;    ///< world units
     bool error_heat_map = false;
     bool show_profiler = true;
-    bool precise_pane_timing = true;    ///< glFinish around each pane so its CPU-clock cost is the pane's own
     std::string height_map, normal_map, albedo_map;  ///< paths of maps loaded from files (empty = default maps)
-    std::map<std::string, std::string> parameters;   ///< "technique.key" → value text, as `--set` takes it
+    std::map<std::string, std::string> parameters;   ///< "technique.key" → value text, as `--set` takes it (non-defaults only)
 };
 
 std::string default_settings_path();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/viewer/viewer.h"
 
-#include "app/viewer/default_maps.h"
+#include "app/viewer/param_controls.h"
 #include "app/viewer/viewer_programs.h"
 #include "core/error.h"
 #include "maps/image_io.h"
@@ -9,6 +9,7 @@
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/pipeline_state.h"
+#include "renderer/techniques/registry.h"
 
 #include <imgui.h>
 
@@ -23,7 +24,6 @@ namespace {
 
 constexpr double kReloadCheckSeconds = 0.5;
 constexpr float kPanelWidth = 370.0f;
-constexpr int kDefaultMapSize = 512;
 
 std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
     std::vector<glm::vec3> p;
@@ -32,16 +32,14 @@ std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
     return p;
 }
 
+bool is_builtin_mesh(const std::string& name) {
+    const std::vector<std::string> builtins = mesh::builtin_mesh_names();
+    return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
+}
+
 }  // namespace
 
-std::vector<std::string> default_pane_ids(const std::vector<std::unique_ptr<PaneSource>>& sources) {
-    std::vector<std::string> ids;
-    for (const auto& s : sources) {
-        if (ids.size() >= 4) break;
-        ids.push_back(s->id());
-    }
-    return ids;
-}
+std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal", "pom"}; }
 
 Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     : options_(std::move(options)), library_(library) {
@@ -49,54 +47,44 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
     if (!warning.empty()) add_message(MessageLevel::Warning, warning);
     if (options_.layout) settings_.layout = *options_.layout;
-    if (!options_.panes.empty()) settings_.panes = options_.panes;
 
-    sources_ = make_basic_pane_sources(library_);
+    for (const renderer::TechniqueInfo& info : renderer::all_technique_infos())
+        techniques_.push_back(std::make_unique<TechniquePane>(library_, info));
+    values_ = renderer::default_param_values();
+
     // Built on first use: most sessions never open most debug views.
     for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library_, d, true);
     lines_program_ = HotProgram(library_, debug_lines_program(), true);
     solid_program_ = HotProgram(library_, wireframe_program(), true);
-    heat_program_ = HotProgram(library_, heat_map_program(), true);
-    empty_vao_ = renderer::gl::create_vertex_array("viewer.empty");
+    fallback_program_ = HotProgram(library_, renderer::basic_scene_programs()[1], true);
 
-    // Command-line pane ids and --set overrides are checked strictly (a typo is a one-line error);
-    // the ones remembered in the settings file only produce a message.
-    const auto find_source = [this](const std::string& id) -> PaneSource* {
-        for (auto& s : sources_)
-            if (s->id() == id) return s.get();
-        return nullptr;
-    };
+    // Command-line pane ids and --set values are checked strictly (a typo is a one-line error); the ones
+    // remembered in the settings file only produce a message.
     for (const std::string& id : options_.panes) {
-        if (!find_source(id)) {
+        if (!find_technique(id)) {
             std::string valid;
-            for (auto& s : sources_) valid += (valid.empty() ? "" : ", ") + s->id();
-            throw Error("--pane: unknown pane '" + id + "' (valid: " + valid + ")");
+            for (auto& t : techniques_) valid += (valid.empty() ? "" : ", ") + t->id();
+            throw Error("--pane: unknown technique '" + id + "' (valid: " + valid + ")");
         }
     }
-    const auto apply_parameter = [&](const std::string& assignment, bool strict) {
-        const size_t eq = assignment.find('=');
-        const std::string lhs = assignment.substr(0, eq);
-        const size_t dot = lhs.rfind('.');
-        PaneSource* s = dot == std::string::npos ? nullptr : find_source(lhs.substr(0, dot));
+    for (const auto& [key, value] : settings_.parameters) {
         try {
-            if (eq == std::string::npos || !s) throw Error("--set: '" + assignment + "' is not TECHNIQUE.KEY=VALUE with a known technique");
-            s->set_parameter(lhs.substr(dot + 1), assignment.substr(eq + 1));
+            renderer::apply_set_arguments({key + "=" + value}, values_);
         } catch (const Error& e) {
-            if (strict) throw;
             add_message(MessageLevel::Warning, std::string("settings: ") + e.what());
         }
-    };
-    for (const auto& [key, value] : settings_.parameters) apply_parameter(key + "=" + value, false);
-    for (const std::string& a : options_.parameter_overrides) apply_parameter(a, true);
+    }
+    renderer::apply_set_arguments(options_.parameter_overrides, values_);
 
-    std::vector<std::string> kept;
-    for (const std::string& id : settings_.panes)
-        if (find_source(id)) kept.push_back(id);
-    settings_.panes = kept.empty() ? default_pane_ids(sources_) : kept;
+    if (!options_.panes.empty()) settings_.panes = options_.panes;
+    if (settings_.panes.empty()) settings_.panes = default_pane_ids();
     rebuild_panes();
+    if (panes_.empty()) {
+        settings_.panes = default_pane_ids();
+        rebuild_panes();
+    }
 
     load_mesh(options_.mesh.value_or(settings_.mesh));
-    make_default_maps();
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
         return cli ? *cli : remembered;
     };
@@ -104,7 +92,6 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapKind::Normal, p);
     if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapKind::Albedo, p);
 
-    fly_ = fly_from_orbit(orbit_);
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
 }
 
@@ -113,11 +100,22 @@ Viewer::~Viewer() = default;
 // ---------------------------------------------------------------------------------------------------------------------
 // Scene
 
+TechniquePane* Viewer::find_technique(const std::string& id) {
+    for (auto& t : techniques_)
+        if (t->id() == id) return t.get();
+    return nullptr;
+}
+
+TechniquePane* Viewer::truth_technique() {
+    for (auto& t : techniques_)
+        if (t->info().is_ground_truth) return t.get();
+    return nullptr;
+}
+
 void Viewer::load_mesh(const std::string& name_or_path) {
     try {
         mesh::Mesh m;
-        const std::vector<std::string> builtins = mesh::builtin_mesh_names();
-        if (std::find(builtins.begin(), builtins.end(), name_or_path) != builtins.end()) {
+        if (is_builtin_mesh(name_or_path)) {
             m = mesh::make_builtin(name_or_path);
         } else if (is_model_path(name_or_path)) {
             if (!std::filesystem::exists(name_or_path)) throw file_error(name_or_path, "file not found");
@@ -127,15 +125,35 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         }
         mesh_ = std::move(m);
         gpu_mesh_ = renderer::GpuMesh(mesh_);
+        mesh_is_builtin_ = is_builtin_mesh(name_or_path);
         settings_.mesh = name_or_path;
-        const std::vector<glm::vec3> points = positions_of(mesh_);
-        scene_radius_ = bounding_radius(points);
+        scene_radius_ = bounding_radius(positions_of(mesh_));
         orbit_ = OrbitCamera{};
         pending_fit_ = 2;  // at the first frame, when the panes' aspect is known
+        scene_dirty_ = true;
     } catch (const Error& e) {
         add_message(MessageLevel::Error, e.what());
         if (!gpu_mesh_) load_mesh("sphere");
     }
+}
+
+void Viewer::rebuild_technique_scene() {
+    // The technique scene makes its maps from the scene parameters (map size, height bits, s) for a
+    // built-in mesh; a loaded model has no technique scene yet (see docs/ARCHITECTURE.md, viewer).
+    technique_scene_.reset();
+    if (mesh_is_builtin_) {
+        technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"));
+        show_scene_maps();
+    }
+}
+
+void Viewer::show_scene_maps() {
+    if (!technique_scene_) return;
+    const int size = technique_scene_->heights().width;
+    const std::string what = "scene: bricks " + std::to_string(size) + "x" + std::to_string(size) + ", " +
+                             std::to_string(technique_scene_->height_bits()) + "-bit heights";
+    set_map(MapKind::Height, technique_scene_->heights(), what);
+    set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), what);
 }
 
 SceneMap& Viewer::map_slot(MapKind kind) {
@@ -152,12 +170,6 @@ void Viewer::set_map(MapKind kind, maps::ImageF image, std::string source) {
     slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
     slot.image = std::move(image);
     slot.source = std::move(source);
-}
-
-void Viewer::make_default_maps() {
-    DefaultMaps d = viewer::make_default_maps(kDefaultMapSize);
-    set_map(MapKind::Height, std::move(d.height), d.description);
-    set_map(MapKind::Normal, std::move(d.normal), d.description);
 }
 
 void Viewer::load_map(MapKind kind, const std::string& path) {
@@ -177,9 +189,8 @@ void Viewer::open_file(const std::string& path) {
     else add_message(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
 }
 
-renderer::SceneView Viewer::scene_view(float aspect) const {
-    (void)aspect;
-    renderer::SceneView v;
+renderer::SceneView Viewer::scene_view() const {
+    renderer::SceneView v = technique_scene_ ? technique_scene_->view() : renderer::SceneView{};
     v.camera = settings_.camera_mode == CameraMode::Orbit ? orbit_.camera(scene_radius_) : fly_.camera(scene_radius_);
     const float az = glm::radians(settings_.light.azimuth_degrees), el = glm::radians(settings_.light.elevation_degrees);
     const glm::vec3 dir(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
@@ -188,7 +199,6 @@ renderer::SceneView Viewer::scene_view(float aspect) const {
     v.light.position = dir * settings_.light.point_distance * scene_radius_;
     v.light.color = settings_.light.color;
     v.light.intensity = settings_.light.intensity;
-    v.height_scale = 0.06f * scene_radius_;
     return v;
 }
 
@@ -205,14 +215,13 @@ void Viewer::rebuild_panes() {
     panes_.clear();
     std::vector<std::string> known;
     for (const std::string& id : settings_.panes) {
-        for (auto& s : sources_) {
-            if (s->id() == id) {
-                Pane p;
-                p.source = s.get();
-                panes_.push_back(std::move(p));
-                known.push_back(id);
-            }
-        }
+        TechniquePane* t = find_technique(id);
+        if (!t || std::find(known.begin(), known.end(), id) != known.end()) continue;
+        Pane p;
+        p.source = t;
+        p.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
+        panes_.push_back(std::move(p));
+        known.push_back(id);
     }
     settings_.panes = known;
 }
@@ -244,9 +253,14 @@ void Viewer::report_screenshot(const std::string& path, const std::string& error
 
 void Viewer::save_settings_now() {
     if (options_.settings_path.empty()) return;
+    // Only values that differ from the declared defaults are remembered.
     settings_.parameters.clear();
-    for (auto& s : sources_)
-        for (const auto& [k, v] : s->parameter_values()) settings_.parameters[s->id() + "." + k] = v;
+    const std::map<std::string, renderer::ParamValues> defaults = renderer::default_param_values();
+    for (const auto& [id, values] : values_) {
+        const auto base = param_texts(defaults.at(id));
+        for (const auto& [key, text] : param_texts(values))
+            if (base.at(key) != text) settings_.parameters[id + "." + key] = text;
+    }
     try {
         save_settings(options_.settings_path, settings_);
     } catch (const Error& e) {
@@ -273,6 +287,16 @@ void Viewer::frame(const FrameInput& in) {
 
     for (const std::string& f : in.dropped_files) open_file(f);
     if (pane_ids() != settings_.panes) rebuild_panes();
+    // The first frame shows the window at once; the scene's maps (~0.7 s of CPU at 512²) come with the second.
+    if (scene_dirty_ && frames_seen_ > 0) {
+        scene_dirty_ = false;
+        try {
+            rebuild_technique_scene();
+        } catch (const Error& e) {
+            add_message(MessageLevel::Error, e.what());
+        }
+    }
+    ++frames_seen_;
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }
@@ -285,12 +309,14 @@ void Viewer::frame(const FrameInput& in) {
     poll_hot_reload(clock_seconds_);
     draw_ui(in, scene_area);
 
-    double gpu_wait_ms = 0.0;
     render_scene(in, scene_area);
     draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
-    for (const Pane& p : panes_) gpu_wait_ms += p.cost.valid ? p.cost.milliseconds : 0.0;
+    // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
+    double gpu_wait_ms = 0.0;
+    for (const Pane& p : panes_)
+        if (p.timing_source == renderer::TimingSource::CpuGlFinish && p.cost.valid) gpu_wait_ms += p.cost.milliseconds;
     const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
-    last_cpu_ms_ = float(std::max(0.0, total - (settings_.precise_pane_timing ? gpu_wait_ms : 0.0)));
+    last_cpu_ms_ = float(std::max(0.0, total - gpu_wait_ms));
 }
 
 void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
@@ -342,8 +368,9 @@ void Viewer::update_light(double dt) {
 }
 
 void Viewer::reload_all_shaders() {
-    for (auto& s : sources_) s->reload_changed_shaders();
-    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
+    for (auto& t : techniques_)
+        if (t->ready() || !t->error().empty()) t->rebuild();
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
     for (HotProgram& p : debug_programs_) own.push_back(&p);
     for (HotProgram* p : own) {
         if (!p->built()) continue;
@@ -355,22 +382,24 @@ void Viewer::reload_all_shaders() {
 void Viewer::poll_hot_reload(double now) {
     if (now < next_reload_check_) return;
     next_reload_check_ = now + kReloadCheckSeconds;
-    for (auto& s : sources_) {
-        const std::string before = s->error();
-        s->reload_changed_shaders();
-        if (s->error() != before && !s->error().empty()) add_message(MessageLevel::Error, s->error());
-        else if (s->error() != before) add_message(MessageLevel::Info, s->name() + ": shaders reloaded");
+    for (auto& t : techniques_) {
+        const std::string before = t->error();
+        if (!t->reload_if_changed()) continue;
+        if (!t->error().empty()) {
+            if (t->error() != before) add_message(MessageLevel::Error, t->error());
+        } else {
+            add_message(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
+        }
     }
-    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
     for (HotProgram& p : debug_programs_) own.push_back(&p);
     for (HotProgram* p : own) {
         const std::string before = p->error();
-        if (p->reload_if_changed()) {
-            if (!p->error().empty()) {
-                if (p->error() != before) add_message(MessageLevel::Error, p->error());
-            } else {
-                add_message(MessageLevel::Info, p->desc().label + ": shaders reloaded");
-            }
+        if (!p->reload_if_changed()) continue;
+        if (!p->error().empty()) {
+            if (p->error() != before) add_message(MessageLevel::Error, p->error());
+        } else {
+            add_message(MessageLevel::Info, p->desc().label + ": shaders reloaded");
         }
     }
 }
@@ -382,14 +411,22 @@ void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
     glClearColor(0.11f, 0.11f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
+    const renderer::SceneView view = scene_view();
+    if (technique_scene_) technique_scene_->view() = view;  // every technique reads the camera and light from here
     last_triangles_ = 0;
+    bool complete = !scene_dirty_ && !placements.empty();
     for (size_t i = 0; i < placements.size(); ++i) {
         Pane& pane = panes_[i];
         const Rect& r = placements[i].render;
         if (r.empty()) continue;
-        const renderer::SceneView view = scene_view(float(r.width) / float(r.height));
+        if (scene_dirty_) {
+            pane.target = renderer::RenderTarget{};
+            continue;  // the first frame: labels say "preparing"
+        }
         render_pane(pane, r, view);
-        last_triangles_ += pane.triangles;
+        complete &= !technique_scene_ || pane.source->ready();
+        if (settings_.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r);
+        last_triangles_ += size_t(pane.triangles);
         const Rect& vis = placements[i].visible;
         if (vis.empty()) continue;
         const int sx = vis.x - r.x, sy = r.height - (vis.y - r.y) - vis.height;
@@ -400,6 +437,15 @@ void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
     glBindFramebuffer(GL_FRAMEBUFFER, in.output_framebuffer);
     glViewport(0, 0, in.framebuffer_width, in.framebuffer_height);
     renderer::apply(renderer::PipelineState{.depth_test = false, .cull_back_faces = false});
+    complete_frame_drawn_ |= complete;
+}
+
+void Viewer::bind_own_uniforms(const renderer::SceneView& view, int width, int height) {
+    uniforms_.upload(renderer::make_frame_uniforms(view, width, height), renderer::make_object_uniforms(view, albedo_.present()));
+    uniforms_.bind();
+    glBindTextureUnit(RELIEF_TEX_HEIGHT, height_.texture.id());
+    glBindTextureUnit(RELIEF_TEX_NORMAL, normal_.texture.id());
+    glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_.texture.id());
 }
 
 void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view) {
@@ -407,39 +453,74 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
         pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id());
     }
     pane.target.bind();
-    renderer::apply(renderer::PipelineState{});
-    glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    uniforms_.upload(renderer::make_frame_uniforms(view, rect.width, rect.height),
-                     renderer::make_object_uniforms(view, albedo_.present()));
-    uniforms_.bind();
-    glBindTextureUnit(RELIEF_TEX_HEIGHT, height_.texture.id());
-    glBindTextureUnit(RELIEF_TEX_NORMAL, normal_.texture.id());
-    glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_.texture.id());
-    const PaneDrawContext context{view, mesh_, gpu_mesh_, height_.texture.id(), normal_.texture.id(), albedo_.texture.id(),
-                                  rect.width, rect.height};
-    const bool precise = settings_.precise_pane_timing;
-    if (precise) glFinish();
-    const auto t0 = std::chrono::steady_clock::now();
-    if (settings_.debug_view == DebugView::Off) pane.source->draw(context);
-    else draw_debug_view(context);
-    draw_overlays(context);
-    if (precise) glFinish();
-    pane.cost.add(float(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count()));
-    pane.cost_source = precise ? "CPU clock + glFinish" : "CPU submit only";
-    pane.triangles = settings_.debug_view == DebugView::Off ? pane.source->triangles(context) : mesh_.triangle_count();
+    const bool technique = settings_.debug_view == DebugView::Off && technique_scene_ && pane.source->ensure_built();
+    // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
+    pane.timer->begin();
+    if (technique) {
+        pane.triangles = pane.source->draw(*technique_scene_, values_.at(pane.source->id()), rect.width, rect.height).triangles_drawn;
+    } else {
+        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        bind_own_uniforms(view, rect.width, rect.height);
+        if (settings_.debug_view != DebugView::Off) draw_debug_view();
+        else draw_fallback(view, rect.width, rect.height);
+        pane.triangles = mesh_.triangle_count();
+    }
+    if (settings_.wireframe || settings_.show_normals || settings_.show_tangents || settings_.show_bitangents ||
+        settings_.debug_view == DebugView::TbnBasis) {
+        pane.target.bind();
+        bind_own_uniforms(view, rect.width, rect.height);
+        draw_overlays();
+    }
+    pane.timer->end();
+    pane.timing_source = pane.timer->source();
+    const std::vector<double> times = pane.timer->frame_times(false);
+    if (!times.empty()) pane.cost.add(float(times.back()));
+    if (times.size() > 1000) pane.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
 }
 
-void Viewer::draw_debug_view(const PaneDrawContext& c) {
+void Viewer::apply_heat_map(Pane& pane, const Rect& rect) {
+    // The ground truth drawn at this pane's size, then renderer::error_heat_map (the same measure as
+    // `relief render --heat-map`) written over the pane's picture.
+    TechniquePane* truth = truth_technique();
+    if (!truth || !technique_scene_ || !truth->ensure_built() || settings_.debug_view != DebugView::Off) return;
+    if (truth_target_.width() != rect.width || truth_target_.height() != rect.height) {
+        truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth");
+    }
+    truth_target_.bind();
+    truth->draw(*technique_scene_, values_.at(truth->id()), rect.width, rect.height);
+    const maps::Image8 truth_image = truth_target_.read_rgba8();
+    const maps::Image8 pane_image = pane.target.read_rgba8();
+    pane.error = renderer::measure_error(pane_image, truth_image, 0.05);
+    const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int y = 0; y < heat.height; ++y) {
+        glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                            &heat.pixels[heat.index(0, y)]);
+    }
+}
+
+void Viewer::draw_fallback(const renderer::SceneView& view, int width, int height) {
+    (void)view;
+    (void)width;
+    (void)height;
+    if (!fallback_program_.ensure_built()) return;
+    renderer::apply(renderer::PipelineState{});
+    glUseProgram(fallback_program_.id());
+    gpu_mesh_.draw();
+    glUseProgram(0);
+}
+
+void Viewer::draw_debug_view() {
     HotProgram& program = debug_programs_[size_t(int(settings_.debug_view) - 1)];
     if (!program.ensure_built()) return;
     renderer::apply(renderer::PipelineState{});
     glUseProgram(program.id());
-    c.gpu_mesh.draw();
+    gpu_mesh_.draw();
     glUseProgram(0);
 }
 
-void Viewer::draw_overlays(const PaneDrawContext& c) {
+void Viewer::draw_overlays() {
     if (settings_.wireframe && solid_program_.ensure_built()) {
         renderer::apply(renderer::PipelineState{.depth_write = false, .wireframe = true});
         glDepthFunc(GL_LEQUAL);
@@ -447,7 +528,7 @@ void Viewer::draw_overlays(const PaneDrawContext& c) {
         glPolygonOffset(-1.0f, -1.0f);
         glUseProgram(solid_program_.id());
         glProgramUniform4f(solid_program_.id(), 0, 0.95f, 0.85f, 0.25f, 1.0f);
-        c.gpu_mesh.draw();
+        gpu_mesh_.draw();
         glDisable(GL_POLYGON_OFFSET_LINE);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
     }
@@ -459,7 +540,7 @@ void Viewer::draw_overlays(const PaneDrawContext& c) {
         glUseProgram(lines_program_.id());
         glProgramUniform1i(lines_program_.id(), 0, mask);
         glProgramUniform1f(lines_program_.id(), 1, settings_.debug_line_length * scene_radius_);
-        c.gpu_mesh.draw(GL_POINTS);
+        gpu_mesh_.draw(GL_POINTS);
     }
     glUseProgram(0);
 }

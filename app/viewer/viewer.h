@@ -12,9 +12,13 @@
 #include "app/viewer/map_textures.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
+#include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
 #include "renderer/render_target.h"
 #include "renderer/scene.h"
+#include "renderer/technique_scene.h"
+
+#include <map>
 
 #include <chrono>
 #include <deque>
@@ -47,9 +51,9 @@ struct ViewerOptions {
     std::string settings_path;    ///< where settings are read and written; empty = neither
     std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
     std::optional<std::string> height_map, normal_map, albedo_map;
-    std::vector<std::string> panes;   ///< pane ids (overrides settings)
+    std::vector<std::string> panes;   ///< technique ids (overrides settings)
     std::optional<PaneLayout> layout;
-    std::vector<std::string> parameter_overrides;  ///< "technique.key=value"
+    std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;
@@ -94,41 +98,52 @@ public:
     size_t last_frame_triangles() const { return last_triangles_; }
     /// True while a background job (map stack, bake) runs.
     bool busy() const;
+    /// False until a frame has drawn every pane with its technique and the scene's maps. The first frame
+    /// only shows the window and the UI; the technique scene (maps) is made at the start of the second.
+    bool complete_frame_drawn() const { return complete_frame_drawn_; }
     /// The pane ids currently shown.
     std::vector<std::string> pane_ids() const;
 
 private:
     struct Pane {
-        PaneSource* source = nullptr;
+        TechniquePane* source = nullptr;
         renderer::RenderTarget target;
-        renderer::RenderTarget heat;
+        std::unique_ptr<renderer::PaneTimer> timer;
         SmoothedCost cost;
-        std::string cost_source;
-        size_t triangles = 0;
+        renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
+        std::uint64_t triangles = 0;
+        renderer::PaneError error;
     };
 
     // scene
     void load_mesh(const std::string& name_or_path);
+    void rebuild_technique_scene();
     void load_map(MapKind kind, const std::string& path);
-    void make_default_maps();
+    void show_scene_maps();
     void set_map(MapKind kind, maps::ImageF image, std::string source);
     SceneMap& map_slot(MapKind kind);
-    renderer::SceneView scene_view(float aspect) const;
+    renderer::SceneView scene_view() const;
     void fit(int which);  // 0 above, 1 front, 2 any angle
+    TechniquePane* find_technique(const std::string& id);
+    TechniquePane* truth_technique();
 
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
     void update_light(double dt);
     void render_scene(const FrameInput& in, Rect scene_area);
     void render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view);
-    void draw_debug_view(const PaneDrawContext& c);
-    void draw_overlays(const PaneDrawContext& c);
+    void apply_heat_map(Pane& pane, const Rect& rect);
+    void draw_fallback(const renderer::SceneView& view, int width, int height);
+    void draw_debug_view();
+    void draw_overlays();
+    void bind_own_uniforms(const renderer::SceneView& view, int width, int height);
     void rebuild_panes();
     void poll_hot_reload(double now);
     void reload_all_shaders();
 
     // UI (viewer_ui.cpp)
     void draw_ui(const FrameInput& in, Rect scene_area);
+    void draw_overlay_ui(Rect scene_area);
     void draw_scene_section();
     void draw_light_section();
     void draw_panes_section();
@@ -136,7 +151,6 @@ private:
     void draw_debug_section();
     void draw_profiler_section(const FrameInput& in);
     void draw_messages_section();
-    void draw_overlay_ui(Rect scene_area);
     void draw_pane_labels(Rect scene_area);
     void draw_toasts(Rect scene_area);
     bool draw_light_gizmo();
@@ -144,12 +158,18 @@ private:
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
     ViewerSettings settings_;
-    std::vector<std::unique_ptr<PaneSource>> sources_;
+    std::map<std::string, renderer::ParamValues> values_;  ///< per technique id, and "scene"
+    std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     std::vector<Pane> panes_;
 
     mesh::Mesh mesh_;
     renderer::GpuMesh gpu_mesh_;
+    bool mesh_is_builtin_ = true;
+    bool scene_dirty_ = true;        ///< the technique scene must be (re)made before the next pane draw
+    bool complete_frame_drawn_ = false;
+    int frames_seen_ = 0;
     float scene_radius_ = 1.0f;
+    std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a loaded model (see load_mesh)
     SceneMap height_, normal_, albedo_;
     renderer::SceneUniforms uniforms_;
 
@@ -159,9 +179,9 @@ private:
     int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
     float pane_aspect_ = 16.0f / 9.0f;
 
-    std::vector<HotProgram> debug_programs_;  // indexed by DebugView (Off unused)
-    HotProgram lines_program_, solid_program_, heat_program_;
-    renderer::gl::VertexArray empty_vao_;
+    std::vector<HotProgram> debug_programs_;  // indexed by DebugView - 1
+    HotProgram lines_program_, solid_program_, fallback_program_;
+    renderer::RenderTarget truth_target_;
     double next_reload_check_ = 0.0;
 
     FrameHistory frame_history_;
@@ -173,13 +193,13 @@ private:
 
     std::deque<Message> messages_;
     std::optional<std::string> screenshot_request_;
-    int screenshot_counter_ = 0;
     bool quit_requested_ = false;
     char path_input_[4][512] = {};
-    int selected_source_ = 0;
+    int selected_technique_ = 0;
 };
 
-/// The pane ids shown when neither the command line nor the settings name any.
-std::vector<std::string> default_pane_ids(const std::vector<std::unique_ptr<PaneSource>>& sources);
+/// The panes shown when neither the command line nor the settings name any: the baseline and three
+/// techniques of rising cost. The ground truth (~0.6 s a frame on llvmpipe) is one tick away.
+std::vector<std::string> default_pane_ids();
 
 }  // namespace relief::viewer

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The viewer's own GL programs (debug views, lines, wireframe, heat map), listed here once so that
+// The viewer's own GL programs (debug views, lines, wireframe), listed here once so that
 // renderer/program_catalog.cpp can hand them to the shader test without linking the viewer. Header-only on
 // purpose: renderer/ must not depend on app/ at link time.
 #include "renderer/shader_loader.h"
@@ -24,15 +24,11 @@ inline renderer::ProgramDesc debug_lines_program() {
 inline renderer::ProgramDesc wireframe_program() {
     return {"viewer.wireframe", "scene/mesh.vert", "", "", "", "viewer/solid.frag", {}};
 }
-inline renderer::ProgramDesc heat_map_program() {
-    return {"viewer.heat_map", "viewer/fullscreen.vert", "", "", "", "viewer/heat_map.frag", {}};
-}
 
 inline std::vector<renderer::ProgramDesc> viewer_programs() {
     std::vector<renderer::ProgramDesc> all = debug_surface_programs();
     all.push_back(debug_lines_program());
     all.push_back(wireframe_program());
-    all.push_back(heat_map_program());
     return all;
 }
 

@@ -3,6 +3,8 @@
 // parameters, maps, debug views, profiler, messages), labels over each pane, and message toasts.
 #include "app/viewer/viewer.h"
 
+#include "app/viewer/param_controls.h"
+#include "core/error.h"
 #include "mesh/primitives.h"
 
 #include <imgui.h>
@@ -170,56 +172,66 @@ void Viewer::draw_panes_section() {
     ImGui::RadioButton("Wipe", &layout, int(PaneLayout::Wipe));
     settings_.layout = PaneLayout(layout);
     ImGui::TextDisabled(settings_.layout == PaneLayout::Wipe ? "Drag the divider to compare the first two panes"
-                                                             : "Tick the techniques to show, in order");
+                                                             : "Tick the techniques to show; click a name for its settings");
     bool changed = false;
-    for (size_t i = 0; i < sources_.size(); ++i) {
-        PaneSource& s = *sources_[i];
-        bool shown = std::find(settings_.panes.begin(), settings_.panes.end(), s.id()) != settings_.panes.end();
-        ImGui::PushID(int(i));
-        if (ImGui::Checkbox("##shown", &shown)) {
-            if (shown) settings_.panes.push_back(s.id());
-            else settings_.panes.erase(std::remove(settings_.panes.begin(), settings_.panes.end(), s.id()), settings_.panes.end());
-            changed = true;
-        }
-        ImGui::SameLine();
-        if (ImGui::Selectable(s.name().c_str(), selected_source_ == int(i))) selected_source_ = int(i);
-        if (!s.error().empty()) {
+    if (ImGui::BeginChild("technique_list", ImVec2(0.0f, 150.0f), true)) {
+        for (size_t i = 0; i < techniques_.size(); ++i) {
+            TechniquePane& t = *techniques_[i];
+            bool shown = std::find(settings_.panes.begin(), settings_.panes.end(), t.id()) != settings_.panes.end();
+            ImGui::PushID(int(i));
+            if (ImGui::Checkbox("##shown", &shown)) {
+                if (shown) settings_.panes.push_back(t.id());
+                else settings_.panes.erase(std::remove(settings_.panes.begin(), settings_.panes.end(), t.id()), settings_.panes.end());
+                changed = true;
+            }
             ImGui::SameLine();
-            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "shader error");
+            if (ImGui::Selectable(t.info().display_name.c_str(), selected_technique_ == int(i))) selected_technique_ = int(i);
+            if (!t.error().empty()) {
+                ImGui::SameLine();
+                ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "shader error");
+            }
+            ImGui::PopID();
         }
-        ImGui::PopID();
     }
+    ImGui::EndChild();
     if (changed) rebuild_panes();
-    if (selected_source_ >= 0 && selected_source_ < int(sources_.size())) {
-        PaneSource& s = *sources_[size_t(selected_source_)];
-        ImGui::Separator();
-        ImGui::Text("%s  (%s)", s.name().c_str(), s.id().c_str());
+    if (selected_technique_ >= 0 && selected_technique_ < int(techniques_.size())) {
+        TechniquePane& t = *techniques_[size_t(selected_technique_)];
+        ImGui::Text("%s  (%s)", t.info().display_name.c_str(), t.id().c_str());
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextUnformatted(s.explanation().c_str());
+        ImGui::TextUnformatted(t.info().explanation.c_str());
         ImGui::PopTextWrapPos();
-        if (!s.draw_parameter_controls()) {
-        }
-        if (!s.error().empty()) {
+        if (t.info().params.empty()) ImGui::TextDisabled("no parameters");
+        ImGui::PushItemWidth(170.0f);
+        draw_param_controls(values_.at(t.id()));
+        ImGui::PopItemWidth();
+        if (!t.error().empty()) {
             ImGui::PushTextWrapPos(0.0f);
-            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", s.error().c_str());
+            ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", t.error().c_str());
             ImGui::PopTextWrapPos();
         }
     }
     ImGui::Separator();
-    bool has_truth = false;
-    for (auto& s : sources_) has_truth |= s->is_ground_truth();
+    const bool has_truth = truth_technique() != nullptr;
     if (!has_truth) ImGui::BeginDisabled();
     ImGui::Checkbox("Error heat map against ground truth", &settings_.error_heat_map);
-    if (!has_truth) {
-        ImGui::EndDisabled();
-        help_marker("Needs a ground-truth technique (really displaced geometry) in the technique registry.");
-    } else {
-        help_marker("Each pane shows |pane - ground truth| per pixel: black = equal, red, yellow, white = 64 codes or more.");
-    }
+    if (!has_truth) ImGui::EndDisabled();
+    help_marker("Each pane shows its per-pixel difference from the ground truth (the really displaced mesh): black = "
+                "equal, then red, yellow, white at 0.25 linear error. Labels give the mean error and silhouette mismatch.");
 }
 
 void Viewer::draw_maps_section() {
-    if (!ImGui::CollapsingHeader("Maps", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    if (!ImGui::CollapsingHeader("Maps and relief", ImGuiTreeNodeFlags_DefaultOpen)) return;
+    ImGui::PushItemWidth(170.0f);
+    const ParamEdit edit = draw_param_controls(values_.at("scene"));
+    ImGui::PopItemWidth();
+    if (edit.committed) {
+        try {
+            rebuild_technique_scene();
+        } catch (const Error& e) {
+            add_message(MessageLevel::Error, e.what());
+        }
+    }
     const MapKind kinds[] = {MapKind::Height, MapKind::Normal, MapKind::Albedo};
     const float preview = 72.0f;
     for (int i = 0; i < 3; ++i) {
@@ -228,13 +240,22 @@ void Viewer::draw_maps_section() {
         if (m.present()) {
             // Textures are stored bottom row first; flip v so the preview shows the image upright.
             ImGui::Image(reinterpret_cast<ImTextureID>(std::uintptr_t(m.texture.id())), ImVec2(preview, preview), ImVec2(0, 1), ImVec2(1, 0));
+            if (ImGui::IsItemHovered()) {
+                ImGui::BeginTooltip();
+                ImGui::Image(reinterpret_cast<ImTextureID>(std::uintptr_t(m.texture.id())), ImVec2(256, 256), ImVec2(0, 1), ImVec2(1, 0));
+                ImGui::EndTooltip();
+            }
         } else {
             ImGui::Button("none", ImVec2(preview, preview));
         }
         ImGui::SameLine();
         ImGui::BeginGroup();
         ImGui::Text("%s map", to_string(kinds[i]));
-        if (m.present()) ImGui::TextDisabled("%dx%d  %s", m.image.width, m.image.height, m.source.c_str());
+        if (m.present()) {
+            ImGui::PushTextWrapPos(0.0f);
+            ImGui::TextDisabled("%dx%d  %s", m.image.width, m.image.height, m.source.c_str());
+            ImGui::PopTextWrapPos();
+        }
         ImGui::SetNextItemWidth(170.0f);
         ImGui::InputTextWithHint("##path", "path to PNG/JPG/TGA", path_input_[i], sizeof path_input_[i]);
         ImGui::SameLine();
@@ -242,8 +263,11 @@ void Viewer::draw_maps_section() {
         ImGui::EndGroup();
         ImGui::PopID();
     }
-    if (ImGui::Button("Restore default maps")) {
-        make_default_maps();
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("Loaded maps show in the previews and debug views; the technique panes use the scene's maps.");
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Restore scene maps")) {
+        show_scene_maps();
         albedo_ = SceneMap{};
         settings_.height_map.clear();
         settings_.normal_map.clear();
@@ -283,28 +307,29 @@ void Viewer::draw_profiler_section(const FrameInput& in) {
     ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(frame_history_.max() * 1.1f, 1.0f),
                      ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
     ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", last_cpu_ms_, last_triangles_);
-    if (ImGui::BeginTable("panes", 3, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
+    if (ImGui::BeginTable("panes", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
         ImGui::TableSetupColumn("pane");
         ImGui::TableSetupColumn("ms");
+        ImGui::TableSetupColumn("source");
         ImGui::TableSetupColumn("triangles");
         ImGui::TableHeadersRow();
         for (const Pane& p : panes_) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(p.source->name().c_str());
+            ImGui::TextUnformatted(p.source->info().short_name.c_str());
             ImGui::TableNextColumn();
             ImGui::Text("%.2f", p.cost.milliseconds);
             ImGui::TableNextColumn();
-            ImGui::Text("%zu", p.triangles);
+            ImGui::TextUnformatted(renderer::timing_source_name(p.timing_source));
+            ImGui::TableNextColumn();
+            ImGui::Text("%llu", static_cast<unsigned long long>(p.triangles));
         }
         ImGui::EndTable();
     }
-    ImGui::Checkbox("Per-pane glFinish", &settings_.precise_pane_timing);
     help_marker(timer_queries_trustworthy_
-                    ? "Pane costs: CPU clock around each pane with glFinish before and after, so each number is that pane's own GPU work."
-                    : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so pane costs are "
-                      "measured with the CPU clock around each pane, with glFinish before and after. Without glFinish the numbers "
-                      "show only the CPU's submit time.");
+                    ? "Pane costs come from GL_TIME_ELAPSED timer queries (gpu-timer-query), read a few frames later."
+                    : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so each pane "
+                      "is timed with the CPU clock between glFinish calls (cpu-glfinish): the pane's own rendering time.");
 }
 
 void Viewer::draw_messages_section() {
@@ -325,19 +350,29 @@ void Viewer::draw_pane_labels(Rect scene_area) {
         const Pane& p = panes_[i];
         const Rect& v = placements[i].visible;
         if (v.width < 40) continue;
-        char line[200];
+        std::string text = p.source->info().short_name;
+        if (settings_.debug_view != DebugView::Off) text += " | debug: " + std::string(to_string(settings_.debug_view));
+        char line[160];
         if (options_.deterministic || !p.cost.valid) {
-            std::snprintf(line, sizeof line, "%s\n%zu tris", p.source->name().c_str(), p.triangles);
+            std::snprintf(line, sizeof line, "\n%llu tris", static_cast<unsigned long long>(p.triangles));
         } else {
-            std::snprintf(line, sizeof line, "%s\n%.2f ms (%s)  %zu tris", p.source->name().c_str(), p.cost.milliseconds,
-                          p.cost_source.c_str(), p.triangles);
+            std::snprintf(line, sizeof line, "\n%.2f ms (%s)  %llu tris", p.cost.milliseconds, renderer::timing_source_name(p.timing_source),
+                          static_cast<unsigned long long>(p.triangles));
         }
+        text += line;
+        if (settings_.error_heat_map && p.error.measured) {
+            std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%", p.error.mean_abs_linear, 100.0 * p.error.silhouette_mismatch);
+            text += line;
+        }
+        if (scene_dirty_) text += "\npreparing the scene (maps, programs)...";
+        else if (!technique_scene_) text += "\n(basic shading: techniques need a built-in mesh)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
-        const ImVec2 size = ImGui::CalcTextSize(line);
+        const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         dl->AddRectFilled(ImVec2(pos.x - 3, pos.y - 2), ImVec2(pos.x + size.x + 3, pos.y + size.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);
-        dl->AddText(pos, IM_COL32(235, 235, 235, 255), line);
+        dl->AddText(pos, IM_COL32(235, 235, 235, 255), text.c_str());
         if (!p.source->error().empty()) {
-            dl->AddText(ImVec2(pos.x, pos.y + size.y + 6.0f), IM_COL32(255, 110, 100, 255), "shader error: last good program in use");
+            dl->AddText(ImVec2(pos.x, pos.y + size.y + 6.0f), IM_COL32(255, 110, 100, 255),
+                        p.source->ready() ? "shader error: last good program in use" : "shader error: nothing to draw");
         }
     }
     if (settings_.layout == PaneLayout::Wipe && placements.size() >= 2) {
@@ -361,10 +396,10 @@ void Viewer::draw_toasts(Rect scene_area) {
             if (l.second == error) return;
         lines.emplace_back(message_colour(MessageLevel::Error), error);
     };
-    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &heat_program_};
+    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
     for (const HotProgram& p : debug_programs_) own.push_back(&p);
     for (const HotProgram* p : own) add_lasting(p->error());
-    for (const auto& s : sources_) add_lasting(s->error());
+    for (const auto& t : techniques_) add_lasting(t->error());
     if (lines.empty()) return;
     ImDrawList* dl = ImGui::GetForegroundDrawList();
     const float wrap = float(scene_area.width) - 24.0f;

@@ -95,6 +95,7 @@ int run_viewer_window(const WindowRunOptions& options) {
     glm::vec2 last_mouse(0.0f);
     bool first_mouse = true;
     int frames_done = 0;
+    bool complete_reported = false;
     while (!context->should_close() && !viewer.quit_requested()) {
         glfwPollEvents();
         int fb_w = 0, fb_h = 0;
@@ -161,6 +162,12 @@ int run_viewer_window(const WindowRunOptions& options) {
             const double ms = since_start();
             std::printf("relief view: first frame after %.0f ms (start-up %.0f, window + GL %.0f, viewer set-up %.0f, first frame %.0f)\n",
                         ms, before_window_ms, window_ms - before_window_ms, viewer_ms - window_ms, ms - viewer_ms);
+            std::fflush(stdout);
+        }
+        if (!complete_reported && viewer.complete_frame_drawn()) {
+            complete_reported = true;
+            glFinish();
+            std::printf("relief view: first complete frame (every pane, default maps) after %.0f ms\n", since_start());
             std::fflush(stdout);
         }
         if (last_scripted_frame) break;

@@ -27,7 +27,7 @@ constexpr test::GoldenTolerance kUiTolerance{.pixel_threshold = 3, .max_share = 
 ViewerOptions deterministic_options() {
     ViewerOptions o;
     o.deterministic = true;  // no settings file: defaults only, and no timing figures on screen
-    o.panes = {"basic.flat", "basic.blinn-phong"};
+    o.panes = {"flat", "phong"};
     return o;
 }
 
@@ -56,11 +56,15 @@ protected:
 
 TEST_F(ViewerHeadless, PanelsAndPanesMatchGolden) {
     HeadlessHost host(800, 450);
-    Viewer viewer(deterministic_options(), library);
-    host.render(viewer);  // the first frame fits the camera to the panes' aspect
+    ViewerOptions o = deterministic_options();
+    o.panes.clear();  // the default panes: Phong, bump, normal mapping, POM
+    Viewer viewer(o, library);
+    host.render(viewer);  // the first frame shows the UI and fits the camera; the panes come with the second
     const maps::Image8 frame = host.render(viewer);
     EXPECT_TRUE(test::matches_golden("viewer", "headless_ui_800x450", frame, kUiTolerance));
-    EXPECT_EQ(viewer.last_frame_triangles(), 2 * mesh::make_builtin("sphere").triangle_count());
+    EXPECT_EQ(viewer.pane_ids(), default_pane_ids());
+    EXPECT_TRUE(viewer.complete_frame_drawn());
+    EXPECT_EQ(viewer.last_frame_triangles(), 4 * mesh::make_builtin("sphere").triangle_count());
 }
 
 TEST_F(ViewerHeadless, WipeAndSingleLayoutsMatchGolden) {
@@ -79,10 +83,10 @@ TEST_F(ViewerHeadless, WipeAndSingleLayoutsMatchGolden) {
 TEST_F(ViewerHeadless, EveryDebugViewDrawsSomethingOfItsOwn) {
     HeadlessHost host(320, 180);
     ViewerOptions o = deterministic_options();
-    o.panes = {"basic.blinn-phong"};
+    o.panes = {"phong"};
     Viewer viewer(o, library);
     viewer.edit_settings().ui_visible = false;
-    host.render(viewer);
+    host.render(viewer);  // the first frame only shows the UI; the scene comes with the second
     const maps::Image8 shaded = host.render(viewer);
     std::vector<maps::Image8> seen{shaded};
     for (int v = 1; v <= int(DebugView::NormalMap); ++v) {
@@ -109,7 +113,7 @@ TEST_F(ViewerHeadless, HotReloadShowsTheErrorAndKeepsTheLastGoodProgram) {
     const renderer::ShaderLibrary copy{root.string()};
     HeadlessHost host(480, 360);
     ViewerOptions o = deterministic_options();
-    o.panes = {"basic.blinn-phong"};
+    o.panes = {"phong"};
     Viewer viewer(o, copy);
     viewer.edit_settings().ui_visible = false;
     host.render(viewer);
@@ -177,10 +181,10 @@ TEST_F(ViewerHeadless, MinimisedFramesAndBadOptions) {
         Viewer v(bad_pane, library);
         FAIL() << "an unknown --pane must be an error";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("--pane: unknown pane 'no-such-technique' (valid: basic.flat"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("--pane: unknown technique 'no-such-technique' (valid: flat"), std::string::npos) << e.what();
     }
     ViewerOptions bad_set = deterministic_options();
-    bad_set.parameter_overrides = {"basic.flat.nothing=1"};
+    bad_set.parameter_overrides = {"flat.nothing=1"};
     EXPECT_THROW(Viewer(bad_set, library), Error);
 }
 
@@ -205,5 +209,5 @@ TEST_F(ViewerHeadless, SettingsFileIsReadAndWritten) {
     o.settings_path = path;
     Viewer again(o, library);
     EXPECT_EQ(again.settings().light.intensity, 1.5f);
-    EXPECT_EQ(again.pane_ids(), (std::vector<std::string>{"basic.flat", "basic.blinn-phong"}));
+    EXPECT_EQ(again.pane_ids(), (std::vector<std::string>{"flat", "phong"}));
 }

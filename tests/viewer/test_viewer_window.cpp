@@ -45,9 +45,10 @@ TEST(ViewerWindow, ScreenshotOfTheRealWindowMatchesGolden) {
     fs::remove(settings);
     fs::remove(shot);
     const test::CommandResult r = test::run_command(
-        view_command(settings, "--size 800x450 --pane basic.flat --pane basic.blinn-phong --frames 3 --screenshot " + shot));
+        view_command(settings, "--size 800x450 --frames 3 --screenshot " + shot));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("first frame after"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("first complete frame"), std::string::npos) << r.out;
     const maps::Image8 img = maps::to_8bit(maps::load_image(shot).image);
     EXPECT_EQ(img.width, 800);
     EXPECT_EQ(img.height, 450);

@@ -1,8 +1,0 @@
-#version 450 core
-// One triangle covering the viewport; uv in [0,1] across it (v = 0 at the bottom, GL's convention).
-out vec2 uv;
-void main() {
-    vec2 p = vec2((gl_VertexID << 1) & 2, gl_VertexID & 2);
-    uv = p;
-    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
