@@ -7,7 +7,7 @@ relief_add_library(relief_viewer
           viewer/headless_host.cpp viewer/window_loop.cpp
   DEPS relief_renderer relief_maps relief_mesh PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
 relief_add_library(relief_app_lib
-  SOURCES cli.cpp commands.cpp cmd_info.cpp cmd_render.cpp cmd_compare.cpp cmd_view.cpp
+  SOURCES cli.cpp commands.cpp cmd_info.cpp cmd_render.cpp cmd_compare.cpp cmd_gen.cpp cmd_view.cpp
   DEPS relief_renderer relief_maps relief_mesh relief_viewer)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)

@@ -8,6 +8,7 @@ std::vector<CommandSpec> all_commands() {
         view_command(),
         render_command(),
         compare_command(),
+        gen_command(),
         info_command(),
     };
 }

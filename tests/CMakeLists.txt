@@ -26,6 +26,12 @@ relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS reli
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)
 
+# maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
+relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
+  DEPS relief_maps LABELS cpu)
+relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
+
 # The viewer (app/viewer/): GL-free parts, headless UI goldens (EGL + FBO), and the real window under Xvfb.
 relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS cpu)
 relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEPS relief_viewer relief_golden_support LABELS "gl;golden")
