@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// One pane kind per technique in the registry (renderer/techniques/registry.h): the viewer builds each
+// technique once, draws it through draw_pane() of renderer/comparison.h, and rebuilds it when one of its
+// shader files changes (hot reload). A failed rebuild keeps the last good technique and holds the error
+// (mapped to shaders/file:line by the shader loader) for the screen.
+#include "renderer/shader_loader.h"
+#include "renderer/technique.h"
+#include "renderer/technique_scene.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace relief::viewer {
+
+class TechniquePane {
+public:
+    /// Unbuilt: the programs compile on the first ensure_built() (only shown panes pay for it).
+    TechniquePane(const renderer::ShaderLibrary& library, const renderer::TechniqueInfo& info);
+
+    /// Builds once; returns ready().
+    bool ensure_built();
+    const renderer::TechniqueInfo& info() const { return info_; }
+    const std::string& id() const { return info_.id; }
+    bool ready() const { return bool(technique_); }
+    const std::string& error() const { return error_; }
+
+    /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
+    renderer::DrawStats draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width, int height);
+
+    /// Rebuilds if a shader file changed. Returns true if it tried; error() tells how it went.
+    bool reload_if_changed();
+    void rebuild();
+
+private:
+    void record_files();
+    const renderer::ShaderLibrary& library_;
+    bool built_ = false;
+    renderer::TechniqueInfo info_;
+    std::unique_ptr<renderer::Technique> technique_;
+    std::string error_;
+    std::vector<std::string> files_;
+    std::vector<std::filesystem::file_time_type> stamps_;
+};
+
+}  // namespace relief::viewer
