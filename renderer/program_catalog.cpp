@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "renderer/program_catalog.h"
 
+#include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/techniques/registry.h"
@@ -13,6 +14,7 @@ std::vector<ProgramDesc> all_programs() {
     add(basic_scene_programs());
     add(depth_height_programs());
     add(technique_programs());
+    add(viewer::viewer_programs());
     return all;
 }
 

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/pane_source.h"
+
+#include "app/viewer/hot_program.h"
+#include "renderer/basic_scene.h"
+#include "renderer/comparison.h"
+#include "renderer/techniques/registry.h"
+
+#include <algorithm>
+
+namespace relief::viewer {
+
+namespace fs = std::filesystem;
+
+TechniquePane::TechniquePane(const renderer::ShaderLibrary& library, const renderer::TechniqueInfo& info)
+    : library_(library), info_(info) {}
+
+bool TechniquePane::ensure_built() {
+    if (!built_) rebuild();
+    return ready();
+}
+
+void TechniquePane::record_files() {
+    files_.clear();
+    stamps_.clear();
+    for (const renderer::ProgramDesc& d : renderer::make_technique(info_.id)->programs()) {
+        for (const std::string& f : program_files(library_, d))
+            if (std::find(files_.begin(), files_.end(), f) == files_.end()) files_.push_back(f);
+    }
+    for (const std::string& f : files_) {
+        std::error_code ec;
+        stamps_.push_back(fs::last_write_time(fs::path(library_.root) / f, ec));
+    }
+}
+
+void TechniquePane::rebuild() {
+    built_ = true;
+    record_files();
+    try {
+        std::unique_ptr<renderer::Technique> fresh = renderer::make_technique(info_.id);
+        fresh->build(library_);
+        technique_ = std::move(fresh);
+        error_.clear();
+    } catch (const renderer::ShaderError& e) {
+        error_ = e.what();  // technique_ keeps the last good build
+    }
+}
+
+bool TechniquePane::reload_if_changed() {
+    if (!built_) return false;
+    for (size_t i = 0; i < files_.size(); ++i) {
+        std::error_code ec;
+        if (fs::last_write_time(fs::path(library_.root) / files_[i], ec) != stamps_[i]) {
+            rebuild();
+            return true;
+        }
+    }
+    return false;
+}
+
+renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width,
+                                        int height) {
+    if (!technique_) {
+        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        return {};
+    }
+    return renderer::draw_pane(*technique_, scene, values, width, height);
+}
+
+}  // namespace relief::viewer
