@@ -22,6 +22,7 @@
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
 
 namespace relief::mesh {
 
@@ -253,6 +254,142 @@ LoadedMesh load_gltf(const std::string& path, bool binary) {
     return result;
 }
 
+// ---- OBJ (Relief's own reader) ---------------------------------------------------------------------
+// Assimp's OBJ importer needs ~12 s for a 1M-triangle file on this machine (docs/BENCHMARKS.md); this
+// reader handles the subset meshes use (v, vt, vn, f with any of the four index forms, negative indices,
+// polygons fanned into triangles; o/g/s/usemtl/mtllib ignored) several times faster.
+
+const char* skip_spaces(const char* p, const char* end) {
+    while (p < end && (*p == ' ' || *p == '\t')) ++p;
+    return p;
+}
+
+bool parse_float(const char*& p, const char* end, float& out) {
+    p = skip_spaces(p, end);
+    const auto [next, ec] = std::from_chars(p, end, out);
+    if (ec != std::errc()) {
+        // from_chars rejects a leading '+'; accept it as OBJ writers do emit it.
+        if (p < end && *p == '+') {
+            ++p;
+            return parse_float(p, end, out);
+        }
+        return false;
+    }
+    p = next;
+    return true;
+}
+
+LoadedMesh load_obj(const std::string& path) {
+    const std::string text = read_text_file(path);
+    std::vector<glm::vec3> positions, normals;
+    std::vector<glm::vec2> uvs;
+    LoadedMesh result;
+    result.report.format = "obj";
+    Mesh& out = result.mesh;
+    struct Corner {
+        std::int64_t v, t, n;
+        bool operator==(const Corner&) const = default;
+    };
+    struct CornerHash {
+        size_t operator()(const Corner& c) const {
+            return size_t(std::uint64_t(c.v) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(c.t) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(c.n) * 0x165667B19E3779F9ull);
+        }
+    };
+    std::unordered_map<Corner, std::uint32_t, CornerHash> corner_index;
+    std::vector<Corner> corners;  // unique corners, in vertex order
+    std::vector<std::uint32_t> face;
+    bool all_uvs = true, all_normals = true;
+    size_t line_number = 0;
+    const char* p = text.data();
+    const char* const end = p + text.size();
+    const auto line_error = [&](const std::string& problem) {
+        return file_error(path, "line " + std::to_string(line_number) + ": " + problem);
+    };
+    while (p < end) {
+        const char* line_end = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+        if (!line_end) line_end = end;
+        ++line_number;
+        const char* q = skip_spaces(p, line_end);
+        if (q + 1 < line_end && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t')) {
+            glm::vec3 v;
+            q += 2;
+            if (!parse_float(q, line_end, v.x) || !parse_float(q, line_end, v.y) || !parse_float(q, line_end, v.z))
+                throw line_error("bad vertex position");
+            positions.push_back(v);
+        } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 't' && (q[2] == ' ' || q[2] == '\t')) {
+            glm::vec2 t(0.0f);
+            q += 3;
+            if (!parse_float(q, line_end, t.x)) throw line_error("bad texture coordinate");
+            parse_float(q, line_end, t.y);  // 1D texture coordinates have no v
+            uvs.push_back(t);
+        } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 'n' && (q[2] == ' ' || q[2] == '\t')) {
+            glm::vec3 n;
+            q += 3;
+            if (!parse_float(q, line_end, n.x) || !parse_float(q, line_end, n.y) || !parse_float(q, line_end, n.z))
+                throw line_error("bad normal");
+            normals.push_back(n);
+        } else if (q + 1 < line_end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
+            q += 2;
+            face.clear();
+            for (;;) {
+                q = skip_spaces(q, line_end);
+                if (q >= line_end || *q == '\r' || *q == '#') break;
+                std::int64_t idx[3] = {0, 0, 0};
+                for (int k = 0; k < 3; ++k) {
+                    if (k > 0) {
+                        if (q >= line_end || *q != '/') break;
+                        ++q;
+                        if (q < line_end && *q == '/') continue;  // "a//c": no texture index
+                    }
+                    const auto [next, ec] = std::from_chars(q, line_end, idx[k]);
+                    if (ec != std::errc()) {
+                        if (k == 0) throw line_error("bad face index");
+                        break;
+                    }
+                    q = next;
+                }
+                const auto resolve = [&](std::int64_t i, size_t count, const char* what) -> std::int64_t {
+                    if (i == 0) return -1;
+                    const std::int64_t r = i > 0 ? i - 1 : std::int64_t(count) + i;
+                    if (r < 0 || r >= std::int64_t(count))
+                        throw line_error(std::string(what) + " index " + std::to_string(i) + " is out of range");
+                    return r;
+                };
+                Corner c{resolve(idx[0], positions.size(), "vertex"), resolve(idx[1], uvs.size(), "texture"),
+                         resolve(idx[2], normals.size(), "normal")};
+                if (c.v < 0) throw line_error("bad face index");
+                all_uvs &= c.t >= 0;
+                all_normals &= c.n >= 0;
+                auto [it, inserted] = corner_index.try_emplace(c, std::uint32_t(corners.size()));
+                if (inserted) corners.push_back(c);
+                face.push_back(it->second);
+                while (q < line_end && *q != ' ' && *q != '\t' && *q != '\r') ++q;  // rest of this corner
+            }
+            if (face.size() < 3) throw line_error("a face needs at least 3 vertices");
+            for (size_t k = 1; k + 1 < face.size(); ++k) out.indices.insert(out.indices.end(), {face[0], face[k], face[k + 1]});
+        } else if (q < line_end && (*q == 'l' || *q == 'p') && q + 1 < line_end && (q[1] == ' ' || q[1] == '\t')) {
+            ++result.report.dropped_primitives;
+        }
+        p = line_end + 1;
+    }
+    out.vertices.resize(corners.size());
+    for (size_t i = 0; i < corners.size(); ++i) {
+        Vertex& v = out.vertices[i];
+        v.position = positions[size_t(corners[i].v)];
+        if (all_uvs) v.uv = uvs[size_t(corners[i].t)];
+        if (all_normals) {
+            const glm::vec3 n = normals[size_t(corners[i].n)];
+            const float len = glm::length(n);
+            v.normal = len > 0.0f ? n / len : n;
+        }
+    }
+    result.report.source_meshes = out.indices.empty() ? 0 : 1;
+    result.report.had_uvs = !out.indices.empty() && all_uvs;
+    result.report.had_normals = !out.indices.empty() && all_normals;
+    result.report.had_tangents = false;
+    return result;
+}
+
 // ---- Assimp -----------------------------------------------------------------------------------------
 
 LoadedMesh load_with_assimp(const std::string& path) {
@@ -325,12 +462,15 @@ std::string MeshReport::summary() const {
     return s.str();
 }
 
-LoadedMesh load_mesh(const std::string& path) {
+LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw file_error(path, "no such file");
     if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not a mesh file");
     const std::string ext = lower_extension(path);
-    LoadedMesh loaded = ext == ".gltf" ? load_gltf(path, false) : ext == ".glb" ? load_gltf(path, true) : load_with_assimp(path);
+    LoadedMesh loaded = ext == ".gltf" ? load_gltf(path, false)
+                        : ext == ".glb" ? load_gltf(path, true)
+                        : ext == ".obj" && !options.assimp_for_obj ? load_obj(path)
+                                                                   : load_with_assimp(path);
     Mesh& m = loaded.mesh;
     m.name = std::filesystem::path(path).stem().string();
     m.has_uvs = loaded.report.had_uvs;

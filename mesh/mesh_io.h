@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Mesh files: glTF/GLB through tinygltf, OBJ/FBX/PLY/DAE/STL (and whatever else Assimp reads) through
-// Assimp. Everything is triangulated and merged into one Mesh in the file's world space (node transforms
-// applied). What the file has is kept; what it lacks is reported, and normals are computed when missing.
+// Mesh files: glTF/GLB through tinygltf, OBJ through Relief's own reader (Assimp's is too slow for large
+// files), FBX/PLY/DAE/STL (and whatever else Assimp reads) through Assimp. Everything is triangulated
+// and merged into one Mesh in the file's world space (node transforms applied). What the file has is kept; what it lacks is reported, and normals are computed when missing.
 // UV convention: Relief's v = 1 is the top image row. OBJ/FBX/PLY/DAE already use it; glTF's v runs the
 // other way and is flipped on load and save (its tangent.w flips with it).
 #include "mesh/mesh.h"
@@ -31,9 +31,14 @@ struct LoadedMesh {
     MeshReport report;
 };
 
+struct MeshLoadOptions {
+    /// OBJ goes through Relief's own reader (several times faster on large files); true: through Assimp.
+    bool assimp_for_obj = false;
+};
+
 /// Loads a mesh file. Throws relief::Error "path: problem" for a missing or unreadable file, an unknown
 /// format, a file without triangles, and non-finite (NaN/inf) positions, normals or UVs.
-LoadedMesh load_mesh(const std::string& path);
+LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options = {});
 
 /// Throws relief::Error "path: has no UVs (needed for PURPOSE)" unless the mesh has texture coordinates.
 void require_uvs(const LoadedMesh& loaded, const std::string& path, const std::string& purpose);

@@ -92,6 +92,33 @@ TEST(MeshIo, ObjRoundTrip) {
     EXPECT_TRUE(m.report.had_uvs && m.report.had_normals);
 }
 
+TEST(MeshIo, OwnObjReaderMatchesAssimp) {
+    const Mesh torus = make_torus(0.8f, 0.3f, 12, 8);
+    const std::string path = test::output_dir("mesh_io") + "/torus_cmp.obj";
+    save_obj(path, torus);
+    const LoadedMesh own = load_mesh(path), assimp = load_mesh(path, {.assimp_for_obj = true});
+    ASSERT_EQ(own.mesh.triangle_count(), assimp.mesh.triangle_count());
+    // Same triangles corner by corner (vertex order may differ): compare positions, normals and uvs.
+    for (size_t k = 0; k < own.mesh.indices.size(); ++k) {
+        const Vertex& a = own.mesh.vertices[own.mesh.indices[k]];
+        const Vertex& b = assimp.mesh.vertices[assimp.mesh.indices[k]];
+        // Assimp's fast float parser can be one ulp off the correctly rounded value.
+        EXPECT_NEAR(glm::distance(a.position, b.position), 0.0f, 1e-6f);
+        EXPECT_NEAR(glm::distance(a.uv, b.uv), 0.0f, 1e-6f);
+        EXPECT_NEAR(glm::distance(a.normal, b.normal), 0.0f, 1e-6f);
+    }
+    // Polygons are fanned, and the four index forms and negative indices are read.
+    const std::string poly = test::output_dir("mesh_io") + "/poly.obj";
+    { std::FILE* f = std::fopen(poly.c_str(), "w");
+      std::fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 1.5 0\nvt 0 0\nvn 0 0 1\n"
+                 "f 1/1/1 2/1/1 3/1/1 5/1/1 4/1/1\nf -5//-1 -4//-1 -3//-1\n", f);
+      std::fclose(f); }
+    const LoadedMesh m = load_mesh(poly);
+    EXPECT_EQ(m.mesh.triangle_count(), 4u);
+    EXPECT_FALSE(m.report.had_uvs) << "the second face has no texture indices";
+    EXPECT_TRUE(m.report.had_normals);
+}
+
 TEST(MeshIo, LoadsDaeAndFbxWrittenByAssimp) {
     // (Assimp 5.2 cannot read back its own binary FBX export, so the FBX here is ASCII.)
     Assimp::Importer importer;
@@ -122,6 +149,9 @@ TEST(MeshIo, BadFilesAreOneLineErrorsNamingTheFile) {
         EXPECT_EQ(e.rfind(data(name) + ": ", 0), 0u) << e;
         EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     }
+    const std::string bad_index = test::output_dir("mesh_io") + "/bad_index.obj";
+    { std::FILE* f = std::fopen(bad_index.c_str(), "w"); std::fputs("v 0 0 0\nv 1 0 0\nf 1 2 7\n", f); std::fclose(f); }
+    EXPECT_EQ(error_of(bad_index), bad_index + ": line 3: vertex index 7 is out of range");
     const std::string unknown = test::output_dir("mesh_io") + "/mesh.xyz";
     { std::FILE* f = std::fopen(unknown.c_str(), "w"); std::fputs("?", f); std::fclose(f); }
     EXPECT_EQ(error_of(unknown), unknown + ": unknown mesh format");
