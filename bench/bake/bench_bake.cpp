@@ -15,10 +15,13 @@
 
 #include <tbb/parallel_for.h>
 
+#include <sys/resource.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -26,6 +29,12 @@ using namespace relief;
 using Clock = std::chrono::steady_clock;
 
 static double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+/// CPU seconds of this process (all threads): comparable across runs on a shared, noisy machine.
+static double cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 static mesh::Mesh displaced_sphere(int segments) {
     mesh::Mesh m = mesh::make_uv_sphere(1.0f, segments, segments / 2);
@@ -63,7 +72,14 @@ int main(int argc, char** argv) {
     t = Clock::now();
     const mesh::LoadedMesh loaded = mesh::load_mesh(dir + "/bench_high.obj");
     const double load_s = since(t);
-    std::printf("load high OBJ (Assimp): %.2f s  [%s]\n", load_s, loaded.report.summary().c_str());
+    std::printf("load high OBJ (Relief's reader): %.2f s  [%s]\n", load_s, loaded.report.summary().c_str());
+    double load_assimp_s = 0.0;
+    if (!std::getenv("BENCH_SKIP_ASSIMP")) {
+        t = Clock::now();
+        const mesh::LoadedMesh via_assimp = mesh::load_mesh(dir + "/bench_high.obj", {.assimp_for_obj = true});
+        load_assimp_s = since(t);
+        std::printf("load high OBJ (Assimp): %.2f s  [%zu triangles]\n", load_assimp_s, via_assimp.mesh.triangle_count());
+    }
     const mesh::Mesh& high = loaded.mesh;
 
     bake::MapBakeSettings s;
@@ -77,11 +93,14 @@ int main(int argc, char** argv) {
         if (f >= 1.0) std::fprintf(stderr, "\n");
     };
     t = Clock::now();
+    const double cpu0 = cpu_seconds();
     const bake::MapBakeResult r = bake::bake_maps(low, high, s);
-    const double total_s = since(t);
+    const double total_s = since(t), total_cpu_s = cpu_seconds() - cpu0;
     std::printf("%s\n", r.report.summary().c_str());
-    std::printf("RESULT bake_step_s=%.3f bvh_build_s=%.3f total_s=%.3f rays=%zu mrays_per_s=%.2f load_obj_s=%.2f\n", r.report.bake_seconds,
-                r.report.bvh_build_seconds, total_s, r.report.rays, r.report.rays_per_second() / 1e6, load_s);
+    std::printf("RESULT bake_step_s=%.3f bvh_build_s=%.3f total_s=%.3f total_cpu_s=%.3f rays=%zu mrays_per_s=%.2f load_obj_s=%.2f "
+                "load_obj_assimp_s=%.2f\n",
+                r.report.bake_seconds, r.report.bvh_build_seconds, total_s, total_cpu_s, r.report.rays, r.report.rays_per_second() / 1e6,
+                load_s, load_assimp_s);
     maps::Image8 img(size, size, 3);
     for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = maps::encode_normal_component(r.normal.pixels[i]);
     maps::save_png(dir + "/bench_relief_normal.png", img);
