@@ -135,6 +135,9 @@ int run_normals(const ParsedArgs& args) {
     const std::string space = args.get("space", "tangent");
     if (space != "tangent" && space != "object") throw UsageError("--space: unknown space '" + space + "' (valid: tangent, object)");
     s.normal_space = space == "tangent" ? bake::NormalSpace::Tangent : bake::NormalSpace::Object;
+    const std::string rays = args.get("rays", "nearest");
+    if (rays != "nearest" && rays != "outermost") throw UsageError("--rays: unknown mode '" + rays + "' (valid: nearest, outermost)");
+    s.ray_mode = rays == "nearest" ? bake::RayMode::Nearest : bake::RayMode::Outermost;
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
@@ -225,6 +228,7 @@ CommandSpec bake_command() {
                {"front", "D", "normals: ray reach outside the low-poly (default 5% of its diagonal)"},
                {"back", "D", "normals: ray reach inside (default = front)"},
                {"space", "NAME", "normals: tangent or object (default tangent)"},
+               {"rays", "MODE", "normals: nearest (both ways, nearest hit; default) or outermost (one ray inwards from the front distance)"},
                {"dilation", "N", "normals: gutter texels to fill (default 4)"},
                {"height-out", "PATH", "normals: also bake height (16-bit PNG)"},
                {"ao-out", "PATH", "normals: also bake ambient occlusion"},

@@ -349,18 +349,28 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                     }
                     if (!from_cage) {
                         // Both ways from the surface; the nearer hit wins.
-                        // Each ray starts a hair behind P so that a surface through P itself is hit.
-                        RayHit out = scene.intersect(P - dir * offset, dir, 0.0f, front + offset);
-                        RayHit in = scene.intersect(P + dir * offset, -dir, 0.0f, back + offset);
-                        out.t -= offset;
-                        in.t -= offset;
-                        local_rays += 2;
-                        if (out.hit && (!in.hit || std::abs(out.t) <= std::abs(in.t))) {
-                            hit = out;
-                            signed_distance = out.t;
-                        } else if (in.hit) {
-                            hit = in;
-                            signed_distance = -in.t;
+                        if (settings.ray_mode == RayMode::Outermost) {
+                            // One ray from P + front*N inwards, first hit (Blender's and xNormal's convention).
+                            hit = scene.intersect(P + dir * front, -dir, 0.0f, front + back);
+                            ++local_rays;
+                            signed_distance = front - hit.t;
+                        } else {
+                            // Both ways from P; the nearer hit wins. Each ray starts a hair behind P so that
+                            // a surface through P itself is hit; the inward ray need not go further than an
+                            // outward hit already found.
+                            RayHit out = scene.intersect(P - dir * offset, dir, 0.0f, front + offset);
+                            out.t -= offset;
+                            const float in_reach = out.hit ? std::min(back, std::max(out.t, 0.0f)) : back;
+                            RayHit in = scene.intersect(P + dir * offset, -dir, 0.0f, in_reach + offset);
+                            in.t -= offset;
+                            local_rays += 2;
+                            if (out.hit && (!in.hit || std::abs(out.t) <= std::abs(in.t))) {
+                                hit = out;
+                                signed_distance = out.t;
+                            } else if (in.hit) {
+                                hit = in;
+                                signed_distance = -in.t;
+                            }
                         }
                     }
                     if (!hit.hit) continue;

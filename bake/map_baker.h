@@ -21,6 +21,12 @@ namespace relief::bake {
 
 enum class NormalSpace { Tangent, Object };
 
+/// Without a cage: Nearest casts from the low-poly point both ways (along +N up to front, along -N up to
+/// back) and keeps the hit nearest to the low-poly (2 rays per sample); Outermost casts one ray from
+/// P + front*N inwards over front + back and keeps the first hit (1 ray per sample; Blender's and
+/// xNormal's convention: it prefers outer surfaces where two layers are in reach).
+enum class RayMode { Nearest, Outermost };
+
 struct MapBakeSettings {
     int width = 1024;
     int height = 1024;
@@ -29,6 +35,7 @@ struct MapBakeSettings {
     float back_distance = 0.0f;  ///< how far inside; <= 0: same as the front distance
     const mesh::Mesh* cage = nullptr;  ///< same topology as the low-poly: rays run from cage to low-poly, then on by back_distance
     NormalSpace normal_space = NormalSpace::Tangent;
+    RayMode ray_mode = RayMode::Nearest;
     bool bake_normals = true;
     bool bake_height = false;
     bool bake_ambient_occlusion = false;

@@ -45,12 +45,12 @@ std::string first_line(std::string s) {
 bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 bool finite(glm::vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 
-void validate(const std::string& path, const Mesh& m) {
+void validate(const std::string& path, const Mesh& m, bool check_normals) {
     if (m.indices.empty()) throw file_error(path, "no triangles (the file holds no faces, or only points and lines)");
     for (size_t i = 0; i < m.vertices.size(); ++i) {
         const Vertex& v = m.vertices[i];
         if (!finite(v.position)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite (NaN or inf) position");
-        if (m.has_normals && !finite(v.normal)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite normal");
+        if (check_normals && !finite(v.normal)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite normal");
         if (m.has_uvs && !finite(v.uv)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite UV");
     }
 }
@@ -279,8 +279,21 @@ bool parse_float(const char*& p, const char* end, float& out) {
     return true;
 }
 
+std::string read_whole_file(const std::string& path) {
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) throw file_error(path, "cannot open for reading");
+    std::error_code ec;
+    const auto size = std::filesystem::file_size(path, ec);
+    std::string text(ec ? 0 : size_t(size), '\0');
+    const size_t got = text.empty() ? 0 : std::fread(text.data(), 1, text.size(), f);
+    const bool failed = std::ferror(f) != 0;
+    std::fclose(f);
+    if (failed || got != text.size()) throw file_error(path, "read failed");
+    return text;
+}
+
 LoadedMesh load_obj(const std::string& path) {
-    const std::string text = read_text_file(path);
+    const std::string text = read_whole_file(path);
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uvs;
     LoadedMesh result;
@@ -296,6 +309,7 @@ LoadedMesh load_obj(const std::string& path) {
         }
     };
     std::unordered_map<Corner, std::uint32_t, CornerHash> corner_index;
+    corner_index.reserve(text.size() / 64);  // about one unique corner per 64 bytes of a typical file
     std::vector<Corner> corners;  // unique corners, in vertex order
     std::vector<std::uint32_t> face;
     bool all_uvs = true, all_normals = true;
@@ -477,9 +491,7 @@ LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
     m.has_normals = true;
     m.has_tangents = loaded.report.had_tangents;
     // Positions first: normals computed from NaN positions would hide the real problem.
-    Mesh check = m;
-    check.has_normals = loaded.report.had_normals;
-    validate(path, check);
+    validate(path, m, loaded.report.had_normals);
     if (!loaded.report.had_normals) compute_vertex_normals(m);
     loaded.report.triangles = m.triangle_count();
     loaded.report.vertices = m.vertices.size();

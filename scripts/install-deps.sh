@@ -12,7 +12,7 @@ PACKAGES=(
 )
 # Benchmark-only peers (OpenCV, libnoise) are installed with --bench.
 if [[ "${1:-}" == "--bench" ]]; then
-  PACKAGES+=(libopencv-dev libnoise-dev)
+  PACKAGES+=(libopencv-dev libnoise-dev blender)  # blender: the Cycles baker that bench/bake compares with
 fi
 missing=()
 for p in "${PACKAGES[@]}"; do

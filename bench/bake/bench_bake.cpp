@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <string>
 
 using namespace relief;
@@ -55,30 +56,40 @@ int main(int argc, char** argv) {
     }
     const std::string dir = argv[1];
     int size = 1024, samples = 4, segments = 1000;
+    bool outermost = false;
     for (int i = 2; i + 1 < argc; i += 2) {
         if (!std::strcmp(argv[i], "--size")) size = std::atoi(argv[i + 1]);
         if (!std::strcmp(argv[i], "--samples")) samples = std::atoi(argv[i + 1]);
         if (!std::strcmp(argv[i], "--segments")) segments = std::atoi(argv[i + 1]);
+        if (!std::strcmp(argv[i], "--rays")) outermost = !std::strcmp(argv[i + 1], "outermost");
     }
     auto t = Clock::now();
-    const mesh::Mesh high_generated = displaced_sphere(segments);
-    mesh::Mesh low = mesh::make_uv_sphere(1.0f, 64, 32);
-    std::printf("generate: high %zu triangles, low %zu triangles (%.2f s)\n", high_generated.triangle_count(), low.triangle_count(), since(t));
+    std::error_code ec;
+    const bool reuse = std::getenv("BENCH_REUSE") && std::filesystem::exists(dir + "/bench_high.obj", ec);
+    if (!reuse) {
+        const mesh::Mesh high_generated = displaced_sphere(segments);
+        const mesh::Mesh low_generated = mesh::make_uv_sphere(1.0f, 64, 32);
+        std::printf("generate: high %zu triangles, low %zu triangles (%.2f s)\n", high_generated.triangle_count(),
+                    low_generated.triangle_count(), since(t));
+        t = Clock::now();
+        mesh::save_obj(dir + "/bench_high.obj", high_generated);
+        mesh::save_obj(dir + "/bench_low.obj", low_generated);
+        std::printf("write OBJ: %.2f s\n", since(t));
+    }
+    const mesh::Mesh low = mesh::load_mesh(dir + "/bench_low.obj").mesh;
     t = Clock::now();
-    mesh::save_obj(dir + "/bench_high.obj", high_generated);
-    mesh::save_obj(dir + "/bench_low.obj", low);
-    std::printf("write OBJ: %.2f s\n", since(t));
-
-    t = Clock::now();
+    const double load_cpu0 = cpu_seconds();
     const mesh::LoadedMesh loaded = mesh::load_mesh(dir + "/bench_high.obj");
-    const double load_s = since(t);
-    std::printf("load high OBJ (Relief's reader): %.2f s  [%s]\n", load_s, loaded.report.summary().c_str());
+    const double load_s = since(t), load_cpu_s = cpu_seconds() - load_cpu0;
+    std::printf("load high OBJ (Relief's reader): %.2f s (%.2f s CPU)  [%s]\n", load_s, load_cpu_s, loaded.report.summary().c_str());
     double load_assimp_s = 0.0;
     if (!std::getenv("BENCH_SKIP_ASSIMP")) {
         t = Clock::now();
+        const double cpu0 = cpu_seconds();
         const mesh::LoadedMesh via_assimp = mesh::load_mesh(dir + "/bench_high.obj", {.assimp_for_obj = true});
         load_assimp_s = since(t);
-        std::printf("load high OBJ (Assimp): %.2f s  [%zu triangles]\n", load_assimp_s, via_assimp.mesh.triangle_count());
+        std::printf("load high OBJ (Assimp): %.2f s (%.2f s CPU)  [%zu triangles]\n", load_assimp_s, cpu_seconds() - cpu0,
+                    via_assimp.mesh.triangle_count());
     }
     const mesh::Mesh& high = loaded.mesh;
 
@@ -87,11 +98,13 @@ int main(int argc, char** argv) {
     s.samples_per_texel = samples;
     s.front_distance = s.back_distance = 0.08f;
     s.dilation = 4;
+    s.ray_mode = outermost ? bake::RayMode::Outermost : bake::RayMode::Nearest;
     s.progress = [](double f) {
         const int w = 40, filled = int(f * w + 0.5);
         std::fprintf(stderr, "\rbake [%s%s] %3d%%", std::string(size_t(filled), '#').c_str(), std::string(size_t(w - filled), '.').c_str(), int(f * 100 + 0.5));
         if (f >= 1.0) std::fprintf(stderr, "\n");
     };
+    if (std::getenv("BENCH_SKIP_BAKE")) return 0;
     t = Clock::now();
     const double cpu0 = cpu_seconds();
     const bake::MapBakeResult r = bake::bake_maps(low, high, s);
@@ -129,6 +142,7 @@ int main(int argc, char** argv) {
                 }
     std::atomic<size_t> hits{0};
     t = Clock::now();
+    const double floor_cpu0 = cpu_seconds();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
         size_t h = 0;
         for (size_t i = range.begin(); i != range.end(); ++i) {
@@ -138,9 +152,9 @@ int main(int argc, char** argv) {
         }
         hits += h;
     });
-    const double floor_rays_s = since(t);
-    std::printf("FLOOR rays=%zu rays_only_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n", 2 * rays.size(),
-                floor_rays_s, double(2 * rays.size()) / floor_rays_s / 1e6, scene.build_seconds(), floor_rays_s + scene.build_seconds(),
-                hits.load());
+    const double floor_rays_s = since(t), floor_cpu_s = cpu_seconds() - floor_cpu0;
+    std::printf("FLOOR rays=%zu rays_only_s=%.3f rays_only_cpu_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n",
+                2 * rays.size(), floor_rays_s, floor_cpu_s, double(2 * rays.size()) / floor_rays_s / 1e6, scene.build_seconds(),
+                floor_rays_s + scene.build_seconds(), hits.load());
     return 0;
 }

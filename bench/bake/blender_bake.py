@@ -23,6 +23,9 @@ scene = bpy.context.scene
 scene.render.engine = 'CYCLES'
 scene.cycles.device = 'CPU'
 scene.cycles.samples = samples
+# Debian's Blender is built without OpenImageDenoise; with denoising on (the default), Cycles fails silently
+# and the bake leaves grey (0.5, 0.5, 0.5) everywhere.
+scene.cycles.use_denoising = False
 scene.render.bake.margin = 4
 image = bpy.data.images.new("bake", size, size)
 material = bpy.data.materials.new("bake")
@@ -33,6 +36,7 @@ node.select = True
 material.node_tree.nodes.active = node
 low.data.materials.clear()
 low.data.materials.append(material)
+
 bpy.ops.object.select_all(action='DESELECT')
 high.select_set(True)
 low.select_set(True)

@@ -264,3 +264,22 @@ TEST(MapBaker, BadInputIsOneClearError) {
     const MapBakeResult r = bake_maps(partly, plane, small());
     EXPECT_EQ(r.report.zero_area_uv_triangles, 1u);
 }
+
+TEST(MapBaker, NearestAndOutermostRayModesPickDifferentLayers) {
+    // Two high-poly layers in reach: y = +0.2 (outside) and y = -0.05 (inside, nearer).
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    mesh::Mesh high = mesh::make_plane(3.0f, 2), below = high;
+    for (mesh::Vertex& v : high.vertices) v.position.y = 0.2f;
+    for (mesh::Vertex& v : below.vertices) v.position.y = -0.05f;
+    for (std::uint32_t i : below.indices) high.indices.push_back(i + std::uint32_t(high.vertices.size()));
+    high.vertices.insert(high.vertices.end(), below.vertices.begin(), below.vertices.end());
+    MapBakeSettings s = small(16);
+    s.bake_height = true;
+    const MapBakeResult nearest = bake_maps(low, high, s);
+    EXPECT_NEAR(nearest.height.at(8, 8), -0.05f, 1e-5f);
+    EXPECT_EQ(nearest.report.rays, 2 * nearest.report.texels_covered);
+    s.ray_mode = RayMode::Outermost;
+    const MapBakeResult outer = bake_maps(low, high, s);
+    EXPECT_NEAR(outer.height.at(8, 8), 0.2f, 1e-5f);
+    EXPECT_EQ(outer.report.rays, outer.report.texels_covered) << "one ray per sample";
+}
