@@ -161,10 +161,12 @@ glm::vec3 cosine_direction(glm::vec3 n, float r1, float r2) {
 }  // namespace
 
 glm::vec3 to_tangent_space(glm::vec3 n, glm::vec3 N, glm::vec3 T, float w) {
+    // Solve n = x*T + y*B + z*N with Cramer's rule: x = n.(B x N)/det, y = n.(N x T)/det, z = n.(T x B)/det.
     const glm::vec3 B = w * glm::cross(N, T);
-    const glm::mat3 tbn(T, B, N);
-    if (std::abs(glm::determinant(tbn)) < 1e-20f) return glm::vec3(0, 0, 1);
-    const glm::vec3 t = glm::inverse(tbn) * n;
+    const glm::vec3 bn = glm::cross(B, N), nt = glm::cross(N, T), tb = glm::cross(T, B);
+    const float det = glm::dot(T, bn);
+    if (std::abs(det) < 1e-20f) return glm::vec3(0, 0, 1);
+    const glm::vec3 t = glm::vec3(glm::dot(n, bn), glm::dot(n, nt), glm::dot(n, tb)) / det;
     const float len = glm::length(t);
     return len > 0.0f ? t / len : glm::vec3(0, 0, 1);
 }
@@ -176,30 +178,52 @@ glm::vec3 from_tangent_space(glm::vec3 t, glm::vec3 N, glm::vec3 T, float w) {
 
 void dilate(maps::ImageF& image, maps::Image8& valid, int iterations) {
     const int w = image.width, h = image.height, c = image.channels;
-    for (int it = 0; it < iterations; ++it) {
-        maps::Image8 next = valid;
-        maps::ImageF out = image;
-        bool changed = false;
-        for (int y = 0; y < h; ++y)
-            for (int x = 0; x < w; ++x) {
-                if (valid.at(x, y)) continue;
-                float sum[4] = {0, 0, 0, 0};
-                int count = 0;
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
+    // Each pass only touches the ring of invalid texels next to valid ones, so the cost follows the
+    // gutter, not the image.
+    std::vector<std::pair<int, int>> ring;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (!valid.at(x, y)) {
+                bool next_to_valid = false;
+                for (int dy = -1; dy <= 1 && !next_to_valid; ++dy)
+                    for (int dx = -1; dx <= 1 && !next_to_valid; ++dx) {
                         const int nx = x + dx, ny = y + dy;
-                        if (nx < 0 || ny < 0 || nx >= w || ny >= h || !valid.at(nx, ny)) continue;
-                        for (int k = 0; k < c; ++k) sum[k] += image.at(nx, ny, k);
-                        ++count;
+                        next_to_valid = nx >= 0 && ny >= 0 && nx < w && ny < h && valid.at(nx, ny);
                     }
-                if (!count) continue;
-                for (int k = 0; k < c; ++k) out.at(x, y, k) = sum[k] / float(count);
-                next.at(x, y) = 255;
-                changed = true;
+                if (next_to_valid) ring.emplace_back(x, y);
             }
-        image = std::move(out);
-        valid = std::move(next);
-        if (!changed) break;
+    std::vector<float> values;
+    std::vector<std::pair<int, int>> next_ring;
+    for (int it = 0; it < iterations && !ring.empty(); ++it) {
+        values.assign(ring.size() * size_t(c), 0.0f);
+        for (size_t r = 0; r < ring.size(); ++r) {
+            const auto [x, y] = ring[r];
+            int count = 0;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h || !valid.at(nx, ny)) continue;
+                    for (int k = 0; k < c; ++k) values[r * size_t(c) + size_t(k)] += image.at(nx, ny, k);
+                    ++count;
+                }
+            for (int k = 0; k < c; ++k) values[r * size_t(c) + size_t(k)] /= float(std::max(count, 1));
+        }
+        for (size_t r = 0; r < ring.size(); ++r) {
+            const auto [x, y] = ring[r];
+            for (int k = 0; k < c; ++k) image.at(x, y, k) = values[r * size_t(c) + size_t(k)];
+            valid.at(x, y) = 255;
+        }
+        next_ring.clear();
+        for (const auto& [x, y] : ring)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int nx = x + dx, ny = y + dy;
+                    if (nx < 0 || ny < 0 || nx >= w || ny >= h || valid.at(nx, ny)) continue;
+                    valid.at(nx, ny) = 1;  // queued (still invalid for averaging: checked as != 255 below)
+                    next_ring.emplace_back(nx, ny);
+                }
+        for (const auto& [x, y] : next_ring) valid.at(x, y) = 0;
+        ring.swap(next_ring);
     }
 }
 
@@ -290,8 +314,9 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     const auto bvh_time = Clock::now() - bvh_start;
 
     result.normal = maps::ImageF(W, H, 3, 0.0f);
-    result.height = maps::ImageF(W, H, 1, 0.0f);
-    result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
+    // Only the requested maps are allocated (at 1024^2 and up, zero-filling memory is a visible cost).
+    if (settings.bake_height) result.height = maps::ImageF(W, H, 1, 0.0f);
+    if (settings.bake_ambient_occlusion) result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
     result.coverage = maps::Image8(W, H, 1, 0);
     result.miss_mask = maps::Image8(W, H, 1, 0);
     maps::Image8 hit_mask(W, H, 1, 0);
@@ -409,7 +434,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             glm::vec3 n = settings.normal_space == NormalSpace::Tangent ? normal_sum : object_normal_sum;
             n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
             for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = n[k];
-            result.height.at(x, y) = height_sum / float(hits);
+            if (want_height) result.height.at(x, y) = height_sum / float(hits);
             if (ao_count) result.ambient_occlusion.at(x, y) = ao_sum / float(ao_count);
         }
         rays.fetch_add(local_rays, std::memory_order_relaxed);

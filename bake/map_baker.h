@@ -65,8 +65,8 @@ struct MapBakeReport {
 
 struct MapBakeResult {
     maps::ImageF normal;     ///< 3 channels in [-1,1]; flat (0,0,1) (tangent) or the low-poly normal (object) where missed
-    maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside)
-    maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded
+    maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside); empty unless bake_height
+    maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded; empty unless bake_ambient_occlusion
     maps::Image8 coverage;   ///< 255 where the texel is part of the UV layout
     maps::Image8 miss_mask;  ///< 255 where a covered texel missed the high-poly
     MapBakeReport report;

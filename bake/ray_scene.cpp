@@ -21,14 +21,15 @@ std::string embree_error(RTCDevice device) {
 }
 }  // namespace
 
-RayScene::RayScene(const mesh::Mesh& mesh) : mesh_(&mesh) {
+RayScene::RayScene(const mesh::Mesh& mesh, const RaySceneOptions& options) : mesh_(&mesh) {
     const auto start = std::chrono::steady_clock::now();
     device_ = rtcNewDevice(nullptr);
     if (!device_) throw Error("Embree: cannot create a device");
     scene_ = rtcNewScene(device_);
-    // Watertight traversal: a ray through a shared edge or vertex hits one of its triangles (no cracks).
-    rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    if (options.robust) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    rtcSetSceneBuildQuality(scene_, options.fast_build ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geom, options.fast_build ? RTC_BUILD_QUALITY_LOW : RTC_BUILD_QUALITY_MEDIUM);
     // Shared buffers: positions sit at offset 0 of the 48-byte mesh::Vertex, and Embree's 16-byte reads of
     // the last position stay inside that vertex.
     rtcSetSharedGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, mesh.vertices.data(), 0,

@@ -16,10 +16,18 @@ struct RayHit {
     glm::vec3 barycentric{0};  ///< weights of the triangle's corners 0, 1, 2
 };
 
+struct RaySceneOptions {
+    /// Watertight traversal: a ray through a shared edge or vertex surely hits one of its triangles.
+    bool robust = true;
+    /// Embree's LOW build quality (Morton): builds several times faster, traces a little slower. For one
+    /// bake of a big high-poly the build dominates, so the bakers use it.
+    bool fast_build = true;
+};
+
 class RayScene {
 public:
-    /// Builds the BVH (quality MEDIUM, Embree's default). Throws relief::Error if Embree fails.
-    explicit RayScene(const mesh::Mesh& mesh);
+    /// Builds the BVH. Throws relief::Error if Embree fails.
+    explicit RayScene(const mesh::Mesh& mesh, const RaySceneOptions& options = {});
     ~RayScene();
     RayScene(const RayScene&) = delete;
     RayScene& operator=(const RayScene&) = delete;

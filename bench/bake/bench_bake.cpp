@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
                 "load_obj_assimp_s=%.2f\n",
                 r.report.bake_seconds, r.report.bvh_build_seconds, total_s, total_cpu_s, r.report.rays, r.report.rays_per_second() / 1e6,
                 load_s, load_assimp_s);
+    if (std::getenv("BENCH_SKIP_FLOOR")) return 0;
     maps::Image8 img(size, size, 3);
     for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = maps::encode_normal_component(r.normal.pixels[i]);
     maps::save_png(dir + "/bench_relief_normal.png", img);
@@ -121,7 +122,6 @@ int main(int argc, char** argv) {
     // Floor: the bake's own rays (two per sample from the same points), nothing else.
     mesh::Mesh framed = low;
     mesh::compute_tangents(framed);
-    const bake::RayScene scene(high);
     struct Ray {
         glm::vec3 origin, dir;
     };
@@ -140,21 +140,28 @@ int main(int argc, char** argv) {
                     const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
                     rays.push_back({n, n});
                 }
-    std::atomic<size_t> hits{0};
-    t = Clock::now();
-    const double floor_cpu0 = cpu_seconds();
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
-        size_t h = 0;
-        for (size_t i = range.begin(); i != range.end(); ++i) {
-            const Ray& ray = rays[i];
-            h += scene.intersect(ray.origin, ray.dir, 0.0f, 0.08f).hit;
-            h += scene.intersect(ray.origin, -ray.dir, 0.0f, 0.08f).hit;
-        }
-        hits += h;
-    });
-    const double floor_rays_s = since(t), floor_cpu_s = cpu_seconds() - floor_cpu0;
-    std::printf("FLOOR rays=%zu rays_only_s=%.3f rays_only_cpu_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n",
-                2 * rays.size(), floor_rays_s, floor_cpu_s, double(2 * rays.size()) / floor_rays_s / 1e6, scene.build_seconds(),
-                floor_rays_s + scene.build_seconds(), hits.load());
+    for (const auto& [robust, fast] : {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}, std::pair{false, false}}) {
+        const double build_cpu0 = cpu_seconds();
+        const bake::RayScene scene(high, {.robust = robust, .fast_build = fast});
+        const double build_cpu_s = cpu_seconds() - build_cpu0;
+        std::atomic<size_t> hits{0};
+        t = Clock::now();
+        const double floor_cpu0 = cpu_seconds();
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
+            size_t h = 0;
+            for (size_t i = range.begin(); i != range.end(); ++i) {
+                const Ray& ray = rays[i];
+                h += scene.intersect(ray.origin, ray.dir, 0.0f, 0.08f).hit;
+                h += scene.intersect(ray.origin, -ray.dir, 0.0f, 0.08f).hit;
+            }
+            hits += h;
+        });
+        const double floor_rays_s = since(t), floor_cpu_s = cpu_seconds() - floor_cpu0;
+        std::printf("FLOOR rays=%zu rays_only_s=%.3f rays_only_cpu_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n",
+                    2 * rays.size(), floor_rays_s, floor_cpu_s, double(2 * rays.size()) / floor_rays_s / 1e6, scene.build_seconds(),
+                    floor_rays_s + scene.build_seconds(), hits.load());
+
+        std::printf("  (robust=%d fast_build=%d build_cpu_s=%.3f)\n", int(robust), int(fast), build_cpu_s);
+    }
     return 0;
 }
