@@ -515,7 +515,7 @@ void save_obj(const std::string& path, const Mesh& mesh) {
                 buf.clear();
             }
         };
-        buf += "# written by relief\n";
+        buf += "# written by relief\ns 1\n";  // one smoothing group: importers keep the normals smooth
         for (const Vertex& v : mesh.vertices) {
             buf.append(line, size_t(std::snprintf(line, sizeof line, "v %.7g %.7g %.7g\n", v.position.x, v.position.y, v.position.z)));
             flush(false);
