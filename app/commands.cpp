@@ -8,8 +8,9 @@ std::vector<CommandSpec> all_commands() {
         render_command(),
         compare_command(),
         gen_command(),
-        info_command(),
         bake_command(),
+        bench_command(),
+        info_command(),
     };
 }
 

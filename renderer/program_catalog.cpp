@@ -3,6 +3,7 @@
 
 #include "renderer/basic_scene.h"
 #include "renderer/depth_height_map.h"
+#include "renderer/techniques/registry.h"
 
 namespace relief::renderer {
 
@@ -11,6 +12,7 @@ std::vector<ProgramDesc> all_programs() {
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
     add(depth_height_programs());
+    add(technique_programs());
     return all;
 }
 
