@@ -13,6 +13,7 @@ CommandSpec compare_command();
 CommandSpec gen_command();
 CommandSpec bake_command();
 CommandSpec bench_command();
+CommandSpec view_command();
 
 /// Every command, in the order `relief --help` lists them.
 std::vector<CommandSpec> all_commands();

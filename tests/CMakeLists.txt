@@ -35,3 +35,9 @@ add_subdirectory(mesh)
 add_subdirectory(bake)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
+
+# The viewer (app/viewer/): GL-free parts, headless UI goldens (EGL + FBO), and the real window under Xvfb.
+relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS cpu)
+relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEPS relief_viewer relief_golden_support LABELS "gl;golden")
+relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "viewer;golden")
+add_dependencies(test_viewer_window relief)

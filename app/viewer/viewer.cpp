@@ -1,0 +1,548 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/viewer.h"
+
+#include "app/viewer/param_controls.h"
+#include "app/viewer/viewer_programs.h"
+#include "core/error.h"
+#include "maps/image_io.h"
+#include "mesh/primitives.h"
+#include "renderer/basic_scene.h"
+#include "renderer/gl_context.h"
+#include "renderer/pipeline_state.h"
+#include "renderer/techniques/registry.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+namespace relief::viewer {
+
+namespace {
+
+constexpr double kReloadCheckSeconds = 0.5;
+constexpr float kPanelWidth = 370.0f;
+
+std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
+    std::vector<glm::vec3> p;
+    p.reserve(m.vertices.size());
+    for (const mesh::Vertex& v : m.vertices) p.push_back(v.position);
+    return p;
+}
+
+bool is_builtin_mesh(const std::string& name) {
+    const std::vector<std::string> builtins = mesh::builtin_mesh_names();
+    return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
+}
+
+}  // namespace
+
+std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal", "pom"}; }
+
+Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
+    : options_(std::move(options)), library_(library) {
+    std::string warning;
+    if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
+    if (!warning.empty()) add_message(MessageLevel::Warning, warning);
+    if (options_.layout) settings_.layout = *options_.layout;
+
+    for (const renderer::TechniqueInfo& info : renderer::all_technique_infos())
+        techniques_.push_back(std::make_unique<TechniquePane>(library_, info));
+    values_ = renderer::default_param_values();
+
+    // Built on first use: most sessions never open most debug views.
+    for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library_, d, true);
+    lines_program_ = HotProgram(library_, debug_lines_program(), true);
+    solid_program_ = HotProgram(library_, wireframe_program(), true);
+    fallback_program_ = HotProgram(library_, renderer::basic_scene_programs()[1], true);
+
+    // Command-line pane ids and --set values are checked strictly (a typo is a one-line error); the ones
+    // remembered in the settings file only produce a message.
+    for (const std::string& id : options_.panes) {
+        if (!find_technique(id)) {
+            std::string valid;
+            for (auto& t : techniques_) valid += (valid.empty() ? "" : ", ") + t->id();
+            throw Error("--pane: unknown technique '" + id + "' (valid: " + valid + ")");
+        }
+    }
+    for (const auto& [key, value] : settings_.parameters) {
+        try {
+            renderer::apply_set_arguments({key + "=" + value}, values_);
+        } catch (const Error& e) {
+            add_message(MessageLevel::Warning, std::string("settings: ") + e.what());
+        }
+    }
+    renderer::apply_set_arguments(options_.parameter_overrides, values_);
+
+    if (!options_.panes.empty()) settings_.panes = options_.panes;
+    if (settings_.panes.empty()) settings_.panes = default_pane_ids();
+    rebuild_panes();
+    if (panes_.empty()) {
+        settings_.panes = default_pane_ids();
+        rebuild_panes();
+    }
+
+    load_mesh(options_.mesh.value_or(settings_.mesh));
+    const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
+        return cli ? *cli : remembered;
+    };
+    if (const std::string p = map_path(options_.height_map, settings_.height_map); !p.empty()) load_map(MapKind::Height, p);
+    if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapKind::Normal, p);
+    if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapKind::Albedo, p);
+
+    timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
+}
+
+Viewer::~Viewer() = default;
+
+// ---------------------------------------------------------------------------------------------------------------------
+// Scene
+
+TechniquePane* Viewer::find_technique(const std::string& id) {
+    for (auto& t : techniques_)
+        if (t->id() == id) return t.get();
+    return nullptr;
+}
+
+TechniquePane* Viewer::truth_technique() {
+    for (auto& t : techniques_)
+        if (t->info().is_ground_truth) return t.get();
+    return nullptr;
+}
+
+void Viewer::load_mesh(const std::string& name_or_path) {
+    try {
+        mesh::Mesh m;
+        if (is_builtin_mesh(name_or_path)) {
+            m = mesh::make_builtin(name_or_path);
+        } else if (is_model_path(name_or_path)) {
+            if (!std::filesystem::exists(name_or_path)) throw file_error(name_or_path, "file not found");
+            throw file_error(name_or_path, "loading model files needs mesh/mesh_io (issue 5), not in this build yet");
+        } else {
+            throw Error("mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        }
+        mesh_ = std::move(m);
+        gpu_mesh_ = renderer::GpuMesh(mesh_);
+        mesh_is_builtin_ = is_builtin_mesh(name_or_path);
+        settings_.mesh = name_or_path;
+        scene_radius_ = bounding_radius(positions_of(mesh_));
+        orbit_ = OrbitCamera{};
+        pending_fit_ = 2;  // at the first frame, when the panes' aspect is known
+        scene_dirty_ = true;
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+        if (!gpu_mesh_) load_mesh("sphere");
+    }
+}
+
+void Viewer::rebuild_technique_scene() {
+    // The technique scene makes its maps from the scene parameters (map size, height bits, s) for a
+    // built-in mesh; a loaded model has no technique scene yet (see docs/ARCHITECTURE.md, viewer).
+    technique_scene_.reset();
+    if (mesh_is_builtin_) {
+        technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"));
+        show_scene_maps();
+    }
+}
+
+void Viewer::show_scene_maps() {
+    if (!technique_scene_) return;
+    const int size = technique_scene_->heights().width;
+    const std::string what = "scene: bricks " + std::to_string(size) + "x" + std::to_string(size) + ", " +
+                             std::to_string(technique_scene_->height_bits()) + "-bit heights";
+    set_map(MapKind::Height, technique_scene_->heights(), what);
+    set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), what);
+}
+
+SceneMap& Viewer::map_slot(MapKind kind) {
+    switch (kind) {
+        case MapKind::Height: return height_;
+        case MapKind::Normal: return normal_;
+        case MapKind::Albedo: return albedo_;
+    }
+    return height_;
+}
+
+void Viewer::set_map(MapKind kind, maps::ImageF image, std::string source) {
+    SceneMap& slot = map_slot(kind);
+    slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
+    slot.image = std::move(image);
+    slot.source = std::move(source);
+}
+
+void Viewer::load_map(MapKind kind, const std::string& path) {
+    try {
+        maps::LoadedImage img = maps::load_image(path, kind == MapKind::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
+        set_map(kind, std::move(img.image), path);
+        (kind == MapKind::Height ? settings_.height_map : kind == MapKind::Normal ? settings_.normal_map : settings_.albedo_map) = path;
+        add_message(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+    }
+}
+
+void Viewer::open_file(const std::string& path) {
+    if (is_model_path(path)) load_mesh(path);
+    else if (is_image_path(path)) load_map(guess_map_kind(path), path);
+    else add_message(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+}
+
+renderer::SceneView Viewer::scene_view() const {
+    renderer::SceneView v = technique_scene_ ? technique_scene_->view() : renderer::SceneView{};
+    v.camera = settings_.camera_mode == CameraMode::Orbit ? orbit_.camera(scene_radius_) : fly_.camera(scene_radius_);
+    const float az = glm::radians(settings_.light.azimuth_degrees), el = glm::radians(settings_.light.elevation_degrees);
+    const glm::vec3 dir(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
+    v.light.direction = glm::normalize(dir);
+    v.light.is_point = settings_.light.point_light;
+    v.light.position = dir * settings_.light.point_distance * scene_radius_;
+    v.light.color = settings_.light.color;
+    v.light.intensity = settings_.light.intensity;
+    return v;
+}
+
+void Viewer::fit(int which) {
+    const std::vector<glm::vec3> points = positions_of(mesh_);
+    const float aspect = pane_aspect_;
+    if (which == 0) fit_from_above(orbit_, points, aspect);
+    else if (which == 1) fit_front(orbit_, points, aspect);
+    else fit_any_angle(orbit_, points, aspect);
+    fly_ = fly_from_orbit(orbit_);
+}
+
+void Viewer::rebuild_panes() {
+    panes_.clear();
+    std::vector<std::string> known;
+    for (const std::string& id : settings_.panes) {
+        TechniquePane* t = find_technique(id);
+        if (!t || std::find(known.begin(), known.end(), id) != known.end()) continue;
+        Pane p;
+        p.source = t;
+        p.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
+        panes_.push_back(std::move(p));
+        known.push_back(id);
+    }
+    settings_.panes = known;
+}
+
+std::vector<std::string> Viewer::pane_ids() const {
+    std::vector<std::string> ids;
+    for (const Pane& p : panes_) ids.push_back(p.source->id());
+    return ids;
+}
+
+bool Viewer::busy() const { return false; }
+
+void Viewer::add_message(MessageLevel level, std::string text) {
+    if (level != MessageLevel::Info) std::fprintf(stderr, "relief view: %s\n", text.c_str());
+    messages_.push_back({level, std::move(text), clock_seconds_});
+    while (messages_.size() > 50) messages_.pop_front();
+}
+
+std::optional<std::string> Viewer::take_screenshot_request() {
+    std::optional<std::string> r = std::move(screenshot_request_);
+    screenshot_request_.reset();
+    return r;
+}
+
+void Viewer::report_screenshot(const std::string& path, const std::string& error) {
+    if (error.empty()) add_message(MessageLevel::Info, "saved screenshot " + path);
+    else add_message(MessageLevel::Error, error);
+}
+
+void Viewer::save_settings_now() {
+    if (options_.settings_path.empty()) return;
+    // Only values that differ from the declared defaults are remembered.
+    settings_.parameters.clear();
+    const std::map<std::string, renderer::ParamValues> defaults = renderer::default_param_values();
+    for (const auto& [id, values] : values_) {
+        const auto base = param_texts(defaults.at(id));
+        for (const auto& [key, text] : param_texts(values))
+            if (base.at(key) != text) settings_.parameters[id + "." + key] = text;
+    }
+    try {
+        save_settings(options_.settings_path, settings_);
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+    }
+}
+
+// ---------------------------------------------------------------------------------------------------------------------
+// Frame
+
+void Viewer::frame(const FrameInput& in) {
+    const auto cpu_start = std::chrono::steady_clock::now();
+    if (last_frame_start_.time_since_epoch().count() != 0) {
+        frame_history_.add(float(std::chrono::duration<double, std::milli>(cpu_start - last_frame_start_).count()));
+    }
+    last_frame_start_ = cpu_start;
+    clock_seconds_ += options_.deterministic ? 1.0 / 60.0 : in.dt_seconds;
+    if (in.framebuffer_width <= 0 || in.framebuffer_height <= 0) return;  // minimised: draw nothing
+
+    settings_.window_width = in.framebuffer_width;
+    settings_.window_height = in.framebuffer_height;
+    const int panel = settings_.ui_visible ? int(std::min(kPanelWidth, 0.5f * float(in.framebuffer_width))) : 0;
+    const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
+
+    for (const std::string& f : in.dropped_files) open_file(f);
+    if (pane_ids() != settings_.panes) rebuild_panes();
+    // The first frame shows the window at once; the scene's maps (~0.7 s of CPU at 512²) come with the second.
+    if (scene_dirty_ && frames_seen_ > 0) {
+        scene_dirty_ = false;
+        try {
+            rebuild_technique_scene();
+        } catch (const Error& e) {
+            add_message(MessageLevel::Error, e.what());
+        }
+    }
+    ++frames_seen_;
+    if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
+        pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
+    }
+    if (pending_fit_ >= 0) {
+        fit(pending_fit_);
+        pending_fit_ = -1;
+    }
+    handle_input(in, scene_area);
+    update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
+    poll_hot_reload(clock_seconds_);
+    draw_ui(in, scene_area);
+
+    render_scene(in, scene_area);
+    draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
+    // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
+    double gpu_wait_ms = 0.0;
+    for (const Pane& p : panes_)
+        if (p.timing_source == renderer::TimingSource::CpuGlFinish && p.cost.valid) gpu_wait_ms += p.cost.milliseconds;
+    const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
+    last_cpu_ms_ = float(std::max(0.0, total - gpu_wait_ms));
+}
+
+void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.WantCaptureKeyboard) {
+        if (in.pressed(Key::Tab)) settings_.ui_visible = !settings_.ui_visible;
+        if (in.pressed(Key::F12)) screenshot_request_ = "";
+        if (in.pressed(Key::F)) fit(2);
+        if (in.pressed(Key::F5)) reload_all_shaders();
+        if (settings_.camera_mode == CameraMode::Fly) {
+            glm::vec3 move(0.0f);
+            if (in.down(Key::W)) move.z += 1.0f;
+            if (in.down(Key::S)) move.z -= 1.0f;
+            if (in.down(Key::D)) move.x += 1.0f;
+            if (in.down(Key::A)) move.x -= 1.0f;
+            if (in.down(Key::E)) move.y += 1.0f;
+            if (in.down(Key::Q)) move.y -= 1.0f;
+            const float speed = scene_radius_ * (in.down(Key::Shift) ? 3.0f : 1.0f);
+            fly_.move(move, speed, float(in.dt_seconds));
+        }
+    }
+    if (io.WantCaptureMouse && !dragging_wipe_) return;
+    const bool inside = scene_area.contains(in.mouse.x, in.mouse.y);
+    // The wipe divider: grab it within 6 pixels.
+    if (settings_.layout == PaneLayout::Wipe && panes_.size() >= 2) {
+        const float divider = float(scene_area.x) + settings_.wipe_position * float(scene_area.width);
+        if (!in.mouse_left) dragging_wipe_ = false;
+        else if (inside && std::abs(in.mouse.x - divider) < 6.0f && in.mouse_delta == glm::vec2(0.0f)) dragging_wipe_ = true;
+        if (dragging_wipe_) {
+            settings_.wipe_position = std::clamp((in.mouse.x - float(scene_area.x)) / float(std::max(scene_area.width, 1)), 0.0f, 1.0f);
+            return;
+        }
+    }
+    if (!inside) return;
+    if (settings_.camera_mode == CameraMode::Orbit) {
+        const bool pan = in.mouse_middle || (in.mouse_left && in.down(Key::Shift));
+        if (pan) orbit_.pan(in.mouse_delta.x, in.mouse_delta.y, float(scene_area.height));
+        else if (in.mouse_left) orbit_.rotate(in.mouse_delta.x, in.mouse_delta.y);
+        if (in.wheel != 0.0f) orbit_.zoom(in.wheel);
+    } else {
+        if (in.mouse_right || in.mouse_left) fly_.look(in.mouse_delta.x, in.mouse_delta.y);
+        if (in.wheel != 0.0f) fly_.fov_y_degrees = std::clamp(fly_.fov_y_degrees - 2.0f * in.wheel, 10.0f, 100.0f);
+    }
+}
+
+void Viewer::update_light(double dt) {
+    if (!settings_.light.animate) return;
+    settings_.light.azimuth_degrees = std::fmod(settings_.light.azimuth_degrees + float(dt) * settings_.light.animation_degrees_per_second + 540.0f, 360.0f) - 180.0f;
+}
+
+void Viewer::reload_all_shaders() {
+    for (auto& t : techniques_)
+        if (t->ready() || !t->error().empty()) t->rebuild();
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
+    for (HotProgram& p : debug_programs_) own.push_back(&p);
+    for (HotProgram* p : own) {
+        if (!p->built()) continue;
+        p->rebuild();
+        if (!p->error().empty()) add_message(MessageLevel::Error, p->error());
+    }
+}
+
+void Viewer::poll_hot_reload(double now) {
+    if (now < next_reload_check_) return;
+    next_reload_check_ = now + kReloadCheckSeconds;
+    for (auto& t : techniques_) {
+        const std::string before = t->error();
+        if (!t->reload_if_changed()) continue;
+        if (!t->error().empty()) {
+            if (t->error() != before) add_message(MessageLevel::Error, t->error());
+        } else {
+            add_message(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
+        }
+    }
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
+    for (HotProgram& p : debug_programs_) own.push_back(&p);
+    for (HotProgram* p : own) {
+        const std::string before = p->error();
+        if (!p->reload_if_changed()) continue;
+        if (!p->error().empty()) {
+            if (p->error() != before) add_message(MessageLevel::Error, p->error());
+        } else {
+            add_message(MessageLevel::Info, p->desc().label + ": shaders reloaded");
+        }
+    }
+}
+
+void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
+    glBindFramebuffer(GL_FRAMEBUFFER, in.output_framebuffer);
+    glViewport(0, 0, in.framebuffer_width, in.framebuffer_height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.11f, 0.11f, 0.12f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
+    const renderer::SceneView view = scene_view();
+    if (technique_scene_) technique_scene_->view() = view;  // every technique reads the camera and light from here
+    last_triangles_ = 0;
+    bool complete = !scene_dirty_ && !placements.empty();
+    for (size_t i = 0; i < placements.size(); ++i) {
+        Pane& pane = panes_[i];
+        const Rect& r = placements[i].render;
+        if (r.empty()) continue;
+        if (scene_dirty_) {
+            pane.target = renderer::RenderTarget{};
+            continue;  // the first frame: labels say "preparing"
+        }
+        render_pane(pane, r, view);
+        complete &= !technique_scene_ || pane.source->ready();
+        if (settings_.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r);
+        last_triangles_ += size_t(pane.triangles);
+        const Rect& vis = placements[i].visible;
+        if (vis.empty()) continue;
+        const int sx = vis.x - r.x, sy = r.height - (vis.y - r.y) - vis.height;
+        const int dy = in.framebuffer_height - (vis.y + vis.height);
+        glBlitNamedFramebuffer(pane.target.framebuffer(), in.output_framebuffer, sx, sy, sx + vis.width, sy + vis.height, vis.x, dy,
+                               vis.x + vis.width, dy + vis.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, in.output_framebuffer);
+    glViewport(0, 0, in.framebuffer_width, in.framebuffer_height);
+    renderer::apply(renderer::PipelineState{.depth_test = false, .cull_back_faces = false});
+    complete_frame_drawn_ |= complete;
+}
+
+void Viewer::bind_own_uniforms(const renderer::SceneView& view, int width, int height) {
+    uniforms_.upload(renderer::make_frame_uniforms(view, width, height), renderer::make_object_uniforms(view, albedo_.present()));
+    uniforms_.bind();
+    glBindTextureUnit(RELIEF_TEX_HEIGHT, height_.texture.id());
+    glBindTextureUnit(RELIEF_TEX_NORMAL, normal_.texture.id());
+    glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_.texture.id());
+}
+
+void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view) {
+    if (pane.target.width() != rect.width || pane.target.height() != rect.height) {
+        pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id());
+    }
+    pane.target.bind();
+    const bool technique = settings_.debug_view == DebugView::Off && technique_scene_ && pane.source->ensure_built();
+    // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
+    pane.timer->begin();
+    if (technique) {
+        pane.triangles = pane.source->draw(*technique_scene_, values_.at(pane.source->id()), rect.width, rect.height).triangles_drawn;
+    } else {
+        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        bind_own_uniforms(view, rect.width, rect.height);
+        if (settings_.debug_view != DebugView::Off) draw_debug_view();
+        else draw_fallback(view, rect.width, rect.height);
+        pane.triangles = mesh_.triangle_count();
+    }
+    if (settings_.wireframe || settings_.show_normals || settings_.show_tangents || settings_.show_bitangents ||
+        settings_.debug_view == DebugView::TbnBasis) {
+        pane.target.bind();
+        bind_own_uniforms(view, rect.width, rect.height);
+        draw_overlays();
+    }
+    pane.timer->end();
+    pane.timing_source = pane.timer->source();
+    const std::vector<double> times = pane.timer->frame_times(false);
+    if (!times.empty()) pane.cost.add(float(times.back()));
+    if (times.size() > 1000) pane.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
+}
+
+void Viewer::apply_heat_map(Pane& pane, const Rect& rect) {
+    // The ground truth drawn at this pane's size, then renderer::error_heat_map (the same measure as
+    // `relief render --heat-map`) written over the pane's picture.
+    TechniquePane* truth = truth_technique();
+    if (!truth || !technique_scene_ || !truth->ensure_built() || settings_.debug_view != DebugView::Off) return;
+    if (truth_target_.width() != rect.width || truth_target_.height() != rect.height) {
+        truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth");
+    }
+    truth_target_.bind();
+    truth->draw(*technique_scene_, values_.at(truth->id()), rect.width, rect.height);
+    const maps::Image8 truth_image = truth_target_.read_rgba8();
+    const maps::Image8 pane_image = pane.target.read_rgba8();
+    pane.error = renderer::measure_error(pane_image, truth_image, 0.05);
+    const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int y = 0; y < heat.height; ++y) {
+        glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
+                            &heat.pixels[heat.index(0, y)]);
+    }
+}
+
+void Viewer::draw_fallback(const renderer::SceneView& view, int width, int height) {
+    (void)view;
+    (void)width;
+    (void)height;
+    if (!fallback_program_.ensure_built()) return;
+    renderer::apply(renderer::PipelineState{});
+    glUseProgram(fallback_program_.id());
+    gpu_mesh_.draw();
+    glUseProgram(0);
+}
+
+void Viewer::draw_debug_view() {
+    HotProgram& program = debug_programs_[size_t(int(settings_.debug_view) - 1)];
+    if (!program.ensure_built()) return;
+    renderer::apply(renderer::PipelineState{});
+    glUseProgram(program.id());
+    gpu_mesh_.draw();
+    glUseProgram(0);
+}
+
+void Viewer::draw_overlays() {
+    if (settings_.wireframe && solid_program_.ensure_built()) {
+        renderer::apply(renderer::PipelineState{.depth_write = false, .wireframe = true});
+        glDepthFunc(GL_LEQUAL);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+        glUseProgram(solid_program_.id());
+        glProgramUniform4f(solid_program_.id(), 0, 0.95f, 0.85f, 0.25f, 1.0f);
+        gpu_mesh_.draw();
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
+    const bool tbn = settings_.debug_view == DebugView::TbnBasis;
+    const int mask = (settings_.show_normals || tbn ? 1 : 0) | (settings_.show_tangents || tbn ? 2 : 0) |
+                     (settings_.show_bitangents || tbn ? 4 : 0);
+    if (mask && lines_program_.ensure_built()) {
+        renderer::apply(renderer::PipelineState{.cull_back_faces = false});
+        glUseProgram(lines_program_.id());
+        glProgramUniform1i(lines_program_.id(), 0, mask);
+        glProgramUniform1f(lines_program_.id(), 1, settings_.debug_line_length * scene_radius_);
+        gpu_mesh_.draw(GL_POINTS);
+    }
+    glUseProgram(0);
+}
+
+}  // namespace relief::viewer
