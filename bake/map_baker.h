@@ -21,6 +21,12 @@ namespace relief::bake {
 
 enum class NormalSpace { Tangent, Object };
 
+/// Without a cage: Nearest casts from the low-poly point both ways (along +N up to front, along -N up to
+/// back) and keeps the hit nearest to the low-poly (2 rays per sample); Outermost casts one ray from
+/// P + front*N inwards over front + back and keeps the first hit (1 ray per sample; Blender's and
+/// xNormal's convention: it prefers outer surfaces where two layers are in reach).
+enum class RayMode { Nearest, Outermost };
+
 struct MapBakeSettings {
     int width = 1024;
     int height = 1024;
@@ -29,6 +35,7 @@ struct MapBakeSettings {
     float back_distance = 0.0f;  ///< how far inside; <= 0: same as the front distance
     const mesh::Mesh* cage = nullptr;  ///< same topology as the low-poly: rays run from cage to low-poly, then on by back_distance
     NormalSpace normal_space = NormalSpace::Tangent;
+    RayMode ray_mode = RayMode::Nearest;
     bool bake_normals = true;
     bool bake_height = false;
     bool bake_ambient_occlusion = false;
@@ -58,8 +65,8 @@ struct MapBakeReport {
 
 struct MapBakeResult {
     maps::ImageF normal;     ///< 3 channels in [-1,1]; flat (0,0,1) (tangent) or the low-poly normal (object) where missed
-    maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside)
-    maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded
+    maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside); empty unless bake_height
+    maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded; empty unless bake_ambient_occlusion
     maps::Image8 coverage;   ///< 255 where the texel is part of the UV layout
     maps::Image8 miss_mask;  ///< 255 where a covered texel missed the high-poly
     MapBakeReport report;
