@@ -35,6 +35,16 @@ enum class ParamType { Float, Int, Bool, Choice };
 /// One parameter, declared once. Values are held as double; Int and Choice values are whole numbers (a
 /// Choice's value is the index into `choices`), Bool is 0 or 1.
 struct ParamSpec {
+    ParamSpec() = default;
+    /// All fields in order; the trailing ones may be left out: {key, label, type, default, min, max, step, help,
+    /// uniform, choices, define}.
+    ParamSpec(std::string key_, std::string label_, ParamType type_, double default_value_, double min_, double max_,
+              double step_, std::string help_, std::string uniform_ = "", std::vector<std::string> choices_ = {},
+              std::string define_ = "")
+        : key(std::move(key_)), label(std::move(label_)), type(type_), default_value(default_value_), min(min_), max(max_),
+          step(step_), help(std::move(help_)), uniform(std::move(uniform_)), choices(std::move(choices_)),
+          define(std::move(define_)) {}
+
     std::string key;      ///< "steps": set as `--set pom.steps=32`
     std::string label;    ///< "Max steps": for UI widgets
     ParamType type = ParamType::Float;
@@ -45,6 +55,9 @@ struct ParamSpec {
     std::string uniform;  ///< the GLSL uniform it sets ("" = used on the CPU side only); float uniform for
                           ///< Float, int uniform for Int/Bool/Choice
     std::vector<std::string> choices;  ///< Choice only: names accepted by --set (or the index)
+    /// Bool/Choice only, instead of `uniform`: a compile-time variant. Every value gets its own program built
+    /// with `#define <define> <value index>` (the program catalog lists them all); no run-time switch.
+    std::string define;
 };
 
 /// Maps a technique samples (bit flags).

@@ -5,7 +5,42 @@
 
 namespace relief::renderer {
 
-ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {}
+ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
+    for (const ParamSpec& p : config_.info.params)
+        if (!p.define.empty()) {
+            variant_params_.push_back(&p);
+            variant_count_ *= size_t(p.max - p.min + 1);
+        }
+    base_program_count_ = config_.programs.size();
+    if (variant_params_.empty()) return;
+    std::vector<ProgramDesc> expanded;
+    for (const ProgramDesc& base : config_.programs) {
+        for (size_t combo = 0; combo < variant_count_; ++combo) {
+            ProgramDesc d = base;
+            size_t rest = combo;
+            for (const ParamSpec* p : variant_params_) {
+                const size_t n = size_t(p->max - p->min + 1);
+                const int value = int(p->min) + int(rest % n);
+                rest /= n;
+                d.defines.push_back(p->define + " " + std::to_string(value));
+                d.label += "." + p->key + std::to_string(value);
+            }
+            expanded.push_back(std::move(d));
+        }
+    }
+    config_.programs = std::move(expanded);
+}
+
+size_t ShaderTechnique::program_index(const ParamValues& values) const {
+    const size_t base = config_.choose_program ? config_.choose_program(values) : 0;
+    size_t combo = 0, stride = 1;
+    for (const ParamSpec* p : variant_params_) {
+        const size_t n = size_t(p->max - p->min + 1);
+        combo += size_t(values.get(p->key) - p->min) * stride;
+        stride *= n;
+    }
+    return base * variant_count_ + combo;
+}
 
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
@@ -14,8 +49,7 @@ void ShaderTechnique::build(const ShaderLibrary& shaders) {
 
 DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (built_.empty()) throw Error(config_.info.id + ": draw() before build()");
-    const size_t index = config_.choose_program ? config_.choose_program(in.params) : 0;
-    const GLuint program = built_.at(index).id();
+    const GLuint program = built_.at(program_index(in.params)).id();
 
     const GpuMesh* mesh = &in.scene.gpu_mesh();
     if (config_.make_mesh) {

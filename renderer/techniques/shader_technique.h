@@ -28,6 +28,7 @@ public:
         std::function<double(const ParamValues&)> amplification;
     };
 
+    /// Expands config.programs by every combination of the info's `define` parameters.
     explicit ShaderTechnique(Config config);
     const TechniqueInfo& info() const override { return config_.info; }
     std::vector<ProgramDesc> programs() const override { return config_.programs; }
@@ -35,7 +36,11 @@ public:
     DrawStats draw(const DrawInputs& inputs) override;
 
 private:
+    size_t program_index(const ParamValues& values) const;
     Config config_;
+    size_t base_program_count_ = 0;
+    std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order
+    size_t variant_count_ = 1;                      ///< product of their value counts
     std::vector<gl::Program> built_;
     GpuMesh own_mesh_;
     std::string own_mesh_key_;

@@ -19,21 +19,27 @@ struct PaneRequest {
     std::optional<renderer::Camera> camera;
 };
 
+/// The pane of technique `id` in an existing scene.
+inline maps::Image8 render_technique(const std::string& id, const renderer::TechniqueScene& scene,
+                                     const std::map<std::string, renderer::ParamValues>& values, int width, int height) {
+    const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
+    std::unique_ptr<renderer::Technique> t = renderer::make_technique(id);
+    t->build(shaders);
+    renderer::RenderTarget target(width, height, "test.pane");
+    target.bind();
+    renderer::draw_pane(*t, scene, values.at(id), width, height);
+    maps::Image8 img = target.read_rgba8();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return img;
+}
+
 /// The pane of technique `id` (RGBA8, alpha = coverage). Needs a current context.
 inline maps::Image8 render_technique(const std::string& id, const PaneRequest& r) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
     renderer::apply_set_arguments(r.sets, values);
     renderer::TechniqueScene scene(r.mesh, values.at("scene"));
     if (r.camera) scene.view().camera = *r.camera;
-    const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
-    std::unique_ptr<renderer::Technique> t = renderer::make_technique(id);
-    t->build(shaders);
-    renderer::RenderTarget target(r.width, r.height, "test.pane");
-    target.bind();
-    renderer::draw_pane(*t, scene, values.at(id), r.width, r.height);
-    maps::Image8 img = target.read_rgba8();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return img;
+    return render_technique(id, scene, values, r.width, r.height);
 }
 
 /// Mean |a - b| (linear RGB) over pixels covered by either, against the ground truth rendered the same way.

@@ -35,19 +35,21 @@ class Techniques : public test::GlTest {};
 }  // namespace
 
 // With h = 1 everywhere the modelled surface is the mesh itself, so every detail technique must shade like
-// Phong. The tolerance (0.004 linear, about 1 code in mid-grey sRGB) allows the normal map's 8-bit encoding
+// Phong (one scene per mesh, shared by the techniques). The tolerance (0.004 linear, about 1 code in mid-grey sRGB) allows the normal map's 8-bit encoding
 // and the derivative-based frames' rounding; real relief moves the error by > 0.05 (see the next tests).
-TEST_F(Techniques, FlatHeightMapMakesEveryDetailTechniqueEqualPhong) {
-    for (const std::string mesh : {"plane", "sphere"}) {
-        PaneRequest r;
-        r.mesh = mesh;
-        r.sets = {"scene.heightmap=flat"};
-        const maps::Image8 phong = test::render_technique("phong", r);
-        for (const std::string id : {"bump", "sgbump", "normal", "objnormal", "parallax", "steep", "pom", "relief", "vs", "gs", "tess", "truth"}) {
-            EXPECT_LT(mean_diff(test::render_technique(id, r), phong), 0.004) << id << " on " << mesh;
-        }
+class FlatHeightMap : public test::GlTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(FlatHeightMap, EveryDetailTechniqueEqualsPhong) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"scene.heightmap=flat", "scene.map_size=128"}, values);
+    const renderer::TechniqueScene scene(GetParam(), values.at("scene"));
+    const maps::Image8 phong = test::render_technique("phong", scene, values, 160, 120);
+    for (const std::string id : {"bump", "sgbump", "normal", "objnormal", "parallax", "steep", "pom", "relief", "vs", "gs", "tess", "truth"}) {
+        EXPECT_LT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), 0.004) << id << " on " << GetParam();
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Meshes, FlatHeightMap, ::testing::Values("plane", "sphere"));
 
 // The headline property: at a grazing view of the default plane scene POM is closer to the real
 // geometry than bump mapping and Phong.

@@ -19,7 +19,7 @@ TechniqueInfo bump_info() {
         {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "multiplies the height differences H and V",
          "u_bump_strength", {}},
         {"combine", "Combine", ParamType::Choice, 0, 0, 1, 1,
-         "seed: N = normalize(N_interp + Nh); tilt: N = Nh (the surface's own slope)", "u_bump_combine", {"seed", "tilt"}},
+         "seed: N = normalize(N_interp + Nh); tilt: N = Nh (the surface's own slope)", "", {"seed", "tilt"}, "BUMP_COMBINE"},
     };
     i.maps = kNeedsHeight;
     return i;

@@ -18,8 +18,8 @@ TechniqueInfo normal_info() {
         "but still flat geometry: no parallax or silhouette.";
     i.params = {
         {"basis", "Tangent basis", ParamType::Choice, 0, 0, 1, 1,
-         "vertex: per-vertex tangents + sign; triangle: the seed's per-triangle Gram-Schmidt TBN", "u_normal_basis",
-         {"vertex", "triangle"}},
+         "vertex: per-vertex tangents + sign; triangle: the seed's per-triangle Gram-Schmidt TBN", "",
+         {"vertex", "triangle"}, "NORMAL_BASIS"},
         {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "scales the map's tangential components",
          "u_normal_strength", {}},
     };

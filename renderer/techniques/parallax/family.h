@@ -11,11 +11,11 @@ enum class Method { OffsetLimited = 0, Steep = 1, Occlusion = 2, Relief = 3 };
 /// The options every member has: self-shadowing and silhouette clipping.
 inline std::vector<ParamSpec> option_params() {
     return {
-        {"shadows", "Self-shadowing", ParamType::Bool, 0, 0, 1, 1, "march from the hit towards the light", "u_shadows", {}},
+        {"shadows", "Self-shadowing", ParamType::Bool, 0, 0, 1, 1, "march from the hit towards the light", "", {}, "PARALLAX_SHADOWS"},
         {"shadow_steps", "Shadow steps", ParamType::Int, 16, 1, 64, 1, "samples of the shadow ray", "u_shadow_steps", {}},
         {"silhouette", "Silhouette clipping", ParamType::Bool, 0, 0, 1, 1,
          "curved meshes: discard rays that leave the relief without a hit (bends the search by the curvature)",
-         "u_silhouette", {}},
+         "", {}, "PARALLAX_SILHOUETTE"},
     };
 }
 

@@ -15,7 +15,8 @@ TechniqueInfo parallax_info() {
         "view angle's cosine, so it never exceeds the height scale and grazing views do not tear apart. It is one "
         "extra read and cheap, but it assumes the height is the same along the shift: steep steps smear, and "
         "there is no occlusion or silhouette.";
-    i.params = parallax::option_params();
+    for (const ParamSpec& p : parallax::option_params())
+        if (p.key != "silhouette") i.params.push_back(p);  // no search, so nothing to clip
     i.maps = kNeedsHeight;
     return i;
 }

@@ -17,7 +17,7 @@ TechniqueInfo tess_info() {
         "cost grows with the square of the level.";
     i.params = {
         {"mode", "Mode", ParamType::Choice, 0, 0, 1, 1, "uniform level or adaptive by screen-space edge length",
-         "u_tess_adaptive", {"uniform", "adaptive"}},
+         "", {"uniform", "adaptive"}, "TESS_ADAPTIVE"},
         {"level", "Level", ParamType::Float, 8, 1, 64, 1, "uniform mode: tessellation level of every edge", "u_tess_level", {}},
         {"edge_pixels", "Edge length (px)", ParamType::Float, 12, 2, 64, 1, "adaptive mode: target edge length on screen",
          "u_tess_edge_pixels", {}},

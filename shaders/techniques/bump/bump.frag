@@ -3,7 +3,7 @@
 // V = up - down, X = (2*texel, 0, H), Y = (0, 2*texel, V), Nh = normalize(X x Y), N = normalize(N_interp + Nh)
 // in tangent space (per-vertex tangent frame). The seed counts in 8-bit levels and texels; here X, Y are in
 // world units (texel size from the uv frame, heights times s) so it models the same surface as the others.
-// u_bump_combine = 0: the seed's sum (halves the tilt); 1: use Nh alone (the tilt of the surface itself).
+// Variant BUMP_COMBINE 0: the seed's sum (halves the tilt); 1: use Nh alone (the tilt of the surface itself).
 #include "common/lighting.glsl"
 #include "techniques/common/surface.glsl"
 #include "techniques/common/uv_frame.glsl"
@@ -11,7 +11,9 @@
 #include "techniques/common/mesh_varyings.glsl"
 
 uniform float u_bump_strength;
-uniform int u_bump_combine;
+#ifndef BUMP_COMBINE
+#define BUMP_COMBINE 0
+#endif
 
 void main() {
     vec3 n = normalize(fs_in.normal);
@@ -27,7 +29,11 @@ void main() {
     vec3 X = vec3(2.0 * texel.x * length(dpdu), 0.0, H);
     vec3 Y = vec3(0.0, 2.0 * texel.y * length(dpdv), V);
     vec3 nh = normalize(cross(X, Y));
-    vec3 nts = u_bump_combine == 0 ? normalize(vec3(0.0, 0.0, 1.0) + nh) : nh;
+#if BUMP_COMBINE == 0
+    vec3 nts = normalize(vec3(0.0, 0.0, 1.0) + nh);
+#else
+    vec3 nts = nh;
+#endif
     vec3 m = normalize(nts.x * t + nts.y * b + nts.z * n);
     write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0));
 }

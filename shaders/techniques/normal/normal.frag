@@ -1,5 +1,5 @@
 #version 450 core
-// Tangent-space normal mapping. u_normal_basis = 0: per-vertex tangents with handedness sign (mesh/tangents.h,
+// Tangent-space normal mapping. Variant NORMAL_BASIS 0: per-vertex tangents with handedness sign (mesh/tangents.h,
 // MikkTSpace convention: B = w * cross(N, T)); 1: the seed's per-triangle basis (2.2): T and B from the
 // triangle's position and uv edges (here: from screen-space derivatives, the same per-triangle values),
 // N = T x B, Gram-Schmidt T' = T - (N.T)N, B' = B - (N.B)N - (T'.B)T'.
@@ -9,24 +9,30 @@
 #include "techniques/common/output.glsl"
 #include "techniques/common/mesh_varyings.glsl"
 
-uniform int u_normal_basis;
+#ifndef NORMAL_BASIS
+#define NORMAL_BASIS 0
+#endif
 uniform float u_normal_strength;
 
 void main() {
     vec3 nts = decode_normal(texture(normal_map, fs_in.uv).rgb);
     nts.xy *= u_normal_strength;
     vec3 t, b, n;
-    if (u_normal_basis == 0) {
+#if NORMAL_BASIS == 0
+    {
         n = normalize(fs_in.normal);
         t = normalize(fs_in.tangent.xyz - n * dot(n, fs_in.tangent.xyz));
         b = fs_in.tangent.w * cross(n, t);
-    } else {
+    }
+#else
+    {
         vec3 dpdu, dpdv;
         uv_frame(fs_in.world_position, fs_in.uv, dpdu, dpdv);
         n = normalize(cross(dpdu, dpdv));
         t = normalize(dpdu - dot(n, dpdu) * n);
         b = normalize(dpdv - dot(n, dpdv) * n - dot(t, dpdv) * t);
     }
+#endif
     vec3 m = normalize(nts.x * t + nts.y * b + nts.z * n);
     write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0));
 }

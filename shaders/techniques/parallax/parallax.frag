@@ -1,5 +1,5 @@
 #version 450 core
-// The parallax family, one shader, variant PARALLAX_METHOD:
+// The parallax family, one shader, variant PARALLAX_METHOD (and PARALLAX_SHADOWS, PARALLAX_SILHOUETTE):
 //   0 offset limiting (Welsh 2004): uv' = uv + (1 - h(uv)) * s * V_t, one sample, no division by cos
 //   1 steep parallax: linear search in depth layers, first layer under the surface
 //   2 parallax occlusion mapping: linear search, sample count scaled by the view angle, then the
@@ -17,13 +17,17 @@
 #ifndef PARALLAX_METHOD
 #define PARALLAX_METHOD 2
 #endif
+#ifndef PARALLAX_SHADOWS
+#define PARALLAX_SHADOWS 0
+#endif
+#ifndef PARALLAX_SILHOUETTE
+#define PARALLAX_SILHOUETTE 0
+#endif
 
 uniform int u_min_steps;
 uniform int u_max_steps;
 uniform int u_refine_steps;
-uniform int u_shadows;
 uniform int u_shadow_steps;
-uniform int u_silhouette;
 
 const int kLoopLimit = 512;
 
@@ -51,11 +55,13 @@ void main() {
     float cos_view = max(-dot(dir, g_n), 1e-3);
     vec2 uv_per_depth = uv_of(dir) * (s / cos_view);       // uv travelled per unit depth (units of s)
     g_bend = 0.0;
-    if (u_silhouette != 0) {
+#if PARALLAX_SILHOUETTE
+    {
         float curvature = 0.5 * (length(dFdx(g_n)) / max(length(dFdx(p)), 1e-8) + length(dFdy(g_n)) / max(length(dFdy(p)), 1e-8));
         float dist_per_depth = length(dir + g_n * cos_view) * s / cos_view;  // tangential world distance per unit depth
         g_bend = 0.5 * curvature * dist_per_depth * dist_per_depth / s;
     }
+#endif
 
     vec2 uv = fs_in.uv;
     float depth_hit = 0.0;
@@ -81,7 +87,10 @@ void main() {
         sd = surface_depth(fs_in.uv + uv_per_depth * d, d);
         hit = d >= sd;
     }
-    if (!hit && u_silhouette != 0) discard;  // the ray left the relief layer: beyond the silhouette
+#if PARALLAX_SILHOUETTE
+    if (!hit) discard;
+#endif
+     // the ray left the relief layer: beyond the silhouette
     depth_hit = d;
 #if PARALLAX_METHOD == 2
     float before = prev_sd - prev_d, after = sd - d;  // > 0 above the surface, <= 0 under it
@@ -104,7 +113,8 @@ void main() {
     float shadow = 1.0;
     vec3 l = light_direction_at(p_hit);
     float cos_light = dot(l, g_n);
-    if (u_shadows != 0 && cos_light > 0.0 && depth_hit > 0.0) {
+#if PARALLAX_SHADOWS
+    if (cos_light > 0.0 && depth_hit > 0.0) {
         vec2 uv_per_rise = uv_of(l) * (s / cos_light);  // uv travelled per unit of depth climbed
         int n_steps = max(u_shadow_steps, 1);
         for (int i = 1; i <= n_steps; ++i) {
@@ -113,5 +123,6 @@ void main() {
             shadow = min(shadow, clamp(1.0 - (dd - occluder) * 12.0, 0.0, 1.0));
         }
     }
+#endif
     write_color(shade(m, p_hit, object.base_color.rgb, shadow));
 }

@@ -18,7 +18,9 @@ out PatchVertex {
     vec2 uv;
 } tc_out[];
 
-uniform int u_tess_adaptive;     // 0 uniform, 1 screen-space edge length
+#ifndef TESS_ADAPTIVE
+#define TESS_ADAPTIVE 0  // 0 uniform, 1 screen-space edge length
+#endif
 uniform float u_tess_level;      // uniform level
 uniform float u_tess_edge_pixels;// adaptive: target edge length in pixels
 uniform float u_tess_max_level;
@@ -29,9 +31,12 @@ vec2 to_screen(vec3 world) {
 }
 
 float edge_level(vec3 a, vec3 b) {
-    if (u_tess_adaptive == 0) return clamp(u_tess_level, 1.0, 64.0);
+#if TESS_ADAPTIVE == 0
+    return clamp(u_tess_level, 1.0, 64.0);
+#else
     float len = distance(to_screen(a), to_screen(b));  // symmetric in a and b
     return clamp(ceil(len / max(u_tess_edge_pixels, 1.0)), 1.0, u_tess_max_level);
+#endif
 }
 
 void main() {
