@@ -27,3 +27,5 @@ relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS rel
 add_dependencies(test_cli_foundation relief)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
+relief_add_test(test_cli_techniques SOURCES techniques/test_cli_techniques.cpp DEPS relief_maps LABELS cli)
+add_dependencies(test_cli_techniques relief)
