@@ -7,6 +7,8 @@ std::vector<CommandSpec> all_commands() {
     return {
         render_command(),
         compare_command(),
+        gen_command(),
+        bake_command(),
         bench_command(),
         info_command(),
     };

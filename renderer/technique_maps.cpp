@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "renderer/technique_maps.h"
 
+#include "maps/height_generators.h"
 #include "maps/normal_encoding.h"
+#include "maps/normal_maps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,19 +13,6 @@ namespace relief::renderer {
 
 namespace {
 
-float hash01(int a, int b) {
-    std::uint32_t h = std::uint32_t(a) * 73856093u ^ std::uint32_t(b) * 19349663u;
-    h ^= h >> 13;
-    h *= 0x5bd1e995u;
-    h ^= h >> 15;
-    return float(h & 0xffffu) / 65535.0f;
-}
-
-float smooth(float e0, float e1, float x) {
-    const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-    return t * t * (3.0f - 2.0f * t);
-}
-
 glm::vec3 decode(const maps::Image8& img, int x, int y) {
     return {maps::decode_normal_component(img.at(x, y, 0)), maps::decode_normal_component(img.at(x, y, 1)),
             maps::decode_normal_component(img.at(x, y, 2))};
@@ -31,46 +20,26 @@ glm::vec3 decode(const maps::Image8& img, int x, int y) {
 
 }  // namespace
 
-// INTERIM brick generator (see the header).
 maps::ImageF make_brick_heights(int size) {
-    maps::ImageF img(size, size, 1, 0.0f);
-    const int rows = 4, bricks_per_row = 2;
-    const float mortar = 0.035f, bevel = 0.05f;  // in tile units
-    for (int y = 0; y < size; ++y) {
-        for (int x = 0; x < size; ++x) {
-            const float u = (float(x) + 0.5f) / float(size), v = (float(y) + 0.5f) / float(size);
-            const float row_f = v * float(rows);
-            const int row = int(row_f);
-            const float shift = (row % 2) ? 0.5f / float(bricks_per_row) : 0.0f;
-            const float col_f = std::fmod(u + shift, 1.0f) * float(bricks_per_row);
-            const int col = int(col_f) % bricks_per_row;
-            // Distance to the nearest brick edge, in tile units.
-            const float fu = col_f - std::floor(col_f), fv = row_f - std::floor(row_f);
-            const float du = std::min(fu, 1.0f - fu) / float(bricks_per_row);
-            const float dv = std::min(fv, 1.0f - fv) / float(rows);
-            const float edge = std::min(du, dv);
-            const float top = 0.9f + 0.08f * (hash01(row, col) - 0.5f) + 0.08f * (fu - 0.5f) * (hash01(col, row + 7) - 0.5f);
-            const float profile = smooth(mortar * 0.5f, mortar * 0.5f + bevel, edge);
-            img.at(x, y) = std::clamp(0.2f + (top - 0.2f) * profile, 0.0f, 1.0f);
-        }
-    }
-    return img;
+    maps::BrickOptions o;
+    o.width = o.height = size;
+    o.rows = 4;          // even: tileable
+    o.columns = 2;
+    o.mortar = 0.14;     // of the brick height
+    o.mortar_depth = 0.8;
+    o.bevel = 0.2;
+    o.variation = 0.12;
+    o.seed = 7;
+    return maps::bricks(o);
 }
 
-// INTERIM central-difference normal generator (see the header).
 maps::Image8 tangent_normals_from_heights(const maps::ImageF& heights, float strength) {
-    const int w = heights.width, h = heights.height;
-    maps::Image8 out(w, h, 4, 255);
-    auto at = [&](int x, int y) { return heights.at(((x % w) + w) % w, ((y % h) + h) % h); };
-    for (int y = 0; y < h; ++y) {
-        for (int x = 0; x < w; ++x) {
-            const float dhdu = (at(x + 1, y) - at(x - 1, y)) * float(w) * 0.5f;
-            const float dhdv = (at(x, y - 1) - at(x, y + 1)) * float(h) * 0.5f;  // row - 1 is up = +v
-            const glm::vec3 n = glm::normalize(glm::vec3(-strength * dhdu, -strength * dhdv, 1.0f));
-            for (int c = 0; c < 3; ++c) out.at(x, y, c) = maps::encode_normal_component(n[c]);
-        }
-    }
-    return out;
+    maps::NormalOptions o;
+    o.method = maps::NormalMethod::Gradient;  // H = right - left over two texels: dh/du = H * width / 2
+    o.strength = strength * float(heights.width) * 0.5f;
+    o.edge = maps::Edge::Wrap;
+    o.green = maps::GreenAxis::OpenGL;
+    return maps::height_to_normal_map8(heights, o);
 }
 
 maps::Image8 bake_object_normals(const mesh::Mesh& mesh, const maps::Image8& tangent_normals, glm::vec2 uv_tiles) {

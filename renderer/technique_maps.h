@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The maps the technique scene needs, made on the CPU.
-//
-// INTERIM (until branch `maps` lands in main): make_brick_heights and tangent_normals_from_heights are a
-// minimal procedural brick generator and a central-difference normal generator, kept here in ONE place so
-// they can be swapped for the maps/ generators after merging main. bake_object_normals stays (it needs a mesh).
+// The maps the technique scene needs, made on the CPU: the brick height map and the tangent-space normal map
+// come from the maps/ generators (maps/height_generators.h, maps/normal_maps.h) with the scene's settings;
+// the object-space map is rasterised here because it needs the mesh.
 #include "maps/image.h"
 #include "mesh/mesh.h"
 
@@ -12,13 +10,13 @@
 
 namespace relief::renderer {
 
-/// One tile of running-bond bricks, `size` x `size`, h in [0,1]: brick tops near 1, mortar at 0.2, bevelled
-/// edges and a slight per-brick tilt (smooth gradients make quantisation banding visible).
+/// One tile of running-bond bricks (maps::bricks: 4 rows of 2), `size` x `size`, h in [0,1]: brick tops near 1,
+/// mortar at 0.2, bevelled edges (smooth gradients make quantisation banding visible). Tileable.
 maps::ImageF make_brick_heights(int size);
 
-/// Tangent-space normal map (OpenGL style, +Y = +v = towards row 0) from central differences:
-/// n ~ (-k dh/du, -k dh/dv, 1), with dh/du per uv unit (one tile = one uv unit) and k = s / (world units per
-/// uv unit). Encoded with maps/normal_encoding.h (flat = 128,128,255). RGBA8.
+/// Tangent-space normal map (OpenGL style, +Y = +v = towards row 0) by the seed's neighbour gradient
+/// (maps::NormalMethod::Gradient, wrapping): n ~ (-k dh/du, -k dh/dv, 1), with dh/du per uv unit (one tile =
+/// one uv unit) and k = s / (world units per uv unit). Encoded with maps/normal_encoding.h. RGB8.
 maps::Image8 tangent_normals_from_heights(const maps::ImageF& heights, float strength);
 
 /// Object-space normal map covering the mesh's whole UV range [0, uv_tiles] once: the mesh is rasterised in

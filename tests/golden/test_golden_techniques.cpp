@@ -31,6 +31,7 @@ const std::vector<TechniqueCase>& cases() {
         {"sgbump_plane", "sgbump", "plane", {}},
         {"normal_plane", "normal", "plane", {}},
         {"normal_triangle_sphere", "normal", "sphere", {"normal.basis=triangle"}},
+        {"normal_face_sphere", "normal", "sphere", {"normal.basis=face"}},
         {"objnormal_sphere", "objnormal", "sphere", {}},
         {"parallax_plane", "parallax", "plane", {}},
         {"steep_plane", "steep", "plane", {}},

@@ -112,8 +112,10 @@ TEST_F(Techniques, AdaptiveTessellationHasNoCracks) {
     EXPECT_EQ(covered, 80 * 80);
 }
 
-// On a curved mesh the per-vertex basis shades smoothly where the seed's per-triangle basis shows the
-// facets: with a flat height map the vertex basis equals Phong, the triangle basis does not.
+// On a curved mesh the per-vertex basis shades smoothly where the seed's per-triangle frame shows the
+// facets: with a flat height map the vertex basis equals Phong, the seed's face frame (N = T x B) does not.
+// With bricks, per-triangle tangents (Gram-Schmidt against the vertex normal) kink the detail at triangle
+// edges, so they are further from the real geometry than the per-vertex basis.
 TEST_F(Techniques, PerVertexTangentsAreSmoothWherePerTriangleBasisShowsFacets) {
     PaneRequest r;
     r.mesh = "sphere";
@@ -121,10 +123,18 @@ TEST_F(Techniques, PerVertexTangentsAreSmoothWherePerTriangleBasisShowsFacets) {
     const maps::Image8 phong = test::render_technique("phong", r);
     r.sets.push_back("normal.basis=vertex");
     const double vertex = mean_diff(test::render_technique("normal", r), phong);
-    r.sets.back() = "normal.basis=triangle";
-    const double triangle = mean_diff(test::render_technique("normal", r), phong);
+    r.sets.back() = "normal.basis=face";
+    const double face = mean_diff(test::render_technique("normal", r), phong);
     EXPECT_LT(vertex, 0.004);
-    EXPECT_GT(triangle, 4.0 * vertex + 0.002) << "facets should show";
+    EXPECT_GT(face, 4.0 * vertex + 0.002) << "facets should show";
+
+    PaneRequest bricks;
+    bricks.mesh = "sphere";
+    bricks.sets = {"normal.basis=vertex"};
+    const double vertex_err = test::error_vs_truth("normal", bricks);
+    bricks.sets = {"normal.basis=triangle"};
+    const double triangle_err = test::error_vs_truth("normal", bricks);
+    EXPECT_LT(vertex_err, triangle_err);
 }
 
 // Mirrored UVs (the right half of the plane has u mirrored, tangent.w = -1): with the per-vertex basis and
@@ -134,15 +144,18 @@ TEST_F(Techniques, MirroredUvsKeepTheBumpsPointingTheSameWay) {
     PaneRequest r;
     r.mesh = "mirrored-plane";
     r.width = 192, r.height = 128;
-    r.sets = {"normal.basis=vertex"};
     const maps::Image8 truth = test::render_technique("truth", r);
-    const maps::Image8 normal = test::render_technique("normal", r);
-    const double left = mean_diff_columns(normal, truth, 0, 96), right = mean_diff_columns(normal, truth, 96, 192);
-    EXPECT_LT(right, 1.3 * left + 0.003) << "left " << left << " right " << right;
-    // The per-triangle basis has no sign: its bitangent flips with the mirrored u and N = T x B points down.
-    r.sets = {"normal.basis=triangle"};
-    const maps::Image8 triangle = test::render_technique("normal", r);
-    EXPECT_GT(mean_diff_columns(triangle, truth, 96, 192), 2.0 * right);
+    for (const char* basis : {"vertex", "triangle"}) {  // both carry the handedness sign
+        r.sets = {std::string("normal.basis=") + basis};
+        const maps::Image8 normal = test::render_technique("normal", r);
+        const double left = mean_diff_columns(normal, truth, 0, 96), right = mean_diff_columns(normal, truth, 96, 192);
+        EXPECT_LT(right, 1.3 * left + 0.003) << basis << ": left " << left << " right " << right;
+    }
+    // The seed's face frame has no sign: N = T x B points into the surface where u is mirrored.
+    r.sets = {"normal.basis=vertex"};
+    const double right_vertex = mean_diff_columns(test::render_technique("normal", r), truth, 96, 192);
+    r.sets = {"normal.basis=face"};
+    EXPECT_GT(mean_diff_columns(test::render_technique("normal", r), truth, 96, 192), 2.0 * right_vertex);
 }
 
 // Quantisation: 8-bit heights band (POM differs visibly from the same scene at 32 bits), 16 bits almost do

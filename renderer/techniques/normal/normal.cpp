@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Tangent-space normal mapping with a selectable tangent basis.
+#include "mesh/tangents.h"
 #include "renderer/techniques/shader_technique.h"
 
 namespace relief::renderer {
@@ -12,14 +13,16 @@ TechniqueInfo normal_info() {
     i.explanation =
         "A normal map made from the height map stores each texel's tilted normal in the surface's own tangent "
         "frame; the shader decodes it and turns it into world space with the tangent, bitangent and normal. "
-        "basis=vertex uses per-vertex tangents with a handedness sign (MikkTSpace convention), smooth across "
-        "triangles and right on mirrored UVs; basis=triangle uses the seed's per-triangle T, B, N with "
-        "Gram-Schmidt, which shows facets on curved meshes and flips on mirrored UVs. One texture read per pixel, "
-        "but still flat geometry: no parallax or silhouette.";
+        "basis=vertex uses per-vertex MikkTSpace-compatible tangents with a handedness sign, smooth across "
+        "triangles and right on mirrored UVs; basis=triangle gives each triangle its own tangent (the seed's T, "
+        "Gram-Schmidt against the vertex normal), so the detail kinks at triangle edges of curved meshes; "
+        "basis=face is the seed's frame taken literally (N = T x B of the triangle), which shows the facets and "
+        "turns inside out on mirrored UVs. One texture read per pixel, but flat geometry: no parallax or silhouette.";
     i.params = {
-        {"basis", "Tangent basis", ParamType::Choice, 0, 0, 1, 1,
-         "vertex: per-vertex tangents + sign; triangle: the seed's per-triangle Gram-Schmidt TBN", "",
-         {"vertex", "triangle"}, "NORMAL_BASIS"},
+        {"basis", "Tangent basis", ParamType::Choice, 0, 0, 2, 1,
+         "vertex: per-vertex tangents + sign (mesh::compute_tangents); triangle: per-triangle Gram-Schmidt tangents "
+         "(mesh::with_per_triangle_tangents); face: the seed's N = T x B per triangle, computed in the shader", "",
+         {"vertex", "triangle", "face"}, "NORMAL_BASIS"},
         {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "scales the map's tangential components",
          "u_normal_strength", {}},
     };
@@ -31,6 +34,11 @@ std::unique_ptr<Technique> make_normal() {
     ShaderTechnique::Config c;
     c.info = normal_info();
     c.programs = {{"technique.normal", kMeshVertexShader, "", "", "", "techniques/normal/normal.frag", {}}};
+    // basis=triangle draws the mesh unwelded with per-triangle tangents; the others draw it as it is.
+    c.make_mesh = [](const TechniqueScene& scene, const ParamValues& v) {
+        return v.get_choice("basis") == "triangle" ? mesh::with_per_triangle_tangents(scene.cpu_mesh()) : scene.cpu_mesh();
+    };
+    c.mesh_key = [](const ParamValues& v) { return v.get_choice("basis"); };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 
