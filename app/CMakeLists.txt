@@ -1,4 +1,11 @@
 # app/: the `relief` executable; thin commands over the libraries. One source per line (merge-friendly).
+find_package(Threads REQUIRED)
+# The viewer (app/viewer/): window loop, ImGui panels, cameras; `relief view` is its command.
+relief_add_library(relief_viewer
+  SOURCES viewer/cameras.cpp viewer/settings.cpp viewer/layout.cpp viewer/frame_stats.cpp viewer/hot_program.cpp
+          viewer/map_textures.cpp viewer/param_controls.cpp viewer/pane_source.cpp viewer/viewer.cpp viewer/viewer_ui.cpp
+          viewer/headless_host.cpp viewer/window_loop.cpp
+  DEPS relief_renderer relief_maps relief_mesh PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
 relief_add_library(relief_app_lib
   SOURCES
     cli.cpp
@@ -9,6 +16,7 @@ relief_add_library(relief_app_lib
     cmd_gen.cpp
     cmd_bake.cpp
     cmd_bench.cpp
-  DEPS relief_renderer relief_maps relief_mesh relief_bake nlohmann_json::nlohmann_json)
+    cmd_view.cpp
+  DEPS relief_renderer relief_maps relief_mesh relief_bake relief_viewer nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)

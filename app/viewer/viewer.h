@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// The viewer itself, independent of any window: state, input handling, the ImGui panels and the scene
+// render for one frame. The host (window_loop.cpp for GLFW under X, headless_host.cpp for tests into an
+// FBO) owns the GL context and the ImGui backends, and calls frame() between ImGui::NewFrame() and
+// ImGui::Render().
+#include "app/viewer/background_job.h"
+#include "app/viewer/cameras.h"
+#include "app/viewer/frame_stats.h"
+#include "app/viewer/hot_program.h"
+#include "app/viewer/layout.h"
+#include "app/viewer/map_textures.h"
+#include "app/viewer/pane_source.h"
+#include "app/viewer/settings.h"
+#include "renderer/comparison.h"
+#include "renderer/gpu_mesh.h"
+#include "renderer/render_target.h"
+#include "renderer/scene.h"
+#include "renderer/technique_scene.h"
+
+#include <map>
+
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace relief::viewer {
+
+/// Keys the viewer reacts to (the host maps its own key codes to these).
+enum class Key { W, A, S, D, Q, E, F, R, Tab, F12, F5, Shift, Count };
+
+struct FrameInput {
+    int framebuffer_width = 0, framebuffer_height = 0;  ///< 0 x 0 while minimised: nothing is drawn
+    GLuint output_framebuffer = 0;  ///< where the frame goes: 0 = the window, or the headless host's FBO
+    double dt_seconds = 1.0 / 60.0;
+    glm::vec2 mouse{0.0f};        ///< framebuffer pixels, y down
+    glm::vec2 mouse_delta{0.0f};
+    bool mouse_left = false, mouse_right = false, mouse_middle = false;
+    float wheel = 0.0f;
+    bool key_down[int(Key::Count)] = {};
+    bool key_pressed[int(Key::Count)] = {};  ///< went down this frame
+    std::vector<std::string> dropped_files;
+    bool down(Key k) const { return key_down[int(k)]; }
+    bool pressed(Key k) const { return key_pressed[int(k)]; }
+};
+
+struct ViewerOptions {
+    std::string settings_path;    ///< where settings are read and written; empty = neither
+    std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
+    std::optional<std::string> height_map, normal_map, albedo_map;
+    std::vector<std::string> panes;   ///< technique ids (overrides settings)
+    std::optional<PaneLayout> layout;
+    std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
+    /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
+    /// same command gives the same pixels.
+    bool deterministic = false;
+};
+
+enum class MessageLevel { Info, Warning, Error };
+struct Message {
+    MessageLevel level;
+    std::string text;
+    double time_seconds;
+};
+
+class Viewer {
+public:
+    /// Needs a current GL context and a current ImGui context. Throws relief::Error for bad options
+    /// (unknown pane id, bad --set); files that fail to load become on-screen messages instead.
+    Viewer(ViewerOptions options, const renderer::ShaderLibrary& library);
+    ~Viewer();
+
+    /// Handles input, builds the UI and renders the panes into the default framebuffer (or whatever
+    /// framebuffer 0 means to the host). Call between ImGui::NewFrame() and ImGui::Render().
+    void frame(const FrameInput& input);
+
+    /// A screenshot the user asked for this frame (key F12 or the button), to be read after the UI is drawn.
+    std::optional<std::string> take_screenshot_request();
+    /// Called by the host once a screenshot is written (or failed): shows a message.
+    void report_screenshot(const std::string& path, const std::string& error);
+
+    bool quit_requested() const { return quit_requested_; }
+    const ViewerSettings& settings() const { return settings_; }
+    /// The UI edits these; hosts and tests may too (changes apply from the next frame).
+    ViewerSettings& edit_settings() { return settings_; }
+    /// Rebuilds every program whose files changed on disk now (frames do it every 0.5 s).
+    void check_shaders_now() { next_reload_check_ = 0.0; poll_hot_reload(clock_seconds_); }
+    /// Saves the settings file (no-op without a settings path). Errors become a message.
+    void save_settings_now();
+    /// Loads a file as it would be if dropped on the window.
+    void open_file(const std::string& path);
+    void add_message(MessageLevel level, std::string text);
+    const std::deque<Message>& messages() const { return messages_; }
+    /// Triangles drawn in the last frame, over all panes.
+    size_t last_frame_triangles() const { return last_triangles_; }
+    /// True while a background job (map stack, bake) runs.
+    bool busy() const;
+    /// False until a frame has drawn every pane with its technique and the scene's maps. The first frame
+    /// only shows the window and the UI; the technique scene (maps) is made at the start of the second.
+    bool complete_frame_drawn() const { return complete_frame_drawn_; }
+    /// The pane ids currently shown.
+    std::vector<std::string> pane_ids() const;
+
+private:
+    struct Pane {
+        TechniquePane* source = nullptr;
+        renderer::RenderTarget target;
+        std::unique_ptr<renderer::PaneTimer> timer;
+        SmoothedCost cost;
+        renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
+        std::uint64_t triangles = 0;
+        renderer::PaneError error;
+    };
+
+    // scene
+    void load_mesh(const std::string& name_or_path);
+    void rebuild_technique_scene();
+    void load_map(MapKind kind, const std::string& path);
+    void show_scene_maps();
+    void set_map(MapKind kind, maps::ImageF image, std::string source);
+    SceneMap& map_slot(MapKind kind);
+    renderer::SceneView scene_view() const;
+    void fit(int which);  // 0 above, 1 front, 2 any angle
+    TechniquePane* find_technique(const std::string& id);
+    TechniquePane* truth_technique();
+
+    // per frame
+    void handle_input(const FrameInput& in, Rect scene_area);
+    void update_light(double dt);
+    void render_scene(const FrameInput& in, Rect scene_area);
+    void render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view);
+    void apply_heat_map(Pane& pane, const Rect& rect);
+    void draw_fallback(const renderer::SceneView& view, int width, int height);
+    void draw_debug_view();
+    void draw_overlays();
+    void bind_own_uniforms(const renderer::SceneView& view, int width, int height);
+    void rebuild_panes();
+    void poll_hot_reload(double now);
+    void reload_all_shaders();
+
+    // UI (viewer_ui.cpp)
+    void draw_ui(const FrameInput& in, Rect scene_area);
+    void draw_overlay_ui(Rect scene_area);
+    void draw_scene_section();
+    void draw_light_section();
+    void draw_panes_section();
+    void draw_maps_section();
+    void draw_debug_section();
+    void draw_profiler_section(const FrameInput& in);
+    void draw_messages_section();
+    void draw_pane_labels(Rect scene_area);
+    void draw_toasts(Rect scene_area);
+    bool draw_light_gizmo();
+
+    ViewerOptions options_;
+    const renderer::ShaderLibrary& library_;
+    ViewerSettings settings_;
+    std::map<std::string, renderer::ParamValues> values_;  ///< per technique id, and "scene"
+    std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
+    std::vector<Pane> panes_;
+
+    mesh::Mesh mesh_;
+    renderer::GpuMesh gpu_mesh_;
+    bool mesh_is_builtin_ = true;
+    bool scene_dirty_ = true;        ///< the technique scene must be (re)made before the next pane draw
+    bool complete_frame_drawn_ = false;
+    int frames_seen_ = 0;
+    float scene_radius_ = 1.0f;
+    std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a loaded model (see load_mesh)
+    SceneMap height_, normal_, albedo_;
+    renderer::SceneUniforms uniforms_;
+
+    OrbitCamera orbit_;
+    FlyCamera fly_;
+    bool dragging_wipe_ = false;
+    int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
+    float pane_aspect_ = 16.0f / 9.0f;
+
+    std::vector<HotProgram> debug_programs_;  // indexed by DebugView - 1
+    HotProgram lines_program_, solid_program_, fallback_program_;
+    renderer::RenderTarget truth_target_;
+    double next_reload_check_ = 0.0;
+
+    FrameHistory frame_history_;
+    float last_cpu_ms_ = 0.0f;
+    size_t last_triangles_ = 0;
+    bool timer_queries_trustworthy_ = false;
+    double clock_seconds_ = 0.0;
+    std::chrono::steady_clock::time_point last_frame_start_{};
+
+    std::deque<Message> messages_;
+    std::optional<std::string> screenshot_request_;
+    bool quit_requested_ = false;
+    char path_input_[4][512] = {};
+    int selected_technique_ = 0;
+};
+
+/// The panes shown when neither the command line nor the settings name any: the baseline and three
+/// techniques of rising cost. The ground truth (~0.6 s a frame on llvmpipe) is one tick away.
+std::vector<std::string> default_pane_ids();
+
+}  // namespace relief::viewer
