@@ -35,19 +35,21 @@ class Techniques : public test::GlTest {};
 }  // namespace
 
 // With h = 1 everywhere the modelled surface is the mesh itself, so every detail technique must shade like
-// Phong. The tolerance (0.004 linear, about 1 code in mid-grey sRGB) allows the normal map's 8-bit encoding
+// Phong (one scene per mesh, shared by the techniques). The tolerance (0.004 linear, about 1 code in mid-grey sRGB) allows the normal map's 8-bit encoding
 // and the derivative-based frames' rounding; real relief moves the error by > 0.05 (see the next tests).
-TEST_F(Techniques, FlatHeightMapMakesEveryDetailTechniqueEqualPhong) {
-    for (const std::string mesh : {"plane", "sphere"}) {
-        PaneRequest r;
-        r.mesh = mesh;
-        r.sets = {"scene.heightmap=flat"};
-        const maps::Image8 phong = test::render_technique("phong", r);
-        for (const std::string id : {"bump", "sgbump", "normal", "objnormal", "parallax", "steep", "pom", "relief", "vs", "gs", "tess", "truth"}) {
-            EXPECT_LT(mean_diff(test::render_technique(id, r), phong), 0.004) << id << " on " << mesh;
-        }
+class FlatHeightMap : public test::GlTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(FlatHeightMap, EveryDetailTechniqueEqualsPhong) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"scene.heightmap=flat", "scene.map_size=128"}, values);
+    const renderer::TechniqueScene scene(GetParam(), values.at("scene"));
+    const maps::Image8 phong = test::render_technique("phong", scene, values, 160, 120);
+    for (const std::string id : {"bump", "sgbump", "normal", "objnormal", "parallax", "steep", "pom", "relief", "vs", "gs", "tess", "truth"}) {
+        EXPECT_LT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), 0.004) << id << " on " << GetParam();
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(Meshes, FlatHeightMap, ::testing::Values("plane", "sphere"));
 
 // The headline property: at a grazing view of the default plane scene POM is closer to the real
 // geometry than bump mapping and Phong.
@@ -110,8 +112,10 @@ TEST_F(Techniques, AdaptiveTessellationHasNoCracks) {
     EXPECT_EQ(covered, 80 * 80);
 }
 
-// On a curved mesh the per-vertex basis shades smoothly where the seed's per-triangle basis shows the
-// facets: with a flat height map the vertex basis equals Phong, the triangle basis does not.
+// On a curved mesh the per-vertex basis shades smoothly where the seed's per-triangle frame shows the
+// facets: with a flat height map the vertex basis equals Phong, the seed's face frame (N = T x B) does not.
+// (Per-triangle tangents orthogonalised against the vertex normal, basis=triangle, differ from per-vertex ones
+// on this finely tessellated sphere by less than the error against the truth resolves: 0.06153 vs 0.06153.)
 TEST_F(Techniques, PerVertexTangentsAreSmoothWherePerTriangleBasisShowsFacets) {
     PaneRequest r;
     r.mesh = "sphere";
@@ -119,10 +123,11 @@ TEST_F(Techniques, PerVertexTangentsAreSmoothWherePerTriangleBasisShowsFacets) {
     const maps::Image8 phong = test::render_technique("phong", r);
     r.sets.push_back("normal.basis=vertex");
     const double vertex = mean_diff(test::render_technique("normal", r), phong);
-    r.sets.back() = "normal.basis=triangle";
-    const double triangle = mean_diff(test::render_technique("normal", r), phong);
+    r.sets.back() = "normal.basis=face";
+    const double face = mean_diff(test::render_technique("normal", r), phong);
     EXPECT_LT(vertex, 0.004);
-    EXPECT_GT(triangle, 4.0 * vertex + 0.002) << "facets should show";
+    EXPECT_GT(face, 4.0 * vertex + 0.002) << "facets should show";
+
 }
 
 // Mirrored UVs (the right half of the plane has u mirrored, tangent.w = -1): with the per-vertex basis and
@@ -132,15 +137,18 @@ TEST_F(Techniques, MirroredUvsKeepTheBumpsPointingTheSameWay) {
     PaneRequest r;
     r.mesh = "mirrored-plane";
     r.width = 192, r.height = 128;
-    r.sets = {"normal.basis=vertex"};
     const maps::Image8 truth = test::render_technique("truth", r);
-    const maps::Image8 normal = test::render_technique("normal", r);
-    const double left = mean_diff_columns(normal, truth, 0, 96), right = mean_diff_columns(normal, truth, 96, 192);
-    EXPECT_LT(right, 1.3 * left + 0.003) << "left " << left << " right " << right;
-    // The per-triangle basis has no sign: its bitangent flips with the mirrored u and N = T x B points down.
-    r.sets = {"normal.basis=triangle"};
-    const maps::Image8 triangle = test::render_technique("normal", r);
-    EXPECT_GT(mean_diff_columns(triangle, truth, 96, 192), 2.0 * right);
+    for (const char* basis : {"vertex", "triangle"}) {  // both carry the handedness sign
+        r.sets = {std::string("normal.basis=") + basis};
+        const maps::Image8 normal = test::render_technique("normal", r);
+        const double left = mean_diff_columns(normal, truth, 0, 96), right = mean_diff_columns(normal, truth, 96, 192);
+        EXPECT_LT(right, 1.3 * left + 0.003) << basis << ": left " << left << " right " << right;
+    }
+    // The seed's face frame has no sign: N = T x B points into the surface where u is mirrored.
+    r.sets = {"normal.basis=vertex"};
+    const double right_vertex = mean_diff_columns(test::render_technique("normal", r), truth, 96, 192);
+    r.sets = {"normal.basis=face"};
+    EXPECT_GT(mean_diff_columns(test::render_technique("normal", r), truth, 96, 192), 2.0 * right_vertex);
 }
 
 // Quantisation: 8-bit heights band (POM differs visibly from the same scene at 32 bits), 16 bits almost do
