@@ -114,6 +114,7 @@ std::string settings_to_json(const ViewerSettings& s) {
     j["debug_line_length"] = s.debug_line_length;
     j["error_heat_map"] = s.error_heat_map;
     j["show_profiler"] = s.show_profiler;
+    j["generator_open"] = s.generator_open;
     j["height_map"] = s.height_map;
     j["normal_map"] = s.normal_map;
     j["albedo_map"] = s.albedo_map;
@@ -163,6 +164,7 @@ ViewerSettings settings_from_json(const std::string& text) {
     read(j, "debug_line_length", s.debug_line_length);
     read(j, "error_heat_map", s.error_heat_map);
     read(j, "show_profiler", s.show_profiler);
+    read(j, "generator_open", s.generator_open);
     read(j, "height_map", s.height_map);
     read(j, "normal_map", s.normal_map);
     read(j, "albedo_map", s.albedo_map);

@@ -49,6 +49,7 @@ struct ViewerSettings {
     float debug_line_length = 0.05f;    ///< world units
     bool error_heat_map = false;
     bool show_profiler = true;
+    bool generator_open = false;        ///< the map generator window
     std::string height_map, normal_map, albedo_map;  ///< paths of maps loaded from files (empty = default maps)
     std::map<std::string, std::string> parameters;   ///< "technique.key" → value text, as `--set` takes it (non-defaults only)
 };

@@ -5,6 +5,7 @@
 #include "app/viewer/viewer_programs.h"
 #include "core/error.h"
 #include "maps/image_io.h"
+#include "maps/normal_encoding.h"
 #include "mesh/primitives.h"
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
@@ -232,7 +233,28 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
-bool Viewer::busy() const { return false; }
+bool Viewer::busy() const { return generator_.running(); }
+
+void Viewer::take_generator_result() {
+    const maps::Map* r = generator_.result();
+    if (!r || !generator_.send_to_scene) return;
+    const auto encoded_normals = [](const maps::Map& m) {
+        maps::ImageF out(m.image.width, m.image.height, 3);
+        for (int y = 0; y < m.image.height; ++y)
+            for (int x = 0; x < m.image.width; ++x)
+                for (int c = 0; c < 3; ++c) out.at(x, y, c) = float(maps::encode_normal_component(m.image.at(x, y, c))) / 255.0f;
+        return out;
+    };
+    const maps::Map& original = generator_.output()->original;
+    if (r->kind == maps::MapKind::Normal && r->image.channels >= 3) {
+        set_map(MapKind::Normal, encoded_normals(*r), "map generator");
+        if (original.kind == maps::MapKind::Height) set_map(MapKind::Height, original.image, "map generator");
+    } else if (r->kind == maps::MapKind::Height) {
+        set_map(MapKind::Height, r->image, "map generator");
+    } else if (r->kind == maps::MapKind::Color) {
+        set_map(MapKind::Albedo, r->image, "map generator");
+    }
+}
 
 void Viewer::add_message(MessageLevel level, std::string text) {
     if (level != MessageLevel::Info) std::fprintf(stderr, "relief view: %s\n", text.c_str());
@@ -297,6 +319,7 @@ void Viewer::frame(const FrameInput& in) {
         }
     }
     ++frames_seen_;
+    if ((settings_.generator_open || generator_.running()) && generator_.update()) take_generator_result();
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }

@@ -9,6 +9,7 @@
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
 #include "app/viewer/layout.h"
+#include "app/viewer/map_generator.h"
 #include "app/viewer/map_textures.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
@@ -94,10 +95,15 @@ public:
     void open_file(const std::string& path);
     void add_message(MessageLevel level, std::string text);
     const std::deque<Message>& messages() const { return messages_; }
+    /// Where a scene map came from ("scene: bricks ...", a path, "map generator"); empty if none.
+    const std::string& map_source(MapKind kind) { return map_slot(kind).source; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return last_triangles_; }
     /// True while a background job (map stack, bake) runs.
     bool busy() const;
+    /// The map generator panel (open it with open_generator()).
+    MapGeneratorPanel& generator() { return generator_; }
+    void open_generator(bool open) { settings_.generator_open = open; }
     /// False until a frame has drawn every pane with its technique and the scene's maps. The first frame
     /// only shows the window and the UI; the technique scene (maps) is made at the start of the second.
     bool complete_frame_drawn() const { return complete_frame_drawn_; }
@@ -190,6 +196,9 @@ private:
     bool timer_queries_trustworthy_ = false;
     double clock_seconds_ = 0.0;
     std::chrono::steady_clock::time_point last_frame_start_{};
+
+    MapGeneratorPanel generator_;
+    void take_generator_result();
 
     std::deque<Message> messages_;
     std::optional<std::string> screenshot_request_;

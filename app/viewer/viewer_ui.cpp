@@ -62,6 +62,7 @@ void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
         draw_messages_section();
         ImGui::End();
     }
+    generator_.draw(&settings_.generator_open);
 }
 
 void Viewer::draw_overlay_ui(Rect scene_area) {
@@ -266,6 +267,12 @@ void Viewer::draw_maps_section() {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Loaded maps show in the previews and debug views; the technique panes use the scene's maps.");
     ImGui::PopTextWrapPos();
+    if (ImGui::Button(settings_.generator_open ? "Close map generator" : "Open map generator")) settings_.generator_open = !settings_.generator_open;
+    if (generator_.running()) {
+        ImGui::SameLine();
+        ImGui::ProgressBar(generator_.progress(), ImVec2(120.0f, 0.0f));
+    }
+    ImGui::SameLine();
     if (ImGui::Button("Restore scene maps")) {
         show_scene_maps();
         albedo_ = SceneMap{};
@@ -344,7 +351,7 @@ void Viewer::draw_messages_section() {
 }
 
 void Viewer::draw_pane_labels(Rect scene_area) {
-    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
     for (size_t i = 0; i < placements.size(); ++i) {
         const Pane& p = panes_[i];
@@ -401,7 +408,7 @@ void Viewer::draw_toasts(Rect scene_area) {
     for (const HotProgram* p : own) add_lasting(p->error());
     for (const auto& t : techniques_) add_lasting(t->error());
     if (lines.empty()) return;
-    ImDrawList* dl = ImGui::GetForegroundDrawList();
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const float wrap = float(scene_area.width) - 24.0f;
     float y = float(scene_area.y + scene_area.height) - 8.0f;
     for (auto it = lines.rbegin(); it != lines.rend() && y > float(scene_area.y) + 40.0f; ++it) {

@@ -4,6 +4,7 @@
 #include "app/viewer/cameras.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/layout.h"
+#include "app/viewer/map_generator.h"
 #include "app/viewer/map_textures.h"
 #include "app/viewer/settings.h"
 #include "core/error.h"
@@ -216,4 +217,34 @@ TEST(ViewerJobs, ProgressResultAndCancel) {
     std::string error;
     EXPECT_FALSE(job.take_result(&error).has_value());
     EXPECT_EQ(error, "map.png: broken");
+}
+
+TEST(ViewerMapStack, HeightThenNormalsAsTheSeedsNormalMaker) {
+    MapRecipe r;
+    r.generator = "flat";
+    r.generator_params = {{"size", "64"}, {"level", "0.5"}};
+    r.steps = {{"blur", {{"r", "2"}}, true}, {"normal", {}, true}, {"invert", {}, false}};
+    const MapStackOutput out = evaluate_recipe(r, {});
+    ASSERT_EQ(out.after_step.size(), 3u);
+    EXPECT_EQ(out.original.kind, maps::MapKind::Height);
+    const maps::Map& normals = out.after_step[1];
+    EXPECT_EQ(normals.kind, maps::MapKind::Normal);
+    // A flat height gives the flat normal, which displays as exactly (128,128,255).
+    const maps::Image8 shown = display_image(normals);
+    EXPECT_EQ(shown.at(10, 10, 0), 128);
+    EXPECT_EQ(shown.at(10, 10, 1), 128);
+    EXPECT_EQ(shown.at(10, 10, 2), 255);
+    EXPECT_EQ(out.after_step[2].image.pixels, normals.image.pixels) << "a disabled step passes its input on";
+}
+
+TEST(ViewerMapStack, CancelStopsTheEvaluation) {
+    MapRecipe r;
+    r.generator = "perlin";
+    r.generator_params = {{"size", "256"}};
+    r.steps = {{"blur", {}, true}};
+    int calls = 0;
+    EXPECT_THROW(evaluate_recipe(r, [&calls](float) { return ++calls < 3; }), maps::OperationCancelled);
+    MapRecipe bad = r;
+    bad.steps = {{"blur", {{"r", "-5"}}, true}};
+    EXPECT_THROW(evaluate_recipe(bad, {}), Error) << "a bad parameter is an error naming it, not a crash";
 }

@@ -211,3 +211,26 @@ TEST_F(ViewerHeadless, SettingsFileIsReadAndWritten) {
     EXPECT_EQ(again.settings().light.intensity, 1.5f);
     EXPECT_EQ(again.pane_ids(), (std::vector<std::string>{"flat", "phong"}));
 }
+
+TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
+    HeadlessHost host(800, 450);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"phong"};
+    Viewer viewer(o, library);
+    viewer.open_generator(true);
+    MapRecipe& recipe = viewer.generator().recipe();
+    recipe.generator = "bricks";
+    recipe.generator_params = {{"size", "1024"}, {"rows", "6"}};
+    recipe.steps = {{"normal", {{"method", "sobel"}}, true}};
+    viewer.generator().mark_changed();
+    host.render(viewer);
+    host.render(viewer);  // starts the evaluation in the background; frames go on meanwhile
+    viewer.generator().wait();
+    viewer.edit_settings().debug_view = DebugView::NormalMap;
+    const maps::Image8 img = host.render(viewer);
+    EXPECT_EQ(viewer.map_source(MapKind::Normal), "map generator");
+    EXPECT_EQ(viewer.map_source(MapKind::Height), "map generator") << "the stack's original height goes along";
+    ASSERT_NE(viewer.generator().result(), nullptr);
+    EXPECT_EQ(viewer.generator().result()->image.width, 1024);
+    EXPECT_TRUE(test::matches_golden("viewer", "generator_800x450", img, kUiTolerance));
+}
