@@ -1,4 +1,4 @@
-# app/: the `relief` executable; thin commands over the libraries.
+# app/: the `relief` executable; thin commands over the libraries. One source per line (merge-friendly).
 find_package(Threads REQUIRED)
 # The viewer (app/viewer/): window loop, ImGui panels, cameras; `relief view` is its command.
 relief_add_library(relief_viewer
@@ -7,7 +7,16 @@ relief_add_library(relief_viewer
           viewer/headless_host.cpp viewer/window_loop.cpp
   DEPS relief_renderer relief_maps relief_mesh PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
 relief_add_library(relief_app_lib
-  SOURCES cli.cpp commands.cpp cmd_info.cpp cmd_render.cpp cmd_compare.cpp cmd_gen.cpp cmd_view.cpp
-  DEPS relief_renderer relief_maps relief_mesh relief_viewer)
+  SOURCES
+    cli.cpp
+    commands.cpp
+    cmd_info.cpp
+    cmd_render.cpp
+    cmd_compare.cpp
+    cmd_gen.cpp
+    cmd_bake.cpp
+    cmd_bench.cpp
+    cmd_view.cpp
+  DEPS relief_renderer relief_maps relief_mesh relief_bake relief_viewer nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)

@@ -11,6 +11,8 @@ CommandSpec info_command();
 CommandSpec render_command();
 CommandSpec compare_command();
 CommandSpec gen_command();
+CommandSpec bake_command();
+CommandSpec bench_command();
 CommandSpec view_command();
 
 /// Every command, in the order `relief --help` lists them.

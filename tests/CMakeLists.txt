@@ -31,6 +31,10 @@ relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
+add_subdirectory(mesh)
+add_subdirectory(bake)
+relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
+relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 
 # The viewer (app/viewer/): GL-free parts, headless UI goldens (EGL + FBO), and the real window under Xvfb.
 relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS cpu)
