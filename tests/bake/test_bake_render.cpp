@@ -5,8 +5,9 @@
 // (mesh::compute_tangents and the per-pixel MikkTSpace decode); flipping the map's green channel
 // (the other common convention) must make them disagree, so the test can fail.
 //
-// The renderer side is a small test-only shader (tests/bake/shaders/normal_mapped.*), written with the
-// same decode as shaders/common/normal_encoding.glsl and the tangent convention of bake/map_baker.h.
+// Two renderer sides: a small test-only shader (tests/bake/shaders/normal_mapped.*: Lambert, MikkTSpace's
+// per-pixel decode of bake/map_baker.h), and the renderer's own "normal" technique against its "phong"
+// technique (shaders/techniques/normal: normalised, Gram-Schmidt'ed frame, Blinn-Phong, sRGB).
 #include "bake/map_baker.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
@@ -15,7 +16,10 @@
 #include "renderer/gpu_mesh.h"
 #include "renderer/pipeline_state.h"
 #include "renderer/render_target.h"
+#include "renderer/scene.h"
 #include "renderer/shader_loader.h"
+#include "renderer/technique.h"
+#include "renderer/techniques/registry.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/test_paths.h"
 
@@ -59,6 +63,21 @@ mesh::Mesh displaced_sphere(int segments, int rings) {
         if (glm::dot(v.normal, v.position) < 0.0f) v.normal = -v.normal;
     }
     return m;
+}
+
+/// The bake every case here uses: the displaced sphere onto a 32x16 UV sphere, 256^2, 4 samples per texel.
+maps::Image8 bake_sphere_map(const mesh::Mesh& high, const mesh::Mesh& low, bool flip_green) {
+    bake::MapBakeSettings s;
+    s.width = s.height = 256;
+    s.samples_per_texel = 4;
+    s.front_distance = s.back_distance = 0.1f;
+    s.dilation = 4;
+    const bake::MapBakeResult baked = bake::bake_maps(low, high, s);
+    EXPECT_EQ(baked.report.texels_missed, 0u);
+    maps::Image8 map(s.width, s.height, 3);
+    for (size_t i = 0; i < map.pixels.size(); ++i)
+        map.pixels[i] = maps::encode_normal_component(flip_green && i % 3 == 1 ? -baked.normal.pixels[i] : baked.normal.pixels[i]);
+    return map;
 }
 
 class BakeRender : public test::GlTest {
@@ -174,5 +193,63 @@ TEST_F(BakeRender, LowPolyWithBakedMapShadesLikeTheHighPoly) {
         EXPECT_LT(2.0 * d_mapped.mean, d_wrong.mean) << "view " << e << " flipped green " << d_wrong.mean;
         std::printf("view %zu: mean |mapped - high| %.4f, |plain - high| %.4f, |flipped green - high| %.4f over %zu px\n", e,
                     d_mapped.mean, d_plain.mean, d_wrong.mean, d_mapped.pixels);
+    }
+}
+
+TEST_F(BakeRender, TheRenderersNormalMappingTechniqueDecodesTheBakedMap) {
+    // The same check through the renderer's own programs: technique "normal" (shaders/techniques/normal,
+    // basis=vertex) for the low-poly with the baked map, technique "phong" for the high-poly, with the
+    // scene's lighting (Blinn-Phong, sRGB output).
+    const mesh::Mesh high = displaced_sphere(256, 128);
+    const mesh::Mesh low_input = mesh::make_uv_sphere(1.0f, 32, 16);
+    const maps::Image8 map = bake_sphere_map(high, low_input, false), flipped = bake_sphere_map(high, low_input, true);
+    mesh::Mesh low = low_input;
+    mesh::compute_tangents(low);
+    const renderer::ShaderLibrary library{renderer::default_shader_root()};
+    const auto normal = renderer::make_technique("normal"), phong = renderer::make_technique("phong");
+    const renderer::gl::Program normal_program = library.build(normal->programs().at(0));
+    const renderer::gl::Program phong_program = library.build(phong->programs().at(0));
+    const renderer::ParamValues normal_params(renderer::technique_info("normal"));  // basis=vertex, strength=1
+    const renderer::gl::Texture texture = upload(map), texture_flipped = upload(flipped);
+    const renderer::GpuMesh gpu_low(low), gpu_high(high);
+    renderer::SceneUniforms uniforms;
+    const auto draw = [&](GLuint program, const renderer::GpuMesh& gpu, GLuint tex, const renderer::SceneView& view) {
+        renderer::RenderTarget target(128, 128, "bake_technique");
+        target.bind();
+        renderer::apply(renderer::PipelineState{});
+        glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        uniforms.upload(renderer::make_frame_uniforms(view, 128, 128), renderer::make_object_uniforms(view, false));
+        uniforms.bind();
+        normal_params.apply_uniforms(program);
+        glBindTextureUnit(RELIEF_TEX_NORMAL, tex);
+        glUseProgram(program);
+        gpu.draw();
+        glUseProgram(0);
+        glBindVertexArray(0);
+        glBindTextureUnit(RELIEF_TEX_NORMAL, 0);
+        maps::Image8 img = target.read_rgba8();
+        glBindFramebuffer(GL_FRAMEBUFFER, 0);
+        return img;
+    };
+    const glm::vec3 eyes[] = {{0, 0.3f, 4}, {3, 1.5f, -2}, {-2.5f, -1.5f, 2.5f}};
+    for (size_t e = 0; e < std::size(eyes); ++e) {
+        renderer::SceneView view;
+        view.camera.position = eyes[e];
+        view.camera.fov_y_degrees = 35.0f;
+        view.light.direction = glm::normalize(eyes[e] + glm::vec3(1.5f, 2.0f, 0.5f));
+        const maps::Image8 reference = draw(phong_program.id(), gpu_high, 0, view);
+        const maps::Image8 mapped = draw(normal_program.id(), gpu_low, texture.id(), view);
+        const maps::Image8 plain = draw(phong_program.id(), gpu_low, 0, view);
+        const maps::Image8 wrong = draw(normal_program.id(), gpu_low, texture_flipped.id(), view);
+        const Difference d_mapped = compare(mapped, reference), d_plain = compare(plain, reference), d_wrong = compare(wrong, reference);
+        ASSERT_GT(d_mapped.pixels, 4000u);
+        // Stated error: a mean of 1.5% of full scale in sRGB codes (measured 0.45-0.7%), and at most a third
+        // of the plain low-poly's.
+        EXPECT_LT(d_mapped.mean, 0.015) << "view " << e;
+        EXPECT_LT(d_mapped.mean, d_plain.mean / 3.0) << "view " << e << " plain " << d_plain.mean;
+        EXPECT_LT(2.0 * d_mapped.mean, d_wrong.mean) << "view " << e << " flipped green " << d_wrong.mean;
+        std::printf("technique view %zu: mean |normal - phong(high)| %.4f, |phong(low) - phong(high)| %.4f, flipped %.4f\n", e,
+                    d_mapped.mean, d_plain.mean, d_wrong.mean);
     }
 }
