@@ -206,37 +206,46 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const PaneRenderOptions& options) {
     const bool trustworthy = query_gl_info().timer_queries_trustworthy;
     RenderTarget target(options.width, options.height, "comparison.pane");
-    auto render_one = [&](const std::string& id, bool timed) {
-        Technique& t = techniques.get(id);
-        const ParamValues& v = values.at(id);
-        Pane pane;
-        pane.technique_id = id;
-        pane.label = t.info().short_name;
-        pane.params = v.to_string();
-        target.bind();
-        for (int i = 0; i < options.warmup_frames; ++i) draw_pane(t, scene, v, options.width, options.height);
-        PaneTimer timer(trustworthy);
-        const int frames = timed ? std::max(1, options.timed_frames) : 1;
-        for (int i = 0; i < frames; ++i) {
-            timer.begin();
-            pane.stats = draw_pane(t, scene, v, options.width, options.height);
-            timer.end();
+    // Round-robin: frame f of every technique before frame f + 1 of any, so a load spike on a shared machine
+    // lands on all techniques alike instead of on whichever was being timed (ratios stay comparable).
+    const size_t n = ids.size();
+    std::vector<Pane> panes(n);
+    std::vector<PaneTimer> timers;
+    for (size_t i = 0; i < n; ++i) {
+        const Technique& t = techniques.get(ids[i]);
+        panes[i].technique_id = ids[i];
+        panes[i].label = t.info().short_name;
+        panes[i].params = values.at(ids[i]).to_string();
+        timers.emplace_back(trustworthy);
+    }
+    target.bind();
+    for (int f = 0; f < options.warmup_frames; ++f)
+        for (size_t i = 0; i < n; ++i) draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+    for (int f = 0; f < std::max(1, options.timed_frames); ++f)
+        for (size_t i = 0; i < n; ++i) {
+            timers[i].begin();
+            panes[i].stats = draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+            timers[i].end();
         }
-        pane.timing_source = timer.source();
-        pane.frame_samples_ms = timer.frame_times(true);
-        pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
-        pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
-        pane.cpu_submit_ms = percentile(timer.cpu_times(), 0.5);
-        pane.image = target.read_rgba8();
-        return pane;
-    };
     const std::string& truth_id = techniques.truth_id();
     PaneSet set;
-    for (const std::string& id : ids) {
-        set.panes.push_back(render_one(id, true));
-        if (id == truth_id) set.truth = set.panes.back().image;
+    for (size_t i = 0; i < n; ++i) {
+        Pane& pane = panes[i];
+        pane.timing_source = timers[i].source();
+        pane.frame_samples_ms = timers[i].frame_times(true);
+        pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
+        pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
+        pane.cpu_submit_ms = percentile(timers[i].cpu_times(), 0.5);
+        draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);  // untimed, for the image
+        pane.image = target.read_rgba8();
+        target.bind();
+        if (ids[i] == truth_id) set.truth = pane.image;
+        set.panes.push_back(std::move(pane));
     }
-    if (set.truth.empty() && !truth_id.empty()) set.truth = render_one(truth_id, false).image;
+    if (set.truth.empty() && !truth_id.empty()) {
+        draw_pane(techniques.get(truth_id), scene, values.at(truth_id), options.width, options.height);
+        set.truth = target.read_rgba8();
+    }
     if (!set.truth.empty())
         for (Pane& p : set.panes)
             if (p.technique_id != truth_id) p.error = measure_error(p.image, set.truth, options.error_threshold);

@@ -126,7 +126,9 @@ struct PaneSet {
     maps::Image8 truth;       ///< the ground-truth pane's image (empty when no technique is the ground truth)
 };
 
-/// Renders each of `ids` (and the ground truth, for the errors) into its own pane. Needs a current context;
+/// Renders each of `ids` (and the ground truth, for the errors) into its own pane. Warm-up and timed frames go
+/// round-robin over the techniques (frame f of all before frame f + 1), then each pane is drawn once more for
+/// its image. Needs a current context;
 /// leaves the default framebuffer bound.
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
