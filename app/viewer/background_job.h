@@ -8,7 +8,6 @@
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <optional>
 #include <string>
 #include <thread>
 
@@ -44,10 +43,10 @@ public:
         control_ = std::make_shared<JobControl>();
         state_ = std::make_shared<State>();
         thread_ = std::thread([work = std::move(work), control = control_, state = state_] {
-            std::optional<Result> result;
+            std::unique_ptr<Result> result;
             std::string error;
             try {
-                result = work(*control);
+                result = std::make_unique<Result>(work(*control));
             } catch (const JobCancelled&) {
             } catch (const std::exception& e) {
                 error = e.what();
@@ -74,14 +73,16 @@ public:
     }
     float progress() const { return control_ ? control_->progress() : 0.0f; }
     const std::string& label() const { return label_; }
-    /// Once done: joins the thread and hands over the result (nullopt if cancelled or failed; see error()).
-    std::optional<Result> take_result(std::string* error = nullptr) {
-        if (!done()) return std::nullopt;
+    /// Once done: joins the thread and hands over the result (null if cancelled or failed; see `error`).
+    std::unique_ptr<Result> take_result(std::string* error = nullptr) {
+        if (!done()) return nullptr;
         if (thread_.joinable()) thread_.join();
-        std::lock_guard lock(state_->mutex);
-        if (error) *error = state_->error;
-        std::optional<Result> r = std::move(state_->result);
-        state_->result.reset();
+        std::unique_ptr<Result> r;
+        {
+            std::lock_guard lock(state_->mutex);
+            if (error) *error = state_->error;
+            r = std::move(state_->result);
+        }
         state_.reset();
         control_.reset();
         return r;
@@ -91,7 +92,7 @@ private:
     struct State {
         std::mutex mutex;
         bool done = false;
-        std::optional<Result> result;
+        std::unique_ptr<Result> result;
         std::string error;
     };
     std::string label_;

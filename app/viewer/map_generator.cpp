@@ -76,9 +76,9 @@ bool MapGeneratorPanel::update() {
     bool arrived = false;
     if (job_.done()) {
         std::string error;
-        std::optional<MapStackOutput> r = job_.take_result(&error);
+        std::unique_ptr<MapStackOutput> r = job_.take_result(&error);
         if (r) {
-            output_ = std::move(r);
+            output_ = std::move(*r);
             error_.clear();
             upload_views();
             arrived = true;

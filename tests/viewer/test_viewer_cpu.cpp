@@ -203,7 +203,9 @@ TEST(ViewerJobs, ProgressResultAndCancel) {
     });
     while (!job.done()) std::this_thread::yield();
     EXPECT_EQ(job.progress(), 1.0f);
-    EXPECT_EQ(job.take_result(), 5050);
+    const auto sum = job.take_result();
+    ASSERT_TRUE(sum);
+    EXPECT_EQ(*sum, 5050);
     job.start("forever", [](JobControl& c) -> int {
         while (!c.cancelled()) std::this_thread::yield();
         throw JobCancelled{};
@@ -211,11 +213,11 @@ TEST(ViewerJobs, ProgressResultAndCancel) {
     EXPECT_TRUE(job.running());
     job.cancel();
     while (!job.done()) std::this_thread::yield();
-    EXPECT_FALSE(job.take_result().has_value()) << "a cancelled job has no result";
+    EXPECT_FALSE(job.take_result()) << "a cancelled job has no result";
     job.start("fails", [](JobControl&) -> int { throw Error("map.png: broken"); });
     while (!job.done()) std::this_thread::yield();
     std::string error;
-    EXPECT_FALSE(job.take_result(&error).has_value());
+    EXPECT_FALSE(job.take_result(&error));
     EXPECT_EQ(error, "map.png: broken");
 }
 
