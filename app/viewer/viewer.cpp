@@ -85,6 +85,10 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         rebuild_panes();
     }
 
+    // The panel explains the most advanced technique on screen first.
+    for (size_t i = 0; i < techniques_.size(); ++i)
+        if (!panes_.empty() && techniques_[i].get() == panes_.back().source) selected_technique_ = int(i);
+
     load_mesh(options_.mesh.value_or(settings_.mesh));
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
         return cli ? *cli : remembered;
