@@ -5,6 +5,9 @@
 #include "maps/normal_encoding.h"
 
 #include <fftw3.h>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -36,25 +39,87 @@ void check_height(const ImageF& h, const char* what) {
     if (h.width < 1 || h.height < 1 || h.channels < 1) throw Error(std::string(what) + ": the input image is empty");
 }
 
-// One output row, interior columns [x0, x1): the hot loop. Rows t, m, b are the rows above, at and below
-// (already edge-resolved); the three source rows are contiguous single-channel floats. Compiled for AVX2
-// too (runtime dispatch), since the library is built for baseline x86-64.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void normal_row_interior(const float* __restrict t, const float* __restrict m, const float* __restrict b,
-                         std::uint8_t* __restrict out, int x0, int x1, float ka, float kb, float sy) {
-    for (int x = x0; x < x1; ++x) {
-        const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
-        const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
-        const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = -1 (OpenGL) or 1 (DirectX)
-        const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
-        // encode_normal_component: round(128 + 127 n); here n in (-1, 1) so 128.5 + 127 n > 1 and truncation
-        // rounds (half away from zero, as lround does for positive values).
-        out[3 * x + 0] = std::uint8_t(int(128.5f + 127.0f * (nx * inv)));
-        out[3 * x + 1] = std::uint8_t(int(128.5f + 127.0f * (ny * inv)));
-        out[3 * x + 2] = std::uint8_t(int(128.5f + 127.0f * inv));
+// One output row, interior columns [x0, x1): the hot loop, portable version. Rows t, m, b are the rows
+// above, at and below (already edge-resolved), contiguous single-channel floats.
+void normal_row_interior_portable(const float* __restrict t, const float* __restrict m, const float* __restrict b,
+                                  std::uint8_t* __restrict out, int x0, int x1, float ka, float kb, float sy) {
+    // Blocks of planar codes first (a loop GCC vectorises: no stride-3 stores), then one interleave.
+    constexpr int kBlock = 256;
+    std::uint8_t rr[kBlock], gg[kBlock], bb[kBlock];
+    for (int start = x0; start < x1; start += kBlock) {
+        const int n = std::min(kBlock, x1 - start);
+        for (int i = 0; i < n; ++i) {
+            const int x = start + i;
+            const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
+            const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
+            const float nx = gx, ny = sy * gu;  // strength folded into ka, kb; sy = 1 (OpenGL) or -1 (DirectX)
+            const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
+            // encode_normal_component: round(128 + 127 n); here n in (-1, 1) so 128.5 + 127 n > 1 and
+            // truncation rounds (half away from zero, as lround does for positive values).
+            rr[i] = std::uint8_t(int(128.5f + 127.0f * (nx * inv)));
+            gg[i] = std::uint8_t(int(128.5f + 127.0f * (ny * inv)));
+            bb[i] = std::uint8_t(int(128.5f + 127.0f * inv));
+        }
+        std::uint8_t* dst = out + 3 * start;
+        for (int i = 0; i < n; ++i) {
+            dst[3 * i] = rr[i];
+            dst[3 * i + 1] = gg[i];
+            dst[3 * i + 2] = bb[i];
+        }
     }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define RELIEF_MAPS_HAVE_AVX2 1
+// The same row, 8 texels per step with AVX2 + FMA (chosen at run time; the library targets baseline x86-64).
+// 1/sqrt is rsqrt refined by one Newton step (relative error ~1e-7, far below the half-code step of 1/254).
+// Packing: per 128-bit lane, [r0-3 g0-3 b0-3 b0-3] bytes, one in-lane shuffle to r0 g0 b0 r1 ..., and two
+// 16-byte stores of which the last 4 bytes are scratch, overwritten by the next step or the scalar tail
+// (so the loop stops 2 texels early and never writes past the row).
+__attribute__((target("avx2,fma"))) void normal_row_interior_avx2(const float* __restrict t, const float* __restrict m,
+                                                                   const float* __restrict b, std::uint8_t* __restrict out, int x0,
+                                                                   int x1, float ka, float kb, float sy) {
+    // sy folded into the vertical weights; 127 folded into the Newton step.
+    const __m256 vka = _mm256_set1_ps(ka), vkb = _mm256_set1_ps(kb), vkay = _mm256_set1_ps(sy * ka), vkby = _mm256_set1_ps(sy * kb);
+    const __m256 one = _mm256_set1_ps(1.0f), three = _mm256_set1_ps(3.0f);
+    const __m256 k635 = _mm256_set1_ps(63.5f), k1285 = _mm256_set1_ps(128.5f);
+    const __m256i interleave = _mm256_setr_epi8(0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1,  //
+                                                0, 4, 8, 1, 5, 9, 2, 6, 10, 3, 7, 11, -1, -1, -1, -1);
+    int x = x0;
+    for (; x + 10 <= x1; x += 8) {
+        const __m256 tl = _mm256_loadu_ps(t + x - 1), tc = _mm256_loadu_ps(t + x), tr = _mm256_loadu_ps(t + x + 1);
+        const __m256 ml = _mm256_loadu_ps(m + x - 1), mr = _mm256_loadu_ps(m + x + 1);
+        const __m256 bl = _mm256_loadu_ps(b + x - 1), bc = _mm256_loadu_ps(b + x), br = _mm256_loadu_ps(b + x + 1);
+        // (tr - tl) + (br - bl) = d1 + d2 and (tl - bl) + (tr - br) = d1 - d2 with d1 = tr - bl, d2 = br - tl.
+        const __m256 d1 = _mm256_sub_ps(tr, bl), d2 = _mm256_sub_ps(br, tl);
+        const __m256 gx = _mm256_fmadd_ps(vka, _mm256_add_ps(d1, d2), _mm256_mul_ps(vkb, _mm256_sub_ps(mr, ml)));
+        const __m256 ny = _mm256_fmadd_ps(vkay, _mm256_sub_ps(d1, d2), _mm256_mul_ps(vkby, _mm256_sub_ps(tc, bc)));
+        const __m256 len2 = _mm256_fmadd_ps(gx, gx, _mm256_fmadd_ps(ny, ny, one));
+        // y = rsqrt(len2); Newton y' = y (3 - len2 y^2) / 2; scale = 127 y' = 63.5 y (3 - len2 y^2).
+        const __m256 y = _mm256_rsqrt_ps(len2);
+        const __m256 scale = _mm256_mul_ps(_mm256_mul_ps(k635, y), _mm256_fnmadd_ps(_mm256_mul_ps(len2, y), y, three));
+        const __m256i r = _mm256_cvttps_epi32(_mm256_fmadd_ps(gx, scale, k1285));
+        const __m256i g = _mm256_cvttps_epi32(_mm256_fmadd_ps(ny, scale, k1285));
+        const __m256i bz = _mm256_cvttps_epi32(_mm256_add_ps(scale, k1285));
+        const __m256i bytes = _mm256_packus_epi16(_mm256_packs_epi32(r, g), _mm256_packs_epi32(bz, bz));
+        const __m256i rgb = _mm256_shuffle_epi8(bytes, interleave);
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x), _mm256_castsi256_si128(rgb));
+        _mm_storeu_si128(reinterpret_cast<__m128i*>(out + 3 * x + 12), _mm256_extracti128_si256(rgb, 1));
+    }
+    normal_row_interior_portable(t, m, b, out, x, x1, ka, kb, sy);
+}
+#endif
+
+using RowKernel = void (*)(const float*, const float*, const float*, std::uint8_t*, int, int, float, float, float);
+RowKernel pick_row_kernel(NormalKernel wanted) {
+#ifdef RELIEF_MAPS_HAVE_AVX2
+    // An AVX-512 version (16 texels, one VBMI byte permute) measured no faster on this Zen 4 machine and
+    // trips GCC 12's -Wmaybe-uninitialized inside its own intrinsics headers, so AVX2 is the widest.
+    if (wanted != NormalKernel::Portable && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return normal_row_interior_avx2;
+#else
+    (void)wanted;
+#endif
+    return normal_row_interior_portable;
 }
 
 // The same formula for any column, with edge handling (the first and last columns, or narrow images).
@@ -119,6 +184,7 @@ void height_to_normal_map8(const ImageF& height, const NormalOptions& o, Image8&
     const Kernel k = kernel_for(o.method);
     const float ka = -o.strength * k.ka, kb = -o.strength * k.kb;
     const float sy = o.green == GreenAxis::OpenGL ? 1.0f : -1.0f;
+    const RowKernel normal_row_interior = pick_row_kernel(o.kernel);
     for_rows(hh, progress, [&](int y0, int y1) {
         for (int y = y0; y < y1; ++y) {
             const float* t = h + size_t(edge_index(y - 1, hh, o.edge)) * size_t(w);
@@ -215,12 +281,14 @@ ImageF normals_to_height(const ImageF& normals, const IntegrateOptions& o, const
     ComplexBuffer Q(static_cast<fftwf_complex*>(fftwf_malloc(sizeof(fftwf_complex) * size_t(h) * size_t(wc))), fftwf_free);
     if (!p || !q || !P || !Q) throw Error("height: out of memory");
     const float sy = o.green == GreenAxis::OpenGL ? 1.0f : -1.0f;
-    for (size_t i = 0; i < n; ++i) {
-        const float* v = &normals.pixels[i * size_t(normals.channels)];
-        const float nz = std::max(v[2], 1e-3f);  // grazing normals would give unbounded slopes
-        p.get()[i] = -v[0] / (o.strength * nz);
-        q.get()[i] = sy * v[1] / (o.strength * nz);  // ny = -s dh/dup = s dh/drow (OpenGL)
-    }
+    for_rows(h, sub_progress(progress, 0.0f, 0.2f), [&](int y0, int y1) {
+        for (size_t i = size_t(y0) * size_t(w); i < size_t(y1) * size_t(w); ++i) {
+            const float* v = &normals.pixels[i * size_t(normals.channels)];
+            const float nz = std::max(v[2], 1e-3f);  // grazing normals would give unbounded slopes
+            p.get()[i] = -v[0] / (o.strength * nz);
+            q.get()[i] = sy * v[1] / (o.strength * nz);  // ny = -s dh/dup = s dh/drow (OpenGL)
+        }
+    });
     report(progress, 0.2f);
     fftwf_plan forward_p, forward_q, inverse;
     {
@@ -235,23 +303,25 @@ ImageF normals_to_height(const ImageF& normals, const IntegrateOptions& o, const
     // The filters' frequency responses: derivative j*sin(w) along the axis times the cross smoothing.
     const Kernel k = kernel_for(o.method);
     const float two_pi = 2.0f * std::numbers::pi_v<float>;
-    for (int ky = 0; ky < h; ++ky) {
-        const float wy = two_pi * float(ky) / float(h);
-        for (int kx = 0; kx < wc; ++kx) {
-            const float wx = two_pi * float(kx) / float(w);
-            // Gx = ka*(row above + row below) + kb*(middle) applied to (r - l): response 2j sin(wx) * S(wy)
-            const float sx = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wy)) * std::sin(wx);
-            const float sq = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wx)) * std::sin(wy);
-            // Our p is dh/dx = Gx / 1 when the filter is normalised to a derivative: Gx = j*sx*H. q likewise
-            // (down axis). Least squares: H = -j (sx P + sq Q) / (sx^2 + sq^2).
-            const size_t i = size_t(ky) * size_t(wc) + size_t(kx);
-            const float d = sx * sx + sq * sq;
-            std::complex<float> pv(P.get()[i][0], P.get()[i][1]), qv(Q.get()[i][0], Q.get()[i][1]);
-            std::complex<float> hv = d > 1e-8f ? std::complex<float>(0, -1) * (sx * pv + sq * qv) / d : 0.0f;
-            P.get()[i][0] = hv.real();
-            P.get()[i][1] = hv.imag();
+    for_rows(h, sub_progress(progress, 0.5f, 0.7f), [&](int ky0, int ky1) {
+        for (int ky = ky0; ky < ky1; ++ky) {
+            const float wy = two_pi * float(ky) / float(h);
+            for (int kx = 0; kx < wc; ++kx) {
+                const float wx = two_pi * float(kx) / float(w);
+                // Gx = ka*(row above + row below) + kb*(middle) applied to (r - l): response 2j sin(wx) * S(wy),
+                // so Gx = j*sx*H; q likewise along the down axis.
+                const float sx = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wy)) * std::sin(wx);
+                const float sq = 2.0f * (k.kb + 2.0f * k.ka * std::cos(wx)) * std::sin(wy);
+                // Least squares: H = -j (sx P + sq Q) / (sx^2 + sq^2); frequencies the filter removes stay 0.
+                const size_t i = size_t(ky) * size_t(wc) + size_t(kx);
+                const float d = sx * sx + sq * sq;
+                std::complex<float> pv(P.get()[i][0], P.get()[i][1]), qv(Q.get()[i][0], Q.get()[i][1]);
+                std::complex<float> hv = d > 1e-8f ? std::complex<float>(0, -1) * (sx * pv + sq * qv) / d : 0.0f;
+                P.get()[i][0] = hv.real();
+                P.get()[i][1] = hv.imag();
+            }
         }
-    }
+    });
     fftwf_execute(inverse);
     {
         std::lock_guard<std::mutex> lock(fftw_planner_mutex());
