@@ -82,6 +82,7 @@ bool MapGeneratorPanel::update() {
             error_.clear();
             upload_views();
             arrived = true;
+            ++result_serial_;
         } else if (!error.empty()) {
             error_ = error;
         }

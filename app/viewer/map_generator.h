@@ -66,6 +66,8 @@ public:
     void wait();
     bool send_to_scene = true;  ///< each new result replaces the scene's height or normal map (by kind)
     const std::string& last_error() const { return error_; }
+    /// Counts results that arrived (update() or wait()); the viewer applies each new one once.
+    int result_serial() const { return result_serial_; }
 
 private:
     void upload_views();
@@ -84,6 +86,7 @@ private:
     char load_path_[512] = {};
     char save_path_[512] = "relief-map.png";
     int add_choice_ = 0;
+    int result_serial_ = 0;
     std::string status_;
 };
 

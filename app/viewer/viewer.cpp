@@ -6,7 +6,9 @@
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
+#include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
+#include "mesh/tangents.h"
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/pipeline_state.h"
@@ -123,8 +125,11 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         if (is_builtin_mesh(name_or_path)) {
             m = mesh::make_builtin(name_or_path);
         } else if (is_model_path(name_or_path)) {
-            if (!std::filesystem::exists(name_or_path)) throw file_error(name_or_path, "file not found");
-            throw file_error(name_or_path, "loading model files needs mesh/mesh_io (issue 5), not in this build yet");
+            mesh::LoadedMesh loaded = mesh::load_mesh(name_or_path);  // throws "path: problem"
+            if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
+            m = std::move(loaded.mesh);
+            add_message(MessageLevel::Info, name_or_path + ": " + loaded.report.summary() +
+                                                (m.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
         } else {
             throw Error("mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
         }
@@ -323,7 +328,11 @@ void Viewer::frame(const FrameInput& in) {
         }
     }
     ++frames_seen_;
-    if ((settings_.generator_open || generator_.running()) && generator_.update()) take_generator_result();
+    if (settings_.generator_open || generator_.running()) generator_.update();
+    if (generator_.result_serial() != applied_generator_serial_) {
+        applied_generator_serial_ = generator_.result_serial();
+        take_generator_result();
+    }
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }

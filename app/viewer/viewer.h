@@ -198,6 +198,7 @@ private:
     std::chrono::steady_clock::time_point last_frame_start_{};
 
     MapGeneratorPanel generator_;
+    int applied_generator_serial_ = 0;
     void take_generator_result();
 
     std::deque<Message> messages_;

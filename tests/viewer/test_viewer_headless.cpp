@@ -161,7 +161,7 @@ TEST_F(ViewerHeadless, BrokenFilesBecomeMessagesNotCrashes) {
     host.render(viewer, in);
     EXPECT_TRUE(any_message_contains(viewer, dir + "/broken.png: not a readable image", MessageLevel::Error));
     EXPECT_TRUE(any_message_contains(viewer, dir + "/empty_normal.png: file is empty", MessageLevel::Error));
-    EXPECT_TRUE(any_message_contains(viewer, dir + "/missing.obj: file not found", MessageLevel::Error));
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/missing.obj: no such file", MessageLevel::Error));
     EXPECT_TRUE(any_message_contains(viewer, dir + "/notes.txt: not a model", MessageLevel::Error));
     // The scene still renders with what it had.
     const maps::Image8 img = host.render(viewer);
@@ -233,4 +233,30 @@ TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
     ASSERT_NE(viewer.generator().result(), nullptr);
     EXPECT_EQ(viewer.generator().result()->image.width, 1024);
     EXPECT_TRUE(test::matches_golden("viewer", "generator_800x450", img, kUiTolerance));
+}
+
+TEST_F(ViewerHeadless, ModelFilesLoadAndBrokenOnesAreMessages) {
+    const std::string dir = test::output_dir("viewer");
+    // A unit quad with UVs, facing +Z.
+    std::ofstream(dir + "/quad.obj") << "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n"
+                                        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
+    std::ofstream(dir + "/broken.obj") << "v 1 2\nf 1 2 3 4 5\n";
+    HeadlessHost host(400, 240);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"phong"};
+    o.mesh = dir + "/quad.obj";
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    const maps::Image8 img = host.render(viewer);
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/quad.obj: ", MessageLevel::Info));
+    EXPECT_EQ(viewer.settings().mesh, dir + "/quad.obj");
+    EXPECT_EQ(viewer.last_frame_triangles(), 2u);
+    // The fitted quad fills the middle of the pane: its centre is lit, not background.
+    EXPECT_GT(int(img.at(200, 130, 0)), 60);
+    FrameInput in;
+    in.dropped_files = {dir + "/broken.obj"};
+    host.render(viewer, in);
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/broken.obj", MessageLevel::Error));
+    EXPECT_EQ(viewer.settings().mesh, dir + "/quad.obj") << "a broken model leaves the scene as it was";
 }
