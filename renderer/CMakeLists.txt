@@ -1,7 +1,7 @@
 # renderer/: everything that talks to GL. Uploads what maps/ and mesh/ make.
 relief_add_library(relief_renderer
   SOURCES gl_context.cpp egl_context.cpp glfw_context.cpp shader_loader.cpp gpu_mesh.cpp render_target.cpp
-          scene.cpp basic_scene.cpp program_catalog.cpp depth_height_map.cpp
+          scene.cpp basic_scene.cpp depth_height_map.cpp
           technique.cpp technique_scene.cpp technique_maps.cpp
           techniques/shader_technique.cpp techniques/registry.cpp
           techniques/flat/flat.cpp techniques/phong/phong.cpp techniques/truth/truth.cpp

@@ -21,7 +21,7 @@ add_library(relief_golden_support STATIC support/golden.cpp)
 target_link_libraries(relief_golden_support PUBLIC relief_maps relief_test_support PRIVATE relief_warnings)
 
 relief_add_test(test_gl_context SOURCES gl/test_context.cpp DEPS relief_renderer LABELS gl)
-relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_renderer LABELS gl)
+relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LABELS gl)
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 // The viewer's own GL programs (debug views, lines, wireframe), listed here once so that
-// renderer/program_catalog.cpp can hand them to the shader test without linking the viewer. Header-only on
+// app/program_catalog.cpp can hand them to the shader test without linking the viewer. Header-only on
 // purpose: renderer/ must not depend on app/ at link time.
 #include "renderer/shader_loader.h"
 

@@ -2,7 +2,7 @@
 // Every GLSL program Relief builds, with every variant, compiles and links against the real driver; every
 // stage file under shaders/ belongs to some program; and the loader's #include and file:line mapping work.
 #include "core/atomic_file.h"
-#include "renderer/program_catalog.h"
+#include "app/program_catalog.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/test_paths.h"
 
@@ -34,7 +34,7 @@ TEST_P(ShaderPrograms, CompilesAndLinks) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, ShaderPrograms, ::testing::ValuesIn(renderer::all_programs()), [](const auto& info) {
+INSTANTIATE_TEST_SUITE_P(Catalog, ShaderPrograms, ::testing::ValuesIn(app::all_programs()), [](const auto& info) {
     std::string n = info.param.label;
     for (char& ch : n)
         if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
@@ -43,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Catalog, ShaderPrograms, ::testing::ValuesIn(renderer::
 
 TEST(ShaderCatalog, EveryStageFileBelongsToAProgram) {
     std::set<std::string> used;
-    for (const renderer::ProgramDesc& d : renderer::all_programs()) {
+    for (const renderer::ProgramDesc& d : app::all_programs()) {
         for (const std::string* s : {&d.vertex, &d.tess_control, &d.tess_eval, &d.geometry, &d.fragment})
             if (!s->empty()) used.insert(*s);
     }
@@ -53,7 +53,7 @@ TEST(ShaderCatalog, EveryStageFileBelongsToAProgram) {
         if (!e.is_regular_file() || !kStageExtensions.count(e.path().extension().string())) continue;
         ++stage_files;
         const std::string rel = fs::relative(e.path(), root).string();
-        EXPECT_TRUE(used.count(rel)) << rel << " is not built by any program in renderer/program_catalog.cpp";
+        EXPECT_TRUE(used.count(rel)) << rel << " is not built by any program in app/program_catalog.cpp";
     }
     EXPECT_GT(stage_files, 0);
 }

@@ -1,14 +1,15 @@
 // SPDX-License-Identifier: MIT
-#include "renderer/program_catalog.h"
+#include "app/program_catalog.h"
 
 #include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/techniques/registry.h"
 
-namespace relief::renderer {
+namespace relief::app {
 
-std::vector<ProgramDesc> all_programs() {
+std::vector<renderer::ProgramDesc> all_programs() {
+    using namespace renderer;
     std::vector<ProgramDesc> all;
     auto add = [&all](std::vector<ProgramDesc> more) { all.insert(all.end(), more.begin(), more.end()); };
     add(basic_scene_programs());
@@ -18,4 +19,4 @@ std::vector<ProgramDesc> all_programs() {
     return all;
 }
 
-}  // namespace relief::renderer
+}  // namespace relief::app

@@ -6,8 +6,8 @@
 
 #include <vector>
 
-namespace relief::renderer {
+namespace relief::app {
 
-std::vector<ProgramDesc> all_programs();
+std::vector<renderer::ProgramDesc> all_programs();
 
-}  // namespace relief::renderer
+}  // namespace relief::app
