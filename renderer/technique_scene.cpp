@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <map>
+#include <tuple>
 
 namespace relief::renderer {
 
@@ -146,32 +149,200 @@ gl::Texture upload_height(const maps::ImageF& h, int bits) {
     return t;
 }
 
+
+/// FNV-1a over raw bytes: tells scenes made from different meshes / maps apart in cache_key().
+std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 1469598103934665603ull) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+std::string maps_key(const SceneMaps& maps) {
+    if (maps.heights.empty() && maps.tangent_normals.empty()) return "";
+    std::uint64_t h = hash_bytes(maps.heights.pixels.data(), maps.heights.pixels.size() * sizeof(float));
+    h = hash_bytes(maps.tangent_normals.pixels.data(), maps.tangent_normals.pixels.size() * sizeof(float), h);
+    return "|maps:" + std::to_string(maps.heights.width) + "x" + std::to_string(maps.heights.height) + ":" + std::to_string(h);
+}
+
+/// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points on an original edge are keyed by the edge's
+/// vertex indices, so triangles sharing an edge share its new vertices (the result is welded where the
+/// input is) and displacement opens no cracks.
+mesh::Mesh subdivide_triangles(const mesh::Mesh& in, int n) {
+    mesh::Mesh out;
+    out.name = in.name;
+    out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
+    out.vertices = in.vertices;
+    if (n <= 1) {
+        out.indices = in.indices;
+        return out;
+    }
+    const auto mix = [](const mesh::Vertex& a, const mesh::Vertex& b, const mesh::Vertex& c, float wa, float wb, float wc) {
+        mesh::Vertex v;
+        // Phong tessellation (Boubekeur & Alexa 2008, shape factor 3/4): the linear point pulled towards the
+        // corners' tangent planes, so the dense mesh is curved like the shading normals, not faceted.
+        const glm::vec3 p = wa * a.position + wb * b.position + wc * c.position;
+        const auto onto_plane = [&p](const mesh::Vertex& q) {
+            const glm::vec3 n = glm::normalize(q.normal);
+            return p - glm::dot(p - q.position, n) * n;
+        };
+        const glm::vec3 projected = wa * onto_plane(a) + wb * onto_plane(b) + wc * onto_plane(c);
+        v.position = 0.25f * p + 0.75f * projected;
+        const glm::vec3 nrm = wa * a.normal + wb * b.normal + wc * c.normal;
+        v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : a.normal;
+        v.uv = wa * a.uv + wb * b.uv + wc * c.uv;
+        const glm::vec3 t = wa * glm::vec3(a.tangent) + wb * glm::vec3(b.tangent) + wc * glm::vec3(c.tangent);
+        v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(a.tangent), a.tangent.w);
+        return v;
+    };
+    std::map<std::tuple<std::uint32_t, std::uint32_t, int>, std::uint32_t> edge_points;
+    std::vector<std::uint32_t> grid;
+    for (size_t t = 0; t + 2 < in.indices.size(); t += 3) {
+        const std::uint32_t idx[3] = {in.indices[t], in.indices[t + 1], in.indices[t + 2]};
+        grid.assign(size_t((n + 1) * (n + 2) / 2), 0);
+        const auto slot = [n](int i, int j) { return size_t(j * (n + 1) - j * (j - 1) / 2 + i); };  // i + j <= n
+        for (int j = 0; j <= n; ++j)
+            for (int i = 0; i + j <= n; ++i) {
+                const int k = n - i - j;  // weights: idx0 k/n, idx1 i/n, idx2 j/n
+                const int w[3] = {k, i, j};
+                int zero = -1, corner = -1;
+                for (int c = 0; c < 3; ++c) {
+                    if (w[c] == 0) zero = c;
+                    if (w[c] == n) corner = c;
+                }
+                std::uint32_t id = 0;
+                if (corner >= 0) {
+                    id = idx[corner];
+                } else if (zero >= 0) {  // on the edge opposite `zero`: shared with the neighbour
+                    std::uint32_t a = idx[(zero + 1) % 3], b = idx[(zero + 2) % 3];
+                    int wb = w[(zero + 2) % 3];
+                    if (a > b) std::swap(a, b), wb = n - wb;
+                    const auto [it, inserted] = edge_points.try_emplace({a, b, wb}, std::uint32_t(out.vertices.size()));
+                    if (inserted)
+                        out.vertices.push_back(mix(in.vertices[a], in.vertices[b], in.vertices[a], float(n - wb) / float(n),
+                                                   float(wb) / float(n), 0.0f));
+                    id = it->second;
+                } else {
+                    id = std::uint32_t(out.vertices.size());
+                    out.vertices.push_back(mix(in.vertices[idx[0]], in.vertices[idx[1]], in.vertices[idx[2]], float(k) / float(n),
+                                               float(i) / float(n), float(j) / float(n)));
+                }
+                grid[slot(i, j)] = id;
+            }
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i + j < n; ++i) {
+                out.indices.insert(out.indices.end(), {grid[slot(i, j)], grid[slot(i + 1, j)], grid[slot(i, j + 1)]});
+                if (i + j + 1 < n)
+                    out.indices.insert(out.indices.end(), {grid[slot(i + 1, j)], grid[slot(i + 1, j + 1)], grid[slot(i, j + 1)]});
+            }
+    }
+    return out;
+}
+
+/// World units per UV unit: sqrt(3D area / UV area) over the mesh.
+float uv_world_scale_of(const mesh::Mesh& m) {
+    double area3 = 0.0, area_uv = 0.0;
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+        const mesh::Vertex& a = m.vertices[m.indices[t]];
+        const mesh::Vertex& b = m.vertices[m.indices[t + 1]];
+        const mesh::Vertex& c = m.vertices[m.indices[t + 2]];
+        area3 += 0.5 * double(glm::length(glm::cross(b.position - a.position, c.position - a.position)));
+        const glm::vec2 e1 = b.uv - a.uv, e2 = c.uv - a.uv;
+        area_uv += 0.5 * std::abs(double(e1.x * e2.y - e1.y * e2.x));
+    }
+    return area_uv > 0.0 && area3 > 0.0 ? float(std::sqrt(area3 / area_uv)) : 1.0f;
+}
+
 }  // namespace
 
-TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params) {
+TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     BuiltMesh built = build_mesh(mesh_name, 1);
     mesh_info_ = built.info;
     cpu_mesh_ = std::move(built.mesh);
     gpu_mesh_ = GpuMesh(cpu_mesh_);
     view_ = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
+    cache_key_ = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
+    make_maps(scene_params, maps, built.uv_world_scale);
+}
+
+TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps) {
+    if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
+    const std::string name = mesh.name.empty() ? std::string("mesh") : mesh.name;
+    if (!mesh.has_uvs) throw Error(name + ": the techniques need UVs and this mesh has none");
+    if (mesh.indices.empty()) throw Error(name + ": no triangles");
+    if (!mesh.has_normals) {
+        mesh::compute_vertex_normals(mesh);
+        mesh.has_normals = true;
+    }
+    if (!mesh.has_tangents) mesh::compute_tangents(mesh);
+    builtin_ = false;
+    mesh_info_.name = name;
+    // The maps repeat over the UVs; the object-space map must cover them all once: [0, ceil(max uv)].
+    glm::vec2 uv_max(1.0f);
+    for (const mesh::Vertex& v : mesh.vertices) uv_max = glm::max(uv_max, v.uv);
+    mesh_info_.uv_tiles = glm::ceil(uv_max - 1e-4f);
+    cpu_mesh_ = std::move(mesh);
+    gpu_mesh_ = GpuMesh(cpu_mesh_);
+    // A view framing the mesh's bounds the way builtin_view frames the unit-sized built-ins.
+    view_ = builtin_view("sphere");
+    const mesh::Bounds b = mesh::compute_bounds(cpu_mesh_);
+    const float radius = std::max(0.5f * glm::length(b.extent()), 1e-6f);
+    view_.camera.target = b.center();
+    view_.camera.position = b.center() + view_.camera.position * radius;
+    view_.camera.near_plane *= radius;
+    view_.camera.far_plane *= radius;
+    std::uint64_t h = hash_bytes(cpu_mesh_.vertices.data(), cpu_mesh_.vertices.size() * sizeof(mesh::Vertex));
+    h = hash_bytes(cpu_mesh_.indices.data(), cpu_mesh_.indices.size() * sizeof(std::uint32_t), h);
+    cache_key_ = "custom:" + name + ":" + std::to_string(h) + "|" + scene_params.to_string() + maps_key(maps);
+    make_maps(scene_params, maps, uv_world_scale_of(cpu_mesh_));
+}
+
+void TechniqueScene::make_maps(const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale) {
     view_.height_scale = scene_params.get_float("height_scale");
     view_.material.phong_specular = scene_params.get_choice("specular") == "phong";
     encoding_.bits = std::stoi(scene_params.get_choice("height_bits"));
 
-    const int size = scene_params.get_int("map_size");
-    heights_ = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
+    if (!maps.heights.empty()) {
+        heights_ = maps::ImageF(maps.heights.width, maps.heights.height, 1);
+        for (int y = 0; y < heights_.height; ++y)
+            for (int x = 0; x < heights_.width; ++x) heights_.at(x, y) = maps.heights.at(x, y, 0);
+    } else {
+        const int size = scene_params.get_int("map_size");
+        heights_ = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
+    }
     for (float& h : heights_.pixels) h = quantise(h, encoding_.bits);
-    tangent_normals_ = tangent_normals_from_heights(heights_, view_.height_scale / built.uv_world_scale);
-    object_normals_ = bake_object_normals(cpu_mesh_, tangent_normals_, mesh_info_.uv_tiles);
-
-    cache_key_ = mesh_name + "|" + scene_params.to_string();
+    if (!maps.tangent_normals.empty()) {
+        if (maps.tangent_normals.channels < 3) throw Error("TechniqueScene: the tangent-space normal map needs 3 channels");
+        const maps::ImageF& n = maps.tangent_normals;
+        tangent_normals_ = maps::Image8(n.width, n.height, 3);
+        for (int y = 0; y < n.height; ++y)
+            for (int x = 0; x < n.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    tangent_normals_.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
+    } else {
+        tangent_normals_ = tangent_normals_from_heights(heights_, view_.height_scale / uv_world_scale);
+    }
     height_texture_ = upload_height(heights_, encoding_.bits);
     tangent_normal_texture_ = upload_rgba8(tangent_normals_, "tangent_normal_map", GL_LINEAR);
+}
+
+void TechniqueScene::ensure_object_normals() const {
+    if (object_normal_texture_) return;
+    object_normals_ = bake_object_normals(cpu_mesh_, tangent_normals_, mesh_info_.uv_tiles);
     object_normal_texture_ = upload_rgba8(object_normals_, "object_normal_map", GL_LINEAR);
 }
 
-mesh::Mesh TechniqueScene::make_mesh(int density) const { return build_mesh(mesh_info_.name, density).mesh; }
+const maps::Image8& TechniqueScene::object_normal_map() const {
+    ensure_object_normals();
+    return object_normals_;
+}
+
+mesh::Mesh TechniqueScene::make_mesh(int density) const {
+    if (builtin_) return build_mesh(mesh_info_.name, density).mesh;
+    const size_t tris = std::max<size_t>(cpu_mesh_.triangle_count(), 1);
+    const int cap = std::max(1, int(std::sqrt(double(kMaxDenseTriangles) / double(tris))));
+    return subdivide_triangles(cpu_mesh_, std::clamp(density, 1, cap));
+}
 
 float TechniqueScene::sample_height(glm::vec2 uv) const {
     // GL_LINEAR + GL_REPEAT on a texture whose row 0 (GL) is the image's last row.
@@ -194,6 +365,7 @@ float TechniqueScene::sample_height(glm::vec2 uv) const {
 void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
     if (needs & kNeedsHeight) glBindTextureUnit(RELIEF_TEX_HEIGHT, height_texture_.id());
     if (needs & kNeedsTangentNormal) glBindTextureUnit(RELIEF_TEX_NORMAL, tangent_normal_texture_.id());
+    if (needs & kNeedsObjectNormal) ensure_object_normals();
     if (needs & kNeedsObjectNormal) glBindTextureUnit(RELIEF_TEX_OBJECT_NORMAL, object_normal_texture_.id());
     auto set_int = [program](const char* name, int v) {
         const GLint loc = glGetUniformLocation(program, name);

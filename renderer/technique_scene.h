@@ -29,11 +29,26 @@ struct SceneMeshInfo {
     glm::vec2 uv_tiles{1.0f};
 };
 
+/// Maps given to a scene instead of its own (scene.heightmap): `heights` one channel in [0,1] (channel 0
+/// is used if it has more), row 0 = top; `tangent_normals` encoded as maps::to_float of the 8-bit codes
+/// (maps/normal_encoding.h), 3 or more channels. An empty `heights` means the scene's own; an empty
+/// `tangent_normals` is derived from the heights. Both repeat `uv_tiles` times over the mesh (see SceneMeshInfo).
+struct SceneMaps {
+    maps::ImageF heights;
+    maps::ImageF tangent_normals;
+};
+
 class TechniqueScene {
 public:
     /// `mesh_name`: a built-in mesh (plane, sphere, cube, torus) or "mirrored-plane" (right half's u mirrored,
     /// for the handedness test). `scene_params` must come from scene_param_info(). Needs a current context.
-    TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params);
+    TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps = {});
+    /// Any mesh with UVs (throws relief::Error otherwise); normals and tangents are computed when missing.
+    /// The maps repeat over its UVs (uv_tiles: ceil of the largest uv, at least 1; the object-space map covers
+    /// [0, uv_tiles], so UVs below 0 get no object-space normals); make_mesh(density) subdivides each triangle
+    /// into density² (capped so the result stays under kMaxDenseTriangles).
+    TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps = {});
+    static constexpr size_t kMaxDenseTriangles = 2'000'000;
 
     const std::string& mesh_name() const { return mesh_info_.name; }
     const SceneMeshInfo& mesh_info() const { return mesh_info_; }
@@ -54,7 +69,8 @@ public:
     float sample_height(glm::vec2 uv) const;
 
     const maps::Image8& tangent_normal_map() const { return tangent_normals_; }
-    const maps::Image8& object_normal_map() const { return object_normals_; }
+    /// Baked on first use (bake_object_normals costs ~0.7 s at 512²): only techniques that need it pay.
+    const maps::Image8& object_normal_map() const;
 
     /// Binds the maps `needs` asks for at the units of shared_layout.h and sets the surface uniforms
     /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
@@ -65,14 +81,20 @@ public:
     void bind_uniforms(int width, int height) const;
 
 private:
+    void make_maps(const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale);
+    void ensure_object_normals() const;
+
     SceneMeshInfo mesh_info_;
+    bool builtin_ = true;
     mesh::Mesh cpu_mesh_;
     GpuMesh gpu_mesh_;
     SceneView view_;
     HeightEncoding encoding_;
     maps::ImageF heights_;
-    maps::Image8 tangent_normals_, object_normals_;
-    gl::Texture height_texture_, tangent_normal_texture_, object_normal_texture_;
+    maps::Image8 tangent_normals_;
+    mutable maps::Image8 object_normals_;  ///< empty until ensure_object_normals()
+    gl::Texture height_texture_, tangent_normal_texture_;
+    mutable gl::Texture object_normal_texture_;
     SceneUniforms uniforms_;
     std::string cache_key_;
 };

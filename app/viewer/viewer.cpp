@@ -148,13 +148,15 @@ void Viewer::load_mesh(const std::string& name_or_path) {
 }
 
 void Viewer::rebuild_technique_scene() {
-    // The technique scene makes its maps from the scene parameters (map size, height bits, s) for a
-    // built-in mesh; a loaded model has no technique scene yet (see docs/ARCHITECTURE.md, viewer).
+    // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
+    // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
+    // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
     technique_scene_.reset();
-    if (mesh_is_builtin_) {
-        technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"));
-        show_scene_maps();
-    }
+    renderer::SceneMaps maps;
+    if (user_maps_) maps = {height_.image, normal_.image};
+    if (mesh_is_builtin_) technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"), maps);
+    else technique_scene_ = std::make_unique<renderer::TechniqueScene>(mesh_, values_.at("scene"), maps);
+    if (!user_maps_) show_scene_maps();
 }
 
 void Viewer::show_scene_maps() {
@@ -186,6 +188,7 @@ void Viewer::load_map(MapKind kind, const std::string& path) {
     try {
         maps::LoadedImage img = maps::load_image(path, kind == MapKind::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
         set_map(kind, std::move(img.image), path);
+        if (kind != MapKind::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
         (kind == MapKind::Height ? settings_.height_map : kind == MapKind::Normal ? settings_.normal_map : settings_.albedo_map) = path;
         add_message(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
     } catch (const Error& e) {
@@ -258,8 +261,10 @@ void Viewer::take_generator_result() {
     if (r->kind == maps::MapKind::Normal && r->image.channels >= 3) {
         set_map(MapKind::Normal, encoded_normals(*r), "map generator");
         if (original.kind == maps::MapKind::Height) set_map(MapKind::Height, original.image, "map generator");
+        user_maps_ = scene_dirty_ = true;
     } else if (r->kind == maps::MapKind::Height) {
         set_map(MapKind::Height, r->image, "map generator");
+        user_maps_ = scene_dirty_ = true;
     } else if (r->kind == maps::MapKind::Color) {
         set_map(MapKind::Albedo, r->image, "map generator");
     }
@@ -318,7 +323,13 @@ void Viewer::frame(const FrameInput& in) {
 
     for (const std::string& f : in.dropped_files) open_file(f);
     if (pane_ids() != settings_.panes) rebuild_panes();
-    // The first frame shows the window at once; the scene's maps (~0.7 s of CPU at 512²) come with the second.
+    if (settings_.generator_open || generator_.running()) generator_.update();
+    if (generator_.result_serial() != applied_generator_serial_) {
+        applied_generator_serial_ = generator_.result_serial();
+        take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
+    }
+    // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
+    // needs it) comes with the second.
     if (scene_dirty_ && frames_seen_ > 0) {
         scene_dirty_ = false;
         try {
@@ -328,11 +339,6 @@ void Viewer::frame(const FrameInput& in) {
         }
     }
     ++frames_seen_;
-    if (settings_.generator_open || generator_.running()) generator_.update();
-    if (generator_.result_serial() != applied_generator_serial_) {
-        applied_generator_serial_ = generator_.result_serial();
-        take_generator_result();
-    }
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }

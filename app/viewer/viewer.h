@@ -99,6 +99,8 @@ public:
     const std::string& map_source(MapKind kind) { return map_slot(kind).source; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return last_triangles_; }
+    /// What the technique panes draw: null before the second frame and for a model without UVs.
+    const renderer::TechniqueScene* technique_scene() const { return technique_scene_.get(); }
     /// True while a background job (map stack, bake) runs.
     bool busy() const;
     /// The map generator panel (open it with open_generator()).
@@ -171,11 +173,12 @@ private:
     mesh::Mesh mesh_;
     renderer::GpuMesh gpu_mesh_;
     bool mesh_is_builtin_ = true;
+    bool user_maps_ = false;         ///< the height/normal slots hold loaded or generated maps: the panes use them
     bool scene_dirty_ = true;        ///< the technique scene must be (re)made before the next pane draw
     bool complete_frame_drawn_ = false;
     int frames_seen_ = 0;
     float scene_radius_ = 1.0f;
-    std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a loaded model (see load_mesh)
+    std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
     SceneMap height_, normal_, albedo_;
     renderer::SceneUniforms uniforms_;
 

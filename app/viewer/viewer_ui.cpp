@@ -265,7 +265,7 @@ void Viewer::draw_maps_section() {
         ImGui::PopID();
     }
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("Loaded maps show in the previews and debug views; the technique panes use the scene's maps.");
+    ImGui::TextDisabled("Loaded or generated height and normal maps replace the scene's in the technique panes; albedo shows in the previews.");
     ImGui::PopTextWrapPos();
     if (ImGui::Button(settings_.generator_open ? "Close map generator" : "Open map generator")) settings_.generator_open = !settings_.generator_open;
     if (generator_.running()) {
@@ -275,6 +275,7 @@ void Viewer::draw_maps_section() {
     ImGui::SameLine();
     if (ImGui::Button("Restore scene maps")) {
         show_scene_maps();
+        if (user_maps_) user_maps_ = false, scene_dirty_ = true;
         albedo_ = SceneMap{};
         settings_.height_map.clear();
         settings_.normal_map.clear();
@@ -372,7 +373,7 @@ void Viewer::draw_pane_labels(Rect scene_area) {
             text += line;
         }
         if (scene_dirty_) text += "\npreparing the scene (maps, programs)...";
-        else if (!technique_scene_) text += "\n(basic shading: techniques need a built-in mesh)";
+        else if (!technique_scene_) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         dl->AddRectFilled(ImVec2(pos.x - 3, pos.y - 2), ImVec2(pos.x + size.x + 3, pos.y + size.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);

@@ -260,3 +260,37 @@ TEST_F(ViewerHeadless, ModelFilesLoadAndBrokenOnesAreMessages) {
     EXPECT_TRUE(any_message_contains(viewer, dir + "/broken.obj", MessageLevel::Error));
     EXPECT_EQ(viewer.settings().mesh, dir + "/quad.obj") << "a broken model leaves the scene as it was";
 }
+
+// A loaded model with UVs gets the real technique panes: POM shows the scene's bricks on it, so its pane differs
+// from Phong's (before, loaded models fell back to plain smooth shading in every pane); a height map loaded
+// afterwards replaces the bricks in the panes within a frame.
+TEST_F(ViewerHeadless, LoadedModelAndMapsReachTheTechniquePanes) {
+    const std::string model = test::source_dir() + "/tests/data/bake/quad_low.obj";
+    const auto render_pane = [&](const std::string& pane, const std::string& height_map) {
+        HeadlessHost host(480, 160);
+        ViewerOptions o = deterministic_options();
+        o.panes = {pane};
+        o.mesh = model;
+        if (!height_map.empty()) o.height_map = height_map;
+        Viewer viewer(o, library);
+        viewer.edit_settings().ui_visible = false;
+        host.render(viewer);
+        const maps::Image8 img = host.render(viewer);
+        EXPECT_NE(viewer.technique_scene(), nullptr) << pane;
+        if (viewer.technique_scene()) {
+            EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), 2u);
+        }
+        EXPECT_EQ(viewer.last_frame_triangles(), 2u) << "the quad itself, not a built-in mesh";
+        return img;
+    };
+    const maps::Image8 phong = render_pane("phong", "");
+    const maps::Image8 pom = render_pane("pom", "");
+    // Rows 40..80: below the pane labels ("POM"/"Phong" differ), above the load messages' toasts; the far part
+    // of the quad. Identical fallback shading gives 0 there.
+    const auto strip_difference = [](const maps::Image8& a, const maps::Image8& b) { return scene_difference(a, b, 0, 40, 80); };
+    EXPECT_GT(strip_difference(pom, phong), 2.0) << "POM draws relief on the loaded quad";
+    // A flat (all-white) height map loaded with it: POM must then equal Phong (within rounding of the frames).
+    const std::string flat = test::output_dir("viewer") + "/flat_height.png";
+    maps::save_png(flat, maps::Image8(64, 64, 1, 255));
+    EXPECT_LT(strip_difference(render_pane("pom", flat), phong), 0.5) << "the loaded height map replaced the bricks";
+}

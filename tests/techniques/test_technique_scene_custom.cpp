@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: MIT
+// TechniqueScene built from a given mesh and given maps (what the viewer uses for loaded models and maps).
+#include "core/error.h"
+#include "mesh/primitives.h"
+#include "renderer/technique_maps.h"
+#include "renderer/techniques/truth/truth.h"
+#include "tests/support/gl_test.h"
+#include "tests/techniques/technique_render.h"
+
+#include <cmath>
+
+using namespace relief;
+
+namespace {
+
+class CustomScene : public test::GlTest {};
+
+double mean_diff(const maps::Image8& a, const maps::Image8& b) { return renderer::measure_error(a, b, 0.05).mean_abs_linear; }
+
+/// A 2x2 quad in the XY plane facing +Z, UVs [0,1]², no normals or tangents (the scene computes them).
+mesh::Mesh hand_made_quad() {
+    mesh::Mesh m;
+    m.name = "quad";
+    const glm::vec3 p[4] = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}};
+    const glm::vec2 uv[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+    for (int i = 0; i < 4; ++i) m.vertices.push_back({p[i], glm::vec3(0.0f), uv[i], glm::vec4(0.0f)});
+    m.indices = {0, 1, 2, 0, 2, 3};
+    m.has_uvs = true;
+    return m;
+}
+
+const std::vector<std::string> kDetailIds = {"bump", "sgbump", "normal", "objnormal", "parallax", "steep", "pom", "relief",
+                                             "vs", "gs", "tess", "truth"};
+
+}  // namespace
+
+// A flat given height map makes the modelled surface the mesh itself: every technique equals Phong, as on the
+// built-in scenes (same 0.004 linear tolerance as FlatHeightMap in test_techniques.cpp: 8-bit normal map
+// encoding and derivative frames' rounding).
+TEST_F(CustomScene, TorusWithFlatGivenMapEqualsPhongEverywhere) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    mesh::Mesh torus = mesh::make_builtin("torus");
+    torus.has_tangents = false;  // the scene recomputes them
+    const renderer::TechniqueScene scene(torus, values.at("scene"), {maps::ImageF(128, 128, 1, 1.0f), {}});
+    EXPECT_EQ(scene.mesh_info().uv_tiles, glm::vec2(6.0f, 2.0f)) << "the torus's UVs span [0,6]x[0,2]";
+    const maps::Image8 phong = test::render_technique("phong", scene, values, 160, 120);
+    for (const std::string& id : kDetailIds) {
+        // The truth draws a given mesh's dense form: its Phong tessellation with normals recomputed from the
+        // triangles, a little off the interpolated shading normals (measured 0.0045; linear subdivision, i.e.
+        // faceted, gave 0.0085).
+        const double tolerance = id == "truth" ? 0.006 : 0.004;
+        EXPECT_LT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), tolerance) << id;
+    }
+}
+
+// The bricks given as the scene's height map reach the relief techniques and the ground truth: they differ from
+// Phong far beyond the flat-map tolerance (real relief moves the error by > 0.05 on the built-in scenes).
+TEST_F(CustomScene, GivenHeightMapReachesTheReliefAndTheTruth) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    mesh::Mesh torus = mesh::make_builtin("torus");
+    const renderer::TechniqueScene scene(torus, values.at("scene"), {renderer::make_brick_heights(128), {}});
+    EXPECT_EQ(scene.heights().width, 128);
+    const maps::Image8 phong = test::render_technique("phong", scene, values, 160, 120);
+    for (const std::string id : {"bump", "pom", "objnormal", "truth"})
+        EXPECT_GT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), 0.01) << id;
+}
+
+// The truth mesh is the given mesh subdivided (density² triangles each) and displaced by the given heights,
+// p' = p + n*s*(h-1); normals and tangents were computed for the hand-made quad (+Z).
+TEST_F(CustomScene, HandMadeQuadTruthFollowsTheGivenHeights) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    maps::ImageF ramp(64, 64, 1);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) ramp.at(x, y) = float(x) / 63.0f;
+    const renderer::TechniqueScene scene(hand_made_quad(), values.at("scene"), {ramp, {}});
+    ASSERT_TRUE(scene.cpu_mesh().has_tangents);
+    EXPECT_EQ(scene.mesh_info().uv_tiles, glm::vec2(1.0f));
+    EXPECT_NEAR(scene.cpu_mesh().vertices[0].normal.z, 1.0f, 1e-6f);
+    EXPECT_NEAR(scene.cpu_mesh().vertices[0].tangent.x, 1.0f, 1e-5f);
+    const mesh::Mesh truth = renderer::make_displaced_truth_mesh(scene, 4);
+    EXPECT_EQ(truth.triangle_count(), 2u * 16u);
+    EXPECT_EQ(truth.vertices.size(), 25u) << "the shared diagonal's points are shared: a welded 5x5 grid";
+    const float s = scene.height_scale();
+    float lowest = 0.0f;
+    for (const mesh::Vertex& v : truth.vertices) {
+        EXPECT_NEAR(v.position.z, s * (scene.sample_height(v.uv) - 1.0f), 1e-6f);
+        lowest = std::min(lowest, v.position.z);
+    }
+    EXPECT_LT(lowest, -0.5f * s) << "u = 1/4 lies low on the ramp (u = 0 wraps to the bright end, GL_REPEAT)";
+    EXPECT_EQ(scene.object_normal_map().width, scene.tangent_normal_map().width) << "baked on first use";
+    for (const std::string& id : kDetailIds) test::render_technique(id, scene, values, 128, 128);  // no GL error (GlTest)
+}
+
+TEST_F(CustomScene, MeshWithoutUvsIsRefused) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    mesh::Mesh m = hand_made_quad();
+    m.has_uvs = false;
+    EXPECT_THROW(renderer::TechniqueScene(m, values.at("scene")), Error);
+}
