@@ -161,7 +161,13 @@ std::string maps_key(const SceneMaps& maps) {
     if (maps.heights.empty() && maps.tangent_normals.empty()) return "";
     std::uint64_t h = hash_bytes(maps.heights.pixels.data(), maps.heights.pixels.size() * sizeof(float));
     h = hash_bytes(maps.tangent_normals.pixels.data(), maps.tangent_normals.pixels.size() * sizeof(float), h);
-    return "|maps:" + std::to_string(maps.heights.width) + "x" + std::to_string(maps.heights.height) + ":" + std::to_string(h);
+    std::string key = "|maps:";  // appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&
+    key += std::to_string(maps.heights.width);
+    key += 'x';
+    key += std::to_string(maps.heights.height);
+    key += ':';
+    key += std::to_string(h);
+    return key;
 }
 
 /// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points on an original edge are keyed by the edge's
@@ -293,7 +299,13 @@ TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params,
     view_.camera.far_plane *= radius;
     std::uint64_t h = hash_bytes(cpu_mesh_.vertices.data(), cpu_mesh_.vertices.size() * sizeof(mesh::Vertex));
     h = hash_bytes(cpu_mesh_.indices.data(), cpu_mesh_.indices.size() * sizeof(std::uint32_t), h);
-    cache_key_ = "custom:" + name + ":" + std::to_string(h) + "|" + scene_params.to_string() + maps_key(maps);
+    cache_key_ = "custom:";
+    cache_key_ += name;
+    cache_key_ += ':';
+    cache_key_ += std::to_string(h);
+    cache_key_ += '|';
+    cache_key_ += scene_params.to_string();
+    cache_key_ += maps_key(maps);
     make_maps(scene_params, maps, uv_world_scale_of(cpu_mesh_));
 }
 
