@@ -7,19 +7,8 @@ set -euo pipefail
 BUILD=${1:-build}
 RUNS=${2:-7}
 RELIEF="$BUILD/app/relief"
-XVFB_PID=""
-if [[ -z "${DISPLAY:-}" ]]; then
-  for n in $(seq 121 150); do
-    if [[ ! -e /tmp/.X11-unix/X$n && ! -e /tmp/.X$n-lock ]]; then
-      Xvfb ":$n" -screen 0 1280x720x24 -nolisten tcp >/dev/null 2>&1 &
-      XVFB_PID=$!
-      export DISPLAY=":$n"
-      for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X$n ]] && break; sleep 0.1; done
-      break
-    fi
-  done
-fi
-trap '[[ -n "$XVFB_PID" ]] && kill "$XVFB_PID" 2>/dev/null || true' EXIT
+source "$(dirname "$0")/../scripts/xvfb.sh"
+start_private_xvfb 121 150
 tmp=$(mktemp -d)
 first=() complete=() peer=()
 for i in $(seq "$RUNS"); do

@@ -5,6 +5,8 @@
 #include "maps/operations.h"
 #include "tests/support/test_paths.h"
 
+#include "tests/support/error_text.h"
+
 #include <gtest/gtest.h>
 #include <tiffio.h>
 
@@ -16,14 +18,7 @@ using namespace relief;
 using namespace relief::maps;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
-}
+using test::error_of;
 std::string bad(const std::string& name) { return test::data_dir() + "/maps/" + name; }
 }  // namespace
 

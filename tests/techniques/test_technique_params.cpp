@@ -5,6 +5,8 @@
 #include "renderer/technique_scene.h"
 #include "renderer/techniques/registry.h"
 
+#include "tests/support/error_text.h"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -13,14 +15,7 @@ using namespace relief;
 using namespace relief::renderer;
 
 namespace {
-std::string error_of(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
+using test::error_of;
 }  // namespace
 
 TEST(TechniqueRegistry, IdsAreUniqueAndEveryInfoIsComplete) {
