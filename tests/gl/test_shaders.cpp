@@ -22,6 +22,11 @@ void write(const fs::path& p, const std::string& text) {
 }
 }  // namespace
 
+namespace relief::renderer {
+// Readable test names in ctest's output instead of gtest's byte dump.
+void PrintTo(const ProgramDesc& d, std::ostream* os) { *os << d.label; }
+}  // namespace relief::renderer
+
 class ShaderPrograms : public test::GlTest, public ::testing::WithParamInterface<renderer::ProgramDesc> {};
 
 TEST_P(ShaderPrograms, CompilesAndLinks) {
