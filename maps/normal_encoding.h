@@ -19,4 +19,12 @@ inline float decode_normal_component(std::uint8_t code) {
     return std::max(-1.0f, (float(code) - 128.0f) / 127.0f);
 }
 
+/// 16-bit twin: code = round(32768 + 32767*n), so 32768 decodes to exactly 0.
+inline std::uint16_t encode_normal_component16(float n) {
+    return std::uint16_t(std::clamp(std::lround(32768.0f + 32767.0f * n), 1L, 65535L));
+}
+inline float decode_normal_component16(std::uint16_t code) {
+    return std::max(-1.0f, (float(code) - 32768.0f) / 32767.0f);
+}
+
 }  // namespace relief::maps

@@ -228,7 +228,7 @@ Image16 encode_normals16(const ImageF& n) {
         for (int c = 0; c < n.channels; ++c) {
             const float v = n.pixels[i * size_t(n.channels) + size_t(c)];
             out.pixels[i * size_t(n.channels) + size_t(c)] =
-                c < 3 ? std::uint16_t(std::clamp(std::lround(32768.0f + 32767.0f * v), 1L, 65535L))
+                c < 3 ? encode_normal_component16(v)
                       : std::uint16_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
         }
     return out;
@@ -242,7 +242,7 @@ ImageF decode_normals(const ImageF& codes, int bits) {
         for (int c = 0; c < cc; ++c) {
             float& v = out.pixels[i * size_t(codes.channels) + size_t(c)];
             if (bits == 8) v = decode_normal_component(std::uint8_t(std::lround(v * 255.0f)));
-            else if (bits == 16) v = std::max(-1.0f, (std::round(v * 65535.0f) - 32768.0f) / 32767.0f);
+            else if (bits == 16) v = decode_normal_component16(std::uint16_t(std::round(v * 65535.0f)));
             else v = v * 2.0f - 1.0f;  // float files store n/2 + 0.5 when they are in [0,1]
         }
     out.color_space = ColorSpace::Linear;
