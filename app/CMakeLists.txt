@@ -20,4 +20,4 @@ relief_add_library(relief_app_lib
     program_catalog.cpp
   DEPS relief_renderer relief_maps relief_mesh relief_bake relief_viewer nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)
-target_link_libraries(relief PRIVATE relief_app_lib relief_warnings)
+target_link_libraries(relief PRIVATE relief_app_lib relief_core relief_warnings)

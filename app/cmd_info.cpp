@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "core/huge_pages.h"
 #include "renderer/gl_context.h"
 
 #include <cstdio>
@@ -27,6 +28,7 @@ CommandSpec info_command() {
                     i.max_tess_level, i.max_patch_vertices);
         std::printf("GPU timer queries:   %s (%d bits; %s)\n", i.timer_queries_trustworthy ? "trustworthy" : "NOT trustworthy",
                     i.timer_query_bits, i.timer_query_note.c_str());
+        std::printf("huge-page malloc:    %s\n", huge_page_malloc_status().c_str());
         return 0;
     };
     return c;

@@ -6,6 +6,7 @@
 #include "mesh/tangents.h"
 
 #include <glm/gtc/constants.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -81,33 +82,59 @@ TexelOwners rasterise_uv_layout(const std::vector<UvTriangle>& tris, int width, 
     std::vector<std::uint8_t> inside_count(n, 0);
     constexpr float kReach = 0.70710678f;  // half a texel diagonal
     constexpr float kInsideEps = 1e-4f;    // strictly inside: shared edges do not count as overlap
+    struct TexelRect {
+        int x0, x1, y0, y1;
+    };
+    std::vector<TexelRect> rects(tris.size());
+    // Bands of rows in parallel; each band visits its triangles in order, so later triangles still win ties.
+    constexpr int kBandRows = 16;
+    const int bands = (height + kBandRows - 1) / kBandRows;
+    std::vector<std::vector<std::uint32_t>> band_triangles(static_cast<size_t>(bands));
     for (size_t f = 0; f < tris.size(); ++f) {
         const UvTriangle& t = tris[f];
         if (t.area2 == 0.0f) continue;
         const glm::vec2 lo = glm::min(t.p[0], glm::min(t.p[1], t.p[2])) - kReach;
         const glm::vec2 hi = glm::max(t.p[0], glm::max(t.p[1], t.p[2])) + kReach;
-        const int x0 = std::max(0, int(std::floor(lo.x - 0.5f))), x1 = std::min(width - 1, int(std::ceil(hi.x - 0.5f)));
-        const int y0 = std::max(0, int(std::floor(lo.y - 0.5f))), y1 = std::min(height - 1, int(std::ceil(hi.y - 0.5f)));
-        for (int y = y0; y <= y1; ++y)
-            for (int x = x0; x <= x1; ++x) {
-                const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
-                float d = 0.0f;
-                clamped_barycentric(t, c, &d);
-                if (d > kReach) continue;
-                const size_t i = size_t(y) * size_t(width) + size_t(x);
-                const glm::vec3 w = barycentric(t, c);
-                if (std::min({w.x, w.y, w.z}) > kInsideEps && inside_count[i] < 255) ++inside_count[i];
-                // Later triangles win ties, as in the seed's dice example ("the last triangle wins").
-                if (d <= distance[i]) {
-                    distance[i] = d;
-                    out.triangle[i] = std::int32_t(f);
+        TexelRect& r = rects[f];
+        r.x0 = std::max(0, int(std::floor(lo.x - 0.5f)));
+        r.x1 = std::min(width - 1, int(std::ceil(hi.x - 0.5f)));
+        r.y0 = std::max(0, int(std::floor(lo.y - 0.5f)));
+        r.y1 = std::min(height - 1, int(std::ceil(hi.y - 0.5f)));
+        if (r.x0 > r.x1 || r.y0 > r.y1) continue;
+        for (int b = r.y0 / kBandRows; b <= r.y1 / kBandRows; ++b) band_triangles[size_t(b)].push_back(std::uint32_t(f));
+    }
+    std::atomic<size_t> covered{0}, overlapping{0};
+    tbb::parallel_for(0, bands, [&](int band) {
+        const int band_y0 = band * kBandRows, band_y1 = std::min(height, band_y0 + kBandRows) - 1;
+        for (const std::uint32_t f : band_triangles[size_t(band)]) {
+            const UvTriangle& t = tris[f];
+            const TexelRect& r = rects[f];
+            for (int y = std::max(r.y0, band_y0); y <= std::min(r.y1, band_y1); ++y)
+                for (int x = r.x0; x <= r.x1; ++x) {
+                    const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
+                    float d = 0.0f;
+                    clamped_barycentric(t, c, &d);
+                    if (d > kReach) continue;
+                    const size_t i = size_t(y) * size_t(width) + size_t(x);
+                    const glm::vec3 w = barycentric(t, c);
+                    if (std::min({w.x, w.y, w.z}) > kInsideEps && inside_count[i] < 255) ++inside_count[i];
+                    // Later triangles win ties, as in the seed's dice example ("the last triangle wins").
+                    if (d <= distance[i]) {
+                        distance[i] = d;
+                        out.triangle[i] = std::int32_t(f);
+                    }
                 }
-            }
-    }
-    for (size_t i = 0; i < n; ++i) {
-        out.covered += out.triangle[i] >= 0;
-        out.overlapping += inside_count[i] >= 2;
-    }
+        }
+        size_t band_covered = 0, band_overlapping = 0;
+        for (size_t i = size_t(band_y0) * size_t(width); i < size_t(band_y1 + 1) * size_t(width); ++i) {
+            band_covered += out.triangle[i] >= 0;
+            band_overlapping += inside_count[i] >= 2;
+        }
+        covered += band_covered;
+        overlapping += band_overlapping;
+    });
+    out.covered = covered.load();
+    out.overlapping = overlapping.load();
     return out;
 }
 
@@ -236,7 +263,9 @@ std::string MapBakeReport::summary() const {
     s.precision(3);
     s << "bake: BVH build " << bvh_build_seconds << " s, bake " << bake_seconds << " s, " << rays << " rays, ";
     s.precision(2);
-    s << rays_per_second() / 1e6 << " Mrays/s; front " << front_distance << ", back " << back_distance;
+    s << rays_per_second() / 1e6 << " Mrays/s; front " << front_distance << ", back " << back_distance << "\n";
+    s.precision(3);
+    s << "bake: time in the UV layout " << layout_seconds << " s, rays " << trace_seconds << " s, dilation " << dilate_seconds << " s";
     for (const std::string& w : warnings) s << "\nwarning: " << w;
     return s.str();
 }
@@ -309,6 +338,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                                   "gaps (the seed's figures 5.15-5.16); use a cage or averaged normals");
 
     const auto bvh_start = Clock::now();
+    report.layout_seconds = std::chrono::duration<double>(bvh_start - start).count();
     const RayScene scene(high);
     report.bvh_build_seconds = scene.build_seconds();
     const auto bvh_time = Clock::now() - bvh_start;
@@ -329,20 +359,44 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                want_ao = settings.bake_ambient_occlusion;
     const int ao_per_sample = std::max(1, settings.ao_rays / (grid * grid));
 
-    tbb::parallel_for(0, H, [&](int y) {
-        size_t local_rays = 0;
+    // A row at a time: first every sample's ray, then all of them traced in coherent packets (neighbouring
+    // texels' rays start close together and point alike: RayScene::intersect_first / _nearest_to_pivot),
+    // then the hits turned into normals, heights and AO. Two batches per row: first-hit rays (from the
+    // cage, or Outermost) and nearest-to-the-surface rays (Nearest: one ray through the low-poly point).
+    struct Sample {
+        int x;           ///< texel column
+        glm::vec3 N, T;  ///< unnormalised interpolated low-poly normal and tangent (the shader's decode)
+        float w;         ///< tangent handedness
+        float base, sign;  ///< signed distance from the low-poly (+ outside) = base + sign * t
+    };
+    struct Batch {
+        std::vector<Sample> samples;
+        std::vector<Ray> rays;
+        std::vector<float> pivots;
+        std::vector<RayHit> hits;
+        void clear() {
+            samples.clear();
+            rays.clear();
+            pivots.clear();
+        }
+    };
+    struct RowScratch {
+        Batch first, nearest;
+        std::vector<glm::vec3> normal_sum;
+        std::vector<float> height_sum, ao_sum;
+        std::vector<int> hits, ao_count;
+    };
+    tbb::enumerable_thread_specific<RowScratch> scratch;
+    const auto trace_row = [&](int y, RowScratch& s) {
+        s.first.clear();
+        s.nearest.clear();
         for (int x = 0; x < W; ++x) {
-            const size_t i = size_t(y) * size_t(W) + size_t(x);
-            const std::int32_t f = owners.triangle[i];
+            const std::int32_t f = owners.triangle[size_t(y) * size_t(W) + size_t(x)];
             if (f < 0) continue;
-            result.coverage.at(x, y) = 255;
             const std::uint32_t* idx = &low.indices[size_t(f) * 3];
             const mesh::Vertex& v0 = low.vertices[idx[0]];
             const mesh::Vertex& v1 = low.vertices[idx[1]];
             const mesh::Vertex& v2 = low.vertices[idx[2]];
-            glm::vec3 normal_sum(0.0f), object_normal_sum(0.0f);
-            float height_sum = 0.0f, ao_sum = 0.0f;
-            int hits = 0, ao_count = 0;
             for (int sy = 0; sy < grid; ++sy)
                 for (int sx = 0; sx < grid; ++sx) {
                     const glm::vec2 q(float(x) + (float(sx) + 0.5f) / float(grid), float(y) + (float(sy) + 0.5f) / float(grid));
@@ -354,9 +408,6 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                     const float nlen = glm::length(N);
                     if (!(nlen > 0.0f)) continue;
                     const glm::vec3 dir = N / nlen;
-                    RayHit hit;
-                    float signed_distance = 0.0f;
-                    bool from_cage = false;
                     if (settings.cage) {
                         const mesh::Mesh& cage = *settings.cage;
                         const std::uint32_t* ci = &cage.indices[size_t(f) * 3];
@@ -364,78 +415,98 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                                             b.z * cage.vertices[ci[2]].position;
                         const float len = glm::distance(C, P);
                         if (len > 1e-7f * low_diag) {
-                            from_cage = true;
+                            // From the cage to the low-poly and on by `back`, first hit; starting a hair behind
+                            // the cage so that a surface through the cage itself is hit.
                             const glm::vec3 d = (P - C) / len;
-                            hit = scene.intersect(C - d * offset, d, 0.0f, len + back + offset);
-                            hit.t -= offset;
-                            ++local_rays;
-                            signed_distance = len - hit.t;
+                            s.first.samples.push_back({x, N, T, w, len + offset, -1.0f});
+                            s.first.rays.push_back({C - d * offset, d, 0.0f, len + back + offset});
+                            continue;
                         }
                     }
-                    if (!from_cage) {
-                        // Both ways from the surface; the nearer hit wins.
-                        if (settings.ray_mode == RayMode::Outermost) {
-                            // One ray from P + front*N inwards, first hit (Blender's and xNormal's convention).
-                            hit = scene.intersect(P + dir * front, -dir, 0.0f, front + back);
-                            ++local_rays;
-                            signed_distance = front - hit.t;
-                        } else {
-                            // Both ways from P; the nearer hit wins. Each ray starts a hair behind P so that
-                            // a surface through P itself is hit; the inward ray need not go further than an
-                            // outward hit already found.
-                            RayHit out = scene.intersect(P - dir * offset, dir, 0.0f, front + offset);
-                            out.t -= offset;
-                            const float in_reach = out.hit ? std::min(back, std::max(out.t, 0.0f)) : back;
-                            RayHit in = scene.intersect(P + dir * offset, -dir, 0.0f, in_reach + offset);
-                            in.t -= offset;
-                            local_rays += 2;
-                            if (out.hit && (!in.hit || std::abs(out.t) <= std::abs(in.t))) {
-                                hit = out;
-                                signed_distance = out.t;
-                            } else if (in.hit) {
-                                hit = in;
-                                signed_distance = -in.t;
-                            }
-                        }
-                    }
-                    if (!hit.hit) continue;
-                    ++hits;
-                    const glm::vec3 nh = scene.normal_at(hit);
-                    if (want_normals) {
-                        if (settings.normal_space == NormalSpace::Tangent) normal_sum += to_tangent_space(nh, N, T, w);
-                        else object_normal_sum += nh;
-                    }
-                    height_sum += signed_distance;
-                    if (want_ao) {
-                        const glm::vec3 hp = scene.position_at(hit);
-                        const glm::vec3 origin = hp + nh * (1e-4f * low_diag);
-                        for (int r = 0; r < ao_per_sample; ++r) {
-                            const std::uint32_t seed = std::uint32_t(i * 977u + std::uint32_t((sy * grid + sx) * 131 + r) * 7919u);
-                            const glm::vec3 d = cosine_direction(nh, hash01(seed), hash01(seed ^ 0x9e3779b9u));
-                            ao_sum += scene.occluded(origin, d, 0.0f, ao_distance) ? 0.0f : 1.0f;
-                            ++ao_count;
-                            ++local_rays;
-                        }
+                    if (settings.ray_mode == RayMode::Outermost) {
+                        // One ray from P + front*N inwards, first hit (Blender's and xNormal's convention).
+                        s.first.samples.push_back({x, N, T, w, front, -1.0f});
+                        s.first.rays.push_back({P + dir * front, -dir, 0.0f, front + back});
+                    } else {
+                        // One ray from P - back*N outwards through P; the hit nearest to P wins, either side.
+                        s.nearest.samples.push_back({x, N, T, w, -back, 1.0f});
+                        s.nearest.rays.push_back({P - dir * back, dir, 0.0f, back + front});
+                        s.nearest.pivots.push_back(back);
                     }
                 }
-            if (hits == 0) {
+        }
+        for (Batch* batch : {&s.first, &s.nearest}) {
+            batch->hits.resize(batch->rays.size());
+            if (batch->rays.empty()) continue;
+            if (batch->pivots.empty()) scene.intersect_first(batch->rays.data(), batch->hits.data(), batch->rays.size());
+            else scene.intersect_nearest_to_pivot(batch->rays.data(), batch->pivots.data(), batch->hits.data(), batch->rays.size());
+        }
+        return s.first.rays.size() + s.nearest.rays.size();
+    };
+
+    std::atomic<bool> stop{false};
+    const auto trace_start = Clock::now();
+    tbb::parallel_for(0, H, [&](int y) {
+        if (stop.load(std::memory_order_relaxed) || (settings.cancelled && settings.cancelled())) {
+            stop.store(true, std::memory_order_relaxed);
+            return;
+        }
+        RowScratch& s = scratch.local();
+        size_t local_rays = trace_row(y, s);
+        s.normal_sum.assign(size_t(W), glm::vec3(0.0f));
+        s.height_sum.assign(size_t(W), 0.0f);
+        s.ao_sum.assign(size_t(W), 0.0f);
+        s.hits.assign(size_t(W), 0);
+        s.ao_count.assign(size_t(W), 0);
+        for (const Batch* batch : {&s.first, &s.nearest})
+            for (size_t k = 0; k < batch->samples.size(); ++k) {
+                const RayHit& hit = batch->hits[k];
+                if (!hit.hit) continue;
+                const Sample& smp = batch->samples[k];
+                const size_t x = size_t(smp.x);
+                ++s.hits[x];
+                const glm::vec3 nh = scene.normal_at(hit);
+                if (want_normals)
+                    s.normal_sum[x] += settings.normal_space == NormalSpace::Tangent ? to_tangent_space(nh, smp.N, smp.T, smp.w) : nh;
+                s.height_sum[x] += smp.base + smp.sign * hit.t;
+                if (want_ao) {
+                    const glm::vec3 hp = scene.position_at(hit);
+                    const glm::vec3 origin = hp + nh * (1e-4f * low_diag);
+                    const size_t i = size_t(y) * size_t(W) + x;
+                    for (int r = 0; r < ao_per_sample; ++r) {
+                        const std::uint32_t seed = std::uint32_t(i * 977u + std::uint32_t(k * 131 + size_t(r)) * 7919u);
+                        const glm::vec3 d = cosine_direction(nh, hash01(seed), hash01(seed ^ 0x9e3779b9u));
+                        s.ao_sum[x] += scene.occluded(origin, d, 0.0f, ao_distance) ? 0.0f : 1.0f;
+                        ++s.ao_count[x];
+                        ++local_rays;
+                    }
+                }
+            }
+        for (int x = 0; x < W; ++x) {
+            const std::int32_t f = owners.triangle[size_t(y) * size_t(W) + size_t(x)];
+            if (f < 0) continue;
+            result.coverage.at(x, y) = 255;
+            const size_t xi = size_t(x);
+            if (s.hits[xi] == 0) {
                 result.miss_mask.at(x, y) = 255;
                 missed.fetch_add(1, std::memory_order_relaxed);
                 // Misses keep the neutral value: flat in tangent space, the low-poly normal in object space.
                 glm::vec3 flat(0, 0, 1);
                 if (settings.normal_space == NormalSpace::Object) {
+                    const std::uint32_t* idx = &low.indices[size_t(f) * 3];
                     const glm::vec3 b = clamped_barycentric(uv[size_t(f)], glm::vec2(float(x) + 0.5f, float(y) + 0.5f), nullptr);
-                    flat = glm::normalize(b.x * v0.normal + b.y * v1.normal + b.z * v2.normal);
+                    flat = glm::normalize(b.x * low.vertices[idx[0]].normal + b.y * low.vertices[idx[1]].normal +
+                                          b.z * low.vertices[idx[2]].normal);
                 }
                 for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = flat[k];
                 continue;
             }
             hit_mask.at(x, y) = 255;
-            glm::vec3 n = settings.normal_space == NormalSpace::Tangent ? normal_sum : object_normal_sum;
-            n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
+            const glm::vec3 sum = s.normal_sum[xi];
+            const glm::vec3 n = glm::length(sum) > 0.0f ? glm::normalize(sum) : glm::vec3(0, 0, 1);
             for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = n[k];
-            if (want_height) result.height.at(x, y) = height_sum / float(hits);
-            if (ao_count) result.ambient_occlusion.at(x, y) = ao_sum / float(ao_count);
+            if (want_height) result.height.at(x, y) = s.height_sum[xi] / float(s.hits[xi]);
+            if (s.ao_count[xi]) result.ambient_occlusion.at(x, y) = s.ao_sum[xi] / float(s.ao_count[xi]);
         }
         rays.fetch_add(local_rays, std::memory_order_relaxed);
         const size_t done = rows_done.fetch_add(1) + 1;
@@ -449,6 +520,9 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
         }
     });
 
+    if (stop.load()) throw BakeCancelled();
+    const auto dilate_start = Clock::now();
+    report.trace_seconds = std::chrono::duration<double>(dilate_start - trace_start).count();
     report.texels_missed = missed.load();
     report.missed_share = report.texels_covered ? double(report.texels_missed) / double(report.texels_covered) : 0.0;
     report.rays = rays.load();
@@ -458,30 +532,40 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     if (settings.dilation > 0) {
         // Dilate from the texels that hit into the gutters; missed texels in the layout keep their
         // neutral value (they stay visible in the miss mask).
+        std::vector<size_t> missed_texels;
+        if (report.texels_missed)
+            for (size_t i = 0; i < result.miss_mask.pixels.size(); ++i)
+                if (result.miss_mask.pixels[i]) missed_texels.push_back(i);
         const auto run = [&](maps::ImageF& img) {
-            const maps::ImageF before = img;
+            const size_t c = size_t(img.channels);
+            std::vector<float> kept(missed_texels.size() * c);
+            for (size_t m = 0; m < missed_texels.size(); ++m)
+                for (size_t k = 0; k < c; ++k) kept[m * c + k] = img.pixels[missed_texels[m] * c + k];
             maps::Image8 v = hit_mask;
             dilate(img, v, settings.dilation);
-            for (size_t i = 0; i < result.miss_mask.pixels.size(); ++i)
-                if (result.miss_mask.pixels[i])
-                    for (int k = 0; k < img.channels; ++k) img.pixels[i * size_t(img.channels) + size_t(k)] = before.pixels[i * size_t(img.channels) + size_t(k)];
+            for (size_t m = 0; m < missed_texels.size(); ++m)
+                for (size_t k = 0; k < c; ++k) img.pixels[missed_texels[m] * c + k] = kept[m * c + k];
         };
         if (want_normals) {
             run(result.normal);
-            for (size_t i = 0; i < result.normal.pixels.size(); i += 3) {
-                glm::vec3 n(result.normal.pixels[i], result.normal.pixels[i + 1], result.normal.pixels[i + 2]);
-                n = glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0, 0, 1);
-                for (int k = 0; k < 3; ++k) result.normal.pixels[i + size_t(k)] = n[k];
+            // Dilated texels hold means of unit normals: renormalise them (the others are unit already).
+            for (size_t i = 0; i < hit_mask.pixels.size(); ++i) {
+                if (hit_mask.pixels[i]) continue;
+                float* p = &result.normal.pixels[i * 3];
+                const glm::vec3 n(p[0], p[1], p[2]);
+                const float len = glm::length(n);
+                const glm::vec3 u = len > 0.0f ? n / len : glm::vec3(0, 0, 1);
+                p[0] = u.x, p[1] = u.y, p[2] = u.z;
             }
         }
         if (want_height) run(result.height);
         if (want_ao) run(result.ambient_occlusion);
+    } else if (want_normals) {
+        // Texels outside the layout: flat normal.
+        for (size_t i = 0; i < result.coverage.pixels.size(); ++i)
+            if (!result.coverage.pixels[i]) result.normal.pixels[i * 3 + 2] = 1.0f;
     }
-    // Texels never reached by dilation: flat normal.
-    if (want_normals)
-        for (size_t i = 0; i < result.normal.pixels.size(); i += 3)
-            if (result.normal.pixels[i] == 0.0f && result.normal.pixels[i + 1] == 0.0f && result.normal.pixels[i + 2] == 0.0f)
-                result.normal.pixels[i + 2] = 1.0f;
+    report.dilate_seconds = std::chrono::duration<double>(Clock::now() - dilate_start).count();
     report.bake_seconds = std::chrono::duration<double>(Clock::now() - start - bvh_time).count();
     return result;
 }

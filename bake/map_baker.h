@@ -10,6 +10,7 @@
 // N and T are the barycentric interpolations of the vertex normal and tangent.xyz WITHOUT normalising,
 // B = tangent.w * cross(N, T), and a tangent-space normal t decodes as normalize(t.x*T + t.y*B + t.z*N).
 // The baker stores t = normalize(inverse([T B N]) * n_high), which that decode inverts exactly.
+#include "core/error.h"
 #include "maps/image.h"
 #include "mesh/mesh.h"
 
@@ -21,10 +22,11 @@ namespace relief::bake {
 
 enum class NormalSpace { Tangent, Object };
 
-/// Without a cage: Nearest casts from the low-poly point both ways (along +N up to front, along -N up to
-/// back) and keeps the hit nearest to the low-poly (2 rays per sample); Outermost casts one ray from
-/// P + front*N inwards over front + back and keeps the first hit (1 ray per sample; Blender's and
-/// xNormal's convention: it prefers outer surfaces where two layers are in reach).
+/// Without a cage: Nearest searches both ways from the low-poly point P (up to front along +N, up to back
+/// along -N) and keeps the hit nearest to P: one ray from P - back*N to P + front*N whose traversal keeps
+/// the hit nearest to P (RayScene::intersect_nearest_to_pivot); Outermost casts one ray from P + front*N
+/// inwards over front + back and keeps the first hit (Blender's and xNormal's convention: it prefers outer
+/// surfaces where two layers are in reach). Both trace one ray per sample.
 enum class RayMode { Nearest, Outermost };
 
 struct MapBakeSettings {
@@ -44,6 +46,14 @@ struct MapBakeSettings {
     int dilation = 4;            ///< texels of gutter filled around each UV island
     /// Called with the finished fraction in [0,1], at most ~100 times, serialised (from worker threads).
     std::function<void(double)> progress;
+    /// Polled between rows (from worker threads); once it returns true the bake stops and bake_maps throws
+    /// BakeCancelled, writing nothing. Lets a viewer's Cancel button stop a long bake.
+    std::function<bool()> cancelled;
+};
+
+/// Thrown by bake_maps when MapBakeSettings::cancelled said so.
+struct BakeCancelled : Error {
+    BakeCancelled() : Error("bake cancelled") {}
 };
 
 struct MapBakeReport {
@@ -58,6 +68,9 @@ struct MapBakeReport {
     float front_distance = 0.0f, back_distance = 0.0f;
     double bvh_build_seconds = 0.0;
     double bake_seconds = 0.0;      ///< rasterisation + rays + dilation, without the BVH build
+    // Where bake_seconds goes (wall seconds): the UV layout (tangents, rasterisation, edge checks), the rays
+    // with their shading, and the gutter dilation. The remainder is allocating the maps.
+    double layout_seconds = 0.0, trace_seconds = 0.0, dilate_seconds = 0.0;
     std::vector<std::string> warnings;
     double rays_per_second() const { return bake_seconds > 0.0 ? double(rays) / bake_seconds : 0.0; }
     std::string summary() const;  ///< a few lines for the CLI

@@ -16,6 +16,14 @@ struct RayHit {
     glm::vec3 barycentric{0};  ///< weights of the triangle's corners 0, 1, 2
 };
 
+/// One ray of a batch: origin + t*direction for t in [t_near, t_far]; `direction` must be unit length.
+struct Ray {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0, 0, 1};
+    float t_near = 0.0f;
+    float t_far = 0.0f;
+};
+
 struct RaySceneOptions {
     /// Watertight traversal: a ray through a shared edge or vertex surely hits one of its triangles.
     bool robust = true;
@@ -34,6 +42,15 @@ public:
 
     /// Nearest hit along origin + t*direction for t in [t_near, t_far]; `direction` must be unit length.
     RayHit intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
+    /// The first hit of each ray. Rays are traced in packets of 16 with Embree's coherent-ray flag: for
+    /// neighbouring rays (a baker's texels) that is about twice the rate of intersect() on this machine's
+    /// AVX-512 CPU (docs/BENCHMARKS.md, "Baking"). Any `count`; `hits` gets `count` entries.
+    void intersect_first(const Ray* rays, RayHit* hits, size_t count) const;
+    /// For each ray the hit nearest to its pivot point origin + pivots[i]*direction, searched over the whole
+    /// [t_near, t_far] in one traversal (an intersection filter keeps the nearest and lets the ray go on
+    /// only while a nearer hit is still possible). A two-sided "nearest surface" query for the price of
+    /// about one ray. Same packets as intersect_first.
+    void intersect_nearest_to_pivot(const Ray* rays, const float* pivots, RayHit* hits, size_t count) const;
     /// True if anything is hit within [t_near, t_far].
     bool occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
 

@@ -7,6 +7,7 @@
 //   bench_bake OUT_DIR [--size N] [--samples N] [--segments N]
 #include "bake/map_baker.h"
 #include "bake/ray_scene.h"
+#include "core/huge_pages.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
 #include "mesh/mesh_io.h"
@@ -50,6 +51,8 @@ static mesh::Mesh displaced_sphere(int segments) {
 }
 
 int main(int argc, char** argv) {
+    // As `relief` does (core/huge_pages.h); RELIEF_NO_HUGE_PAGES=1 measures without.
+    relief::restart_with_huge_page_malloc(argv);
     if (argc < 2) {
         std::fprintf(stderr, "usage: bench_bake OUT_DIR [--size N] [--samples N] [--segments N]\n");
         return 2;
@@ -110,25 +113,28 @@ int main(int argc, char** argv) {
     const bake::MapBakeResult r = bake::bake_maps(low, high, s);
     const double total_s = since(t), total_cpu_s = cpu_seconds() - cpu0;
     std::printf("%s\n", r.report.summary().c_str());
-    std::printf("RESULT bake_step_s=%.3f bvh_build_s=%.3f total_s=%.3f total_cpu_s=%.3f rays=%zu mrays_per_s=%.2f load_obj_s=%.2f "
-                "load_obj_assimp_s=%.2f\n",
-                r.report.bake_seconds, r.report.bvh_build_seconds, total_s, total_cpu_s, r.report.rays, r.report.rays_per_second() / 1e6,
-                load_s, load_assimp_s);
+    // bake_step_s is what Blender's bake step is compared with: the whole bake_maps call, BVH build included.
+    std::printf("RESULT mode=%s bake_step_s=%.3f bake_step_cpu_s=%.3f bvh_build_s=%.3f bake_without_bvh_s=%.3f layout_s=%.3f "
+                "rays_s=%.3f dilate_s=%.3f rays=%zu mrays_per_s=%.2f load_obj_s=%.2f load_obj_assimp_s=%.2f huge_pages=%s\n",
+                outermost ? "outermost" : "nearest", total_s, total_cpu_s, r.report.bvh_build_seconds, r.report.bake_seconds,
+                r.report.layout_seconds, r.report.trace_seconds, r.report.dilate_seconds, r.report.rays,
+                r.report.rays_per_second() / 1e6, load_s, load_assimp_s, std::getenv("RELIEF_NO_HUGE_PAGES") ? "no" : "yes");
     if (std::getenv("BENCH_SKIP_FLOOR")) return 0;
     maps::Image8 img(size, size, 3);
     for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = maps::encode_normal_component(r.normal.pixels[i]);
     maps::save_png(dir + "/bench_relief_normal.png", img);
 
-    // Floor: the bake's own rays (two per sample from the same points), nothing else.
-    mesh::Mesh framed = low;
-    mesh::compute_tangents(framed);
-    struct Ray {
-        glm::vec3 origin, dir;
-    };
-    std::vector<Ray> rays;
-    rays.reserve(size_t(size) * size_t(size) * size_t(samples));
+    // Floor: the bake's rays (one per sample, in the bake's order) traced with nothing else done, in each
+    // mode's packet query, plus the same outermost rays one at a time (rtcIntersect1) for the packet gain.
     // Sample points: the low sphere's surface along each texel's direction (the UV sphere's map is
     // longitude x latitude), enough to reproduce the bake's ray distribution.
+    const float reach = 0.08f;
+    std::vector<bake::Ray> outer_rays, nearest_rays;
+    std::vector<float> pivots;
+    const size_t ray_count = size_t(size) * size_t(size) * size_t(samples);
+    outer_rays.reserve(ray_count);
+    nearest_rays.reserve(ray_count);
+    pivots.assign(ray_count, reach);
     const int grid = samples == 16 ? 4 : samples == 4 ? 2 : 1;
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
@@ -138,30 +144,42 @@ int main(int argc, char** argv) {
                     const float v = 1.0f - (float(y) + (float(sy) + 0.5f) / float(grid)) / float(size);
                     const float phi = 2.0f * 3.14159265f * u, theta = 3.14159265f * (1.0f - v);
                     const glm::vec3 n(std::sin(theta) * std::sin(phi), std::cos(theta), std::sin(theta) * std::cos(phi));
-                    rays.push_back({n, n});
+                    outer_rays.push_back({n * (1.0f + reach), -n, 0.0f, 2.0f * reach});
+                    nearest_rays.push_back({n * (1.0f - reach), n, 0.0f, 2.0f * reach});
                 }
-    for (const auto& [robust, fast] : {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}, std::pair{false, false}}) {
+    constexpr size_t kRow = 4096;  // the bake traces a texel row per task
+    const auto floor_run = [&](const char* label, const bake::RayScene& scene, auto&& trace) {
+        std::vector<bake::RayHit> hits(ray_count);
+        t = Clock::now();
+        const double cpu_start = cpu_seconds();
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, ray_count, kRow), [&](const tbb::blocked_range<size_t>& range) {
+            trace(range.begin(), range.end() - range.begin(), hits.data() + range.begin());
+        });
+        const double wall = since(t), cpu = cpu_seconds() - cpu_start;
+        size_t hit_count = 0;
+        for (const bake::RayHit& h : hits) hit_count += h.hit;
+        std::printf("FLOOR %s rays=%zu rays_only_s=%.3f rays_only_cpu_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n",
+                    label, ray_count, wall, cpu, double(ray_count) / wall / 1e6, scene.build_seconds(), wall + scene.build_seconds(),
+                    hit_count);
+    };
+    for (const auto& [robust, fast] : {std::pair{true, true}, std::pair{true, false}, std::pair{false, true}}) {
         const double build_cpu0 = cpu_seconds();
         const bake::RayScene scene(high, {.robust = robust, .fast_build = fast});
-        const double build_cpu_s = cpu_seconds() - build_cpu0;
-        std::atomic<size_t> hits{0};
-        t = Clock::now();
-        const double floor_cpu0 = cpu_seconds();
-        tbb::parallel_for(tbb::blocked_range<size_t>(0, rays.size(), 4096), [&](const tbb::blocked_range<size_t>& range) {
-            size_t h = 0;
-            for (size_t i = range.begin(); i != range.end(); ++i) {
-                const Ray& ray = rays[i];
-                h += scene.intersect(ray.origin, ray.dir, 0.0f, 0.08f).hit;
-                h += scene.intersect(ray.origin, -ray.dir, 0.0f, 0.08f).hit;
-            }
-            hits += h;
+        std::printf("scene robust=%d fast_build=%d: build %.3f s (%.3f CPU s)\n", int(robust), int(fast), scene.build_seconds(),
+                    cpu_seconds() - build_cpu0);
+        floor_run("outermost-packets", scene, [&](size_t first, size_t n, bake::RayHit* out) {
+            scene.intersect_first(outer_rays.data() + first, out, n);
         });
-        const double floor_rays_s = since(t), floor_cpu_s = cpu_seconds() - floor_cpu0;
-        std::printf("FLOOR rays=%zu rays_only_s=%.3f rays_only_cpu_s=%.3f mrays_per_s=%.2f bvh_build_s=%.3f floor_s=%.3f (hits %zu)\n",
-                    2 * rays.size(), floor_rays_s, floor_cpu_s, double(2 * rays.size()) / floor_rays_s / 1e6, scene.build_seconds(),
-                    floor_rays_s + scene.build_seconds(), hits.load());
-
-        std::printf("  (robust=%d fast_build=%d build_cpu_s=%.3f)\n", int(robust), int(fast), build_cpu_s);
+        floor_run("nearest-packets", scene, [&](size_t first, size_t n, bake::RayHit* out) {
+            scene.intersect_nearest_to_pivot(nearest_rays.data() + first, pivots.data() + first, out, n);
+        });
+        if (robust && fast)
+            floor_run("outermost-single-rays", scene, [&](size_t first, size_t n, bake::RayHit* out) {
+                for (size_t i = 0; i < n; ++i) {
+                    const bake::Ray& ray = outer_rays[first + i];
+                    out[i] = scene.intersect(ray.origin, ray.direction, ray.t_near, ray.t_far);
+                }
+            });
     }
     return 0;
 }

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 using namespace relief;
 using namespace relief::bake;
 
@@ -125,10 +127,10 @@ TEST(MapBaker, SupersamplingCountsRaysAndAgreesOnSmoothInput) {
     const MapBakeResult four = bake_maps(low, high, s);
     s.samples_per_texel = 16;
     const MapBakeResult sixteen = bake_maps(low, high, s);
-    // Two rays (outward and inward) per sample.
-    EXPECT_EQ(one.report.rays, 2 * one.report.texels_covered);
-    EXPECT_EQ(four.report.rays, 8 * four.report.texels_covered);
-    EXPECT_EQ(sixteen.report.rays, 32 * sixteen.report.texels_covered);
+    // One ray (through the low-poly point, both ways) per sample.
+    EXPECT_EQ(one.report.rays, one.report.texels_covered);
+    EXPECT_EQ(four.report.rays, 4 * four.report.texels_covered);
+    EXPECT_EQ(sixteen.report.rays, 16 * sixteen.report.texels_covered);
     float worst = 0.0f;
     for (int y = 2; y < 30; ++y)  // away from the poles
         for (int x = 0; x < 32; ++x) worst = std::max(worst, glm::distance(texel_normal(one, x, y), texel_normal(sixteen, x, y)));
@@ -277,9 +279,20 @@ TEST(MapBaker, NearestAndOutermostRayModesPickDifferentLayers) {
     s.bake_height = true;
     const MapBakeResult nearest = bake_maps(low, high, s);
     EXPECT_NEAR(nearest.height.at(8, 8), -0.05f, 1e-5f);
-    EXPECT_EQ(nearest.report.rays, 2 * nearest.report.texels_covered);
+    EXPECT_EQ(nearest.report.rays, nearest.report.texels_covered) << "one ray through both sides per sample";
     s.ray_mode = RayMode::Outermost;
     const MapBakeResult outer = bake_maps(low, high, s);
     EXPECT_NEAR(outer.height.at(8, 8), 0.2f, 1e-5f);
     EXPECT_EQ(outer.report.rays, outer.report.texels_covered) << "one ray per sample";
+}
+
+TEST(MapBaker, CancellingStopsTheBakeWithBakeCancelled) {
+    const mesh::Mesh plane = mesh::make_plane(2.0f, 4);
+    MapBakeSettings s = small(64);
+    std::atomic<int> polls{0};
+    s.cancelled = [&] { return ++polls > 3; };  // cancel after a few rows
+    EXPECT_THROW(bake_maps(plane, plane, s), BakeCancelled);
+    EXPECT_LT(polls.load(), 64) << "rows after the cancel are skipped without polling again";
+    s.cancelled = [] { return false; };
+    EXPECT_NO_THROW(bake_maps(plane, plane, s));
 }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <filesystem>
 
 using namespace relief;
@@ -63,6 +65,22 @@ TEST(CliInfo, ReportsCoreProfileAndTimerTrust) {
     EXPECT_NE(r.out.find("GPU timer queries:"), std::string::npos);
     if (r.out.find("llvmpipe") != std::string::npos) {
         EXPECT_NE(r.out.find("NOT trustworthy"), std::string::npos);
+    }
+}
+
+TEST(CliInfo, RestartsWithHugePageMallocWhereTheKernelOffersIt) {
+    std::ifstream mode_file("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string mode;
+    std::getline(mode_file, mode);
+    const auto on = test::run_command("env -u DISPLAY -u GLIBC_TUNABLES " + kRelief + " info");
+    ASSERT_EQ(on.exit_code, 0) << on.err;
+    const auto off = test::run_command("env -u DISPLAY -u GLIBC_TUNABLES RELIEF_NO_HUGE_PAGES=1 " + kRelief + " info");
+    ASSERT_EQ(off.exit_code, 0) << off.err;
+    if (mode.find("[madvise]") != std::string::npos) {
+        EXPECT_NE(on.out.find("huge-page malloc:    on (glibc.malloc.hugetlb=1"), std::string::npos) << on.out;
+        EXPECT_NE(off.out.find("huge-page malloc:    off (glibc.malloc.hugetlb not set"), std::string::npos) << off.out;
+    } else {
+        EXPECT_NE(on.out.find("huge-page malloc:"), std::string::npos) << on.out;  // nothing to switch on this kernel
     }
 }
 
