@@ -188,12 +188,13 @@ glm::vec3 cosine_direction(glm::vec3 n, float r1, float r2) {
 }  // namespace
 
 glm::vec3 to_tangent_space(glm::vec3 n, glm::vec3 N, glm::vec3 T, float w) {
-    // Solve n = x*T + y*B + z*N with Cramer's rule: x = n.(B x N)/det, y = n.(N x T)/det, z = n.(T x B)/det.
-    const glm::vec3 B = w * glm::cross(N, T);
-    const glm::vec3 bn = glm::cross(B, N), nt = glm::cross(N, T), tb = glm::cross(T, B);
-    const float det = glm::dot(T, bn);
-    if (std::abs(det) < 1e-20f) return glm::vec3(0, 0, 1);
-    const glm::vec3 t = glm::vec3(glm::dot(n, bn), glm::dot(n, nt), glm::dot(n, tb)) / det;
+    // Solve n = x*T + y*B + z*N, B = w*C with C = N x T, by Cramer's rule: det = T.(B x N) = w|C|^2 and
+    // (x, y, z) = (n.(B x N), n.(N x T), n.(T x B))/det = (n.(C x N), w n.C, n.(T x C))/|C|^2 (w = +-1).
+    // Only the direction is kept, so the positive 1/|C|^2 is dropped: two cross products per call.
+    const glm::vec3 C = glm::cross(N, T);
+    const float c2 = glm::dot(C, C);
+    if (!(c2 > 1e-20f)) return glm::vec3(0, 0, 1);
+    const glm::vec3 t(glm::dot(n, glm::cross(C, N)), w * glm::dot(n, C), glm::dot(n, glm::cross(T, C)));
     const float len = glm::length(t);
     return len > 0.0f ? t / len : glm::vec3(0, 0, 1);
 }
