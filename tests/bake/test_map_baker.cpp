@@ -296,3 +296,27 @@ TEST(MapBaker, CancellingStopsTheBakeWithBakeCancelled) {
     s.cancelled = [] { return false; };
     EXPECT_NO_THROW(bake_maps(plane, plane, s));
 }
+
+TEST(MapBaker, EveryTexelIsBakedAtSizesThatDoNotFillThePacketTiles) {
+    // Samples go to the rays in tiles of 4x4 samples; sizes that leave partial tiles (and a partial last
+    // band of rows) must still bake every texel: the sloped plane's height at each one.
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    const mesh::Mesh high = test::displaced_plane(8, [](float x, float) { return 0.1f + 0.2f * x; },
+                                                  [](float, float) { return glm::vec2(0.2f, 0.0f); });
+    for (const int samples : {1, 4, 16}) {
+        MapBakeSettings s = small();
+        s.width = 37;
+        s.height = 23;
+        s.samples_per_texel = samples;
+        s.bake_height = true;
+        const MapBakeResult r = bake_maps(low, high, s);
+        EXPECT_EQ(r.report.texels_covered, 37u * 23u);
+        EXPECT_EQ(r.report.rays, size_t(samples) * 37u * 23u);
+        for (int y = 0; y < 23; ++y)
+            for (int x = 1; x < 36; ++x) {
+                ASSERT_EQ(r.miss_mask.at(x, y), 0) << samples << " samples, texel " << x << "," << y;
+                const float px = (float(x) + 0.5f) / 37.0f * 2.0f - 1.0f;
+                EXPECT_NEAR(r.height.at(x, y), 0.1f + 0.2f * px, 1e-5f) << samples << " samples, texel " << x << "," << y;
+            }
+    }
+}
