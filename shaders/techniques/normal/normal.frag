@@ -21,8 +21,10 @@ void main() {
     vec3 t, b, n;
 #if NORMAL_BASIS != 2
     {
-        n = normalize(fs_in.normal);
-        t = normalize(fs_in.tangent.xyz - n * dot(n, fs_in.tangent.xyz));
+        // MikkTSpace's per-pixel decode, exactly what the baker inverts (bake/map_baker.h): the interpolated
+        // normal and tangent as they come, neither normalised nor orthogonalised, B = w * cross(N, T).
+        n = fs_in.normal;
+        t = fs_in.tangent.xyz;
         b = fs_in.tangent.w * cross(n, t);
     }
 #else
