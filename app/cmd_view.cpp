@@ -40,6 +40,7 @@ CommandSpec view_command() {
                {"size", "WxH", "window size (default: remembered, else 1280x720)"},
                {"frames", "N", "render N frames, then exit (1..100000)"},
                {"screenshot", "OUT.png", "with --frames: save the last frame to OUT.png"},
+               {"bake-high", "MODEL", "the high-poly of the Bake panel (baked onto the current mesh with its Bake button)"},
                {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
                {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"}};
     c.max_positionals = 8;
@@ -70,6 +71,10 @@ CommandSpec view_command() {
             } else {
                 throw Error(f + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
             }
+        }
+        if (args.has("bake-high")) {
+            require_file("--bake-high", args.get("bake-high"));
+            v.bake_high = args.get("bake-high");
         }
         v.panes = args.get_all("pane");
         if (args.has("layout")) {

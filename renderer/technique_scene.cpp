@@ -258,20 +258,52 @@ float uv_world_scale_of(const mesh::Mesh& m) {
     return area_uv > 0.0 && area3 > 0.0 ? float(std::sqrt(area3 / area_uv)) : 1.0f;
 }
 
-}  // namespace
+/// Quantised heights and the tangent-space normal map of `data` from the scene parameters or the given maps.
+void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale) {
+    data.view.height_scale = scene_params.get_float("height_scale");
+    data.view.material.phong_specular = scene_params.get_choice("specular") == "phong";
+    data.encoding.bits = std::stoi(scene_params.get_choice("height_bits"));
 
-TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps) {
-    if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
-    BuiltMesh built = build_mesh(mesh_name, 1);
-    mesh_info_ = built.info;
-    cpu_mesh_ = std::move(built.mesh);
-    gpu_mesh_ = GpuMesh(cpu_mesh_);
-    view_ = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
-    cache_key_ = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
-    make_maps(scene_params, maps, built.uv_world_scale);
+    maps::ImageF& heights = data.heights;
+    if (!maps.heights.empty()) {
+        heights = maps::ImageF(maps.heights.width, maps.heights.height, 1);
+        for (int y = 0; y < heights.height; ++y)
+            for (int x = 0; x < heights.width; ++x) heights.at(x, y) = maps.heights.at(x, y, 0);
+    } else {
+        const int size = scene_params.get_int("map_size");
+        heights = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
+    }
+    for (float& h : heights.pixels) h = quantise(h, data.encoding.bits);
+    if (!maps.tangent_normals.empty()) {
+        if (maps.tangent_normals.channels < 3) throw Error("TechniqueScene: the tangent-space normal map needs 3 channels");
+        const maps::ImageF& n = maps.tangent_normals;
+        data.tangent_normals = maps::Image8(n.width, n.height, 3);
+        for (int y = 0; y < n.height; ++y)
+            for (int x = 0; x < n.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    data.tangent_normals.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
+    } else {
+        data.tangent_normals = tangent_normals_from_heights(heights, data.view.height_scale / uv_world_scale);
+    }
 }
 
-TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps) {
+}  // namespace
+
+TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps,
+                                           bool object_normals) {
+    if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
+    TechniqueSceneData data;
+    BuiltMesh built = build_mesh(mesh_name, 1);
+    data.mesh_info = built.info;
+    data.cpu_mesh = std::move(built.mesh);
+    data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
+    data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
+    make_maps(data, scene_params, maps, built.uv_world_scale);
+    if (object_normals) data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    return data;
+}
+
+TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps, bool object_normals) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     const std::string name = mesh.name.empty() ? std::string("mesh") : mesh.name;
     if (!mesh.has_uvs) throw Error(name + ": the techniques need UVs and this mesh has none");
@@ -281,62 +313,59 @@ TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params,
         mesh.has_normals = true;
     }
     if (!mesh.has_tangents) mesh::compute_tangents(mesh);
-    builtin_ = false;
-    mesh_info_.name = name;
+    TechniqueSceneData data;
+    data.builtin = false;
+    data.mesh_info.name = name;
     // The maps repeat over the UVs; the object-space map must cover them all once: [0, ceil(max uv)].
     glm::vec2 uv_max(1.0f);
     for (const mesh::Vertex& v : mesh.vertices) uv_max = glm::max(uv_max, v.uv);
-    mesh_info_.uv_tiles = glm::ceil(uv_max - 1e-4f);
-    cpu_mesh_ = std::move(mesh);
-    gpu_mesh_ = GpuMesh(cpu_mesh_);
+    data.mesh_info.uv_tiles = glm::ceil(uv_max - 1e-4f);
+    data.cpu_mesh = std::move(mesh);
+    const mesh::Mesh& m = data.cpu_mesh;
     // A view framing the mesh's bounds the way builtin_view frames the unit-sized built-ins.
-    view_ = builtin_view("sphere");
-    const mesh::Bounds b = mesh::compute_bounds(cpu_mesh_);
+    data.view = builtin_view("sphere");
+    const mesh::Bounds b = mesh::compute_bounds(m);
     const float radius = std::max(0.5f * glm::length(b.extent()), 1e-6f);
-    view_.camera.target = b.center();
-    view_.camera.position = b.center() + view_.camera.position * radius;
-    view_.camera.near_plane *= radius;
-    view_.camera.far_plane *= radius;
-    std::uint64_t h = hash_bytes(cpu_mesh_.vertices.data(), cpu_mesh_.vertices.size() * sizeof(mesh::Vertex));
-    h = hash_bytes(cpu_mesh_.indices.data(), cpu_mesh_.indices.size() * sizeof(std::uint32_t), h);
-    cache_key_ = "custom:";
-    cache_key_ += name;
-    cache_key_ += ':';
-    cache_key_ += std::to_string(h);
-    cache_key_ += '|';
-    cache_key_ += scene_params.to_string();
-    cache_key_ += maps_key(maps);
-    make_maps(scene_params, maps, uv_world_scale_of(cpu_mesh_));
+    data.view.camera.target = b.center();
+    data.view.camera.position = b.center() + data.view.camera.position * radius;
+    data.view.camera.near_plane *= radius;
+    data.view.camera.far_plane *= radius;
+    std::uint64_t h = hash_bytes(m.vertices.data(), m.vertices.size() * sizeof(mesh::Vertex));
+    h = hash_bytes(m.indices.data(), m.indices.size() * sizeof(std::uint32_t), h);
+    std::string& key = data.cache_key;
+    key = "custom:";
+    key += name;
+    key += ':';
+    key += std::to_string(h);
+    key += '|';
+    key += scene_params.to_string();
+    key += maps_key(maps);
+    make_maps(data, scene_params, maps, uv_world_scale_of(m));
+    if (object_normals) data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    return data;
 }
 
-void TechniqueScene::make_maps(const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale) {
-    view_.height_scale = scene_params.get_float("height_scale");
-    view_.material.phong_specular = scene_params.get_choice("specular") == "phong";
-    encoding_.bits = std::stoi(scene_params.get_choice("height_bits"));
-
-    if (!maps.heights.empty()) {
-        heights_ = maps::ImageF(maps.heights.width, maps.heights.height, 1);
-        for (int y = 0; y < heights_.height; ++y)
-            for (int x = 0; x < heights_.width; ++x) heights_.at(x, y) = maps.heights.at(x, y, 0);
-    } else {
-        const int size = scene_params.get_int("map_size");
-        heights_ = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
-    }
-    for (float& h : heights_.pixels) h = quantise(h, encoding_.bits);
-    if (!maps.tangent_normals.empty()) {
-        if (maps.tangent_normals.channels < 3) throw Error("TechniqueScene: the tangent-space normal map needs 3 channels");
-        const maps::ImageF& n = maps.tangent_normals;
-        tangent_normals_ = maps::Image8(n.width, n.height, 3);
-        for (int y = 0; y < n.height; ++y)
-            for (int x = 0; x < n.width; ++x)
-                for (int c = 0; c < 3; ++c)
-                    tangent_normals_.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
-    } else {
-        tangent_normals_ = tangent_normals_from_heights(heights_, view_.height_scale / uv_world_scale);
-    }
+TechniqueScene::TechniqueScene(TechniqueSceneData data)
+    : mesh_info_(std::move(data.mesh_info)),
+      builtin_(data.builtin),
+      cpu_mesh_(std::move(data.cpu_mesh)),
+      view_(data.view),
+      encoding_(data.encoding),
+      heights_(std::move(data.heights)),
+      tangent_normals_(std::move(data.tangent_normals)),
+      object_normals_(std::move(data.object_normals)),
+      cache_key_(std::move(data.cache_key)) {
+    gpu_mesh_ = GpuMesh(cpu_mesh_);
     height_texture_ = upload_height(heights_, encoding_.bits);
     tangent_normal_texture_ = upload_rgba8(tangent_normals_, "tangent_normal_map", GL_LINEAR);
+    if (!object_normals_.empty()) object_normal_texture_ = upload_rgba8(object_normals_, "object_normal_map", GL_LINEAR);
 }
+
+TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps)
+    : TechniqueScene(prepare_technique_scene(mesh_name, scene_params, maps)) {}
+
+TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps)
+    : TechniqueScene(prepare_technique_scene(std::move(mesh), scene_params, maps)) {}
 
 void TechniqueScene::ensure_object_normals() const {
     if (object_normal_texture_) return;

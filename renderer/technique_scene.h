@@ -38,8 +38,32 @@ struct SceneMaps {
     maps::ImageF tangent_normals;
 };
 
+/// Everything a TechniqueScene holds on the CPU: the mesh with its tangents, the view, the quantised heights
+/// and the normal maps. Made by prepare_technique_scene with no GL call, so a caller may make it on any
+/// thread (the viewer does it in the background) and upload it with TechniqueScene(data) on the GL thread.
+struct TechniqueSceneData {
+    SceneMeshInfo mesh_info;
+    bool builtin = true;
+    mesh::Mesh cpu_mesh;
+    SceneView view;
+    HeightEncoding encoding;
+    maps::ImageF heights;
+    maps::Image8 tangent_normals;
+    maps::Image8 object_normals;  ///< empty unless asked for (else baked on first use, on the GL thread)
+    std::string cache_key;
+};
+
+/// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the
+/// object-space normal map when `object_normals` is set.
+TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params,
+                                           const SceneMaps& maps = {}, bool object_normals = false);
+TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps = {},
+                                           bool object_normals = false);
+
 class TechniqueScene {
 public:
+    /// Uploads prepared data (the mesh and the maps). Needs a current context.
+    explicit TechniqueScene(TechniqueSceneData data);
     /// `mesh_name`: a built-in mesh (plane, sphere, cube, torus) or "mirrored-plane" (right half's u mirrored,
     /// for the handedness test). `scene_params` must come from scene_param_info(). Needs a current context.
     TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps = {});
@@ -81,7 +105,6 @@ public:
     void bind_uniforms(int width, int height) const;
 
 private:
-    void make_maps(const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale);
     void ensure_object_normals() const;
 
     SceneMeshInfo mesh_info_;

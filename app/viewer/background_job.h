@@ -62,6 +62,10 @@ public:
         if (control_) control_->cancel();
         if (thread_.joinable()) thread_.join();
     }
+    /// Waits for the job to end without cancelling it (deterministic runs; tests).
+    void wait() {
+        if (thread_.joinable()) thread_.join();
+    }
     void cancel() {
         if (control_) control_->cancel();
     }

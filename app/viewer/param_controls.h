@@ -17,6 +17,9 @@ struct ParamEdit {
 
 ParamEdit draw_param_controls(renderer::ParamValues& values);
 
+/// A "(?)" on the same line that shows `text` as a tooltip (defined in viewer_ui.cpp).
+void help_marker(const char* text);
+
 /// Every value as text, keyed "key" (Choice by name), as `--set id.key=value` takes them.
 std::map<std::string, std::string> param_texts(const renderer::ParamValues& values);
 

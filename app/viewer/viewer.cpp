@@ -99,6 +99,11 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapKind::Normal, p);
     if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapKind::Albedo, p);
 
+    if (options_.bake_high) {
+        bake_request_.high_path = *options_.bake_high;
+        std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", options_.bake_high->c_str());
+    }
+
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
 }
 
@@ -147,16 +152,55 @@ void Viewer::load_mesh(const std::string& name_or_path) {
     }
 }
 
-void Viewer::rebuild_technique_scene() {
+void Viewer::update_technique_scene() {
+    // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
+    // dropped), so no request ever blocks the UI thread on a join.
+    if (scene_job_.done()) take_scene_result();
+    if (!scene_dirty_ || scene_job_.running()) return;
+    scene_dirty_ = false;
+    start_scene_job();
+    if (options_.deterministic) {  // screenshots and goldens: the frame that asks draws the new scene
+        scene_job_.wait();
+        take_scene_result();
+    }
+}
+
+void Viewer::start_scene_job() {
     // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
+    // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
+    auto maps = std::make_shared<renderer::SceneMaps>();
+    if (user_maps_) *maps = {height_.image, normal_.image};
+    auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
+    bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
+    for (const Pane& p : panes_) object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
+    std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
+    const std::string name = settings_.mesh;
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    scene_job_.start("scene", [=](JobControl&) {
+        if (hook) hook("scene");
+        if (model) return renderer::prepare_technique_scene(*model, *params, *maps, object_normals);
+        return renderer::prepare_technique_scene(name, *params, *maps, object_normals);
+    });
+}
+
+void Viewer::take_scene_result() {
+    std::string error;
+    std::unique_ptr<renderer::TechniqueSceneData> data = scene_job_.take_result(&error);
+    if (scene_dirty_) return;  // something changed meanwhile: the next preparation replaces this one
+    scene_ready_ = true;
     technique_scene_.reset();
-    renderer::SceneMaps maps;
-    if (user_maps_) maps = {height_.image, normal_.image};
-    if (mesh_is_builtin_) technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"), maps);
-    else technique_scene_ = std::make_unique<renderer::TechniqueScene>(mesh_, values_.at("scene"), maps);
+    try {
+        if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
+        technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+        return;
+    }
     if (!user_maps_) show_scene_maps();
+    else if (!normal_.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
+        set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
 }
 
 void Viewer::show_scene_maps() {
@@ -245,7 +289,7 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
-bool Viewer::busy() const { return generator_.running(); }
+bool Viewer::busy() const { return generator_.running() || bake_job_.running() || scene_job_.running(); }
 
 void Viewer::take_generator_result() {
     const maps::Map* r = generator_.result();
@@ -321,23 +365,27 @@ void Viewer::frame(const FrameInput& in) {
     const int panel = settings_.ui_visible ? int(std::min(kPanelWidth, 0.5f * float(in.framebuffer_width))) : 0;
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
-    for (const std::string& f : in.dropped_files) open_file(f);
+    for (const std::string& f : in.dropped_files) {
+        if (drop_sets_high_poly_ && is_model_path(f)) {
+            bake_request_.high_path = f;  // the Bake panel's drop target is armed: this model is the high-poly
+            std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", f.c_str());
+            drop_sets_high_poly_ = false;
+            add_message(MessageLevel::Info, "bake: high-poly set to " + f);
+        } else {
+            open_file(f);
+        }
+    }
     if (pane_ids() != settings_.panes) rebuild_panes();
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
+    if (bake_job_.done()) take_bake_result();  // may mark the scene dirty too
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
-    // needs it) comes with the second.
-    if (scene_dirty_ && frames_seen_ > 0) {
-        scene_dirty_ = false;
-        try {
-            rebuild_technique_scene();
-        } catch (const Error& e) {
-            add_message(MessageLevel::Error, e.what());
-        }
-    }
+    // needs it) is prepared from the second on, in the background.
+    const bool first_frame = frames_seen_ == 0;
+    if (!first_frame) update_technique_scene();
     ++frames_seen_;
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
@@ -350,6 +398,7 @@ void Viewer::frame(const FrameInput& in) {
     update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
     poll_hot_reload(clock_seconds_);
     draw_ui(in, scene_area);
+    if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
 
     render_scene(in, scene_area);
     draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
@@ -456,14 +505,14 @@ void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
     const renderer::SceneView view = scene_view();
     if (technique_scene_) technique_scene_->view() = view;  // every technique reads the camera and light from here
     last_triangles_ = 0;
-    bool complete = !scene_dirty_ && !placements.empty();
+    bool complete = scene_ready_ && !scene_preparing() && !placements.empty();
     for (size_t i = 0; i < placements.size(); ++i) {
         Pane& pane = panes_[i];
         const Rect& r = placements[i].render;
         if (r.empty()) continue;
-        if (scene_dirty_) {
+        if (!scene_ready_) {
             pane.target = renderer::RenderTarget{};
-            continue;  // the first frame: labels say "preparing"
+            continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view);
         complete &= !technique_scene_ || pane.source->ready();

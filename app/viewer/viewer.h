@@ -5,6 +5,7 @@
 // FBO) owns the GL context and the ImGui backends, and calls frame() between ImGui::NewFrame() and
 // ImGui::Render().
 #include "app/viewer/background_job.h"
+#include "app/viewer/bake_jobs.h"
 #include "app/viewer/cameras.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
@@ -23,6 +24,7 @@
 
 #include <chrono>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -55,9 +57,13 @@ struct ViewerOptions {
     std::vector<std::string> panes;   ///< technique ids (overrides settings)
     std::optional<PaneLayout> layout;
     std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
+    std::optional<std::string> bake_high;  ///< the Bake panel's high-poly model path (--bake-high)
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;
+    /// Tests only: called on a background job's thread ("scene" or "bake") before the job's work, so a test
+    /// can hold a job there and watch the frames go on. Unset in the application.
+    std::function<void(const std::string& job)> job_hook;
 };
 
 enum class MessageLevel { Info, Warning, Error };
@@ -101,8 +107,28 @@ public:
     size_t last_frame_triangles() const { return last_triangles_; }
     /// What the technique panes draw: null before the second frame and for a model without UVs.
     const renderer::TechniqueScene* technique_scene() const { return technique_scene_.get(); }
-    /// True while a background job (map stack, bake) runs.
+    /// True from a change that needs a new technique scene (a model, maps, scene parameters) until the
+    /// frame that puts it in place. Meanwhile the panes draw the previous scene and say "preparing".
+    /// The CPU part runs in the background; in deterministic mode the frame waits for it.
+    bool scene_preparing() const { return scene_dirty_ || scene_job_.running() || scene_job_.done(); }
+    /// True while a background job (map stack, bake, scene preparation) runs.
     bool busy() const;
+
+    /// The Bake panel's settings (the panel edits them; tests may too).
+    BakeRequest& bake_request() { return bake_request_; }
+    /// What the panel's Bake buttons do: starts `request` on the current scene mesh in the background.
+    /// A request that cannot work (no high-poly path, a mesh without UVs, a bake already running) only
+    /// gives an error message; so do a missing or broken file and a failing bake, when the job ends.
+    void start_bake(const BakeRequest& request);
+    void cancel_bake();
+    /// From start_bake until the frame that collects the result (or the cancellation / error).
+    bool bake_in_progress() const { return bake_job_.running() || bake_job_.done(); }
+    float bake_progress() const { return bake_job_.progress(); }
+    /// The last bake that finished (null before); its maps went to the panes when they fit (tangent space).
+    const BakeOutput* last_bake() const { return last_bake_.get(); }
+    /// Writes the last bake's map to PNG (normals 8-bit; heights 16-bit; a normal bake's height goes to
+    /// PATH_height.png). Errors become a message; returns false then.
+    bool save_bake(const std::string& path);
     /// The map generator panel (open it with open_generator()).
     MapGeneratorPanel& generator() { return generator_; }
     void open_generator(bool open) { settings_.generator_open = open; }
@@ -125,7 +151,9 @@ private:
 
     // scene
     void load_mesh(const std::string& name_or_path);
-    void rebuild_technique_scene();
+    void update_technique_scene();
+    void start_scene_job();
+    void take_scene_result();
     void load_map(MapKind kind, const std::string& path);
     void show_scene_maps();
     void set_map(MapKind kind, maps::ImageF image, std::string source);
@@ -159,6 +187,7 @@ private:
     void draw_debug_section();
     void draw_profiler_section(const FrameInput& in);
     void draw_messages_section();
+    void draw_bake_section();
     void draw_pane_labels(Rect scene_area);
     void draw_toasts(Rect scene_area);
     bool draw_light_gizmo();
@@ -179,6 +208,8 @@ private:
     int frames_seen_ = 0;
     float scene_radius_ = 1.0f;
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
+    bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
+    BackgroundJob<renderer::TechniqueSceneData> scene_job_;
     SceneMap height_, normal_, albedo_;
     renderer::SceneUniforms uniforms_;
 
@@ -203,6 +234,14 @@ private:
     MapGeneratorPanel generator_;
     int applied_generator_serial_ = 0;
     void take_generator_result();
+
+    BakeRequest bake_request_;
+    BackgroundJob<BakeOutput> bake_job_;
+    std::unique_ptr<BakeOutput> last_bake_;
+    bool drop_sets_high_poly_ = false;  ///< the Bake panel's drop target: a dropped model becomes the high-poly
+    char bake_high_input_[512] = {};
+    char bake_save_input_[512] = "relief-bake.png";
+    void take_bake_result();
 
     std::deque<Message> messages_;
     std::optional<std::string> screenshot_request_;

@@ -27,6 +27,8 @@ ImU32 message_colour(MessageLevel level) {
     return IM_COL32_WHITE;
 }
 
+}  // namespace
+
 void help_marker(const char* text) {
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
@@ -38,8 +40,6 @@ void help_marker(const char* text) {
         ImGui::EndTooltip();
     }
 }
-
-}  // namespace
 
 void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
     if (settings_.ui_visible) {
@@ -57,6 +57,7 @@ void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
         draw_light_section();
         draw_panes_section();
         draw_maps_section();
+        draw_bake_section();
         draw_debug_section();
         draw_profiler_section(in);
         draw_messages_section();
@@ -226,13 +227,7 @@ void Viewer::draw_maps_section() {
     ImGui::PushItemWidth(170.0f);
     const ParamEdit edit = draw_param_controls(values_.at("scene"));
     ImGui::PopItemWidth();
-    if (edit.committed) {
-        try {
-            rebuild_technique_scene();
-        } catch (const Error& e) {
-            add_message(MessageLevel::Error, e.what());
-        }
-    }
+    if (edit.committed) scene_dirty_ = true;  // prepared in the background from this frame on
     const MapKind kinds[] = {MapKind::Height, MapKind::Normal, MapKind::Albedo};
     const float preview = 72.0f;
     for (int i = 0; i < 3; ++i) {
@@ -372,7 +367,7 @@ void Viewer::draw_pane_labels(Rect scene_area) {
             std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%", p.error.mean_abs_linear, 100.0 * p.error.silhouette_mismatch);
             text += line;
         }
-        if (scene_dirty_) text += "\npreparing the scene (maps, programs)...";
+        if (!scene_ready_ || scene_preparing()) text += "\npreparing the scene (maps, programs)...";
         else if (!technique_scene_) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());

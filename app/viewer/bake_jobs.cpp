@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/bake_jobs.h"
+
+#include "core/error.h"
+#include "maps/normal_encoding.h"
+#include "mesh/mesh_io.h"
+
+#include <algorithm>
+
+namespace relief::viewer {
+
+std::string check_bake_request(const BakeRequest& request, const mesh::Mesh& low) {
+    if (low.indices.empty()) return "bake: the current mesh has no triangles";
+    if (request.kind == BakeKind::HeightFromModel) {
+        if (request.height_resolution < bake::kMinHeightResolution || request.height_resolution > bake::kMaxHeightResolution)
+            return "bake: height resolution must be " + std::to_string(bake::kMinHeightResolution) + ".." +
+                   std::to_string(bake::kMaxHeightResolution);
+        return "";
+    }
+    if (request.high_path.empty()) return "bake: no high-poly model: type its path (or drop it on the window with 'drop sets the high-poly' ticked)";
+    if (!low.has_uvs) {
+        return "bake: the current mesh" + (low.name.empty() ? std::string() : " (" + low.name + ")") +
+               " has no UVs: load a low-poly with a UV layout to bake onto";
+    }
+    const bake::MapBakeSettings& s = request.settings;
+    if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192) return "bake: map size must be 16..8192";
+    if (s.samples_per_texel != 1 && s.samples_per_texel != 4 && s.samples_per_texel != 16) return "bake: samples must be 1, 4 or 16";
+    if (!(s.front_distance >= 0.0f) || !(s.back_distance >= 0.0f)) return "bake: front and back distances must be >= 0";
+    return "";
+}
+
+BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobControl& control) {
+    const auto check = [&control] {
+        if (control.cancelled()) throw JobCancelled{};
+    };
+    check();
+    if (const std::string problem = check_bake_request(request, low); !problem.empty()) throw Error(problem);
+    BakeOutput out;
+    out.kind = request.kind;
+    if (request.kind == BakeKind::HeightFromModel) {
+        out.height_view = bake::fit_height_view(low, request.height_direction, request.height_resolution);
+        check();
+        control.set_progress(0.1f);
+        out.height = bake::ray_cast_height_map(low, out.height_view);  // no progress inside: fast (rays in parallel)
+        control.set_progress(1.0f);
+        check();
+        return out;
+    }
+    out.high_path = request.high_path;
+    out.normal_space = request.settings.normal_space;
+    const mesh::LoadedMesh high = mesh::load_mesh(request.high_path);  // throws "path: problem"
+    out.high_summary = high.report.summary();
+    check();
+    control.set_progress(0.05f);
+    bake::MapBakeSettings s = request.settings;
+    s.cage = nullptr;
+    s.bake_normals = true;
+    // Cancel: bake_maps calls progress ~100 times from its worker threads; throwing there ends the bake
+    // (TBB passes the exception on to this thread) and nothing is kept.
+    s.progress = [&control](double f) {
+        control.set_progress(0.05f + 0.95f * float(f));
+        if (control.cancelled()) throw JobCancelled{};
+    };
+    out.normals = bake::bake_maps(low, high.mesh, s);
+    check();
+    return out;
+}
+
+maps::ImageF encoded_normals(const maps::ImageF& normals) {
+    maps::ImageF out(normals.width, normals.height, 3);
+    for (int y = 0; y < normals.height; ++y)
+        for (int x = 0; x < normals.width; ++x)
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = float(maps::encode_normal_component(normals.at(x, y, c))) / 255.0f;
+    return out;
+}
+
+maps::Image8 encoded_normals8(const maps::ImageF& normals) {
+    maps::Image8 out(normals.width, normals.height, 3);
+    for (int y = 0; y < normals.height; ++y)
+        for (int x = 0; x < normals.width; ++x)
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = maps::encode_normal_component(normals.at(x, y, c));
+    return out;
+}
+
+maps::ImageF normalised_bake_height(const bake::MapBakeResult& result) {
+    maps::ImageF h = result.height;
+    const float front = result.report.front_distance, back = result.report.back_distance;
+    for (float& v : h.pixels) v = std::clamp((v + back) / std::max(front + back, 1e-30f), 0.0f, 1.0f);
+    return h;
+}
+
+maps::ImageF height_with_neutral_misses(const bake::HeightMap& map) {
+    maps::ImageF h = map.height;
+    const float neutral = float(bake::neutral_level(16)) / 65535.0f;
+    for (size_t i = 0; i < h.pixels.size(); ++i)
+        if (!map.hit.pixels[i]) h.pixels[i] = neutral;
+    return h;
+}
+
+}  // namespace relief::viewer

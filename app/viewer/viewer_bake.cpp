@@ -1,0 +1,196 @@
+// SPDX-License-Identifier: MIT
+// The Bake panel: a high-poly -> low-poly normal bake onto the current scene mesh (bake::bake_maps) and the
+// seed's Height Maker on the current model, both as background jobs with a progress bar and Cancel. A
+// finished bake's maps go to the panes the way a loaded map does; Save writes them to PNG (atomically).
+#include "app/viewer/viewer.h"
+
+#include "app/viewer/param_controls.h"
+#include "core/error.h"
+#include "maps/image_io.h"
+
+#include <imgui.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace relief::viewer {
+
+namespace {
+
+std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+}  // namespace
+
+void Viewer::start_bake(const BakeRequest& request) {
+    if (bake_in_progress()) {
+        add_message(MessageLevel::Error, "bake: one is already running (cancel it first)");
+        return;
+    }
+    if (const std::string problem = check_bake_request(request, mesh_); !problem.empty()) {
+        add_message(MessageLevel::Error, problem);
+        return;
+    }
+    const auto low = std::make_shared<const mesh::Mesh>(mesh_);
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    const bool normals = request.kind == BakeKind::Normals;
+    bake_job_.start(normals ? "normal bake" : "height from model", [request, low, hook](JobControl& control) {
+        if (hook) hook("bake");
+        return run_bake(request, *low, control);
+    });
+    if (normals) {
+        add_message(MessageLevel::Info, "bake started: " + request.high_path + " onto " + settings_.mesh + " at " +
+                                            size_text(request.settings.width, request.settings.height));
+    } else {
+        add_message(MessageLevel::Info, "height from " + settings_.mesh + " started at " +
+                                            size_text(request.height_resolution, request.height_resolution));
+    }
+}
+
+void Viewer::cancel_bake() { bake_job_.cancel(); }
+
+void Viewer::take_bake_result() {
+    std::string error;
+    std::unique_ptr<BakeOutput> r = bake_job_.take_result(&error);
+    if (!r) {
+        if (error.empty()) add_message(MessageLevel::Info, "bake cancelled: the maps are as they were");
+        else add_message(MessageLevel::Error, error);
+        return;
+    }
+    if (r->kind == BakeKind::Normals) {
+        const bake::MapBakeReport& report = r->normals.report;
+        const std::string source = "bake: " + file_name(r->high_path) + " onto " + file_name(settings_.mesh);
+        add_message(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + settings_.mesh + ": " +
+                                            report.summary());
+        for (const std::string& w : report.warnings) add_message(MessageLevel::Warning, "bake: " + w);
+        if (r->normal_space == bake::NormalSpace::Tangent) {
+            set_map(MapKind::Normal, encoded_normals(r->normals.normal), source);
+            user_maps_ = scene_dirty_ = true;
+        } else {
+            add_message(MessageLevel::Info, "bake: object-space normals are not shown in the panes (they take tangent-space "
+                                            "maps); Save writes them");
+        }
+        if (!r->normals.height.empty()) {
+            set_map(MapKind::Height, normalised_bake_height(r->normals), source);
+            user_maps_ = scene_dirty_ = true;
+        }
+    } else {
+        const int n = r->height.height.width;
+        set_map(MapKind::Height, height_with_neutral_misses(r->height), "height maker: " + file_name(settings_.mesh));
+        normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
+        user_maps_ = scene_dirty_ = true;
+        add_message(MessageLevel::Info, "height from " + settings_.mesh + ": " + size_text(n, n) + ", " +
+                                            std::to_string(r->height.hit_count()) + " pixels hit the model");
+    }
+    last_bake_ = std::move(r);
+}
+
+bool Viewer::save_bake(const std::string& path) {
+    try {
+        if (!last_bake_) throw Error("bake: nothing baked yet");
+        const std::filesystem::path p(path);
+        if (p.extension() != ".png") throw Error(path + ": the bake saves PNG files (end the name in .png)");
+        std::string written = path;
+        if (last_bake_->kind == BakeKind::Normals) {
+            maps::save_png(path, encoded_normals8(last_bake_->normals.normal));
+            if (!last_bake_->normals.height.empty()) {
+                const std::string height_path = (p.parent_path() / (p.stem().string() + "_height.png")).string();
+                maps::save_png16(height_path, maps::to_16bit(normalised_bake_height(last_bake_->normals)));
+                written += " and " + height_path;
+            }
+        } else {
+            maps::save_png16(path, bake::quantise_height16(last_bake_->height));
+        }
+        add_message(MessageLevel::Info, "saved " + written);
+        return true;
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+        return false;
+    }
+}
+
+void Viewer::draw_bake_section() {
+    if (!ImGui::CollapsingHeader("Bake")) return;
+    BakeRequest& r = bake_request_;
+    int kind = int(r.kind);
+    ImGui::RadioButton("High -> low normals", &kind, int(BakeKind::Normals));
+    ImGui::SameLine();
+    ImGui::RadioButton("Height from model", &kind, int(BakeKind::HeightFromModel));
+    r.kind = BakeKind(kind);
+    ImGui::PushItemWidth(170.0f);
+    const auto size_combo = [](const char* label, int* value) {
+        static const int sizes[] = {64, 128, 256, 512, 1024, 2048, 4096};
+        const std::string current = std::to_string(*value);
+        if (ImGui::BeginCombo(label, current.c_str())) {
+            for (int s : sizes)
+                if (ImGui::Selectable(std::to_string(s).c_str(), s == *value)) *value = s;
+            ImGui::EndCombo();
+        }
+    };
+    if (r.kind == BakeKind::Normals) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.", settings_.mesh.c_str(),
+                            mesh_.has_uvs ? "" : ", which has NO UVs");
+        ImGui::PopTextWrapPos();
+        if (ImGui::InputTextWithHint("##high", "high-poly model path", bake_high_input_, sizeof bake_high_input_))
+            r.high_path = bake_high_input_;
+        ImGui::Checkbox("Drop sets the high-poly", &drop_sets_high_poly_);
+        help_marker("Ticked: the next model dropped on the window becomes the high-poly instead of the scene mesh.");
+        int size = r.settings.width;
+        size_combo("Map size", &size);
+        r.settings.width = r.settings.height = size;
+        int samples = r.settings.samples_per_texel;
+        ImGui::TextUnformatted("Samples:");
+        for (int s : {1, 4, 16}) {
+            ImGui::SameLine();
+            ImGui::RadioButton(std::to_string(s).c_str(), &samples, s);
+        }
+        r.settings.samples_per_texel = samples;
+        ImGui::DragFloat("Front", &r.settings.front_distance, 0.001f, 0.0f, 100.0f, r.settings.front_distance > 0 ? "%.3f" : "auto");
+        ImGui::DragFloat("Back", &r.settings.back_distance, 0.001f, 0.0f, 100.0f, r.settings.back_distance > 0 ? "%.3f" : "auto");
+        help_marker("Ray reach outside / inside the low-poly. auto: 5% of its bounds' diagonal (back: same as front).");
+        int rays = int(r.settings.ray_mode), space = int(r.settings.normal_space);
+        ImGui::TextUnformatted("Rays:");
+        ImGui::SameLine();
+        ImGui::RadioButton("nearest", &rays, int(bake::RayMode::Nearest));
+        ImGui::SameLine();
+        ImGui::RadioButton("outermost", &rays, int(bake::RayMode::Outermost));
+        ImGui::TextUnformatted("Space:");
+        ImGui::SameLine();
+        ImGui::RadioButton("tangent", &space, int(bake::NormalSpace::Tangent));
+        ImGui::SameLine();
+        ImGui::RadioButton("object", &space, int(bake::NormalSpace::Object));
+        r.settings.ray_mode = bake::RayMode(rays);
+        r.settings.normal_space = bake::NormalSpace(space);
+        ImGui::Checkbox("Also bake height", &r.settings.bake_height);
+    } else {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextDisabled("The seed's Height Maker: the current mesh (%s) seen orthographically, fitted to its bounds, by ray "
+                            "casting. The result replaces the height map of the panes.", settings_.mesh.c_str());
+        ImGui::PopTextWrapPos();
+        size_combo("Resolution", &r.height_resolution);
+        int dir = r.height_direction.y < -0.5f ? 0 : 1;
+        ImGui::RadioButton("From above", &dir, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("From the front", &dir, 1);
+        r.height_direction = dir == 0 ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, -1);
+    }
+    ImGui::PopItemWidth();
+    if (bake_in_progress()) {
+        ImGui::ProgressBar(bake_job_.progress(), ImVec2(170.0f, 0.0f), bake_job_.label().c_str());
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel##bake")) cancel_bake();
+    } else if (ImGui::Button("Bake")) {
+        start_bake(r);
+    }
+    const bool can_save = last_bake_ != nullptr;
+    if (!can_save) ImGui::BeginDisabled();
+    ImGui::SetNextItemWidth(170.0f);
+    ImGui::InputTextWithHint("##bake_save", "out.png", bake_save_input_, sizeof bake_save_input_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save##bake")) save_bake(bake_save_input_);
+    if (!can_save) ImGui::EndDisabled();
+}
+
+}  // namespace relief::viewer
