@@ -102,6 +102,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (options_.bake_high) {
         bake_request_.high_path = *options_.bake_high;
         std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", options_.bake_high->c_str());
+        open_bake_section_ = true;
     }
 
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;

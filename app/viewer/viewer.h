@@ -124,6 +124,11 @@ public:
     /// From start_bake until the frame that collects the result (or the cancellation / error).
     bool bake_in_progress() const { return bake_job_.running() || bake_job_.done(); }
     float bake_progress() const { return bake_job_.progress(); }
+    /// Opens the side panel's Bake section and scrolls the panel to it (--bake-high does it at start).
+    void open_bake_section() { open_bake_section_ = true; }
+    /// The panel's "drop sets the high-poly" box: while armed, the next model dropped on the window becomes
+    /// the bake's high-poly (and the box clears) instead of replacing the scene mesh.
+    void arm_high_poly_drop(bool armed) { drop_sets_high_poly_ = armed; }
     /// The last bake that finished (null before); its maps went to the panes when they fit (tangent space).
     const BakeOutput* last_bake() const { return last_bake_.get(); }
     /// Writes the last bake's map to PNG (normals 8-bit; heights 16-bit; a normal bake's height goes to
@@ -238,7 +243,8 @@ private:
     BakeRequest bake_request_;
     BackgroundJob<BakeOutput> bake_job_;
     std::unique_ptr<BakeOutput> last_bake_;
-    bool drop_sets_high_poly_ = false;  ///< the Bake panel's drop target: a dropped model becomes the high-poly
+    bool drop_sets_high_poly_ = false;
+    bool open_bake_section_ = false;  ///< the Bake panel's drop target: a dropped model becomes the high-poly
     char bake_high_input_[512] = {};
     char bake_save_input_[512] = "relief-bake.png";
     void take_bake_result();

@@ -111,7 +111,11 @@ bool Viewer::save_bake(const std::string& path) {
 }
 
 void Viewer::draw_bake_section() {
+    const bool scroll_here = open_bake_section_;
+    if (scroll_here) ImGui::SetNextItemOpen(true);
+    open_bake_section_ = false;
     if (!ImGui::CollapsingHeader("Bake")) return;
+    if (scroll_here) ImGui::SetScrollHereY(0.0f);
     BakeRequest& r = bake_request_;
     int kind = int(r.kind);
     ImGui::RadioButton("High -> low normals", &kind, int(BakeKind::Normals));
@@ -130,7 +134,7 @@ void Viewer::draw_bake_section() {
     };
     if (r.kind == BakeKind::Normals) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.", settings_.mesh.c_str(),
+        ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.", file_name(settings_.mesh).c_str(),
                             mesh_.has_uvs ? "" : ", which has NO UVs");
         ImGui::PopTextWrapPos();
         if (ImGui::InputTextWithHint("##high", "high-poly model path", bake_high_input_, sizeof bake_high_input_))
@@ -167,7 +171,7 @@ void Viewer::draw_bake_section() {
     } else {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("The seed's Height Maker: the current mesh (%s) seen orthographically, fitted to its bounds, by ray "
-                            "casting. The result replaces the height map of the panes.", settings_.mesh.c_str());
+                            "casting. The result replaces the height map of the panes.", file_name(settings_.mesh).c_str());
         ImGui::PopTextWrapPos();
         size_combo("Resolution", &r.height_resolution);
         int dir = r.height_direction.y < -0.5f ? 0 : 1;

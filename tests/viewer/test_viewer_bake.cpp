@@ -1,0 +1,353 @@
+// SPDX-License-Identifier: MIT
+// The viewer's background work, headless (EGL + FBO): the Bake panel's jobs (high -> low normals, the Height
+// Maker) reach the panes with the values the bakers give directly, cancel and bad files leave the scene as it
+// was, and a new technique scene is prepared in the background while the old one stays on screen.
+// Jobs are held at ViewerOptions::job_hook, so no test depends on timing.
+#include "app/viewer/hosts.h"
+#include "app/viewer/viewer.h"
+#include "bake/height_from_model.h"
+#include "bake/map_baker.h"
+#include "maps/image_io.h"
+#include "mesh/mesh_io.h"
+#include "mesh/primitives.h"
+#include "tests/support/gl_test.h"
+#include "tests/support/golden.h"
+#include "tests/support/test_paths.h"
+
+#include <cmath>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+using namespace relief;
+using namespace relief::viewer;
+
+namespace {
+
+// As the other viewer goldens (test_viewer_headless.cpp): llvmpipe is byte-exact; the slack is for other rasterisers.
+constexpr test::GoldenTolerance kUiTolerance{.pixel_threshold = 3, .max_share = 0.5, .max_mean = 0.25};
+
+std::string bake_data(const std::string& name) { return test::data_dir() + "/bake/" + name; }
+
+bool any_message_contains(const Viewer& v, const std::string& text, MessageLevel level) {
+    for (const Message& m : v.messages())
+        if (m.level == level && m.text.find(text) != std::string::npos) return true;
+    return false;
+}
+
+/// Holds the viewer's background jobs of one name at the job hook until opened.
+class JobGate {
+public:
+    explicit JobGate(std::string job) : job_(std::move(job)) {}
+    void close() {
+        std::lock_guard lock(mutex_);
+        open_ = false;
+    }
+    void open() {
+        {
+            std::lock_guard lock(mutex_);
+            open_ = true;
+        }
+        changed_.notify_all();
+    }
+    int held() const {
+        std::lock_guard lock(mutex_);
+        return held_;
+    }
+    std::function<void(const std::string&)> hook() {
+        return [this](const std::string& job) {
+            if (job != job_) return;
+            std::unique_lock lock(mutex_);
+            ++held_;
+            changed_.wait(lock, [this] { return open_; });
+        };
+    }
+
+private:
+    std::string job_;
+    mutable std::mutex mutex_;
+    std::condition_variable changed_;
+    bool open_ = true;
+    int held_ = 0;  ///< jobs that reached the hook
+};
+
+/// Opens the gate when the test ends, before the viewer (declared earlier) joins its jobs.
+struct OpenAtEnd {
+    JobGate& gate;
+    ~OpenAtEnd() { gate.open(); }
+};
+
+ViewerOptions options_for(const std::string& mesh, std::vector<std::string> panes = {"normal"}) {
+    ViewerOptions o;
+    o.deterministic = true;
+    o.mesh = mesh;
+    o.panes = std::move(panes);
+    return o;
+}
+
+// Renders frames until `busy` turns false (the job ends; the next frame collects it), then one more.
+template <class Busy>
+void pump(HeadlessHost& host, Viewer& viewer, Busy busy) {
+    for (int i = 0; i < 100000 && busy(); ++i) host.render(viewer);
+    host.render(viewer);
+}
+
+class ViewerBake : public test::GlTest {
+protected:
+    renderer::ShaderLibrary library{renderer::default_shader_root()};
+};
+
+}  // namespace
+
+TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(options_for(bake_data("quad_low.obj")), library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    host.render(viewer);
+    BakeRequest request = viewer.bake_request();
+    request.kind = BakeKind::Normals;
+    request.high_path = bake_data("quad_high.obj");
+    request.settings.width = request.settings.height = 64;
+    request.settings.bake_height = true;
+    viewer.start_bake(request);
+    EXPECT_TRUE(viewer.bake_in_progress());
+    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.last_bake(), nullptr);
+    EXPECT_TRUE(any_message_contains(viewer, "baked " + bake_data("quad_high.obj"), MessageLevel::Info));
+    EXPECT_EQ(viewer.map_source(MapKind::Normal).rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u) << viewer.map_source(MapKind::Normal);
+
+    // The same bake, straight from the baker: the low-poly is the scene's model as loaded.
+    bake::MapBakeSettings s = BakeRequest::default_bake_settings();
+    s.width = s.height = 64;
+    s.bake_height = true;
+    const bake::MapBakeResult direct = bake::bake_maps(mesh::load_mesh(bake_data("quad_low.obj")).mesh,
+                                                       mesh::load_mesh(bake_data("quad_high.obj")).mesh, s);
+    const maps::Image8 expected = encoded_normals8(direct.normal);
+    ASSERT_NE(viewer.technique_scene(), nullptr);
+    const maps::Image8& panes = viewer.technique_scene()->tangent_normal_map();
+    ASSERT_EQ(panes.width, 64);
+    ASSERT_EQ(panes.height, 64);
+    EXPECT_EQ(panes.pixels, expected.pixels) << "the panes draw exactly the baked tangent-space normals";
+    // The ridge tilts the normals: the map is not flat (a no-op bake would pass the comparison above only
+    // if the baker also gave flat normals).
+    size_t tilted = 0;
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) tilted += std::abs(int(expected.at(x, y, 1)) - 128) > 2;
+    EXPECT_GT(tilted, 64u * 32u);
+    // The baked height went along: the scene's heights are the normalised distances, quantised to 16 bits.
+    const maps::ImageF height = normalised_bake_height(direct);
+    const maps::ImageF& scene_heights = viewer.technique_scene()->heights();
+    ASSERT_EQ(scene_heights.width, 64);
+    for (size_t i = 0; i < height.pixels.size(); ++i) ASSERT_NEAR(scene_heights.pixels[i], height.pixels[i], 0.6f / 65535.0f) << i;
+
+    // Save writes what the panes show (and the height next to it).
+    const std::string out = test::output_dir("viewer") + "/baked_normals.png";
+    std::filesystem::remove(out);
+    ASSERT_TRUE(viewer.save_bake(out));
+    const maps::LoadedImage saved = maps::load_image(out);
+    EXPECT_EQ(maps::to_8bit(saved.image).pixels, expected.pixels);
+    EXPECT_TRUE(std::filesystem::exists(test::output_dir("viewer") + "/baked_normals_height.png"));
+    EXPECT_FALSE(viewer.save_bake(test::output_dir("viewer") + "/baked.jpg"));
+    EXPECT_TRUE(any_message_contains(viewer, "baked.jpg: the bake saves PNG files", MessageLevel::Error));
+}
+
+TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
+    JobGate gate("bake");
+    ViewerOptions o = options_for(bake_data("quad_low.obj"));
+    o.job_hook = gate.hook();
+    HeadlessHost host(320, 180);
+    Viewer viewer(o, library);
+    OpenAtEnd open_at_end{gate};
+    host.render(viewer);
+    host.render(viewer);
+    const std::string before = viewer.map_source(MapKind::Normal);
+    const maps::Image8 normals_before = viewer.technique_scene()->tangent_normal_map();
+    ASSERT_EQ(before.rfind("scene: bricks", 0), 0u) << before;
+
+    gate.close();
+    BakeRequest request = viewer.bake_request();
+    request.high_path = bake_data("quad_high.obj");
+    request.settings.width = request.settings.height = 64;
+    viewer.start_bake(request);
+    // The job is held before its work: frames go on (the UI shows the progress bar and Cancel).
+    const maps::Image8 during = host.render(viewer);
+    EXPECT_FALSE(during.empty());
+    EXPECT_TRUE(viewer.bake_in_progress());
+    EXPECT_TRUE(viewer.busy());
+    viewer.start_bake(request);
+    EXPECT_TRUE(any_message_contains(viewer, "bake: one is already running", MessageLevel::Error));
+    viewer.cancel_bake();
+    gate.open();
+    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    EXPECT_EQ(gate.held(), 1);
+    EXPECT_FALSE(viewer.bake_in_progress());
+    EXPECT_TRUE(any_message_contains(viewer, "bake cancelled", MessageLevel::Info));
+    EXPECT_EQ(viewer.last_bake(), nullptr);
+    EXPECT_EQ(viewer.map_source(MapKind::Normal), before) << "no result applied";
+    EXPECT_FALSE(viewer.scene_preparing());
+    EXPECT_EQ(viewer.technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
+    EXPECT_FALSE(host.render(viewer).empty());
+    EXPECT_FALSE(viewer.save_bake(test::output_dir("viewer") + "/nothing.png"));
+    EXPECT_TRUE(any_message_contains(viewer, "bake: nothing baked yet", MessageLevel::Error));
+}
+
+TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
+    const std::string dir = test::output_dir("viewer");
+    HeadlessHost host(320, 180);
+    Viewer viewer(options_for(bake_data("quad_low.obj")), library);
+    host.render(viewer);
+    host.render(viewer);
+    const std::string before = viewer.map_source(MapKind::Normal);
+    BakeRequest request = viewer.bake_request();
+    request.settings.width = request.settings.height = 32;
+
+    request.high_path = dir + "/missing_high.obj";
+    viewer.start_bake(request);
+    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/missing_high.obj: ", MessageLevel::Error));
+
+    request.high_path = bake_data("garbage.obj");
+    viewer.start_bake(request);
+    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    EXPECT_TRUE(any_message_contains(viewer, "garbage.obj", MessageLevel::Error));
+
+    request.high_path.clear();
+    viewer.start_bake(request);
+    EXPECT_FALSE(viewer.bake_in_progress());
+    EXPECT_TRUE(any_message_contains(viewer, "bake: no high-poly model", MessageLevel::Error));
+
+    request.high_path = bake_data("quad_high.obj");
+    request.settings.samples_per_texel = 3;
+    viewer.start_bake(request);
+    EXPECT_FALSE(viewer.bake_in_progress());
+    EXPECT_TRUE(any_message_contains(viewer, "bake: samples must be 1, 4 or 16", MessageLevel::Error));
+    EXPECT_EQ(viewer.last_bake(), nullptr);
+    EXPECT_EQ(viewer.map_source(MapKind::Normal), before);
+
+    // A low-poly without UVs: a message before any work.
+    Viewer no_uvs(options_for(bake_data("no_uvs.obj")), library);
+    host.render(no_uvs);
+    request.settings.samples_per_texel = 1;
+    no_uvs.start_bake(request);
+    EXPECT_FALSE(no_uvs.bake_in_progress());
+    EXPECT_TRUE(any_message_contains(no_uvs, "has no UVs: load a low-poly with a UV layout", MessageLevel::Error));
+    EXPECT_FALSE(host.render(no_uvs).empty());
+}
+
+TEST_F(ViewerBake, DroppedModelBecomesTheHighPolyWhenArmed) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(options_for(bake_data("quad_low.obj")), library);
+    host.render(viewer);
+    viewer.arm_high_poly_drop(true);
+    FrameInput in;
+    in.dropped_files = {bake_data("quad_high.obj")};
+    host.render(viewer, in);
+    EXPECT_EQ(viewer.bake_request().high_path, bake_data("quad_high.obj"));
+    EXPECT_EQ(viewer.settings().mesh, bake_data("quad_low.obj")) << "the scene mesh stays";
+    host.render(viewer, in);  // disarmed after one drop: now it is opened as the scene mesh
+    EXPECT_EQ(viewer.settings().mesh, bake_data("quad_high.obj"));
+}
+
+TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(options_for("sphere", {"pom"}), library);
+    host.render(viewer);
+    host.render(viewer);
+    BakeRequest request = viewer.bake_request();
+    request.kind = BakeKind::HeightFromModel;
+    request.height_resolution = 64;
+    viewer.start_bake(request);
+    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.last_bake(), nullptr);
+    EXPECT_EQ(viewer.map_source(MapKind::Height), "height maker: sphere");
+    EXPECT_EQ(viewer.map_source(MapKind::Normal), "derived from the height map");
+
+    const mesh::Mesh sphere = mesh::make_builtin("sphere");
+    const bake::HeightMap direct = bake::ray_cast_height_map(sphere, bake::fit_height_view(sphere, {0, -1, 0}, 64));
+    const maps::ImageF expected = height_with_neutral_misses(direct);
+    ASSERT_NE(viewer.technique_scene(), nullptr);
+    const maps::ImageF& heights = viewer.technique_scene()->heights();
+    ASSERT_EQ(heights.width, 64);
+    ASSERT_EQ(heights.height, 64);
+    size_t hits = 0;
+    for (size_t i = 0; i < expected.pixels.size(); ++i) {
+        ASSERT_NEAR(heights.pixels[i], expected.pixels[i], 0.6f / 65535.0f) << i;  // the scene quantises to 16 bits
+        hits += direct.hit.pixels[i] != 0;
+    }
+    EXPECT_GT(hits, 64u * 64u / 2) << "the fitted sphere fills most of the view";
+    EXPECT_GT(direct.height.at(32, 32), 0.99f) << "the top of the sphere is nearest the viewer";
+}
+
+// A newly loaded model's scene is prepared in the background: the frame returns while the preparation is held,
+// the old scene is still drawn, and once it ends the panes draw the new mesh.
+TEST_F(ViewerBake, SceneIsPreparedInTheBackgroundWhileTheOldOneIsDrawn) {
+    JobGate gate("scene");
+    ViewerOptions o = options_for("sphere", {"phong"});
+    o.deterministic = false;  // deterministic runs wait for the preparation (screenshots stay reproducible)
+    o.job_hook = gate.hook();
+    HeadlessHost host(320, 180);
+    Viewer viewer(o, library);
+    OpenAtEnd open_at_end{gate};
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    EXPECT_TRUE(viewer.scene_preparing());
+    pump(host, viewer, [&] { return viewer.scene_preparing(); });
+    ASSERT_NE(viewer.technique_scene(), nullptr);
+    const size_t sphere_triangles = mesh::make_builtin("sphere").triangle_count();
+    EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles);
+    EXPECT_TRUE(viewer.complete_frame_drawn());
+    EXPECT_EQ(gate.held(), 1);
+
+    gate.close();
+    viewer.open_file(bake_data("quad_low.obj"));
+    EXPECT_TRUE(viewer.scene_preparing());
+    for (int i = 0; i < 3; ++i) {
+        host.render(viewer);  // returns although the preparation is held
+        EXPECT_TRUE(viewer.scene_preparing());
+        ASSERT_NE(viewer.technique_scene(), nullptr);
+        EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles) << "the old scene stays";
+        EXPECT_EQ(viewer.last_frame_triangles(), sphere_triangles) << "and is drawn";
+    }
+    EXPECT_EQ(gate.held(), 2);
+    gate.open();
+    pump(host, viewer, [&] { return viewer.scene_preparing(); });
+    EXPECT_FALSE(viewer.scene_preparing());
+    EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), 2u);
+    EXPECT_EQ(viewer.last_frame_triangles(), 2u) << "the panes draw the new mesh";
+    for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
+}
+
+// The Bake section while a bake runs (held before its work, so the bar shows 0%): its settings, the progress bar
+// and Cancel. File names are relative (the working directory is the data folder), so the picture does not
+// depend on where the checkout lies.
+TEST_F(ViewerBake, BakePanelWhileABakeRunsMatchesGolden) {
+    const std::filesystem::path previous = std::filesystem::current_path();
+    std::filesystem::current_path(test::data_dir() + "/bake");
+    struct Restore {
+        std::filesystem::path dir;
+        ~Restore() { std::filesystem::current_path(dir); }
+    } restore{previous};
+    JobGate gate("bake");
+    ViewerOptions o = options_for("quad_low.obj");
+    o.bake_high = "quad_high.obj";  // as --bake-high: fills the path, opens the section and scrolls to it
+    o.job_hook = gate.hook();
+    HeadlessHost host(740, 520);
+    Viewer viewer(o, library);
+    OpenAtEnd open_at_end{gate};
+    host.render(viewer);
+    host.render(viewer);
+    gate.close();
+    BakeRequest& request = viewer.bake_request();
+    EXPECT_EQ(request.high_path, "quad_high.obj");
+    request.settings.width = request.settings.height = 64;
+    request.settings.samples_per_texel = 4;
+    request.settings.bake_height = true;
+    viewer.start_bake(request);
+    const maps::Image8 img = host.render(viewer);
+    EXPECT_TRUE(test::matches_golden("viewer", "bake_panel_740x520", img, kUiTolerance));
+    viewer.cancel_bake();
+    gate.open();
+    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+}
