@@ -13,6 +13,7 @@
 // needs (PipelineState) and leaves the program unbound.
 //
 // Height convention (all techniques, the ground truth included): shaders/common/height_convention.h.
+#include "mesh/mesh.h"
 #include "renderer/gl/objects.h"
 #include "renderer/scene.h"
 #include "renderer/shader_loader.h"
@@ -20,12 +21,14 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace relief::renderer {
 
-class TechniqueScene;  // renderer/technique_scene.h
+class TechniqueScene;        // renderer/technique_scene.h
+struct TechniqueSceneData;   // renderer/technique_scene.h
 
 // ---------------------------------------------------------------------------------------------------------
 // Declarations (plain data)
@@ -164,6 +167,20 @@ public:
     virtual void build(const ShaderLibrary& shaders) = 0;
     /// Draws into the currently bound framebuffer (see the top of this file).
     virtual DrawStats draw(const DrawInputs& inputs) = 0;
+
+    /// A mesh this technique draws instead of the scene's (dense, displaced), made ahead of draw().
+    struct PreparedMesh {
+        std::string key;  ///< put it in TechniqueSceneData::prepared_meshes under this key
+        mesh::Mesh mesh;
+    };
+    /// The CPU part of drawing `scene` with `values`, done ahead on any thread (it reads only its arguments,
+    /// no GL): draw() then finds the mesh in the scene's prepared meshes and only uploads it. Nothing for
+    /// techniques that draw the scene's mesh.
+    virtual std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const {
+        (void)scene;
+        (void)values;
+        return std::nullopt;
+    }
 };
 
 }  // namespace relief::renderer

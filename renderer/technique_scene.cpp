@@ -345,20 +345,19 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     return data;
 }
 
-TechniqueScene::TechniqueScene(TechniqueSceneData data)
-    : mesh_info_(std::move(data.mesh_info)),
-      builtin_(data.builtin),
-      cpu_mesh_(std::move(data.cpu_mesh)),
-      view_(data.view),
-      encoding_(data.encoding),
-      heights_(std::move(data.heights)),
-      tangent_normals_(std::move(data.tangent_normals)),
-      object_normals_(std::move(data.object_normals)),
-      cache_key_(std::move(data.cache_key)) {
-    gpu_mesh_ = GpuMesh(cpu_mesh_);
-    height_texture_ = upload_height(heights_, encoding_.bits);
-    tangent_normal_texture_ = upload_rgba8(tangent_normals_, "tangent_normal_map", GL_LINEAR);
-    if (!object_normals_.empty()) object_normal_texture_ = upload_rgba8(object_normals_, "object_normal_map", GL_LINEAR);
+TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data)) {
+    gpu_mesh_ = GpuMesh(data_.cpu_mesh);
+    height_texture_ = upload_height(data_.heights, data_.encoding.bits);
+    tangent_normal_texture_ = upload_rgba8(data_.tangent_normals, "tangent_normal_map", GL_LINEAR);
+    if (!data_.object_normals.empty()) object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
+}
+
+std::optional<mesh::Mesh> TechniqueScene::take_prepared_mesh(const std::string& key) const {
+    const auto it = data_.prepared_meshes.find(key);
+    if (it == data_.prepared_meshes.end()) return std::nullopt;
+    std::optional<mesh::Mesh> m(std::move(it->second));
+    data_.prepared_meshes.erase(it);
+    return m;
 }
 
 TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps)
@@ -369,25 +368,25 @@ TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params,
 
 void TechniqueScene::ensure_object_normals() const {
     if (object_normal_texture_) return;
-    object_normals_ = bake_object_normals(cpu_mesh_, tangent_normals_, mesh_info_.uv_tiles);
-    object_normal_texture_ = upload_rgba8(object_normals_, "object_normal_map", GL_LINEAR);
+    data_.object_normals = bake_object_normals(data_.cpu_mesh, data_.tangent_normals, data_.mesh_info.uv_tiles);
+    object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
 }
 
 const maps::Image8& TechniqueScene::object_normal_map() const {
     ensure_object_normals();
-    return object_normals_;
+    return data_.object_normals;
 }
 
-mesh::Mesh TechniqueScene::make_mesh(int density) const {
-    if (builtin_) return build_mesh(mesh_info_.name, density).mesh;
-    const size_t tris = std::max<size_t>(cpu_mesh_.triangle_count(), 1);
-    const int cap = std::max(1, int(std::sqrt(double(kMaxDenseTriangles) / double(tris))));
-    return subdivide_triangles(cpu_mesh_, std::clamp(density, 1, cap));
+mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
+    if (builtin) return build_mesh(mesh_info.name, density).mesh;
+    const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
+    const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
+    return subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));
 }
 
-float TechniqueScene::sample_height(glm::vec2 uv) const {
+float TechniqueSceneData::sample_height(glm::vec2 uv) const {
     // GL_LINEAR + GL_REPEAT on a texture whose row 0 (GL) is the image's last row.
-    const int w = heights_.width, h = heights_.height;
+    const int w = heights.width, h = heights.height;
     const float x = uv.x * float(w) - 0.5f;
     const float y_gl = uv.y * float(h) - 0.5f;
     const float x0f = std::floor(x), y0f = std::floor(y_gl);
@@ -395,7 +394,7 @@ float TechniqueScene::sample_height(glm::vec2 uv) const {
     auto at = [&](int xi, int yi_gl) {
         xi = ((xi % w) + w) % w;
         yi_gl = ((yi_gl % h) + h) % h;
-        return heights_.at(xi, h - 1 - yi_gl);
+        return heights.at(xi, h - 1 - yi_gl);
     };
     const int x0 = int(x0f), y0 = int(y0f);
     const float a = at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx;
@@ -416,15 +415,15 @@ void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
         const GLint loc = glGetUniformLocation(program, name);
         if (loc >= 0) glProgramUniform2f(program, loc, v.x, v.y);
     };
-    set_int("u_height_bits", encoding_.bits);
-    set_vec2("u_height_size", glm::vec2(float(heights_.width), float(heights_.height)));
-    set_vec2("u_uv_tiles", mesh_info_.uv_tiles);
+    set_int("u_height_bits", data_.encoding.bits);
+    set_vec2("u_height_size", glm::vec2(float(data_.heights.width), float(data_.heights.height)));
+    set_vec2("u_uv_tiles", data_.mesh_info.uv_tiles);
     const GLint loc = glGetUniformLocation(program, "u_height_scale");
-    if (loc >= 0) glProgramUniform1f(program, loc, view_.height_scale);
+    if (loc >= 0) glProgramUniform1f(program, loc, data_.view.height_scale);
 }
 
 void TechniqueScene::bind_uniforms(int width, int height) const {
-    uniforms_.upload(make_frame_uniforms(view_, width, height), make_object_uniforms(view_, false));
+    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, false));
     uniforms_.bind();
 }
 

@@ -9,6 +9,8 @@
 #include "renderer/scene.h"
 #include "renderer/technique.h"
 
+#include <map>
+#include <optional>
 #include <string>
 
 namespace relief::renderer {
@@ -51,6 +53,15 @@ struct TechniqueSceneData {
     maps::Image8 tangent_normals;
     maps::Image8 object_normals;  ///< empty unless asked for (else baked on first use, on the GL thread)
     std::string cache_key;
+    /// Meshes techniques draw instead of cpu_mesh (Technique::prepare_mesh), by key; each is uploaded and
+    /// dropped on its technique's first draw.
+    std::map<std::string, mesh::Mesh> prepared_meshes;
+
+    /// The mesh at `density` times the subdivision (same UV layout); density 1 = cpu_mesh. See TechniqueScene.
+    mesh::Mesh make_mesh(int density) const;
+    /// Bilinear sample of `heights` with GL_REPEAT/GL_LINEAR semantics (the GPU's sampling of the height map).
+    float sample_height(glm::vec2 uv) const;
+    float height_scale() const { return view.height_scale; }
 };
 
 /// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the
@@ -74,25 +85,31 @@ public:
     TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps = {});
     static constexpr size_t kMaxDenseTriangles = 2'000'000;
 
-    const std::string& mesh_name() const { return mesh_info_.name; }
-    const SceneMeshInfo& mesh_info() const { return mesh_info_; }
-    const mesh::Mesh& cpu_mesh() const { return cpu_mesh_; }
+    /// The CPU side: everything but the GL objects (techniques' mesh hooks read it).
+    const TechniqueSceneData& data() const { return data_; }
+    const std::string& mesh_name() const { return data_.mesh_info.name; }
+    const SceneMeshInfo& mesh_info() const { return data_.mesh_info; }
+    const mesh::Mesh& cpu_mesh() const { return data_.cpu_mesh; }
     /// The scene mesh at `density` times the subdivision (same UV layout); density 1 = cpu_mesh().
-    mesh::Mesh make_mesh(int density) const;
+    mesh::Mesh make_mesh(int density) const { return data_.make_mesh(density); }
     const GpuMesh& gpu_mesh() const { return gpu_mesh_; }
 
-    SceneView& view() { return view_; }
-    const SceneView& view() const { return view_; }
-    float height_scale() const { return view_.height_scale; }
+    SceneView& view() { return data_.view; }
+    const SceneView& view() const { return data_.view; }
+    float height_scale() const { return data_.view.height_scale; }
 
     /// The heights every technique and the ground truth use, already quantised to height_bits (single
     /// channel, row 0 = top = v 1, repeating).
-    const maps::ImageF& heights() const { return heights_; }
-    int height_bits() const { return encoding_.bits; }
+    const maps::ImageF& heights() const { return data_.heights; }
+    int height_bits() const { return data_.encoding.bits; }
     /// Bilinear sample with GL_REPEAT/GL_LINEAR semantics (matches the GPU's sampling of the height map).
-    float sample_height(glm::vec2 uv) const;
+    float sample_height(glm::vec2 uv) const { return data_.sample_height(uv); }
 
-    const maps::Image8& tangent_normal_map() const { return tangent_normals_; }
+    /// Hands over (and forgets) a mesh prepared under `key`; nullopt if there is none.
+    std::optional<mesh::Mesh> take_prepared_mesh(const std::string& key) const;
+    size_t prepared_mesh_count() const { return data_.prepared_meshes.size(); }
+
+    const maps::Image8& tangent_normal_map() const { return data_.tangent_normals; }
     /// Baked on first use (bake_object_normals costs ~0.7 s at 512²): only techniques that need it pay.
     const maps::Image8& object_normal_map() const;
 
@@ -100,26 +117,18 @@ public:
     /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
     void bind_maps(GLuint program, unsigned needs) const;
     /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
-    const std::string& cache_key() const { return cache_key_; }
+    const std::string& cache_key() const { return data_.cache_key; }
     /// Uploads the frame/object uniform blocks for a width x height target and binds them.
     void bind_uniforms(int width, int height) const;
 
 private:
     void ensure_object_normals() const;
 
-    SceneMeshInfo mesh_info_;
-    bool builtin_ = true;
-    mesh::Mesh cpu_mesh_;
+    mutable TechniqueSceneData data_;  ///< mutable: object_normals is baked on first use, prepared meshes are taken
     GpuMesh gpu_mesh_;
-    SceneView view_;
-    HeightEncoding encoding_;
-    maps::ImageF heights_;
-    maps::Image8 tangent_normals_;
-    mutable maps::Image8 object_normals_;  ///< empty until ensure_object_normals()
     gl::Texture height_texture_, tangent_normal_texture_;
     mutable gl::Texture object_normal_texture_;
     SceneUniforms uniforms_;
-    std::string cache_key_;
 };
 
 }  // namespace relief::renderer

@@ -175,14 +175,26 @@ void Viewer::start_scene_job() {
     if (user_maps_) *maps = {height_.image, normal_.image};
     auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
     bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
-    for (const Pane& p : panes_) object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
+    // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
+    // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
+    auto pane_values = std::make_shared<std::vector<std::pair<std::string, renderer::ParamValues>>>();
+    for (const Pane& p : panes_) {
+        object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
+        pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
+    }
     std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
     const std::string name = settings_.mesh;
     const std::function<void(const std::string&)> hook = options_.job_hook;
-    scene_job_.start("scene", [=](JobControl&) {
+    scene_job_.start("scene", [=](JobControl& control) {
         if (hook) hook("scene");
-        if (model) return renderer::prepare_technique_scene(*model, *params, *maps, object_normals);
-        return renderer::prepare_technique_scene(name, *params, *maps, object_normals);
+        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, object_normals)
+                                                  : renderer::prepare_technique_scene(name, *params, *maps, object_normals);
+        for (const auto& [id, values] : *pane_values) {
+            if (control.cancelled()) throw JobCancelled{};
+            std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
+            if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
+        }
+        return data;
     });
 }
 

@@ -42,6 +42,18 @@ size_t ShaderTechnique::program_index(const ParamValues& values) const {
     return base * variant_count_ + combo;
 }
 
+std::string ShaderTechnique::own_mesh_key(const std::string& scene_key, const ParamValues& values) const {
+    std::string key = scene_key;
+    key += '|';
+    if (config_.mesh_key) key += config_.mesh_key(values);
+    return key;
+}
+
+std::optional<Technique::PreparedMesh> ShaderTechnique::prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const {
+    if (!config_.make_mesh) return std::nullopt;
+    return PreparedMesh{own_mesh_key(scene.cache_key, values), config_.make_mesh(scene, values)};
+}
+
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     for (const ProgramDesc& desc : config_.programs) built_.push_back(shaders.build(desc));
@@ -53,9 +65,11 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
 
     const GpuMesh* mesh = &in.scene.gpu_mesh();
     if (config_.make_mesh) {
-        const std::string key = in.scene.cache_key() + "|" + (config_.mesh_key ? config_.mesh_key(in.params) : "");
+        const std::string key = own_mesh_key(in.scene.cache_key(), in.params);
         if (!own_mesh_ || key != own_mesh_key_) {
-            own_mesh_ = GpuMesh(config_.make_mesh(in.scene, in.params));
+            // Made ahead (prepare_mesh, e.g. on the viewer's scene job) or here.
+            std::optional<mesh::Mesh> prepared = in.scene.take_prepared_mesh(key);
+            own_mesh_ = prepared ? GpuMesh(*prepared) : GpuMesh(config_.make_mesh(in.scene.data(), in.params));
             own_mesh_key_ = key;
         }
         mesh = &own_mesh_;

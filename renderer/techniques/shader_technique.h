@@ -20,9 +20,9 @@ public:
         /// Which program to use for these values (default: the first).
         std::function<size_t(const ParamValues&)> choose_program;
         PipelineState state{};
-        /// For MeshForm::Dense / GroundTruth: makes the mesh to draw from the scene and the values; it is
-        /// cached until mesh_key(scene, values) changes.
-        std::function<mesh::Mesh(const TechniqueScene&, const ParamValues&)> make_mesh;
+        /// For MeshForm::Dense / GroundTruth: makes the mesh to draw from the scene and the values (CPU only:
+        /// prepare_mesh may run it on another thread); it is cached until mesh_key(scene, values) changes.
+        std::function<mesh::Mesh(const TechniqueSceneData&, const ParamValues&)> make_mesh;
         std::function<std::string(const ParamValues&)> mesh_key;
         /// Triangles rasterised per submitted triangle (GS/tessellation amplification); default 1.
         std::function<double(const ParamValues&)> amplification;
@@ -34,9 +34,11 @@ public:
     std::vector<ProgramDesc> programs() const override { return config_.programs; }
     void build(const ShaderLibrary& shaders) override;
     DrawStats draw(const DrawInputs& inputs) override;
+    std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const override;
 
 private:
     size_t program_index(const ParamValues& values) const;
+    std::string own_mesh_key(const std::string& scene_key, const ParamValues& values) const;
     Config config_;
     size_t base_program_count_ = 0;
     std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order

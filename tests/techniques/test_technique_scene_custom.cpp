@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "mesh/primitives.h"
 #include "renderer/technique_maps.h"
+#include "renderer/techniques/registry.h"
 #include "renderer/techniques/truth/truth.h"
 #include "tests/support/gl_test.h"
 #include "tests/techniques/technique_render.h"
@@ -96,4 +97,29 @@ TEST_F(CustomScene, MeshWithoutUvsIsRefused) {
     mesh::Mesh m = hand_made_quad();
     m.has_uvs = false;
     EXPECT_THROW(renderer::TechniqueScene(m, values.at("scene")), Error);
+}
+
+// The split the viewer uses: the CPU data (prepare_technique_scene) made apart from the GL upload, with the
+// ground truth's displaced mesh made ahead by Technique::prepare_mesh. The uploaded scene draws the same picture
+// as one made in one step, and the truth's draw takes the prepared mesh instead of making its own.
+TEST_F(CustomScene, PreparedDataAndMeshesDrawLikeAOneStepScene) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    values.at("truth").set("density", 3);
+    const renderer::TechniqueScene one_step("sphere", values.at("scene"));
+    renderer::TechniqueSceneData data = renderer::prepare_technique_scene("sphere", values.at("scene"), {}, true);
+    EXPECT_FALSE(data.object_normals.empty()) << "asked for: baked with the rest";
+    std::optional<renderer::Technique::PreparedMesh> truth = renderer::make_technique("truth")->prepare_mesh(data, values.at("truth"));
+    ASSERT_TRUE(truth.has_value());
+    EXPECT_EQ(truth->mesh.triangle_count(), renderer::make_displaced_truth_mesh(one_step, 3).triangle_count());
+    EXPECT_FALSE(renderer::make_technique("phong")->prepare_mesh(data, values.at("phong")).has_value()) << "draws the scene's mesh";
+    data.prepared_meshes[truth->key] = std::move(truth->mesh);
+    const renderer::TechniqueScene prepared(std::move(data));
+    EXPECT_EQ(prepared.cache_key(), one_step.cache_key());
+    EXPECT_EQ(prepared.object_normal_map().pixels, one_step.object_normal_map().pixels);
+    EXPECT_EQ(prepared.prepared_mesh_count(), 1u);
+    for (const char* id : {"pom", "objnormal", "truth"}) {
+        EXPECT_EQ(test::render_technique(id, prepared, values, 96, 96).pixels, test::render_technique(id, one_step, values, 96, 96).pixels)
+            << id;
+    }
+    EXPECT_EQ(prepared.prepared_mesh_count(), 0u) << "the truth's draw took (and uploaded) the prepared mesh";
 }

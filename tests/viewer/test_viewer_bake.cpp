@@ -351,3 +351,22 @@ TEST_F(ViewerBake, BakePanelWhileABakeRunsMatchesGolden) {
     gate.open();
     pump(host, viewer, [&] { return viewer.bake_in_progress(); });
 }
+
+// The shown panes' own meshes (here the ground truth's displaced mesh) are made with the scene, off the UI
+// thread: while a debug view is on, the truth pane does not draw, so its prepared mesh is still waiting in the scene;
+// once it draws, it has taken it.
+TEST_F(ViewerBake, PanesOwnMeshesArePreparedWithTheScene) {
+    ViewerOptions o = options_for("plane", {"truth"});
+    o.parameter_overrides = {"truth.density=2"};
+    HeadlessHost host(160, 90);
+    Viewer viewer(o, library);
+    viewer.edit_settings().debug_view = DebugView(1);
+    host.render(viewer);
+    host.render(viewer);
+    ASSERT_NE(viewer.technique_scene(), nullptr);
+    EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 1u);
+    viewer.edit_settings().debug_view = DebugView::Off;
+    host.render(viewer);
+    EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u);
+    EXPECT_EQ(viewer.last_frame_triangles(), mesh::make_builtin("plane", 2).triangle_count());
+}

@@ -35,8 +35,8 @@ std::unique_ptr<Technique> make_normal() {
     c.info = normal_info();
     c.programs = {{"technique.normal", kMeshVertexShader, "", "", "", "techniques/normal/normal.frag", {}}};
     // basis=triangle draws the mesh unwelded with per-triangle tangents; the others draw it as it is.
-    c.make_mesh = [](const TechniqueScene& scene, const ParamValues& v) {
-        return v.get_choice("basis") == "triangle" ? mesh::with_per_triangle_tangents(scene.cpu_mesh()) : scene.cpu_mesh();
+    c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) {
+        return v.get_choice("basis") == "triangle" ? mesh::with_per_triangle_tangents(scene.cpu_mesh) : scene.cpu_mesh;
     };
     c.mesh_key = [](const ParamValues& v) { return v.get_choice("basis"); };
     return std::make_unique<ShaderTechnique>(std::move(c));

@@ -8,13 +8,13 @@
 
 namespace relief::renderer {
 
-mesh::Mesh make_displaced_truth_mesh(const TechniqueScene& scene, int density) {
+mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, int density) {
     mesh::Mesh m = scene.make_mesh(density);
     const float s = scene.height_scale();
     for (mesh::Vertex& v : m.vertices)
         v.position = shader::displace_point(v.position, glm::normalize(v.normal), scene.sample_height(v.uv), s);
     mesh::compute_vertex_normals(m);
-    m.name = scene.mesh_name() + ".truth";
+    m.name = scene.mesh_info.name + ".truth";
     return m;
 }
 
@@ -41,7 +41,7 @@ std::unique_ptr<Technique> make_truth() {
     ShaderTechnique::Config c;
     c.info = truth_info();
     c.programs = {{"technique.truth", kMeshVertexShader, "", "", "", "scene/shaded.frag", {}}};
-    c.make_mesh = [](const TechniqueScene& scene, const ParamValues& v) {
+    c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) {
         return make_displaced_truth_mesh(scene, v.get_int("density"));
     };
     c.mesh_key = [](const ParamValues& v) { return v.to_string(); };

@@ -25,7 +25,7 @@ std::unique_ptr<Technique> make_vs() {
     ShaderTechnique::Config c;
     c.info = vs_info();
     c.programs = {{"technique.vs", "techniques/vs/displace.vert", "", "", "", "techniques/common/height_normal.frag", {}}};
-    c.make_mesh = [](const TechniqueScene& scene, const ParamValues& v) { return scene.make_mesh(v.get_int("density")); };
+    c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) { return scene.make_mesh(v.get_int("density")); };
     c.mesh_key = [](const ParamValues& v) { return v.to_string(); };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
