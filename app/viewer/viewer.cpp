@@ -160,7 +160,7 @@ void Viewer::update_technique_scene() {
     if (!scene_dirty_ || scene_job_.running()) return;
     scene_dirty_ = false;
     start_scene_job();
-    if (options_.deterministic) {  // screenshots and goldens: the frame that asks draws the new scene
+    if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: the frame that asks draws it
         scene_job_.wait();
         take_scene_result();
     }

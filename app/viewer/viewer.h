@@ -61,6 +61,10 @@ struct ViewerOptions {
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;
+    /// A frame that needs a new technique scene waits for its preparation instead of drawing the old one
+    /// meanwhile: scripted runs (--frames N, --screenshot) show the same panes whatever the machine's speed.
+    /// Deterministic runs always do.
+    bool wait_for_scene = false;
     /// Tests only: called on a background job's thread ("scene" or "bake") before the job's work, so a test
     /// can hold a job there and watch the frames go on. Unset in the application.
     std::function<void(const std::string& job)> job_hook;

@@ -87,7 +87,9 @@ int run_viewer_window(const WindowRunOptions& options) {
     ImGuiWindowBackends backends(window);
 
     const renderer::ShaderLibrary library{renderer::default_shader_root()};
-    Viewer viewer(options.viewer, library);
+    ViewerOptions viewer_options = options.viewer;
+    viewer_options.wait_for_scene |= options.frames > 0;  // scripted: the N-th frame shows the scene, however slow the machine
+    Viewer viewer(viewer_options, library);
     const double viewer_ms = since_start();
 
     bool previous[int(Key::Count)] = {};

@@ -76,7 +76,7 @@ TEST(ViewerWindow, MissingFileOnTheCommandLineIsOneClearLine) {
     // Checked before any window opens, so this needs no display.
     const std::string settings = test::output_dir("viewer") + "/unused_settings.json";
     for (const std::string& args : {std::string("--height /no/such/height.png"), std::string("/no/such/height.png"),
-                                    std::string("--mesh /no/such/model.obj")}) {
+                                    std::string("--mesh /no/such/model.obj"), std::string("--bake-high /no/such/high.obj")}) {
         const test::CommandResult r = test::run_command(view_command(settings, args));
         EXPECT_EQ(r.exit_code, 1) << args;
         EXPECT_EQ(test::line_count(r.err), 1) << r.err;
