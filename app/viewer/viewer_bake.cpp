@@ -185,7 +185,7 @@ void Viewer::draw_bake_section() {
         ImGui::ProgressBar(bake_job_.progress(), ImVec2(170.0f, 0.0f), bake_job_.label().c_str());
         ImGui::SameLine();
         if (ImGui::Button("Cancel##bake")) cancel_bake();
-    } else if (ImGui::Button("Bake")) {
+    } else if (ImGui::Button("Bake##start")) {  // "##": the section header is "Bake" too
         start_bake(r);
     }
     const bool can_save = last_bake_ != nullptr;
