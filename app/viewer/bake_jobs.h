@@ -34,6 +34,7 @@ struct BakeRequest {
 struct BakeOutput {
     BakeKind kind = BakeKind::Normals;
     bake::NormalSpace normal_space = bake::NormalSpace::Tangent;
+    std::string low_name;            ///< the scene mesh it was made from (the viewer's name or path for it)
     std::string high_path;
     std::string high_summary;        ///< the high-poly's load report
     bake::MapBakeResult normals;     ///< Normals

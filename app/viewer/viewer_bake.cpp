@@ -35,9 +35,12 @@ void Viewer::start_bake(const BakeRequest& request) {
     const auto low = std::make_shared<const mesh::Mesh>(mesh_);
     const std::function<void(const std::string&)> hook = options_.job_hook;
     const bool normals = request.kind == BakeKind::Normals;
-    bake_job_.start(normals ? "normal bake" : "height from model", [request, low, hook](JobControl& control) {
+    const std::string low_name = settings_.mesh;  // the scene may change meanwhile; the result names what it used
+    bake_job_.start(normals ? "normal bake" : "height from model", [request, low, low_name, hook](JobControl& control) {
         if (hook) hook("bake");
-        return run_bake(request, *low, control);
+        BakeOutput out = run_bake(request, *low, control);
+        out.low_name = low_name;
+        return out;
     });
     if (normals) {
         add_message(MessageLevel::Info, "bake started: " + request.high_path + " onto " + settings_.mesh + " at " +
@@ -60,8 +63,8 @@ void Viewer::take_bake_result() {
     }
     if (r->kind == BakeKind::Normals) {
         const bake::MapBakeReport& report = r->normals.report;
-        const std::string source = "bake: " + file_name(r->high_path) + " onto " + file_name(settings_.mesh);
-        add_message(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + settings_.mesh + ": " +
+        const std::string source = "bake: " + file_name(r->high_path) + " onto " + file_name(r->low_name);
+        add_message(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + r->low_name + ": " +
                                             report.summary());
         for (const std::string& w : report.warnings) add_message(MessageLevel::Warning, "bake: " + w);
         if (r->normal_space == bake::NormalSpace::Tangent) {
@@ -77,10 +80,10 @@ void Viewer::take_bake_result() {
         }
     } else {
         const int n = r->height.height.width;
-        set_map(MapKind::Height, height_with_neutral_misses(r->height), "height maker: " + file_name(settings_.mesh));
+        set_map(MapKind::Height, height_with_neutral_misses(r->height), "height maker: " + file_name(r->low_name));
         normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
         user_maps_ = scene_dirty_ = true;
-        add_message(MessageLevel::Info, "height from " + settings_.mesh + ": " + size_text(n, n) + ", " +
+        add_message(MessageLevel::Info, "height from " + r->low_name + ": " + size_text(n, n) + ", " +
                                             std::to_string(r->height.hit_count()) + " pixels hit the model");
     }
     last_bake_ = std::move(r);

@@ -265,7 +265,17 @@ TEST_F(ViewerHeadless, ModelFilesLoadAndBrokenOnesAreMessages) {
 // from Phong's (before, loaded models fell back to plain smooth shading in every pane); a height map loaded
 // afterwards replaces the bricks in the panes within a frame.
 TEST_F(ViewerHeadless, LoadedModelAndMapsReachTheTechniquePanes) {
-    const std::string model = test::source_dir() + "/tests/data/bake/quad_low.obj";
+    // Short relative file names (the working directory is the output folder): the load messages' toasts then
+    // stay one line each and below the measured strip, wherever the checkout lies.
+    const std::string dir = test::output_dir("viewer");
+    fs::copy_file(test::source_dir() + "/tests/data/bake/quad_low.obj", dir + "/quad_low.obj", fs::copy_options::overwrite_existing);
+    const fs::path previous = fs::current_path();
+    fs::current_path(dir);
+    struct Restore {
+        fs::path dir;
+        ~Restore() { fs::current_path(dir); }
+    } restore{previous};
+    const std::string model = "quad_low.obj";
     const auto render_pane = [&](const std::string& pane, const std::string& height_map) {
         HeadlessHost host(480, 160);
         ViewerOptions o = deterministic_options();
@@ -290,7 +300,7 @@ TEST_F(ViewerHeadless, LoadedModelAndMapsReachTheTechniquePanes) {
     const auto strip_difference = [](const maps::Image8& a, const maps::Image8& b) { return scene_difference(a, b, 0, 40, 80); };
     EXPECT_GT(strip_difference(pom, phong), 2.0) << "POM draws relief on the loaded quad";
     // A flat (all-white) height map loaded with it: POM must then equal Phong (within rounding of the frames).
-    const std::string flat = test::output_dir("viewer") + "/flat_height.png";
+    const std::string flat = "flat_height.png";
     maps::save_png(flat, maps::Image8(64, 64, 1, 255));
     EXPECT_LT(strip_difference(render_pane("pom", flat), phong), 0.5) << "the loaded height map replaced the bricks";
 }
