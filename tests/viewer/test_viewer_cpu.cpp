@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's GL-free parts: camera fits, pane layout, settings JSON, frame history, file kinds, jobs.
 #include "app/viewer/background_job.h"
+#include "app/viewer/bake_jobs.h"
 #include "app/viewer/cameras.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/layout.h"
@@ -8,6 +9,7 @@
 #include "app/viewer/map_textures.h"
 #include "app/viewer/settings.h"
 #include "core/error.h"
+#include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
 #include "tests/support/test_paths.h"
 
@@ -15,6 +17,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <atomic>
 #include <fstream>
 #include <thread>
 
@@ -249,4 +252,53 @@ TEST(ViewerMapStack, CancelStopsTheEvaluation) {
     MapRecipe bad = r;
     bad.steps = {{"blur", {{"r", "-5"}}, true}};
     EXPECT_THROW(evaluate_recipe(bad, {}), Error) << "a bad parameter is an error naming it, not a crash";
+}
+
+// The Bake panel's cancel path: run_bake throws JobCancelled from bake_maps' progress callback, on a TBB worker
+// thread; the exception must come out of bake_maps on the calling thread, with nothing returned.
+TEST(ViewerBakeJobs, CancelFromTheProgressCallbackEndsTheBake) {
+    const std::string data = test::source_dir() + "/tests/data/bake/";
+    BakeRequest request;
+    request.high_path = data + "quad_high.obj";
+    request.settings.width = request.settings.height = 256;
+    const mesh::Mesh low = mesh::load_mesh(data + "quad_low.obj").mesh;
+    {
+        JobControl control;
+        EXPECT_NO_THROW(run_bake(request, low, control));
+        EXPECT_EQ(control.progress(), 1.0f);
+    }
+    {
+        JobControl control;
+        control.cancel();
+        EXPECT_THROW(run_bake(request, low, control), JobCancelled) << "cancelled before the start";
+    }
+    // Cancelled in the middle: the second progress report asks to stop, from inside the bake's parallel loop.
+    bake::MapBakeSettings s = request.settings;
+    std::atomic<int> reports{0};
+    s.progress = [&reports](double) {
+        if (++reports >= 2) throw JobCancelled{};
+    };
+    EXPECT_THROW(bake::bake_maps(low, mesh::load_mesh(request.high_path).mesh, s), JobCancelled);
+}
+
+TEST(ViewerBakeJobs, RequestsThatCannotWorkAreOneLine) {
+    const mesh::Mesh sphere = mesh::make_builtin("sphere");
+    BakeRequest r;
+    EXPECT_NE(check_bake_request(r, sphere).find("no high-poly model"), std::string::npos);
+    r.high_path = "high.obj";
+    EXPECT_EQ(check_bake_request(r, sphere), "");
+    r.settings.width = 8;
+    EXPECT_EQ(check_bake_request(r, sphere), "bake: map size must be 16..8192");
+    r.settings.width = 64;
+    r.settings.front_distance = -1.0f;
+    EXPECT_EQ(check_bake_request(r, sphere), "bake: front and back distances must be >= 0");
+    mesh::Mesh no_uvs = sphere;
+    no_uvs.has_uvs = false;
+    no_uvs.name = "blob";
+    r.settings.front_distance = 0.0f;
+    EXPECT_EQ(check_bake_request(r, no_uvs), "bake: the current mesh (blob) has no UVs: load a low-poly with a UV layout to bake onto");
+    r.kind = BakeKind::HeightFromModel;
+    EXPECT_EQ(check_bake_request(r, no_uvs), "") << "the Height Maker needs no UVs";
+    r.height_resolution = 8;
+    EXPECT_NE(check_bake_request(r, no_uvs).find("height resolution must be 16..8192"), std::string::npos);
 }
