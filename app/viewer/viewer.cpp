@@ -126,31 +126,63 @@ TechniquePane* Viewer::truth_technique() {
 }
 
 void Viewer::load_mesh(const std::string& name_or_path) {
-    try {
-        mesh::Mesh m;
-        if (is_builtin_mesh(name_or_path)) {
-            m = mesh::make_builtin(name_or_path);
-        } else if (is_model_path(name_or_path)) {
-            mesh::LoadedMesh loaded = mesh::load_mesh(name_or_path);  // throws "path: problem"
-            if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
-            m = std::move(loaded.mesh);
-            add_message(MessageLevel::Info, name_or_path + ": " + loaded.report.summary() +
-                                                (m.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+    if (is_builtin_mesh(name_or_path)) {
+        set_mesh(mesh::make_builtin(name_or_path), name_or_path);
+    } else if (is_model_path(name_or_path)) {
+        // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
+        // One load at a time: a request while one runs waits for it (the latest request wins).
+        if (model_job_.running() || model_job_.done()) {
+            queued_model_ = std::make_unique<std::string>(name_or_path);
         } else {
-            throw Error("mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+            start_model_job(name_or_path);
         }
-        mesh_ = std::move(m);
-        gpu_mesh_ = renderer::GpuMesh(mesh_);
-        mesh_is_builtin_ = is_builtin_mesh(name_or_path);
-        settings_.mesh = name_or_path;
-        scene_radius_ = bounding_radius(positions_of(mesh_));
-        orbit_ = OrbitCamera{};
-        pending_fit_ = 2;  // at the first frame, when the panes' aspect is known
-        scene_dirty_ = true;
-    } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
-        if (!gpu_mesh_) load_mesh("sphere");
+    } else {
+        add_message(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        if (!gpu_mesh_ && !model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
+}
+
+void Viewer::start_model_job(const std::string& path) {
+    model_job_path_ = path;
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    model_job_.start("model", [path, hook](JobControl&) {
+        if (hook) hook("model");
+        mesh::LoadedMesh loaded = mesh::load_mesh(path);  // throws "path: problem"
+        if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
+        return loaded;
+    });
+    if (options_.deterministic || options_.wait_for_scene) {  // scripted runs: the frame that asks shows it
+        model_job_.wait();
+        take_model_result();
+    }
+}
+
+void Viewer::take_model_result() {
+    std::string error;
+    std::unique_ptr<mesh::LoadedMesh> loaded = model_job_.take_result(&error);
+    if (loaded) {
+        add_message(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
+                                            (loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+        set_mesh(std::move(loaded->mesh), model_job_path_);
+    } else {
+        add_message(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
+        if (!gpu_mesh_ && !queued_model_) set_mesh(mesh::make_builtin("sphere"), "sphere");
+    }
+    if (queued_model_) {
+        const std::unique_ptr<std::string> next = std::move(queued_model_);
+        load_mesh(*next);
+    }
+}
+
+void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
+    mesh_ = std::move(m);
+    gpu_mesh_ = renderer::GpuMesh(mesh_);
+    mesh_is_builtin_ = is_builtin_mesh(name_or_path);
+    settings_.mesh = name_or_path;
+    scene_radius_ = bounding_radius(positions_of(mesh_));
+    orbit_ = OrbitCamera{};
+    pending_fit_ = 2;  // at the next frame, when the panes' aspect is known
+    scene_dirty_ = true;
 }
 
 void Viewer::update_technique_scene() {
@@ -273,6 +305,7 @@ renderer::SceneView Viewer::scene_view() const {
 }
 
 void Viewer::fit(int which) {
+    if (mesh_.vertices.empty()) return;  // the first model is still loading
     const std::vector<glm::vec3> points = positions_of(mesh_);
     const float aspect = pane_aspect_;
     if (which == 0) fit_from_above(orbit_, points, aspect);
@@ -302,7 +335,9 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
-bool Viewer::busy() const { return generator_.running() || bake_job_.running() || scene_job_.running(); }
+bool Viewer::busy() const {
+    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running();
+}
 
 void Viewer::take_generator_result() {
     const maps::Map* r = generator_.result();
@@ -394,7 +429,8 @@ void Viewer::frame(const FrameInput& in) {
         applied_generator_serial_ = generator_.result_serial();
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
-    if (bake_job_.done()) take_bake_result();  // may mark the scene dirty too
+    if (bake_job_.done()) take_bake_result();    // may mark the scene dirty too
+    if (model_job_.done()) take_model_result();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
     const bool first_frame = frames_seen_ == 0;

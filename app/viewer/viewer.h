@@ -14,6 +14,7 @@
 #include "app/viewer/map_textures.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
+#include "mesh/mesh_io.h"
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
 #include "renderer/render_target.h"
@@ -115,6 +116,9 @@ public:
     /// frame that puts it in place. Meanwhile the panes draw the previous scene and say "preparing".
     /// The CPU part runs in the background; in deterministic mode the frame waits for it.
     bool scene_preparing() const { return scene_dirty_ || scene_job_.running() || scene_job_.done(); }
+    /// True while a model file loads (Assimp and tangents, in the background; deterministic and scripted
+    /// runs wait for it). The current mesh stays meanwhile; settings().mesh names it until the new one is in.
+    bool model_loading() const { return model_job_.running() || model_job_.done() || queued_model_ != nullptr; }
     /// True while a background job (map stack, bake, scene preparation) runs.
     bool busy() const;
 
@@ -160,6 +164,9 @@ private:
 
     // scene
     void load_mesh(const std::string& name_or_path);
+    void set_mesh(mesh::Mesh m, const std::string& name_or_path);
+    void start_model_job(const std::string& path);
+    void take_model_result();
     void update_technique_scene();
     void start_scene_job();
     void take_scene_result();
@@ -219,6 +226,9 @@ private:
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
     bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
     BackgroundJob<renderer::TechniqueSceneData> scene_job_;
+    BackgroundJob<mesh::LoadedMesh> model_job_;
+    std::string model_job_path_;
+    std::unique_ptr<std::string> queued_model_;  ///< asked for while another loaded: loaded next
     SceneMap height_, normal_, albedo_;
     renderer::SceneUniforms uniforms_;
 

@@ -280,16 +280,20 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     EXPECT_GT(direct.height.at(32, 32), 0.99f) << "the top of the sphere is nearest the viewer";
 }
 
-// A newly loaded model's scene is prepared in the background: the frame returns while the preparation is held,
-// the old scene is still drawn, and once it ends the panes draw the new mesh.
-TEST_F(ViewerBake, SceneIsPreparedInTheBackgroundWhileTheOldOneIsDrawn) {
-    JobGate gate("scene");
+// A newly loaded model comes in the background twice over: the file loads (Assimp, tangents) while the old mesh
+// stays, then its technique scene is prepared while the old scene is still drawn; frames return all along (both
+// jobs are held at their gates), and once both end the panes draw the new mesh.
+TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn) {
+    JobGate model_gate("model"), scene_gate("scene");
     ViewerOptions o = options_for("sphere", {"phong"});
-    o.deterministic = false;  // deterministic runs wait for the preparation (screenshots stay reproducible)
-    o.job_hook = gate.hook();
+    o.deterministic = false;  // deterministic runs wait for the jobs (screenshots stay reproducible)
+    o.job_hook = [model = model_gate.hook(), scene = scene_gate.hook()](const std::string& job) {
+        model(job);
+        scene(job);
+    };
     HeadlessHost host(320, 180);
     Viewer viewer(o, library);
-    OpenAtEnd open_at_end{gate};
+    OpenAtEnd open_models{model_gate}, open_scenes{scene_gate};
     viewer.edit_settings().ui_visible = false;
     host.render(viewer);
     EXPECT_TRUE(viewer.scene_preparing());
@@ -298,25 +302,51 @@ TEST_F(ViewerBake, SceneIsPreparedInTheBackgroundWhileTheOldOneIsDrawn) {
     const size_t sphere_triangles = mesh::make_builtin("sphere").triangle_count();
     EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles);
     EXPECT_TRUE(viewer.complete_frame_drawn());
-    EXPECT_EQ(gate.held(), 1);
+    EXPECT_EQ(scene_gate.held(), 1);
 
-    gate.close();
-    viewer.open_file(bake_data("quad_low.obj"));
-    EXPECT_TRUE(viewer.scene_preparing());
+    model_gate.close();
+    scene_gate.close();
+    const std::string model = bake_data("quad_low.obj");
+    viewer.open_file(model);
+    const auto old_scene_is_drawn = [&](const char* stage) {
+        ASSERT_NE(viewer.technique_scene(), nullptr) << stage;
+        EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles) << stage << ": the old scene stays";
+        EXPECT_EQ(viewer.last_frame_triangles(), sphere_triangles) << stage << ": and is drawn";
+    };
+    for (int i = 0; i < 3; ++i) {
+        host.render(viewer);  // returns although the load is held
+        EXPECT_TRUE(viewer.model_loading());
+        EXPECT_EQ(viewer.settings().mesh, "sphere");
+        old_scene_is_drawn("loading");
+    }
+    EXPECT_EQ(model_gate.held(), 1);
+    model_gate.open();
+    pump(host, viewer, [&] { return viewer.model_loading(); });
+    EXPECT_EQ(viewer.settings().mesh, model);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the preparation is held
         EXPECT_TRUE(viewer.scene_preparing());
-        ASSERT_NE(viewer.technique_scene(), nullptr);
-        EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles) << "the old scene stays";
-        EXPECT_EQ(viewer.last_frame_triangles(), sphere_triangles) << "and is drawn";
+        old_scene_is_drawn("preparing");
     }
-    EXPECT_EQ(gate.held(), 2);
-    gate.open();
+    EXPECT_EQ(scene_gate.held(), 2);
+    scene_gate.open();
     pump(host, viewer, [&] { return viewer.scene_preparing(); });
     EXPECT_FALSE(viewer.scene_preparing());
     EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), 2u);
     EXPECT_EQ(viewer.last_frame_triangles(), 2u) << "the panes draw the new mesh";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
+
+    // Two models asked for while one loads: the load in flight finishes, then the latest request; a broken
+    // one is a message and leaves the mesh as it was.
+    model_gate.close();
+    viewer.open_file(bake_data("quad_high.obj"));
+    viewer.open_file(bake_data("garbage.obj"));
+    host.render(viewer);
+    model_gate.open();
+    pump(host, viewer, [&] { return viewer.model_loading() || viewer.scene_preparing(); });
+    EXPECT_EQ(model_gate.held(), 3);
+    EXPECT_TRUE(any_message_contains(viewer, "garbage.obj", MessageLevel::Error));
+    EXPECT_EQ(viewer.settings().mesh, bake_data("quad_high.obj"));
 }
 
 // The Bake section while a bake runs (held before its work, so the bar shows 0%): its settings, the progress bar
