@@ -99,6 +99,12 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapKind::Normal, p);
     if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapKind::Albedo, p);
 
+    if (options_.bake_high) {
+        bake_request_.high_path = *options_.bake_high;
+        std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", options_.bake_high->c_str());
+        open_bake_section_ = true;
+    }
+
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
 }
 
@@ -120,43 +126,126 @@ TechniquePane* Viewer::truth_technique() {
 }
 
 void Viewer::load_mesh(const std::string& name_or_path) {
-    try {
-        mesh::Mesh m;
-        if (is_builtin_mesh(name_or_path)) {
-            m = mesh::make_builtin(name_or_path);
-        } else if (is_model_path(name_or_path)) {
-            mesh::LoadedMesh loaded = mesh::load_mesh(name_or_path);  // throws "path: problem"
-            if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
-            m = std::move(loaded.mesh);
-            add_message(MessageLevel::Info, name_or_path + ": " + loaded.report.summary() +
-                                                (m.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+    if (is_builtin_mesh(name_or_path)) {
+        set_mesh(mesh::make_builtin(name_or_path), name_or_path);
+    } else if (is_model_path(name_or_path)) {
+        // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
+        // One load at a time: a request while one runs waits for it (the latest request wins).
+        if (model_job_.running() || model_job_.done()) {
+            queued_model_ = std::make_unique<std::string>(name_or_path);
         } else {
-            throw Error("mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+            start_model_job(name_or_path);
         }
-        mesh_ = std::move(m);
-        gpu_mesh_ = renderer::GpuMesh(mesh_);
-        mesh_is_builtin_ = is_builtin_mesh(name_or_path);
-        settings_.mesh = name_or_path;
-        scene_radius_ = bounding_radius(positions_of(mesh_));
-        orbit_ = OrbitCamera{};
-        pending_fit_ = 2;  // at the first frame, when the panes' aspect is known
-        scene_dirty_ = true;
-    } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
-        if (!gpu_mesh_) load_mesh("sphere");
+    } else {
+        add_message(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        if (!gpu_mesh_ && !model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
 }
 
-void Viewer::rebuild_technique_scene() {
+void Viewer::start_model_job(const std::string& path) {
+    model_job_path_ = path;
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    model_job_.start("model", [path, hook](JobControl&) {
+        if (hook) hook("model");
+        mesh::LoadedMesh loaded = mesh::load_mesh(path);  // throws "path: problem"
+        if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
+        return loaded;
+    });
+    if (options_.deterministic || options_.wait_for_scene) {  // scripted runs: the frame that asks shows it
+        model_job_.wait();
+        take_model_result();
+    }
+}
+
+void Viewer::take_model_result() {
+    std::string error;
+    std::unique_ptr<mesh::LoadedMesh> loaded = model_job_.take_result(&error);
+    if (loaded) {
+        add_message(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
+                                            (loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+        set_mesh(std::move(loaded->mesh), model_job_path_);
+    } else {
+        add_message(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
+        if (!gpu_mesh_ && !queued_model_) set_mesh(mesh::make_builtin("sphere"), "sphere");
+    }
+    if (queued_model_) {
+        const std::unique_ptr<std::string> next = std::move(queued_model_);
+        load_mesh(*next);
+    }
+}
+
+void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
+    mesh_ = std::move(m);
+    gpu_mesh_ = renderer::GpuMesh(mesh_);
+    mesh_is_builtin_ = is_builtin_mesh(name_or_path);
+    settings_.mesh = name_or_path;
+    scene_radius_ = bounding_radius(positions_of(mesh_));
+    orbit_ = OrbitCamera{};
+    pending_fit_ = 2;  // at the next frame, when the panes' aspect is known
+    scene_dirty_ = true;
+}
+
+void Viewer::update_technique_scene() {
+    // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
+    // dropped), so no request ever blocks the UI thread on a join.
+    if (scene_job_.done()) take_scene_result();
+    if (!scene_dirty_ || scene_job_.running()) return;
+    scene_dirty_ = false;
+    start_scene_job();
+    if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: the frame that asks draws it
+        scene_job_.wait();
+        take_scene_result();
+    }
+}
+
+void Viewer::start_scene_job() {
     // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
+    // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
+    auto maps = std::make_shared<renderer::SceneMaps>();
+    if (user_maps_) *maps = {height_.image, normal_.image};
+    auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
+    bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
+    // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
+    // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
+    auto pane_values = std::make_shared<std::vector<std::pair<std::string, renderer::ParamValues>>>();
+    for (const Pane& p : panes_) {
+        object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
+        pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
+    }
+    std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
+    const std::string name = settings_.mesh;
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    scene_job_.start("scene", [=](JobControl& control) {
+        if (hook) hook("scene");
+        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, object_normals)
+                                                  : renderer::prepare_technique_scene(name, *params, *maps, object_normals);
+        for (const auto& [id, values] : *pane_values) {
+            if (control.cancelled()) throw JobCancelled{};
+            std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
+            if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
+        }
+        return data;
+    });
+}
+
+void Viewer::take_scene_result() {
+    std::string error;
+    std::unique_ptr<renderer::TechniqueSceneData> data = scene_job_.take_result(&error);
+    if (scene_dirty_) return;  // something changed meanwhile: the next preparation replaces this one
+    scene_ready_ = true;
     technique_scene_.reset();
-    renderer::SceneMaps maps;
-    if (user_maps_) maps = {height_.image, normal_.image};
-    if (mesh_is_builtin_) technique_scene_ = std::make_unique<renderer::TechniqueScene>(settings_.mesh, values_.at("scene"), maps);
-    else technique_scene_ = std::make_unique<renderer::TechniqueScene>(mesh_, values_.at("scene"), maps);
+    try {
+        if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
+        technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
+    } catch (const Error& e) {
+        add_message(MessageLevel::Error, e.what());
+        return;
+    }
     if (!user_maps_) show_scene_maps();
+    else if (!normal_.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
+        set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
 }
 
 void Viewer::show_scene_maps() {
@@ -216,6 +305,7 @@ renderer::SceneView Viewer::scene_view() const {
 }
 
 void Viewer::fit(int which) {
+    if (mesh_.vertices.empty()) return;  // the first model is still loading
     const std::vector<glm::vec3> points = positions_of(mesh_);
     const float aspect = pane_aspect_;
     if (which == 0) fit_from_above(orbit_, points, aspect);
@@ -245,7 +335,9 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
-bool Viewer::busy() const { return generator_.running(); }
+bool Viewer::busy() const {
+    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running();
+}
 
 void Viewer::take_generator_result() {
     const maps::Map* r = generator_.result();
@@ -321,23 +413,28 @@ void Viewer::frame(const FrameInput& in) {
     const int panel = settings_.ui_visible ? int(std::min(kPanelWidth, 0.5f * float(in.framebuffer_width))) : 0;
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
-    for (const std::string& f : in.dropped_files) open_file(f);
+    for (const std::string& f : in.dropped_files) {
+        if (drop_sets_high_poly_ && is_model_path(f)) {
+            bake_request_.high_path = f;  // the Bake panel's drop target is armed: this model is the high-poly
+            std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", f.c_str());
+            drop_sets_high_poly_ = false;
+            add_message(MessageLevel::Info, "bake: high-poly set to " + f);
+        } else {
+            open_file(f);
+        }
+    }
     if (pane_ids() != settings_.panes) rebuild_panes();
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
+    if (bake_job_.done()) take_bake_result();    // may mark the scene dirty too
+    if (model_job_.done()) take_model_result();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
-    // needs it) comes with the second.
-    if (scene_dirty_ && frames_seen_ > 0) {
-        scene_dirty_ = false;
-        try {
-            rebuild_technique_scene();
-        } catch (const Error& e) {
-            add_message(MessageLevel::Error, e.what());
-        }
-    }
+    // needs it) is prepared from the second on, in the background.
+    const bool first_frame = frames_seen_ == 0;
+    if (!first_frame) update_technique_scene();
     ++frames_seen_;
     if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
@@ -350,6 +447,7 @@ void Viewer::frame(const FrameInput& in) {
     update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
     poll_hot_reload(clock_seconds_);
     draw_ui(in, scene_area);
+    if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
 
     render_scene(in, scene_area);
     draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
@@ -456,14 +554,14 @@ void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
     const renderer::SceneView view = scene_view();
     if (technique_scene_) technique_scene_->view() = view;  // every technique reads the camera and light from here
     last_triangles_ = 0;
-    bool complete = !scene_dirty_ && !placements.empty();
+    bool complete = scene_ready_ && !scene_preparing() && !placements.empty();
     for (size_t i = 0; i < placements.size(); ++i) {
         Pane& pane = panes_[i];
         const Rect& r = placements[i].render;
         if (r.empty()) continue;
-        if (scene_dirty_) {
+        if (!scene_ready_) {
             pane.target = renderer::RenderTarget{};
-            continue;  // the first frame: labels say "preparing"
+            continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view);
         complete &= !technique_scene_ || pane.source->ready();
