@@ -55,13 +55,14 @@ BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobContro
     bake::MapBakeSettings s = request.settings;
     s.cage = nullptr;
     s.bake_normals = true;
-    // Cancel: bake_maps calls progress ~100 times from its worker threads; throwing there ends the bake
-    // (TBB passes the exception on to this thread) and nothing is kept.
-    s.progress = [&control](double f) {
-        control.set_progress(0.05f + 0.95f * float(f));
-        if (control.cancelled()) throw JobCancelled{};
-    };
-    out.normals = bake::bake_maps(low, high.mesh, s);
+    s.progress = [&control](double f) { control.set_progress(0.05f + 0.95f * float(f)); };
+    // Cancel: bake_maps polls this between bands of rows and then throws BakeCancelled; nothing is kept.
+    s.cancelled = [&control] { return control.cancelled(); };
+    try {
+        out.normals = bake::bake_maps(low, high.mesh, s);
+    } catch (const bake::BakeCancelled&) {
+        throw JobCancelled{};
+    }
     check();
     return out;
 }

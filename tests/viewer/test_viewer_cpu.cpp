@@ -254,9 +254,9 @@ TEST(ViewerMapStack, CancelStopsTheEvaluation) {
     EXPECT_THROW(evaluate_recipe(bad, {}), Error) << "a bad parameter is an error naming it, not a crash";
 }
 
-// The Bake panel's cancel path: run_bake throws JobCancelled from bake_maps' progress callback, on a TBB worker
-// thread; the exception must come out of bake_maps on the calling thread, with nothing returned.
-TEST(ViewerBakeJobs, CancelFromTheProgressCallbackEndsTheBake) {
+// The Bake panel's cancel path: run_bake hands the job's cancel flag to bake_maps, which stops between bands
+// of rows; run_bake then ends as a cancelled job (JobCancelled), with nothing returned.
+TEST(ViewerBakeJobs, CancelEndsTheBakeAsACancelledJob) {
     const std::string data = test::source_dir() + "/tests/data/bake/";
     BakeRequest request;
     request.high_path = data + "quad_high.obj";
@@ -272,13 +272,21 @@ TEST(ViewerBakeJobs, CancelFromTheProgressCallbackEndsTheBake) {
         control.cancel();
         EXPECT_THROW(run_bake(request, low, control), JobCancelled) << "cancelled before the start";
     }
-    // Cancelled in the middle: the second progress report asks to stop, from inside the bake's parallel loop.
-    bake::MapBakeSettings s = request.settings;
-    std::atomic<int> reports{0};
-    s.progress = [&reports](double) {
-        if (++reports >= 2) throw JobCancelled{};
-    };
-    EXPECT_THROW(bake::bake_maps(low, mesh::load_mesh(request.high_path).mesh, s), JobCancelled);
+    // Cancelled in the middle, from another thread, once the bake has reported progress from inside bake_maps:
+    // the bake stops at its next band of rows and the job ends cancelled.
+    {
+        JobControl control;
+        std::thread canceller([&] {
+            while (control.progress() <= 0.05f) std::this_thread::yield();  // 0.05: loaded; above: baking
+            control.cancel();
+        });
+        BakeRequest big = request;
+        big.settings.width = big.settings.height = 1024;  // ~16M rays: far longer than the cancel takes to land
+        big.settings.samples_per_texel = 16;
+        EXPECT_THROW(run_bake(big, low, control), JobCancelled);
+        canceller.join();
+        EXPECT_LT(control.progress(), 1.0f) << "it stopped before the end";
+    }
 }
 
 TEST(ViewerBakeJobs, RequestsThatCannotWorkAreOneLine) {
