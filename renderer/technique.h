@@ -181,6 +181,13 @@ public:
         (void)values;
         return std::nullopt;
     }
+    /// The key prepare_mesh would file its mesh under, without making the mesh (cheap); nullopt for
+    /// techniques that draw the scene's mesh. Two values with the same key draw the same mesh.
+    virtual std::optional<std::string> prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const {
+        (void)scene;
+        (void)values;
+        return std::nullopt;
+    }
 };
 
 }  // namespace relief::renderer

@@ -107,6 +107,13 @@ public:
 
     /// Hands over (and forgets) a mesh prepared under `key`; nullopt if there is none.
     std::optional<mesh::Mesh> take_prepared_mesh(const std::string& key) const;
+    /// Files a mesh made ahead (Technique::prepare_mesh, e.g. on a viewer job) for its technique's next draw.
+    void add_prepared_mesh(std::string key, mesh::Mesh mesh) const { data_.prepared_meshes[std::move(key)] = std::move(mesh); }
+    bool has_prepared_mesh(const std::string& key) const { return data_.prepared_meshes.count(key) != 0; }
+    /// Forgets the prepared meshes whose keys start with `prefix` (ones made for values no longer wanted).
+    void drop_prepared_meshes(const std::string& prefix) const {
+        std::erase_if(data_.prepared_meshes, [&](const auto& entry) { return entry.first.rfind(prefix, 0) == 0; });
+    }
     size_t prepared_mesh_count() const { return data_.prepared_meshes.size(); }
 
     const maps::Image8& tangent_normal_map() const { return data_.tangent_normals; }

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,10 @@ public:
 
     /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
     renderer::DrawStats draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width, int height);
+    /// The technique's Technique::prepared_mesh_key (nullopt before it is built or when it draws the scene's mesh).
+    std::optional<std::string> prepared_mesh_key(const renderer::TechniqueScene& scene, const renderer::ParamValues& values) const {
+        return technique_ ? technique_->prepared_mesh_key(scene.data(), values) : std::nullopt;
+    }
 
     /// Rebuilds if a shader file changed. Returns true if it tried; error() tells how it went.
     bool reload_if_changed();

@@ -239,6 +239,7 @@ void Viewer::take_scene_result() {
     try {
         if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
         technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
+        drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
     } catch (const Error& e) {
         add_message(MessageLevel::Error, e.what());
         return;
@@ -246,6 +247,69 @@ void Viewer::take_scene_result() {
     if (!user_maps_) show_scene_maps();
     else if (!normal_.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
         set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
+}
+
+void Viewer::update_pane_meshes() {
+    if (!technique_scene_) return;
+    if (pane_mesh_job_.done()) {
+        std::string error;
+        std::unique_ptr<PaneMesh> made = pane_mesh_job_.take_result(&error);
+        if (!error.empty()) add_message(MessageLevel::Error, error);
+        // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
+        // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
+        std::string prefix = technique_scene_->cache_key();
+        prefix += '|';
+        if (made && made->key.rfind(prefix, 0) == 0) {
+            prefix += made->id;
+            prefix += '|';
+            technique_scene_->drop_prepared_meshes(prefix);
+            technique_scene_->add_prepared_mesh(made->key, std::move(made->mesh));
+        }
+    }
+    std::vector<TechniquePane*> shown;
+    for (const Pane& p : panes_) shown.push_back(p.source);
+    if (settings_.error_heat_map)
+        if (TechniquePane* truth = truth_technique()) shown.push_back(truth);
+    for (TechniquePane* t : shown) {
+        if (!t->ensure_built()) continue;
+        const std::string& id = t->id();
+        const renderer::ParamValues& wanted = values_.at(id);
+        const auto drawn = drawn_values_.find(id);
+        if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
+        const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
+        const bool same_mesh = drawn != drawn_values_.end() && key == t->prepared_mesh_key(*technique_scene_, drawn->second);
+        if (!key || same_mesh || technique_scene_->has_prepared_mesh(*key)) {
+            drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
+            continue;
+        }
+        if (pane_mesh_job_.running()) continue;  // one at a time; this one's turn comes when it ends
+        start_pane_mesh_job(id, wanted);
+        if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: shown in this frame
+            pane_mesh_job_.wait();
+            update_pane_meshes();
+            return;
+        }
+    }
+}
+
+void Viewer::start_pane_mesh_job(const std::string& id, const renderer::ParamValues& values) {
+    // A copy of the scene's CPU data without what the mesh hooks never read (prepared meshes, object normals).
+    auto data = std::make_shared<renderer::TechniqueSceneData>();
+    const renderer::TechniqueSceneData& scene = technique_scene_->data();
+    data->mesh_info = scene.mesh_info;
+    data->builtin = scene.builtin;
+    data->cpu_mesh = scene.cpu_mesh;
+    data->view = scene.view;
+    data->encoding = scene.encoding;
+    data->heights = scene.heights;
+    data->cache_key = scene.cache_key;
+    const std::function<void(const std::string&)> hook = options_.job_hook;
+    pane_mesh_job_.start("mesh for " + id, [data, id, values, hook](JobControl&) {
+        if (hook) hook("pane mesh");
+        std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(*data, values);
+        if (!m) throw Error(id + ": has no mesh of its own to prepare");
+        return PaneMesh{id, std::move(m->key), values, std::move(m->mesh)};
+    });
 }
 
 void Viewer::show_scene_maps() {
@@ -336,7 +400,7 @@ std::vector<std::string> Viewer::pane_ids() const {
 }
 
 bool Viewer::busy() const {
-    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running();
+    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running() || pane_mesh_job_.running();
 }
 
 void Viewer::take_generator_result() {
@@ -448,6 +512,7 @@ void Viewer::frame(const FrameInput& in) {
     poll_hot_reload(clock_seconds_);
     draw_ui(in, scene_area);
     if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
+    update_pane_meshes();
 
     render_scene(in, scene_area);
     draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
@@ -564,7 +629,7 @@ void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
             continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view);
-        complete &= !technique_scene_ || pane.source->ready();
+        complete &= !technique_scene_ || (pane.source->ready() && drawn_values_.count(pane.source->id()));
         if (settings_.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r);
         last_triangles_ += size_t(pane.triangles);
         const Rect& vis = placements[i].visible;
@@ -596,8 +661,13 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
     const bool technique = settings_.debug_view == DebugView::Off && technique_scene_ && pane.source->ensure_built();
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
-    if (technique) {
-        pane.triangles = pane.source->draw(*technique_scene_, values_.at(pane.source->id()), rect.width, rect.height).triangles_drawn;
+    const auto drawn = drawn_values_.find(pane.source->id());
+    if (technique && drawn != drawn_values_.end()) {
+        pane.triangles = pane.source->draw(*technique_scene_, drawn->second, rect.width, rect.height).triangles_drawn;
+    } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
+        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        pane.triangles = 0;
     } else {
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -628,7 +698,9 @@ void Viewer::apply_heat_map(Pane& pane, const Rect& rect) {
         truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth");
     }
     truth_target_.bind();
-    truth->draw(*technique_scene_, values_.at(truth->id()), rect.width, rect.height);
+    const auto drawn = drawn_values_.find(truth->id());
+    if (drawn == drawn_values_.end()) return;  // its mesh is still being made
+    truth->draw(*technique_scene_, drawn->second, rect.width, rect.height);
     const maps::Image8 truth_image = truth_target_.read_rgba8();
     const maps::Image8 pane_image = pane.target.read_rgba8();
     pane.error = renderer::measure_error(pane_image, truth_image, 0.05);

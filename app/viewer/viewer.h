@@ -119,7 +119,12 @@ public:
     /// True while a model file loads (Assimp and tangents, in the background; deterministic and scripted
     /// runs wait for it). The current mesh stays meanwhile; settings().mesh names it until the new one is in.
     bool model_loading() const { return model_job_.running() || model_job_.done() || queued_model_ != nullptr; }
-    /// True while a background job (map stack, bake, scene preparation) runs.
+    /// A technique's (or "scene"'s) parameter values: the UI edits them; tests may too (from the next frame).
+    renderer::ParamValues& edit_values(const std::string& id) { return values_.at(id); }
+    /// True while a pane's own mesh (ground truth, dense mesh) for changed parameters is made in the
+    /// background; the pane draws its previous values meanwhile (deterministic and scripted runs wait).
+    bool pane_mesh_preparing() const { return pane_mesh_job_.running() || pane_mesh_job_.done(); }
+    /// True while a background job (map stack, bake, scene preparation, a pane's mesh) runs.
     bool busy() const;
 
     /// The Bake panel's settings (the panel edits them; tests may too).
@@ -170,6 +175,8 @@ private:
     void update_technique_scene();
     void start_scene_job();
     void take_scene_result();
+    void update_pane_meshes();
+    void start_pane_mesh_job(const std::string& id, const renderer::ParamValues& values);
     void load_map(MapKind kind, const std::string& path);
     void show_scene_maps();
     void set_map(MapKind kind, maps::ImageF image, std::string source);
@@ -226,6 +233,16 @@ private:
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
     bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
     BackgroundJob<renderer::TechniqueSceneData> scene_job_;
+    /// Per technique id, the parameter values its pane draws with. They follow values_ at once, except when
+    /// the change needs a new mesh of the technique's own (ground truth density, dense meshes): that mesh is
+    /// made on pane_mesh_job_ while the pane keeps drawing the values it has (the UI never waits for it).
+    std::map<std::string, renderer::ParamValues> drawn_values_;
+    struct PaneMesh {
+        std::string id, key;
+        renderer::ParamValues values;
+        mesh::Mesh mesh;
+    };
+    BackgroundJob<PaneMesh> pane_mesh_job_;
     BackgroundJob<mesh::LoadedMesh> model_job_;
     std::string model_job_path_;
     std::unique_ptr<std::string> queued_model_;  ///< asked for while another loaded: loaded next

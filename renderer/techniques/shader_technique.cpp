@@ -43,7 +43,10 @@ size_t ShaderTechnique::program_index(const ParamValues& values) const {
 }
 
 std::string ShaderTechnique::own_mesh_key(const std::string& scene_key, const ParamValues& values) const {
+    // Scene, technique, values: two techniques whose values print alike must not take each other's mesh.
     std::string key = scene_key;
+    key += '|';
+    key += config_.info.id;
     key += '|';
     if (config_.mesh_key) key += config_.mesh_key(values);
     return key;
@@ -52,6 +55,11 @@ std::string ShaderTechnique::own_mesh_key(const std::string& scene_key, const Pa
 std::optional<Technique::PreparedMesh> ShaderTechnique::prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const {
     if (!config_.make_mesh) return std::nullopt;
     return PreparedMesh{own_mesh_key(scene.cache_key, values), config_.make_mesh(scene, values)};
+}
+
+std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const {
+    if (!config_.make_mesh) return std::nullopt;
+    return own_mesh_key(scene.cache_key, values);
 }
 
 void ShaderTechnique::build(const ShaderLibrary& shaders) {

@@ -35,6 +35,7 @@ public:
     void build(const ShaderLibrary& shaders) override;
     DrawStats draw(const DrawInputs& inputs) override;
     std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const override;
+    std::optional<std::string> prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const override;
 
 private:
     size_t program_index(const ParamValues& values) const;
