@@ -158,9 +158,10 @@ std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 146959
 }
 
 std::string maps_key(const SceneMaps& maps) {
-    if (maps.heights.empty() && maps.tangent_normals.empty()) return "";
+    if (maps.heights.empty() && maps.tangent_normals.empty() && maps.object_normals.empty()) return "";
     std::uint64_t h = hash_bytes(maps.heights.pixels.data(), maps.heights.pixels.size() * sizeof(float));
     h = hash_bytes(maps.tangent_normals.pixels.data(), maps.tangent_normals.pixels.size() * sizeof(float), h);
+    h = hash_bytes(maps.object_normals.pixels.data(), maps.object_normals.pixels.size() * sizeof(float), h);
     std::string key = "|maps:";  // appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&
     key += std::to_string(maps.heights.width);
     key += 'x';
@@ -274,14 +275,18 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
         heights = scene_params.get_choice("heightmap") == "flat" ? maps::ImageF(size, size, 1, 1.0f) : make_brick_heights(size);
     }
     for (float& h : heights.pixels) h = quantise(h, data.encoding.bits);
-    if (!maps.tangent_normals.empty()) {
-        if (maps.tangent_normals.channels < 3) throw Error("TechniqueScene: the tangent-space normal map needs 3 channels");
-        const maps::ImageF& n = maps.tangent_normals;
-        data.tangent_normals = maps::Image8(n.width, n.height, 3);
+    // Given normal maps hold 8-bit codes as floats in [0,1] (maps::to_float): back to the codes.
+    const auto codes = [](const maps::ImageF& n, const char* what) {
+        if (n.channels < 3) throw Error(std::string("TechniqueScene: the ") + what + " normal map needs 3 channels");
+        maps::Image8 out(n.width, n.height, 3);
         for (int y = 0; y < n.height; ++y)
             for (int x = 0; x < n.width; ++x)
-                for (int c = 0; c < 3; ++c)
-                    data.tangent_normals.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
+                for (int c = 0; c < 3; ++c) out.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
+        return out;
+    };
+    if (!maps.object_normals.empty()) data.object_normals = codes(maps.object_normals, "object-space");
+    if (!maps.tangent_normals.empty()) {
+        data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
     } else {
         data.tangent_normals = tangent_normals_from_heights(heights, data.view.height_scale / uv_world_scale);
     }
@@ -299,7 +304,8 @@ TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const P
     data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
     data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
     make_maps(data, scene_params, maps, built.uv_world_scale);
-    if (object_normals) data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    if (object_normals && data.object_normals.empty())
+        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
     return data;
 }
 
@@ -341,7 +347,8 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += scene_params.to_string();
     key += maps_key(maps);
     make_maps(data, scene_params, maps, uv_world_scale_of(m));
-    if (object_normals) data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    if (object_normals && data.object_normals.empty())
+        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
     return data;
 }
 

@@ -36,8 +36,11 @@ struct SceneMeshInfo {
 /// (maps/normal_encoding.h), 3 or more channels. An empty `heights` means the scene's own; an empty
 /// `tangent_normals` is derived from the heights. Both repeat `uv_tiles` times over the mesh (see SceneMeshInfo).
 struct SceneMaps {
-    maps::ImageF heights;
-    maps::ImageF tangent_normals;
+    maps::ImageF heights{};
+    maps::ImageF tangent_normals{};
+    /// An object-space normal map (an object-space bake), encoded like tangent_normals, covering the mesh's
+    /// UV range [0, uv_tiles] once. Empty: baked from the tangent-space map when a technique needs it.
+    maps::ImageF object_normals{};
 };
 
 /// Everything a TechniqueScene holds on the CPU: the mesh with its tangents, the view, the quantised heights

@@ -204,7 +204,7 @@ void Viewer::start_scene_job() {
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
     // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
     auto maps = std::make_shared<renderer::SceneMaps>();
-    if (user_maps_) *maps = {height_.image, normal_.image};
+    if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
     auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
     bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
     // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
@@ -331,6 +331,7 @@ SceneMap& Viewer::map_slot(MapKind kind) {
 }
 
 void Viewer::set_map(MapKind kind, maps::ImageF image, std::string source) {
+    if (kind != MapKind::Albedo) baked_object_normals_ = maps::ImageF{};
     SceneMap& slot = map_slot(kind);
     slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
     slot.image = std::move(image);

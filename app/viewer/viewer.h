@@ -247,6 +247,9 @@ private:
     std::string model_job_path_;
     std::unique_ptr<std::string> queued_model_;  ///< asked for while another loaded: loaded next
     SceneMap height_, normal_, albedo_;
+    /// An object-space bake for the object-space normal pane (encoded like the normal slot); any new height or
+    /// normal map clears it (set_map), since it would no longer match them.
+    maps::ImageF baked_object_normals_;
     renderer::SceneUniforms uniforms_;
 
     OrbitCamera orbit_;

@@ -67,16 +67,21 @@ void Viewer::take_bake_result() {
         add_message(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + r->low_name + ": " +
                                             report.summary());
         for (const std::string& w : report.warnings) add_message(MessageLevel::Warning, "bake: " + w);
-        if (r->normal_space == bake::NormalSpace::Tangent) {
-            set_map(MapKind::Normal, encoded_normals(r->normals.normal), source);
-            user_maps_ = scene_dirty_ = true;
-        } else {
-            add_message(MessageLevel::Info, "bake: object-space normals are not shown in the panes (they take tangent-space "
-                                            "maps); Save writes them");
-        }
         if (!r->normals.height.empty()) {
             set_map(MapKind::Height, normalised_bake_height(r->normals), source);
             user_maps_ = scene_dirty_ = true;
+        }
+        if (r->normal_space == bake::NormalSpace::Tangent) {
+            set_map(MapKind::Normal, encoded_normals(r->normals.normal), source);
+            user_maps_ = scene_dirty_ = true;
+        } else if (technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f)) {
+            // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
+            baked_object_normals_ = encoded_normals(r->normals.normal);
+            user_maps_ = scene_dirty_ = true;
+            add_message(MessageLevel::Info, "bake: the object-space normals go to the object-space normal pane (objnormal)");
+        } else {
+            add_message(MessageLevel::Info, "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
+                                            "object-space map must cover its UV range once; Save writes them");
         }
     } else {
         const int n = r->height.height.width;

@@ -434,3 +434,43 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u) << "and was taken by the pane";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
 }
+
+// An object-space bake onto a mesh whose UVs cover [0,1] once goes to the object-space normal pane: the scene's
+// object-space map is the bake's, exactly; a new height map afterwards replaces it (it would no longer match).
+TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
+    HeadlessHost host(320, 180);
+    Viewer viewer(options_for(bake_data("quad_low.obj"), {"objnormal"}), library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    host.render(viewer);
+    ASSERT_NE(viewer.technique_scene(), nullptr);
+    ASSERT_EQ(viewer.technique_scene()->mesh_info().uv_tiles, glm::vec2(1.0f));
+    BakeRequest request = viewer.bake_request();
+    request.kind = BakeKind::Normals;
+    request.high_path = bake_data("quad_high.obj");
+    request.settings.width = request.settings.height = 64;
+    request.settings.normal_space = bake::NormalSpace::Object;
+    viewer.start_bake(request);
+    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.last_bake(), nullptr);
+    EXPECT_TRUE(any_message_contains(viewer, "object-space normals go to the object-space normal pane", MessageLevel::Info));
+
+    bake::MapBakeSettings s = BakeRequest::default_bake_settings();
+    s.width = s.height = 64;
+    s.normal_space = bake::NormalSpace::Object;
+    const bake::MapBakeResult direct = bake::bake_maps(mesh::load_mesh(bake_data("quad_low.obj")).mesh,
+                                                       mesh::load_mesh(bake_data("quad_high.obj")).mesh, s);
+    const maps::Image8 expected = encoded_normals8(direct.normal);
+    const maps::Image8& shown = viewer.technique_scene()->object_normal_map();
+    ASSERT_EQ(shown.width, 64);
+    EXPECT_EQ(shown.pixels, expected.pixels) << "the object-space pane draws exactly the baked object-space normals";
+    EXPECT_EQ(viewer.last_frame_triangles(), viewer.technique_scene()->cpu_mesh().triangle_count()) << "and the pane drew";
+
+    // The Height Maker's new heights: the object-space map is made from the scene's maps again, not the bake's.
+    BakeRequest height = viewer.bake_request();
+    height.kind = BakeKind::HeightFromModel;
+    height.height_resolution = 64;
+    viewer.start_bake(height);
+    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
+    EXPECT_NE(viewer.technique_scene()->object_normal_map().pixels, expected.pixels);
+}
