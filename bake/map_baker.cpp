@@ -407,13 +407,13 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             pivots.clear();
         }
     };
-    struct RowScratch {
+    struct BandScratch {
         Batch first, nearest;
         std::vector<glm::vec3> normal_sum;
         std::vector<float> height_sum, ao_sum;
         std::vector<int> hits, ao_count;
     };
-    tbb::enumerable_thread_specific<RowScratch> scratch;
+    tbb::enumerable_thread_specific<BandScratch> scratch;
     // A supersample near a UV edge may lie in a neighbouring triangle of the island rather than in the texel's
     // owner: walk across UV edges (the edge facing away from the sample) to the triangle that contains it, so
     // the surface is sampled where the sample is; where the walk leaves the island (borders, gutters), clamp
@@ -437,7 +437,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
         }
         return SamplePoint{owner, clamped_barycentric(uv[size_t(owner)], q, nullptr)};
     };
-    const auto trace_band = [&](int y0, int rows, RowScratch& s) {
+    const auto trace_band = [&](int y0, int rows, BandScratch& s) {
         s.first.clear();
         s.nearest.clear();
         // Texels tile by tile (tile_columns x rows), so that consecutive samples fill square packets.
@@ -510,7 +510,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             return;
         }
         const int y0 = band * band_rows, rows = std::min(band_rows, H - y0);
-        RowScratch& s = scratch.local();
+        BandScratch& s = scratch.local();
         size_t local_rays = trace_band(y0, rows, s);
         const size_t band_texels = size_t(rows) * size_t(W);
         s.normal_sum.assign(band_texels, glm::vec3(0.0f));
