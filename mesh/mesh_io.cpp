@@ -12,6 +12,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <charconv>
@@ -20,9 +22,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <sstream>
-#include <unordered_map>
 
 namespace relief::mesh {
 
@@ -292,111 +294,281 @@ std::string read_whole_file(const std::string& path) {
     return text;
 }
 
-LoadedMesh load_obj(const std::string& path) {
-    const std::string text = read_whole_file(path);
+// The reader runs in three steps so that both cores work on large files:
+//   1. the text is cut into chunks at line ends and each chunk is parsed on its own (in parallel) into
+//      chunk-local positions, uvs, normals and raw face corners; a negative (relative) index is kept
+//      relative to the chunk's start, and the chunk records the extremes its indices need of the counts
+//      above it;
+//   2. prefix sums of the chunks' counts make every index global (in parallel) and range-check each chunk
+//      in O(1) from those extremes;
+//   3. corners are welded into vertices in file order (serial, with a per-position chain instead of a
+//      hash map), then vertices and triangles are written (in parallel).
+// The result is the one the plain one-pass reader gives. A bad file is rare, so errors take the simple
+// road: the earliest chunk with any problem is parsed again, strictly, with the counts and line number
+// above it known; that throws the one-pass reader's message for the first bad line.
+
+constexpr std::int64_t kNoIndex = std::numeric_limits<std::int64_t>::min();
+
+/// A face corner's (v, vt, vn) indices. While a chunk is parsed: (index << 1) | relative, where a relative
+/// index counts from the chunk's start (add the counts above it), kNoIndex where the corner has none.
+/// After step 2: the global 0-based index, -1 where none.
+struct ObjCorner {
+    std::int64_t v, t, n;
+};
+
+/// What one chunk holds once parsed.
+struct ObjChunk {
+    const char* begin = nullptr;
+    const char* end = nullptr;
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uvs;
+    std::vector<ObjCorner> corners;       ///< all face corners, in file order
+    std::vector<std::uint32_t> face_sizes;  ///< corners per face, in file order
+    size_t lines = 0;
+    size_t triangles = 0;
+    size_t dropped_primitives = 0;
+    bool all_uvs = true, all_normals = true;
+    bool failed = false;  ///< a syntax error (the chunk's parse stopped there)
+    /// Per kind (v, vt, vn): the largest (positive index - 1 - the chunk's count before it), which must be
+    /// below the count above the chunk, and the smallest (chunk's count before it + negative index), which
+    /// must be at least minus that count. Checking these two checks every index of the chunk.
+    std::int64_t max_excess[3] = {kNoIndex, kNoIndex, kNoIndex};
+    std::int64_t min_relative[3] = {0, 0, 0};
+};
+
+/// Counts above a chunk (positions, uvs, normals) and lines above it.
+struct ObjBase {
+    size_t count[3] = {0, 0, 0};
+    size_t lines = 0;
+};
+
+/// Parses one chunk. Without `strict`, a syntax error stops the parse and sets chunk.failed; range checks
+/// are left to step 2. With `strict` (the counts and lines above the chunk), it is the one-pass reader:
+/// it throws "path: line N: problem" for the first bad line, range errors included.
+void parse_obj_chunk(const std::string& path, ObjChunk& chunk, const ObjBase* strict) {
+    struct SyntaxError {};
+    const auto line_error = [&](std::string what) {
+        if (!strict) return SyntaxError{};
+        throw file_error(path, "line " + std::to_string(strict->lines + chunk.lines) + ": " + what);
+    };
+    const char* p = chunk.begin;
+    const char* const end = chunk.end;
+    try {
+        while (p < end) {
+            const char* line_end = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+            if (!line_end) line_end = end;
+            ++chunk.lines;
+            const char* q = skip_spaces(p, line_end);
+            if (q + 1 < line_end && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t')) {
+                glm::vec3 v;
+                q += 2;
+                if (!parse_float(q, line_end, v.x) || !parse_float(q, line_end, v.y) || !parse_float(q, line_end, v.z))
+                    throw line_error("bad vertex position");
+                chunk.positions.push_back(v);
+            } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 't' && (q[2] == ' ' || q[2] == '\t')) {
+                glm::vec2 t(0.0f);
+                q += 3;
+                if (!parse_float(q, line_end, t.x)) throw line_error("bad texture coordinate");
+                parse_float(q, line_end, t.y);  // 1D texture coordinates have no v
+                chunk.uvs.push_back(t);
+            } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 'n' && (q[2] == ' ' || q[2] == '\t')) {
+                glm::vec3 n;
+                q += 3;
+                if (!parse_float(q, line_end, n.x) || !parse_float(q, line_end, n.y) || !parse_float(q, line_end, n.z))
+                    throw line_error("bad normal");
+                chunk.normals.push_back(n);
+            } else if (q + 1 < line_end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
+                q += 2;
+                size_t face_size = 0;
+                for (;;) {
+                    q = skip_spaces(q, line_end);
+                    if (q >= line_end || *q == '\r' || *q == '#') break;
+                    std::int64_t idx[3] = {0, 0, 0};
+                    for (int k = 0; k < 3; ++k) {
+                        if (k > 0) {
+                            if (q >= line_end || *q != '/') break;
+                            ++q;
+                            if (q < line_end && *q == '/') continue;  // "a//c": no texture index
+                        }
+                        const auto [next, ec] = std::from_chars(q, line_end, idx[k]);
+                        if (ec != std::errc()) {
+                            if (k == 0) throw line_error("bad face index");
+                            break;
+                        }
+                        q = next;
+                    }
+                    static constexpr const char* kWhat[3] = {"vertex", "texture", "normal"};
+                    const size_t local[3] = {chunk.positions.size(), chunk.uvs.size(), chunk.normals.size()};
+                    std::int64_t encoded[3];
+                    for (int k = 0; k < 3; ++k) {
+                        const std::int64_t i = idx[k];
+                        if (i == 0) {
+                            encoded[k] = kNoIndex;
+                            continue;
+                        }
+                        const auto lc = std::int64_t(local[k]);
+                        if (strict) {
+                            const std::int64_t count = std::int64_t(strict->count[k]) + lc;
+                            const std::int64_t r = i > 0 ? i - 1 : count + i;
+                            if (r < 0 || r >= count) throw line_error(std::string(kWhat[k]) + " index " + std::to_string(i) + " is out of range");
+                        }
+                        // Indices beyond +-2^61 are out of range in any file that fits in memory; clamping
+                        // keeps the arithmetic below from overflowing, and step 2 then rejects them.
+                        const std::int64_t kBig = std::int64_t(1) << 61;
+                        const std::int64_t c = std::clamp<std::int64_t>(i, -kBig, kBig);
+                        if (c > 0) {
+                            chunk.max_excess[k] = std::max(chunk.max_excess[k], c - 1 - lc);
+                            encoded[k] = (c - 1) * 2;
+                        } else {
+                            chunk.min_relative[k] = std::min(chunk.min_relative[k], lc + c);
+                            encoded[k] = (lc + c) * 2 + 1;
+                        }
+                    }
+                    if (encoded[0] == kNoIndex) throw line_error("bad face index");
+                    chunk.all_uvs &= encoded[1] != kNoIndex;
+                    chunk.all_normals &= encoded[2] != kNoIndex;
+                    chunk.corners.push_back({encoded[0], encoded[1], encoded[2]});
+                    ++face_size;
+                    while (q < line_end && *q != ' ' && *q != '\t' && *q != '\r') ++q;  // rest of this corner
+                }
+                if (face_size < 3) throw line_error("a face needs at least 3 vertices");
+                chunk.face_sizes.push_back(std::uint32_t(face_size));
+                chunk.triangles += face_size - 2;
+            } else if (q < line_end && (*q == 'l' || *q == 'p') && q + 1 < line_end && (q[1] == ' ' || q[1] == '\t')) {
+                ++chunk.dropped_primitives;
+            }
+            p = line_end + 1;
+        }
+    } catch (const SyntaxError&) {
+        chunk.failed = true;
+    }
+}
+
+/// Whether every index of a parsed chunk is in range, given the counts above it.
+bool obj_chunk_in_range(const ObjChunk& chunk, const ObjBase& base) {
+    for (int k = 0; k < 3; ++k) {
+        const auto above = std::int64_t(base.count[k]);
+        if (chunk.max_excess[k] != kNoIndex && chunk.max_excess[k] >= above) return false;
+        if (chunk.min_relative[k] < -above) return false;
+    }
+    return true;
+}
+
+LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
+    const std::string text = read_whole_file(path);
     LoadedMesh result;
     result.report.format = "obj";
     Mesh& out = result.mesh;
-    struct Corner {
-        std::int64_t v, t, n;
-        bool operator==(const Corner&) const = default;
-    };
-    struct CornerHash {
-        size_t operator()(const Corner& c) const {
-            return size_t(std::uint64_t(c.v) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(c.t) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(c.n) * 0x165667B19E3779F9ull);
-        }
-    };
-    std::unordered_map<Corner, std::uint32_t, CornerHash> corner_index;
-    corner_index.reserve(text.size() / 64);  // about one unique corner per 64 bytes of a typical file
-    std::vector<Corner> corners;  // unique corners, in vertex order
-    std::vector<std::uint32_t> face;
-    bool all_uvs = true, all_normals = true;
-    size_t line_number = 0;
-    const char* p = text.data();
-    const char* const end = p + text.size();
-    const auto line_error = [&](const std::string& problem) {
-        return file_error(path, "line " + std::to_string(line_number) + ": " + problem);
-    };
-    while (p < end) {
-        const char* line_end = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
-        if (!line_end) line_end = end;
-        ++line_number;
-        const char* q = skip_spaces(p, line_end);
-        if (q + 1 < line_end && q[0] == 'v' && (q[1] == ' ' || q[1] == '\t')) {
-            glm::vec3 v;
-            q += 2;
-            if (!parse_float(q, line_end, v.x) || !parse_float(q, line_end, v.y) || !parse_float(q, line_end, v.z))
-                throw line_error("bad vertex position");
-            positions.push_back(v);
-        } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 't' && (q[2] == ' ' || q[2] == '\t')) {
-            glm::vec2 t(0.0f);
-            q += 3;
-            if (!parse_float(q, line_end, t.x)) throw line_error("bad texture coordinate");
-            parse_float(q, line_end, t.y);  // 1D texture coordinates have no v
-            uvs.push_back(t);
-        } else if (q + 2 < line_end && q[0] == 'v' && q[1] == 'n' && (q[2] == ' ' || q[2] == '\t')) {
-            glm::vec3 n;
-            q += 3;
-            if (!parse_float(q, line_end, n.x) || !parse_float(q, line_end, n.y) || !parse_float(q, line_end, n.z))
-                throw line_error("bad normal");
-            normals.push_back(n);
-        } else if (q + 1 < line_end && q[0] == 'f' && (q[1] == ' ' || q[1] == '\t')) {
-            q += 2;
-            face.clear();
-            for (;;) {
-                q = skip_spaces(q, line_end);
-                if (q >= line_end || *q == '\r' || *q == '#') break;
-                std::int64_t idx[3] = {0, 0, 0};
-                for (int k = 0; k < 3; ++k) {
-                    if (k > 0) {
-                        if (q >= line_end || *q != '/') break;
-                        ++q;
-                        if (q < line_end && *q == '/') continue;  // "a//c": no texture index
-                    }
-                    const auto [next, ec] = std::from_chars(q, line_end, idx[k]);
-                    if (ec != std::errc()) {
-                        if (k == 0) throw line_error("bad face index");
-                        break;
-                    }
-                    q = next;
-                }
-                const auto resolve = [&](std::int64_t i, size_t count, const char* what) -> std::int64_t {
-                    if (i == 0) return -1;
-                    const std::int64_t r = i > 0 ? i - 1 : std::int64_t(count) + i;
-                    if (r < 0 || r >= std::int64_t(count))
-                        throw line_error(std::string(what) + " index " + std::to_string(i) + " is out of range");
-                    return r;
-                };
-                Corner c{resolve(idx[0], positions.size(), "vertex"), resolve(idx[1], uvs.size(), "texture"),
-                         resolve(idx[2], normals.size(), "normal")};
-                if (c.v < 0) throw line_error("bad face index");
-                all_uvs &= c.t >= 0;
-                all_normals &= c.n >= 0;
-                auto [it, inserted] = corner_index.try_emplace(c, std::uint32_t(corners.size()));
-                if (inserted) corners.push_back(c);
-                face.push_back(it->second);
-                while (q < line_end && *q != ' ' && *q != '\t' && *q != '\r') ++q;  // rest of this corner
+
+    // Step 1: chunks at line ends, parsed in parallel.
+    if (chunk_bytes == 0) chunk_bytes = size_t(1) << 20;
+    std::vector<ObjChunk> chunks;
+    {
+        const char* p = text.data();
+        const char* const end = p + text.size();
+        while (p < end) {
+            const char* cut = end - p > std::ptrdiff_t(chunk_bytes) ? p + chunk_bytes : end;
+            if (cut < end) {
+                const char* nl = static_cast<const char*>(std::memchr(cut - 1, '\n', size_t(end - (cut - 1))));
+                cut = nl ? nl + 1 : end;
             }
-            if (face.size() < 3) throw line_error("a face needs at least 3 vertices");
-            for (size_t k = 1; k + 1 < face.size(); ++k) out.indices.insert(out.indices.end(), {face[0], face[k], face[k + 1]});
-        } else if (q < line_end && (*q == 'l' || *q == 'p') && q + 1 < line_end && (q[1] == ' ' || q[1] == '\t')) {
-            ++result.report.dropped_primitives;
-        }
-        p = line_end + 1;
-    }
-    out.vertices.resize(corners.size());
-    for (size_t i = 0; i < corners.size(); ++i) {
-        Vertex& v = out.vertices[i];
-        v.position = positions[size_t(corners[i].v)];
-        if (all_uvs) v.uv = uvs[size_t(corners[i].t)];
-        if (all_normals) {
-            const glm::vec3 n = normals[size_t(corners[i].n)];
-            const float len = glm::length(n);
-            v.normal = len > 0.0f ? n / len : n;
+            ObjChunk& c = chunks.emplace_back();
+            c.begin = p;
+            c.end = cut;
+            p = cut;
         }
     }
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) { parse_obj_chunk(path, chunks[i], nullptr); });
+
+    // Step 2: counts above each chunk; the earliest chunk with a problem is parsed again to throw its error.
+    std::vector<ObjBase> bases(chunks.size() + 1);
+    for (size_t i = 0; i < chunks.size(); ++i) {
+        const ObjChunk& c = chunks[i];
+        const ObjBase& b = bases[i];
+        if (c.failed || !obj_chunk_in_range(c, b)) {
+            ObjChunk again;
+            again.begin = c.begin;
+            again.end = c.end;
+            parse_obj_chunk(path, again, &b);
+            throw file_error(path, "internal error: OBJ chunk " + std::to_string(i) + " failed once but not twice");
+        }
+        bases[i + 1].count[0] = b.count[0] + c.positions.size();
+        bases[i + 1].count[1] = b.count[1] + c.uvs.size();
+        bases[i + 1].count[2] = b.count[2] + c.normals.size();
+        bases[i + 1].lines = b.lines + c.lines;
+    }
+    bool all_uvs = true, all_normals = true;
+    std::vector<size_t> corner_start(chunks.size() + 1, 0), triangle_start(chunks.size() + 1, 0);
+    for (size_t i = 0; i < chunks.size(); ++i) {
+        all_uvs &= chunks[i].all_uvs;
+        all_normals &= chunks[i].all_normals;
+        result.report.dropped_primitives += chunks[i].dropped_primitives;
+        corner_start[i + 1] = corner_start[i] + chunks[i].corners.size();
+        triangle_start[i + 1] = triangle_start[i] + chunks[i].triangles;
+    }
+    const ObjBase& total = bases.back();
+    std::vector<glm::vec3> positions(total.count[0]), normals(total.count[2]);
+    std::vector<glm::vec2> uvs(total.count[1]);
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
+        ObjChunk& c = chunks[i];
+        const ObjBase& b = bases[i];
+        std::copy(c.positions.begin(), c.positions.end(), positions.begin() + std::ptrdiff_t(b.count[0]));
+        std::copy(c.uvs.begin(), c.uvs.end(), uvs.begin() + std::ptrdiff_t(b.count[1]));
+        std::copy(c.normals.begin(), c.normals.end(), normals.begin() + std::ptrdiff_t(b.count[2]));
+        const auto global = [](std::int64_t e, size_t above) {
+            return e == kNoIndex ? std::int64_t(-1) : (e >> 1) + ((e & 1) ? std::int64_t(above) : 0);
+        };
+        for (ObjCorner& k : c.corners) k = {global(k.v, b.count[0]), global(k.t, b.count[1]), global(k.n, b.count[2])};
+    });
+
+    // Step 3: weld corners into vertices in first-occurrence order. Corners of one position are chained
+    // from first_of_position; a corner's vertex replaces its v in `corners`.
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> first_of_position(positions.size(), kNone);
+    std::vector<ObjCorner> unique;  // distinct corners, in vertex order
+    std::vector<std::uint32_t> next_of_position;
+    unique.reserve(positions.size());
+    next_of_position.reserve(positions.size());
+    for (ObjChunk& c : chunks)
+        for (ObjCorner& k : c.corners) {
+            std::uint32_t id = first_of_position[size_t(k.v)];
+            while (id != kNone && (unique[id].t != k.t || unique[id].n != k.n)) id = next_of_position[id];
+            if (id == kNone) {
+                id = std::uint32_t(unique.size());
+                unique.push_back(k);
+                next_of_position.push_back(first_of_position[size_t(k.v)]);
+                first_of_position[size_t(k.v)] = id;
+            }
+            k.v = id;
+        }
+    out.vertices.resize(unique.size());
+    out.indices.resize(triangle_start.back() * 3);
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, unique.size(), 16384), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i < r.end(); ++i) {
+            Vertex& v = out.vertices[i];
+            v.position = positions[size_t(unique[i].v)];
+            if (all_uvs) v.uv = uvs[size_t(unique[i].t)];
+            if (all_normals) {
+                const glm::vec3 n = normals[size_t(unique[i].n)];
+                const float len = glm::length(n);
+                v.normal = len > 0.0f ? n / len : n;
+            }
+        }
+    });
+    tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
+        const ObjChunk& c = chunks[i];
+        std::uint32_t* dst = out.indices.data() + triangle_start[i] * 3;
+        size_t corner = 0;
+        for (const std::uint32_t n : c.face_sizes) {
+            const auto first = std::uint32_t(c.corners[corner].v);
+            for (size_t k = 1; k + 1 < n; ++k) {
+                *dst++ = first;
+                *dst++ = std::uint32_t(c.corners[corner + k].v);
+                *dst++ = std::uint32_t(c.corners[corner + k + 1].v);
+            }
+            corner += n;
+        }
+    });
     result.report.source_meshes = out.indices.empty() ? 0 : 1;
     result.report.had_uvs = !out.indices.empty() && all_uvs;
     result.report.had_normals = !out.indices.empty() && all_normals;
@@ -483,7 +655,7 @@ LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
     const std::string ext = lower_extension(path);
     LoadedMesh loaded = ext == ".gltf" ? load_gltf(path, false)
                         : ext == ".glb" ? load_gltf(path, true)
-                        : ext == ".obj" && !options.assimp_for_obj ? load_obj(path)
+                        : ext == ".obj" && !options.assimp_for_obj ? load_obj(path, options.obj_chunk_bytes)
                                                                    : load_with_assimp(path);
     Mesh& m = loaded.mesh;
     m.name = std::filesystem::path(path).stem().string();

@@ -34,6 +34,9 @@ struct LoadedMesh {
 struct MeshLoadOptions {
     /// OBJ goes through Relief's own reader (several times faster on large files); true: through Assimp.
     bool assimp_for_obj = false;
+    /// Relief's OBJ reader parses the file in chunks of about this many bytes, in parallel; 0: 1 MiB.
+    /// The result does not depend on it (tests make it tiny to put many chunk boundaries in a small file).
+    size_t obj_chunk_bytes = 0;
 };
 
 /// Loads a mesh file. Throws relief::Error "path: problem" for a missing or unreadable file, an unknown
