@@ -467,7 +467,7 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
         const char* p = text.data();
         const char* const end = p + text.size();
         while (p < end) {
-            const char* cut = end - p > std::ptrdiff_t(chunk_bytes) ? p + chunk_bytes : end;
+            const char* cut = size_t(end - p) > chunk_bytes ? p + chunk_bytes : end;
             if (cut < end) {
                 const char* nl = static_cast<const char*>(std::memchr(cut - 1, '\n', size_t(end - (cut - 1))));
                 cut = nl ? nl + 1 : end;

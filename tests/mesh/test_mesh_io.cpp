@@ -217,8 +217,8 @@ void expect_same_mesh(const LoadedMesh& got, const LoadedMesh& want, const std::
     EXPECT_EQ(got.mesh.indices, want.mesh.indices) << what;
 }
 
-/// Chunk sizes from one line per chunk to the default (one chunk for these files).
-constexpr size_t kChunkSizes[] = {1, 2, 3, 7, 64, 1000, 0};
+/// Chunk sizes from one line per chunk to the default and the largest (one chunk for these files).
+constexpr size_t kChunkSizes[] = {1, 2, 3, 7, 64, 1000, 0, ~size_t(0)};
 
 /// An OBJ text using every form the reader knows, with comments, blank lines, CRLF and tabs spread over
 /// it. `full_corners`: every corner is v/vt/vn (so the file has UVs and normals), else all four forms mix.
