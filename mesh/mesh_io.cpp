@@ -310,19 +310,22 @@ std::string read_whole_file(const std::string& path) {
 constexpr std::int64_t kNoIndex = std::numeric_limits<std::int64_t>::min();
 
 /// A face corner's (v, vt, vn) indices. While a chunk is parsed: (index << 1) | relative, where a relative
-/// index counts from the chunk's start (add the counts above it), kNoIndex where the corner has none.
-/// After step 2: the global 0-based index, -1 where none.
+/// index counts from the chunk's start (add the counts above it), the lowest Index where the corner has
+/// none. After step 2: the global 0-based index, -1 where none. Index is 32 bits for files below 4 GiB (they
+/// cannot hold 2^30 positions, UVs or normals), which halves the memory the corners pass through.
+template <class Index>
 struct ObjCorner {
-    std::int64_t v, t, n;
+    Index v, t, n;
 };
 
 /// What one chunk holds once parsed.
+template <class Index>
 struct ObjChunk {
     const char* begin = nullptr;
     const char* end = nullptr;
     std::vector<glm::vec3> positions, normals;
     std::vector<glm::vec2> uvs;
-    std::vector<ObjCorner> corners;       ///< all face corners, in file order
+    std::vector<ObjCorner<Index>> corners;  ///< all face corners, in file order
     std::vector<std::uint32_t> face_sizes;  ///< corners per face, in file order
     size_t lines = 0;
     size_t triangles = 0;
@@ -345,7 +348,8 @@ struct ObjBase {
 /// Parses one chunk. Without `strict`, a syntax error stops the parse and sets chunk.failed; range checks
 /// are left to step 2. With `strict` (the counts and lines above the chunk), it is the one-pass reader:
 /// it throws "path: line N: problem" for the first bad line, range errors included.
-void parse_obj_chunk(const std::string& path, ObjChunk& chunk, const ObjBase* strict) {
+template <class Index>
+void parse_obj_chunk(const std::string& path, ObjChunk<Index>& chunk, const ObjBase* strict) {
     struct SyntaxError {};
     const auto line_error = [&](std::string what) {
         if (!strict) return SyntaxError{};
@@ -412,9 +416,9 @@ void parse_obj_chunk(const std::string& path, ObjChunk& chunk, const ObjBase* st
                             const std::int64_t r = i > 0 ? i - 1 : count + i;
                             if (r < 0 || r >= count) throw line_error(std::string(kWhat[k]) + " index " + std::to_string(i) + " is out of range");
                         }
-                        // Indices beyond +-2^61 are out of range in any file that fits in memory; clamping
-                        // keeps the arithmetic below from overflowing, and step 2 then rejects them.
-                        const std::int64_t kBig = std::int64_t(1) << 61;
+                        // Indices beyond +-2^30 (32-bit Index) or +-2^61 are out of range in any file this
+                        // Index is used for; clamping keeps the encoding in Index, and step 2 rejects them.
+                        const std::int64_t kBig = std::int64_t(1) << (sizeof(Index) == 4 ? 30 : 61);
                         const std::int64_t c = std::clamp<std::int64_t>(i, -kBig, kBig);
                         if (c > 0) {
                             chunk.max_excess[k] = std::max(chunk.max_excess[k], c - 1 - lc);
@@ -427,7 +431,8 @@ void parse_obj_chunk(const std::string& path, ObjChunk& chunk, const ObjBase* st
                     if (encoded[0] == kNoIndex) throw line_error("bad face index");
                     chunk.all_uvs &= encoded[1] != kNoIndex;
                     chunk.all_normals &= encoded[2] != kNoIndex;
-                    chunk.corners.push_back({encoded[0], encoded[1], encoded[2]});
+                    const auto store = [](std::int64_t e) { return e == kNoIndex ? std::numeric_limits<Index>::min() : Index(e); };
+                    chunk.corners.push_back({store(encoded[0]), store(encoded[1]), store(encoded[2])});
                     ++face_size;
                     while (q < line_end && *q != ' ' && *q != '\t' && *q != '\r') ++q;  // rest of this corner
                 }
@@ -445,7 +450,8 @@ void parse_obj_chunk(const std::string& path, ObjChunk& chunk, const ObjBase* st
 }
 
 /// Whether every index of a parsed chunk is in range, given the counts above it.
-bool obj_chunk_in_range(const ObjChunk& chunk, const ObjBase& base) {
+template <class Index>
+bool obj_chunk_in_range(const ObjChunk<Index>& chunk, const ObjBase& base) {
     for (int k = 0; k < 3; ++k) {
         const auto above = std::int64_t(base.count[k]);
         if (chunk.max_excess[k] != kNoIndex && chunk.max_excess[k] >= above) return false;
@@ -454,15 +460,15 @@ bool obj_chunk_in_range(const ObjChunk& chunk, const ObjBase& base) {
     return true;
 }
 
-LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
-    const std::string text = read_whole_file(path);
+template <class Index>
+LoadedMesh load_obj_as(const std::string& path, const std::string& text, size_t chunk_bytes) {
     LoadedMesh result;
     result.report.format = "obj";
     Mesh& out = result.mesh;
 
     // Step 1: chunks at line ends, parsed in parallel.
     if (chunk_bytes == 0) chunk_bytes = size_t(1) << 20;
-    std::vector<ObjChunk> chunks;
+    std::vector<ObjChunk<Index>> chunks;
     {
         const char* p = text.data();
         const char* const end = p + text.size();
@@ -472,7 +478,7 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
                 const char* nl = static_cast<const char*>(std::memchr(cut - 1, '\n', size_t(end - (cut - 1))));
                 cut = nl ? nl + 1 : end;
             }
-            ObjChunk& c = chunks.emplace_back();
+            ObjChunk<Index>& c = chunks.emplace_back();
             c.begin = p;
             c.end = cut;
             p = cut;
@@ -483,10 +489,10 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
     // Step 2: counts above each chunk; the earliest chunk with a problem is parsed again to throw its error.
     std::vector<ObjBase> bases(chunks.size() + 1);
     for (size_t i = 0; i < chunks.size(); ++i) {
-        const ObjChunk& c = chunks[i];
+        const ObjChunk<Index>& c = chunks[i];
         const ObjBase& b = bases[i];
         if (c.failed || !obj_chunk_in_range(c, b)) {
-            ObjChunk again;
+            ObjChunk<Index> again;
             again.begin = c.begin;
             again.end = c.end;
             parse_obj_chunk(path, again, &b);
@@ -510,27 +516,27 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
     std::vector<glm::vec3> positions(total.count[0]), normals(total.count[2]);
     std::vector<glm::vec2> uvs(total.count[1]);
     tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
-        ObjChunk& c = chunks[i];
+        ObjChunk<Index>& c = chunks[i];
         const ObjBase& b = bases[i];
         std::copy(c.positions.begin(), c.positions.end(), positions.begin() + std::ptrdiff_t(b.count[0]));
         std::copy(c.uvs.begin(), c.uvs.end(), uvs.begin() + std::ptrdiff_t(b.count[1]));
         std::copy(c.normals.begin(), c.normals.end(), normals.begin() + std::ptrdiff_t(b.count[2]));
-        const auto global = [](std::int64_t e, size_t above) {
-            return e == kNoIndex ? std::int64_t(-1) : (e >> 1) + ((e & 1) ? std::int64_t(above) : 0);
+        const auto global = [](Index e, size_t above) {
+            return e == std::numeric_limits<Index>::min() ? Index(-1) : Index((e >> 1) + ((e & 1) ? Index(above) : 0));
         };
-        for (ObjCorner& k : c.corners) k = {global(k.v, b.count[0]), global(k.t, b.count[1]), global(k.n, b.count[2])};
+        for (ObjCorner<Index>& k : c.corners) k = {global(k.v, b.count[0]), global(k.t, b.count[1]), global(k.n, b.count[2])};
     });
 
     // Step 3: weld corners into vertices in first-occurrence order. Corners of one position are chained
     // from first_of_position; a corner's vertex replaces its v in `corners`.
     constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
     std::vector<std::uint32_t> first_of_position(positions.size(), kNone);
-    std::vector<ObjCorner> unique;  // distinct corners, in vertex order
+    std::vector<ObjCorner<Index>> unique;  // distinct corners, in vertex order
     std::vector<std::uint32_t> next_of_position;
     unique.reserve(positions.size());
     next_of_position.reserve(positions.size());
-    for (ObjChunk& c : chunks)
-        for (ObjCorner& k : c.corners) {
+    for (ObjChunk<Index>& c : chunks)
+        for (ObjCorner<Index>& k : c.corners) {
             std::uint32_t id = first_of_position[size_t(k.v)];
             while (id != kNone && (unique[id].t != k.t || unique[id].n != k.n)) id = next_of_position[id];
             if (id == kNone) {
@@ -556,7 +562,7 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
         }
     });
     tbb::parallel_for(size_t(0), chunks.size(), [&](size_t i) {
-        const ObjChunk& c = chunks[i];
+        const ObjChunk<Index>& c = chunks[i];
         std::uint32_t* dst = out.indices.data() + triangle_start[i] * 3;
         size_t corner = 0;
         for (const std::uint32_t n : c.face_sizes) {
@@ -574,6 +580,12 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
     result.report.had_normals = !out.indices.empty() && all_normals;
     result.report.had_tangents = false;
     return result;
+}
+
+LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
+    const std::string text = read_whole_file(path);
+    return text.size() < (size_t(4) << 30) ? load_obj_as<std::int32_t>(path, text, chunk_bytes)
+                                            : load_obj_as<std::int64_t>(path, text, chunk_bytes);
 }
 
 // ---- Assimp -----------------------------------------------------------------------------------------
