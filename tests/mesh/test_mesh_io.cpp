@@ -461,6 +461,9 @@ TEST(MeshIo, ParallelObjReaderReportsTheFirstBadLineInAnyChunk) {
         {"f 1 2 " + huge + "\n", 1, "bad face index"},
         {"# ok\nf 1 2 9999999\n", 2, "vertex index 9999999 is out of range"},
         {"f 1 2 -9999999\n", 1, "vertex index -9999999 is out of range"},
+        // Beyond what 32-bit corner indices hold, within int64: still the exact index in the message.
+        {"f 1 2 5000000000\n", 1, "vertex index 5000000000 is out of range"},
+        {"f 1 2/-5000000000 3\n", 1, "texture index -5000000000 is out of range"},
         {"f 1/9999999 2 3\n", 1, "texture index 9999999 is out of range"},
         {"f 1//-9999999 2 3\n", 1, "normal index -9999999 is out of range"},
         // Out of range before a syntax error on the same line: the range error comes first, as before.
