@@ -27,7 +27,7 @@ const TechniqueInfo& scene_param_info() {
             {"height_bits", "Height bits", ParamType::Choice, 1, 0, 3, 1,
              "bits per height sample: 8 (R8), 16 (R16), 24 (RGB8 packed) or 32 (RGBA8 packed, seed 3.2)", "", {"8", "16", "24", "32"}},
             {"height_scale", "Height scale s", ParamType::Float, 0.06, 0.0, 0.25, 0.005,
-             "depth of the relief in world units: p' = p + n*s*(h-1)", "", {}},
+             "depth of the relief: p' = p + n*s*(h-1), in world units for the built-in meshes (about unit size) and in units of a loaded model's bounding radius", "", {}},
             {"map_size", "Map size", ParamType::Int, 512, 64, 2048, 64, "height map resolution (square, one tile)", "", {}},
             {"heightmap", "Height map", ParamType::Choice, 0, 0, 1, 1,
              "bricks (running bond, bevelled) or flat (h = 1 everywhere: every technique must equal Phong)", "",
@@ -260,8 +260,10 @@ float uv_world_scale_of(const mesh::Mesh& m) {
 }
 
 /// Quantised heights and the tangent-space normal map of `data` from the scene parameters or the given maps.
-void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale) {
-    data.view.height_scale = scene_params.get_float("height_scale");
+/// `size`: the mesh's bounding radius for a given mesh (s is relative to it), 1 for the unit-sized built-ins.
+void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const SceneMaps& maps, float uv_world_scale,
+               float size = 1.0f) {
+    data.view.height_scale = scene_params.get_float("height_scale") * size;
     data.view.material.phong_specular = scene_params.get_choice("specular") == "phong";
     data.encoding.bits = std::stoi(scene_params.get_choice("height_bits"));
 
@@ -346,7 +348,7 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += '|';
     key += scene_params.to_string();
     key += maps_key(maps);
-    make_maps(data, scene_params, maps, uv_world_scale_of(m));
+    make_maps(data, scene_params, maps, uv_world_scale_of(m), radius);
     if (object_normals && data.object_normals.empty())
         data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
     return data;

@@ -123,3 +123,22 @@ TEST_F(CustomScene, PreparedDataAndMeshesDrawLikeAOneStepScene) {
     }
     EXPECT_EQ(prepared.prepared_mesh_count(), 0u) << "the truth's draw took (and uploaded) the prepared mesh";
 }
+
+// A loaded model's height scale is relative to its bounding radius, so the relief looks the same whatever units
+// the model was made in (a model in centimetres would otherwise get no visible relief: s tops out at 0.25).
+TEST_F(CustomScene, HeightScaleFollowsTheModelsSize) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    const mesh::Mesh unit = hand_made_quad();
+    mesh::Mesh big = unit;
+    for (mesh::Vertex& v : big.vertices) v.position *= 100.0f;
+    const renderer::TechniqueScene small_scene(unit, values.at("scene"), {renderer::make_brick_heights(128), {}});
+    const renderer::TechniqueScene big_scene(big, values.at("scene"), {renderer::make_brick_heights(128), {}});
+    const float radius = std::sqrt(2.0f);  // the 2x2 quad's bounding radius
+    EXPECT_NEAR(small_scene.height_scale(), values.at("scene").get_float("height_scale") * radius, 1e-6f);
+    EXPECT_NEAR(big_scene.height_scale(), 100.0f * small_scene.height_scale(), 1e-3f);
+    for (const std::string id : {"normal", "pom", "truth"}) {
+        const maps::Image8 a = test::render_technique(id, small_scene, values, 128, 128);
+        const maps::Image8 b = test::render_technique(id, big_scene, values, 128, 128);
+        EXPECT_LT(mean_diff(a, b), 0.002) << id << ": the same picture at 100 times the size";
+    }
+}
