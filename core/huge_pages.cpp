@@ -54,7 +54,7 @@ std::string huge_page_malloc_status() {
     const char* tunables = std::getenv("GLIBC_TUNABLES");
     if (tunables && std::string(tunables).find("glibc.malloc.hugetlb=1") != std::string::npos)
         return "on (glibc.malloc.hugetlb=1, kernel transparent_hugepage = madvise)";
-    return "off (glibc.malloc.hugetlb not set; kernel transparent_hugepage = madvise)";
+    return "off (glibc.malloc.hugetlb is not 1; kernel transparent_hugepage = madvise)";
 }
 
 }  // namespace relief

@@ -78,7 +78,7 @@ TEST(CliInfo, RestartsWithHugePageMallocWhereTheKernelOffersIt) {
     ASSERT_EQ(off.exit_code, 0) << off.err;
     if (mode.find("[madvise]") != std::string::npos) {
         EXPECT_NE(on.out.find("huge-page malloc:    on (glibc.malloc.hugetlb=1"), std::string::npos) << on.out;
-        EXPECT_NE(off.out.find("huge-page malloc:    off (glibc.malloc.hugetlb not set"), std::string::npos) << off.out;
+        EXPECT_NE(off.out.find("huge-page malloc:    off (glibc.malloc.hugetlb is not 1"), std::string::npos) << off.out;
     } else {
         EXPECT_NE(on.out.find("huge-page malloc:"), std::string::npos) << on.out;  // nothing to switch on this kernel
     }
