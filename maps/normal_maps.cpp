@@ -5,6 +5,7 @@
 #include "maps/normal_encoding.h"
 
 #include <fftw3.h>
+#include <tbb/parallel_invoke.h>
 #if defined(__x86_64__)
 #include <immintrin.h>
 #endif
@@ -297,8 +298,9 @@ ImageF normals_to_height(const ImageF& normals, const IntegrateOptions& o, const
         forward_q = fftwf_plan_dft_r2c_2d(h, w, q.get(), Q.get(), FFTW_ESTIMATE);
         inverse = fftwf_plan_dft_c2r_2d(h, w, P.get(), p.get(), FFTW_ESTIMATE);
     }
-    fftwf_execute(forward_p);
-    fftwf_execute(forward_q);
+    // The two forward transforms are independent: one per core (executing plans is thread-safe in FFTW,
+    // only planning is not). `relief gen perlin:size=4096 normal height`: 2.4-2.8 s before, 1.4-2.2 s after here.
+    tbb::parallel_invoke([&] { fftwf_execute(forward_p); }, [&] { fftwf_execute(forward_q); });
     report(progress, 0.5f);
     // The filters' frequency responses: derivative j*sin(w) along the axis times the cross smoothing.
     const Kernel k = kernel_for(o.method);
