@@ -10,14 +10,21 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(RELIEF_BUILD_TESTS "Build the unit, GL and golden-image tests" ON)
 option(RELIEF_BUILD_BENCHMARKS "Build the benchmarks (needs OpenCV and libnoise for the peers)" OFF)
 option(RELIEF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors (on in CI)" OFF)
-option(RELIEF_ENABLE_ASAN "Build with AddressSanitizer and UBSan" OFF)
+option(RELIEF_ENABLE_ASAN "Build with AddressSanitizer and UBSan (the sanitize preset)" OFF)
+option(RELIEF_BUILD_FUZZERS "Build the libFuzzer targets of fuzz/ (clang; the fuzz and sanitize presets)" OFF)
 
 # Warnings for our own targets only (third-party headers come in as SYSTEM).
 add_library(relief_warnings INTERFACE)
 target_compile_options(relief_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RELIEF_WARNINGS_AS_ERRORS}>:-Werror>)
 if(RELIEF_ENABLE_ASAN)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Every report stops the run (-fno-sanitize-recover: UBSan's halt_on_error). float-cast-overflow is part of
+  # clang's "undefined" group but not of GCC's, so it is named.
+  set(relief_sanitizers address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${relief_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${relief_sanitizers})
+endif()
+if(RELIEF_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library the targets link
 endif()
 
 find_package(glfw3 3.3 REQUIRED)
@@ -35,12 +42,15 @@ pkg_check_modules(TIFF REQUIRED IMPORTED_TARGET libtiff-4)
 pkg_check_modules(OPENEXR REQUIRED IMPORTED_TARGET OpenEXR)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3f)
 
+include(GNUInstallDirs)
 include(cmake/Glad.cmake)
 include(cmake/ReliefHelpers.cmake)
+include(cmake/ReliefVersion.cmake)
 
-# Paths come in as compile definitions, never relative to the working directory.
-set(RELIEF_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
-set(RELIEF_CONTENT_DIR "${CMAKE_CURRENT_SOURCE_DIR}/content")
+# Shaders are found at run time relative to the executable (renderer/shader_loader.h): the build tree gets
+# the installed layout, share/relief/shaders, as a link to the source folder (edits reload in the viewer).
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/relief)
+file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/shaders ${CMAKE_BINARY_DIR}/share/relief/shaders SYMBOLIC)
 
 add_subdirectory(core)
 add_subdirectory(maps)
@@ -48,10 +58,14 @@ add_subdirectory(mesh)
 add_subdirectory(bake)
 add_subdirectory(renderer)
 add_subdirectory(app)
+include(cmake/ReliefInstall.cmake)
 
 if(RELIEF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RELIEF_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(RELIEF_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -22,3 +22,4 @@ relief_add_library(relief_app_lib
   DEPS relief_renderer relief_maps relief_mesh relief_bake relief_viewer nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)
 target_link_libraries(relief PRIVATE relief_app_lib relief_core relief_warnings)
+target_include_directories(relief PRIVATE ${CMAKE_BINARY_DIR}/generated)  # app/relief_version.h

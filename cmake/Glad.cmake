@@ -14,6 +14,7 @@ add_custom_command(
   COMMENT "Generating the GL 4.5 core / EGL 1.5 loader with glad"
   VERBATIM)
 add_library(glad STATIC ${GLAD_OUT}/src/gl.c ${GLAD_OUT}/src/egl.c)
-target_include_directories(glad SYSTEM PUBLIC ${GLAD_OUT}/include)
+target_include_directories(glad SYSTEM PUBLIC $<BUILD_INTERFACE:${GLAD_OUT}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/relief/third_party/glad>)
 target_link_libraries(glad PUBLIC ${CMAKE_DL_LIBS})
 set_target_properties(glad PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -2,8 +2,11 @@
 function(relief_add_library name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
   add_library(${name} STATIC ${ARG_SOURCES})
-  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE relief_warnings)
+  # Sources include "lib/file.h" from the repository root; installed headers keep that form under
+  # include/relief/ (cmake/ReliefInstall.cmake).
+  target_include_directories(${name} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/relief>)
+  target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE $<BUILD_INTERFACE:relief_warnings>)
 endfunction()
 
 # relief_add_test(NAME SOURCES... [DEPS ...] [LABELS ...]): a GoogleTest binary, its cases discovered by ctest.

@@ -11,5 +11,3 @@ relief_add_library(relief_renderer
           techniques/tess/tess.cpp
           comparison.cpp text_overlay.cpp
   DEPS relief_maps relief_mesh relief_bake glad glfw OpenGL::OpenGL PkgConfig::STB)
-target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
-                                                  RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")

@@ -4,21 +4,57 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <regex>
 #include <set>
 #include <sstream>
-#include <cstring>
-
-#ifndef RELIEF_SHADER_DIR
-#error "RELIEF_SHADER_DIR must be defined by the build"
-#endif
 
 namespace relief::renderer {
 
 namespace fs = std::filesystem;
 
-std::string default_shader_root() { return RELIEF_SHADER_DIR; }
+namespace {
+
+// The folder holding the running executable (Linux: /proc/self/exe); empty when it cannot be read.
+fs::path executable_dir() {
+    std::error_code ec;
+    const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+    return ec ? fs::path() : exe.parent_path();
+}
+
+bool is_shader_root(const fs::path& dir) {
+    std::error_code ec;
+    return fs::is_regular_file(dir / "common" / "shared_layout.h", ec);
+}
+
+}  // namespace
+
+std::string find_shader_root(const char* env_value, const fs::path& exe_dir) {
+    if (env_value != nullptr && *env_value != '\0') {
+        if (!is_shader_root(env_value))
+            throw Error(std::string("RELIEF_SHADER_DIR: ") + env_value +
+                        " is not a Relief shader folder (no common/shared_layout.h)");
+        return env_value;
+    }
+    // Installed: PREFIX/bin/relief -> PREFIX/share/relief/shaders. Build tree: build/app/relief and the test
+    // binaries in build/tests/<lib>/ find build/share/relief/shaders (a link to the source shaders made at
+    // configure time), so no source path is compiled in and an installed tree can be moved.
+    std::string looked;
+    fs::path dir = exe_dir;
+    for (int up = 0; up < 3 && !dir.empty(); ++up) {
+        dir = dir.parent_path();
+        const fs::path candidate = dir / "share" / "relief" / "shaders";
+        if (is_shader_root(candidate)) return candidate.string();
+        looked += (looked.empty() ? "" : ", ") + candidate.string();
+        if (dir == dir.root_path()) break;
+    }
+    throw Error("cannot find Relief's shaders: set RELIEF_SHADER_DIR (looked in " +
+                (looked.empty() ? std::string("no folder: the executable's path is unknown") : looked) + ")");
+}
+
+std::string default_shader_root() { return find_shader_root(std::getenv("RELIEF_SHADER_DIR"), executable_dir()); }
 
 namespace {
 

@@ -4,6 +4,7 @@
 // mapped back to file:line.
 #include "renderer/gl/objects.h"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -39,12 +40,17 @@ struct ProgramDesc {
     std::vector<std::string> defines;
 };
 
-/// The shader root a program is built from; Relief's own shaders are at RELIEF_SHADER_DIR.
+/// The shader root a program is built from (default_shader_root() for Relief's own shaders).
 struct ShaderLibrary {
     std::string root;
     gl::Program build(const ProgramDesc& desc) const;  ///< throws ShaderError with mapped logs
 };
 
+/// Relief's own shader folder, found at run time: $RELIEF_SHADER_DIR when set, else share/relief/shaders in
+/// one of the three folders above the executable's (PREFIX/bin/relief -> PREFIX/share/relief/shaders; the
+/// build tree has the same layout). Throws relief::Error saying where it looked.
 std::string default_shader_root();
+/// The rule of default_shader_root() with its inputs given (tests).
+std::string find_shader_root(const char* env_value, const std::filesystem::path& exe_dir);
 
 }  // namespace relief::renderer

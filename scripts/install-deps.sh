@@ -9,6 +9,7 @@ PACKAGES=(
   libembree-dev libtbb-dev libgtest-dev libbenchmark-dev
   libtiff-dev libopenexr-dev libfftw3-dev
   glslang-tools xvfb xauth mesa-utils imagemagick xdotool
+  clang-14 libclang-rt-14-dev clang-format-14  # the sanitize and fuzz presets, scripts/check-format.sh
 )
 # Benchmark-only peers (OpenCV, libnoise) are installed with --bench.
 if [[ "${1:-}" == "--bench" ]]; then

@@ -1,5 +1,8 @@
-# Tests. Labels: `cpu` (no GL), `gl` (headless EGL context), `golden` (image references), `cli` (runs the
-# relief binary), `viewer` (a GLFW window under Xvfb).
+# Tests. Each carries the library it tests (core, maps, mesh, bake, renderer, app: the command line and
+# the viewer's code) and its tier: `cpu` (no GL), `gl` (headless EGL context), `golden` (image references),
+# `cli` (runs the relief binary), `viewer` (a GLFW window under Xvfb), `install` (installs and builds against
+# the package). They are joined by '-' ("renderer-gl-golden"); `ctest -L` takes a regex, so `-L gl`,
+# `-L golden` and `-L renderer` all select that one. No library name contains a tier's name.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,36 +15,41 @@ target_compile_definitions(relief_test_support INTERFACE
 target_link_libraries(relief_test_support INTERFACE GTest::gtest)
 
 relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file.cpp
-  DEPS relief_maps LABELS cpu)
-relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
-relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
-relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS cpu)
+  DEPS relief_maps LABELS "core;maps;cpu")
+relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS "mesh;cpu")
+relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS "app;cpu")
+relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS "renderer;cpu")
 
 add_library(relief_golden_support STATIC support/golden.cpp)
 target_link_libraries(relief_golden_support PUBLIC relief_maps relief_test_support PRIVATE relief_warnings)
 
-relief_add_test(test_gl_context SOURCES gl/test_context.cpp DEPS relief_renderer LABELS gl)
-relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LABELS gl)
-relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
-relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
+relief_add_test(test_gl_context SOURCES gl/test_context.cpp DEPS relief_renderer LABELS "renderer;gl")
+relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LABELS "renderer;gl")
+relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
+relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS "app;cli")
 add_dependencies(test_cli_foundation relief)
 
 # maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
 relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
-  DEPS relief_maps LABELS cpu)
-relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
-relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
+  DEPS relief_maps LABELS "maps;cpu")
+relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS "maps;cpu")
+relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS "maps;cli")
 add_subdirectory(mesh)
 add_subdirectory(bake)
-relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
-relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS gl)
-relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
-relief_add_test(test_cli_techniques SOURCES techniques/test_cli_techniques.cpp DEPS relief_maps LABELS cli)
+relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS "renderer;gl")
+relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS "renderer;gl")
+relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
+relief_add_test(test_cli_techniques SOURCES techniques/test_cli_techniques.cpp DEPS relief_maps LABELS "renderer;cli")
 add_dependencies(test_cli_techniques relief)
 
 # The viewer (app/viewer/): GL-free parts, headless UI goldens (EGL + FBO), and the real window under Xvfb.
-relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS cpu)
-relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEPS relief_viewer relief_golden_support LABELS "gl;golden")
-relief_add_test(test_viewer_bake SOURCES viewer/test_viewer_bake.cpp DEPS relief_viewer relief_bake relief_golden_support LABELS "gl;golden")
-relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "viewer;golden")
+relief_add_test(test_viewer_cpu SOURCES viewer/test_viewer_cpu.cpp DEPS relief_viewer LABELS "app;cpu")
+relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEPS relief_viewer relief_golden_support LABELS "app;gl;golden")
+relief_add_test(test_viewer_bake SOURCES viewer/test_viewer_bake.cpp DEPS relief_viewer relief_bake relief_golden_support LABELS "app;gl;golden")
+relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "app;viewer;golden")
 add_dependencies(test_viewer_window relief)
+
+# Relief as an installed package (issue 10): install, find_package consumer, relocated binary finds its shaders.
+add_test(NAME install_find_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 300)
