@@ -18,6 +18,7 @@ relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file
   DEPS relief_maps LABELS "core;maps;cpu")
 relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS "mesh;cpu")
 relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS "app;cpu")
+relief_add_test(test_shader_root SOURCES renderer/test_shader_root.cpp DEPS relief_renderer LABELS "renderer;cpu")
 relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS "renderer;cpu")
 
 add_library(relief_golden_support STATIC support/golden.cpp)
