@@ -13,7 +13,8 @@
 namespace relief::fuzz {
 
 inline std::string temp_path(const char* extension) {
-    const char* dir = access("/dev/shm", W_OK) == 0 ? "/dev/shm" : (std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp");
+    const char* dir =
+        access("/dev/shm", W_OK) == 0 ? "/dev/shm" : (std::getenv("TMPDIR") ? std::getenv("TMPDIR") : "/tmp");
     return std::string(dir) + "/relief-fuzz-" + std::to_string(getpid()) + extension;
 }
 

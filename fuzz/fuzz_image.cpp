@@ -18,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // A loaded image holds what it says it holds.
         if (img.image.pixels.size() != size_t(img.image.width) * size_t(img.image.height) * size_t(img.image.channels))
             __builtin_trap();
-    } catch (const relief::Error&) {
-    }
+    } catch (const relief::Error&) {}
     return 0;
 }

@@ -18,7 +18,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Every index names a vertex.
         for (const auto index : loaded.mesh.indices)
             if (size_t(index) >= loaded.mesh.vertices.size()) __builtin_trap();
-    } catch (const relief::Error&) {
-    }
+    } catch (const relief::Error&) {}
     return 0;
 }

@@ -16,8 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const relief::maps::PipelineStep step = relief::maps::parse_step(line);
             const relief::maps::OperationSpec* spec = relief::maps::find_operation(ops, step.operation);
             if (spec != nullptr) (void)relief::maps::resolve_params(*spec, step.params);
-        } catch (const relief::Error&) {
-        }
+        } catch (const relief::Error&) {}
     }
     return 0;
 }

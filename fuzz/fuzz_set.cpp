@@ -7,7 +7,8 @@
 #include <sstream>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const std::map<std::string, relief::renderer::ParamValues> defaults = relief::renderer::default_param_values();
+    static const std::map<std::string, relief::renderer::ParamValues> defaults =
+        relief::renderer::default_param_values();
     std::vector<std::string> arguments;
     std::istringstream lines(std::string(reinterpret_cast<const char*>(data), size));
     for (std::string line; std::getline(lines, line);) arguments.push_back(line);
@@ -15,7 +16,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         relief::renderer::apply_set_arguments(arguments, values);
         for (const auto& [id, v] : values) (void)v.to_string();
-    } catch (const relief::Error&) {
-    }
+    } catch (const relief::Error&) {}
     return 0;
 }

@@ -10,7 +10,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             relief::viewer::settings_from_json(std::string(reinterpret_cast<const char*>(data), size));
         const std::string written = relief::viewer::settings_to_json(settings);
         if (relief::viewer::settings_to_json(relief::viewer::settings_from_json(written)) != written) __builtin_trap();
-    } catch (const relief::Error&) {
-    }
+    } catch (const relief::Error&) {}
     return 0;
 }

@@ -4,7 +4,7 @@
 # Only changed lines are checked, so older code is reformatted when it is next touched, not all at once.
 #   scripts/check-format.sh [BASE]     BASE: a commit (default: the merge-base of HEAD and main; on main
 #                                      itself, HEAD~1, i.e. the last commit or merge); RELIEF_FORMAT_BASE too
-# Fix what it reports with: git clang-format-14 BASE   (rewrites only the changed lines)
+# Fix what it reports with: git clang-format-14 --extensions cpp,h BASE   (rewrites only the changed lines)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 paths=(core maps mesh bake renderer app tests bench fuzz)  # shaders/common/*.h are GLSL too: not formatted
@@ -46,5 +46,5 @@ case "$out" in
     exit 0 ;;
 esac
 printf '%s\n' "$out"
-echo "check-format: the changed lines above do not follow .clang-format; fix them with: git clang-format-14 $(git rev-parse --short "$base")" >&2
+echo "check-format: the changed lines above do not follow .clang-format; fix them with: git clang-format-14 --extensions cpp,h $(git rev-parse --short "$base")" >&2
 exit 1
