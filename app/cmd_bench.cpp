@@ -7,6 +7,7 @@
 #include "maps/image_io.h"
 #include "renderer/comparison.h"
 #include "renderer/gl_context.h"
+#include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 #include "renderer/text_overlay.h"
 

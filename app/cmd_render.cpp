@@ -6,6 +6,7 @@
 #include "renderer/basic_scene.h"
 #include "renderer/comparison.h"
 #include "renderer/gl_context.h"
+#include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 
 #include <cstdio>
@@ -69,7 +70,7 @@ CommandSpec render_command() {
                {"techniques", "LIST", "comma-separated technique ids, or 'all'"},
                {"layout", "NAME", "grid (default), wipe (two techniques) or single (one)"},
                {"mesh", "NAME", "plane (default), sphere, cube, torus or mirrored-plane (with --techniques)"},
-               {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.steps=32, scene.height_bits=8", true},
+               {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.max_steps=32, scene.height_bits=8", true},
                {"heat-map", "", "draw each pane's error against the ground truth as a heat map"},
                {"wipe", "F", "wipe divider position, 0..1 of the width (default 0.5)"},
                {"threshold", "T", "linear error counted as 'over' (default 0.05)"},

@@ -17,7 +17,7 @@ float h0(const ImageF& img, int x, int y) { return img.pixels[img.index(x, y)]; 
 
 ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& o, const ProgressFn& progress) {
     if (height.empty()) throw Error("ao: the input image is empty");
-    if (o.radius < 1 || o.radius > 256) throw Error("ao: radius is out of range [1, 256]");
+    check_value(ao_radius_param(), o.radius, "ao: ");
     if (o.directions < 1 || o.directions > 64) throw Error("ao: directions is out of range [1, 64]");
     const int w = height.width, h = height.height;
     ImageF out(w, h, 1);
@@ -49,7 +49,7 @@ ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& o,
 
 ImageF cone_map(const ImageF& height, int radius, const ProgressFn& progress) {
     if (height.empty()) throw Error("cone: the input image is empty");
-    if (radius < 1 || radius > 512) throw Error("cone: radius is out of range [1, 512]");
+    check_value(cone_radius_param(), radius, "cone: ");
     const int w = height.width, h = height.height;
     const float texel = 1.0f / float(w);
     ImageF out(w, h, 2);

@@ -2,6 +2,7 @@
 #pragma once
 // Maps derived from a height map for the renderer's techniques, and checks that report a map's problems.
 #include "maps/filters.h"
+#include "core/params.h"
 #include "maps/image.h"
 #include "maps/progress.h"
 
@@ -9,8 +10,19 @@
 
 namespace relief::maps {
 
+/// The AO search radius and the cone map's: defaults and ranges declared once (the "ao" and "cone"
+/// operations' `radius`; the kernels check them).
+inline ParamSpec ao_radius_param() {
+    return {.key = "radius", .type = ParamType::Int, .default_value = 16, .min = 1, .max = 256, .step = 1,
+            .help = "texels searched per direction"};
+}
+inline ParamSpec cone_radius_param() {
+    return {.key = "radius", .type = ParamType::Int, .default_value = 32, .min = 1, .max = 512, .step = 1,
+            .help = "search radius in texels (beyond it a conservative bound)"};
+}
+
 struct AmbientOcclusionOptions {
-    int radius = 16;       ///< texels searched along each direction
+    int radius = int(ao_radius_param().default_value);  ///< texels searched along each direction
     int directions = 8;    ///< evenly spaced azimuths
     float depth = 8;       ///< the height range [0,1] spans this many texels (the relief's scale)
     Edge edge = Edge::Clamp;
@@ -23,7 +35,7 @@ ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& op
 /// texture units over height rise, the widest cone from the texel's top that no texel pierces), clamped
 /// to [0,1]. The search is limited to `radius` texels; beyond it the bound radius/width / (1 - h) is used,
 /// which is never wider than the true cone (conservative, so marching never overshoots).
-ImageF cone_map(const ImageF& height, int radius = 32, const ProgressFn& progress = {});
+ImageF cone_map(const ImageF& height, int radius = int(cone_radius_param().default_value), const ProgressFn& progress = {});
 
 /// Normal map (3 channels, [-1,1]) plus height in a 4th channel ([0,1]), for parallax techniques.
 ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height);

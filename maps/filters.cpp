@@ -57,7 +57,7 @@ ImageF grayscale(const ImageF& src, GrayscaleMethod method, const ProgressFn& pr
 }
 
 ImageF gaussian_blur(const ImageF& src, float sigma, Edge edge, const ProgressFn& progress) {
-    if (!(sigma >= 0) || sigma > 256) throw Error("blur: radius is out of range [0, 256]");
+    check_value(blur_radius_param(), sigma, "blur: ");
     if (sigma == 0 || src.empty()) return src;
     const int r = int(std::ceil(3.0f * sigma));
     std::vector<float> k(size_t(2 * r + 1));
@@ -92,7 +92,7 @@ ImageF gaussian_blur(const ImageF& src, float sigma, Edge edge, const ProgressFn
 }
 
 ImageF median_filter(const ImageF& src, int radius, Edge edge, const ProgressFn& progress) {
-    if (radius < 0 || radius > 16) throw Error("median: radius is out of range [0, 16]");
+    check_value(median_radius_param(), radius, "median: ");
     if (radius == 0 || src.empty()) return src;
     ImageF out(src.width, src.height, src.channels, 0.0f, src.color_space);
     const int n = (2 * radius + 1) * (2 * radius + 1);

@@ -3,6 +3,7 @@
 // Image filters for turning photos into height maps (seed 3.4.3, 5.4.2, 6): grayscale, Gaussian blur,
 // median, levels/contrast/invert, and a multi-scale "height from photo" converter. All run on float images
 // of any channel count (per channel) unless they say otherwise; all are multi-threaded over rows.
+#include "core/params.h"
 #include "maps/image.h"
 #include "maps/progress.h"
 
@@ -19,6 +20,16 @@ enum class GrayscaleMethod {
 
 /// One channel; alpha (a 2nd or 4th channel) is dropped. The result is a linear data map.
 ImageF grayscale(const ImageF& src, GrayscaleMethod method = GrayscaleMethod::Average, const ProgressFn& progress = {});
+
+/// The blur's sigma and the median's radius: defaults and ranges declared once (the "blur" and "median"
+/// operations' `r`; the kernels check them).
+inline ParamSpec blur_radius_param() {
+    return {.key = "r", .type = ParamType::Float, .default_value = 1, .min = 0, .max = 256,
+            .help = "standard deviation in texels (kernel reaches 3r)"};
+}
+inline ParamSpec median_radius_param() {
+    return {.key = "r", .type = ParamType::Int, .default_value = 1, .min = 0, .max = 16, .step = 1, .help = "radius in texels"};
+}
 
 /// Separable Gaussian with standard deviation `sigma` texels (kernel reaches 3 sigma). sigma 0 copies.
 ImageF gaussian_blur(const ImageF& src, float sigma, Edge edge = Edge::Clamp, const ProgressFn& progress = {});

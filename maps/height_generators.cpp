@@ -155,7 +155,7 @@ int vertical_period(const FbmOptions& o, const OctavePlan& oct) {
 void check_fbm(const FbmOptions& o) {
     check_size("perlin", o.width, o.height);
     if (!(o.frequency > 0 && o.frequency <= 4096)) throw Error("perlin: frequency is out of range (0, 4096]");
-    if (o.octaves < 1 || o.octaves > 16) throw Error("perlin: octaves is out of range [1, 16]");
+    check_value(fbm_octaves_param(), o.octaves, "perlin: ");
     if (!(o.lacunarity >= 1 && o.lacunarity <= 4)) throw Error("perlin: lacunarity is out of range [1, 4]");
     if (!(o.gain > 0 && o.gain <= 1)) throw Error("perlin: gain is out of range (0, 1]");
 }

@@ -4,6 +4,7 @@
 // pattern for parallax demos. Every generator is deterministic: the same parameters and seed give the same
 // floats on every run and thread count (each pixel depends only on its coordinates and the seed).
 // Heights are one-channel linear images in [0,1], row 0 at the top.
+#include "core/params.h"
 #include "maps/image.h"
 #include "maps/progress.h"
 
@@ -27,10 +28,16 @@ private:
     std::array<std::uint8_t, 512> perm_{};
 };
 
+/// fBm octaves: default and range declared once (the "perlin" operation's parameter; perlin_fbm checks it).
+inline ParamSpec fbm_octaves_param() {
+    return {.key = "octaves", .type = ParamType::Int, .default_value = 4, .min = 1, .max = 16, .step = 1,
+            .help = "frequencies summed (the seed shows 1 vs 4)"};
+}
+
 struct FbmOptions {
     int width = 512, height = 512;
     double frequency = 4;   ///< lattice cells across the image width at the first octave
-    int octaves = 4;        ///< the seed's figure 3.4 compares 1 and 4
+    int octaves = int(fbm_octaves_param().default_value);  ///< the seed's figure 3.4 compares 1 and 4
     double lacunarity = 2;  ///< frequency factor from one octave to the next
     double gain = 0.5;      ///< amplitude factor from one octave to the next
     std::uint64_t seed = 0;

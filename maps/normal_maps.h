@@ -9,6 +9,7 @@
 //   n = normalize(-s * dh/dx, -s * dh/dup, 1)
 // where the derivatives are per texel and s is the strength.
 #include "maps/filters.h"
+#include "core/params.h"
 #include "maps/image.h"
 #include "maps/progress.h"
 
@@ -29,9 +30,15 @@ enum class GreenAxis { OpenGL, DirectX };  ///< +Y green = up (+v), or -Y (Direc
 /// CPU has; the others exist so tests and benchmarks can check each one. Unsupported choices fall back.
 enum class NormalKernel { Auto, Portable, Avx2 };
 
+/// The normal map's strength s: default and range declared once (the "normal" operation's parameter).
+inline ParamSpec normal_strength_param() {
+    return {.key = "strength", .type = ParamType::Float, .default_value = 2, .min = 0, .max = 1000,
+            .help = "slope scale s: n ~ (-s dh/dx, -s dh/dup, 1)"};
+}
+
 struct NormalOptions {
     NormalMethod method = NormalMethod::Sobel;
-    float strength = 2;  ///< s above; the seed's Z intensity k corresponds to s = 255/k for 8-bit heights
+    float strength = float(normal_strength_param().default_value);  ///< s above; the seed's Z intensity k corresponds to s = 255/k for 8-bit heights
     Edge edge = Edge::Clamp;  ///< Wrap for tileable inputs: the normal map is then seamless
     GreenAxis green = GreenAxis::OpenGL;
     NormalKernel kernel = NormalKernel::Auto;  ///< height_to_normal_map8 only

@@ -18,30 +18,26 @@ namespace relief::maps {
 
 namespace {
 
-std::string format_number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
-
+// Row builders for the table below (the parameters' fields as designated initialisers).
 ParamSpec p_int(std::string name, int lo, int hi, int def, std::string help) {
-    return {std::move(name), ParamType::Int, double(lo), double(hi), std::to_string(def), {}, std::move(help)};
+    return {.key = std::move(name), .type = ParamType::Int, .default_value = double(def), .min = double(lo), .max = double(hi),
+            .step = 1, .help = std::move(help)};
 }
 ParamSpec p_float(std::string name, double lo, double hi, double def, std::string help) {
-    return {std::move(name), ParamType::Float, lo, hi, format_number(def), {}, std::move(help)};
+    return {.key = std::move(name), .type = ParamType::Float, .default_value = def, .min = lo, .max = hi, .help = std::move(help)};
 }
 ParamSpec p_bool(std::string name, bool def, std::string help) {
-    return {std::move(name), ParamType::Bool, 0, 1, def ? "1" : "0", {}, std::move(help)};
+    return {.key = std::move(name), .type = ParamType::Bool, .default_value = def ? 1.0 : 0.0, .help = std::move(help)};
 }
+/// The first choice is the default.
 ParamSpec p_choice(std::string name, std::vector<std::string> choices, std::string help) {
-    std::string def = choices.front();
-    return {std::move(name), ParamType::Choice, 0, 0, def, std::move(choices), std::move(help)};
+    return {.key = std::move(name), .type = ParamType::Choice, .default_value = 0, .choices = std::move(choices), .help = std::move(help)};
 }
 ParamSpec p_size() { return p_int("size", 1, kMaxImageDimension, 512, "output width = height in texels"); }
 ParamSpec p_seed() { return p_int("seed", 0, 2147483647, 0, "random seed (perlin: 0 = Ken Perlin's permutation)"); }
 ParamSpec p_edge() { return p_choice("edge", {"clamp", "wrap"}, "beyond the border: repeat the edge, or wrap (tileable)"); }
 
-Edge edge_of(const ParamValues& v) { return v.choice("edge") == "wrap" ? Edge::Wrap : Edge::Clamp; }
+Edge edge_of(const ParamValues& v) { return v.get_choice("edge") == "wrap" ? Edge::Wrap : Edge::Clamp; }
 
 NormalMethod method_of(const std::string& s) {
     if (s == "gradient") return NormalMethod::Gradient;
@@ -87,21 +83,21 @@ std::vector<OperationSpec> build_table() {
     // ---- generators -------------------------------------------------------------------------------------
     ops.push_back({"perlin", "improved Perlin noise fBm (seed 3.4.2): octaves of doubling frequency", 0,
                    {p_size(), p_float("frequency", 0.001, 4096, 4, "lattice cells across the image at the first octave"),
-                    p_int("octaves", 1, 16, 4, "frequencies summed (the seed shows 1 vs 4)"),
+                    fbm_octaves_param(),
                     p_float("lacunarity", 1, 4, 2, "frequency factor per octave"),
                     p_float("gain", 0.01, 1, 0.5, "amplitude factor per octave"), p_seed(),
                     p_bool("tileable", true, "whole cells per octave, wrapped lattice: the map tiles"),
                     p_bool("normalize", true, "stretch to exactly [0,1]")},
                    [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
                        FbmOptions o;
-                       o.width = o.height = v.integer("size");
-                       o.frequency = v.number("frequency");
-                       o.octaves = v.integer("octaves");
-                       o.lacunarity = v.number("lacunarity");
-                       o.gain = v.number("gain");
-                       o.seed = std::uint64_t(v.integer("seed"));
-                       o.tileable = v.flag("tileable");
-                       o.normalize = v.flag("normalize");
+                       o.width = o.height = v.get_int("size");
+                       o.frequency = v.get("frequency");
+                       o.octaves = v.get_int("octaves");
+                       o.lacunarity = v.get("lacunarity");
+                       o.gain = v.get("gain");
+                       o.seed = std::uint64_t(v.get_int("seed"));
+                       o.tileable = v.get_bool("tileable");
+                       o.normalize = v.get_bool("normalize");
                        return make(perlin_fbm(o, pr), MapKind::Height);
                    }});
     ops.push_back({"diamond-square", "diamond-square plasma fractal (seed 3.4.2, figure 3.5)", 0,
@@ -109,10 +105,10 @@ std::vector<OperationSpec> build_table() {
                     p_bool("tileable", false, "wrap the grid (needs a power-of-two size)")},
                    [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
                        DiamondSquareOptions o;
-                       o.width = o.height = v.integer("size");
-                       o.roughness = v.number("roughness");
-                       o.seed = std::uint64_t(v.integer("seed"));
-                       o.tileable = v.flag("tileable");
+                       o.width = o.height = v.get_int("size");
+                       o.roughness = v.get("roughness");
+                       o.seed = std::uint64_t(v.get_int("seed"));
+                       o.tileable = v.get_bool("tileable");
                        return make(diamond_square(o, pr), MapKind::Height);
                    }});
     ops.push_back({"bricks", "bricks with mortar, bevel and per-brick variation (tiles when rows is even)", 0,
@@ -125,42 +121,42 @@ std::vector<OperationSpec> build_table() {
                     p_float("variation", 0, 1, 0.15, "random per-brick lowering, fraction of mortar_depth"), p_seed()},
                    [](const Inputs&, const ParamValues& v, const ProgressFn& pr, Report&) {
                        BrickOptions o;
-                       o.width = o.height = v.integer("size");
-                       o.rows = v.integer("rows");
-                       o.columns = v.integer("columns");
-                       o.offset = v.number("offset");
-                       o.mortar = v.number("mortar");
-                       o.mortar_depth = v.number("mortar_depth");
-                       o.bevel = v.number("bevel");
-                       o.variation = v.number("variation");
-                       o.seed = std::uint64_t(v.integer("seed"));
+                       o.width = o.height = v.get_int("size");
+                       o.rows = v.get_int("rows");
+                       o.columns = v.get_int("columns");
+                       o.offset = v.get("offset");
+                       o.mortar = v.get("mortar");
+                       o.mortar_depth = v.get("mortar_depth");
+                       o.bevel = v.get("bevel");
+                       o.variation = v.get("variation");
+                       o.seed = std::uint64_t(v.get_int("seed"));
                        return make(bricks(o, pr), MapKind::Height);
                    }});
     ops.push_back({"flat", "a constant height map", 0, {p_size(), p_float("level", 0, 1, 0.5, "the height")},
                    [](const Inputs&, const ParamValues& v, const ProgressFn&, Report&) {
-                       const int s = v.integer("size");
-                       return make(ImageF(s, s, 1, float(v.number("level"))), MapKind::Height);
+                       const int s = v.get_int("size");
+                       return make(ImageF(s, s, 1, float(v.get("level"))), MapKind::Height);
                    }});
 
     // ---- photo to height ----------------------------------------------------------------------------------
     ops.push_back({"grayscale", "one channel: the seed's (r+g+b)/3, or Rec.709 luminance of linear light", 1,
                    {p_choice("method", {"average", "rec709"}, "average: the seed's; rec709: sRGB decoded, then 0.2126/0.7152/0.0722")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
-                       return make(grayscale(in[0].image, v.choice("method") == "rec709" ? GrayscaleMethod::Rec709 : GrayscaleMethod::Average, pr),
+                       return make(grayscale(in[0].image, v.get_choice("method") == "rec709" ? GrayscaleMethod::Rec709 : GrayscaleMethod::Average, pr),
                                    MapKind::Height);
                    }});
     ops.push_back({"blur", "Gaussian blur (seed 5.4.2: before Sobel it removes noise)", 1,
-                   {p_float("r", 0, 256, 1, "standard deviation in texels (kernel reaches 3r)"), p_edge()},
+                   {blur_radius_param(), p_edge()},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        Map m = in[0];
-                       m.image = gaussian_blur(in[0].image, float(v.number("r")), edge_of(v), pr);
+                       m.image = gaussian_blur(in[0].image, float(v.get("r")), edge_of(v), pr);
                        return m;
                    }});
     ops.push_back({"median", "median filter over a (2r+1)^2 square (seed 5.4.2)", 1,
-                   {p_int("r", 0, 16, 1, "radius in texels"), p_edge()},
+                   {median_radius_param(), p_edge()},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        Map m = in[0];
-                       m.image = median_filter(in[0].image, v.integer("r"), edge_of(v), pr);
+                       m.image = median_filter(in[0].image, v.get_int("r"), edge_of(v), pr);
                        return m;
                    }});
     ops.push_back({"levels", "input range, gamma, output range (per colour channel)", 1,
@@ -168,8 +164,8 @@ std::vector<OperationSpec> build_table() {
                     p_float("in_white", 0, 1, 1, "input value mapped to out_white"), p_float("gamma", 0.01, 10, 1, "midtone gamma"),
                     p_float("out_black", 0, 1, 0, "lowest output"), p_float("out_white", 0, 1, 1, "highest output")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
-                       LevelsOptions o{float(v.number("in_black")), float(v.number("in_white")), float(v.number("gamma")),
-                                       float(v.number("out_black")), float(v.number("out_white"))};
+                       LevelsOptions o{float(v.get("in_black")), float(v.get("in_white")), float(v.get("gamma")),
+                                       float(v.get("out_black")), float(v.get("out_white"))};
                        Map m = in[0];
                        m.image = levels(in[0].image, o);
                        return m;
@@ -177,7 +173,7 @@ std::vector<OperationSpec> build_table() {
     ops.push_back({"contrast", "(v - 0.5) * amount + 0.5", 1, {p_float("amount", 0, 10, 1.5, "contrast factor")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
                        Map m = in[0];
-                       m.image = contrast(in[0].image, float(v.number("amount")));
+                       m.image = contrast(in[0].image, float(v.get("amount")));
                        return m;
                    }});
     ops.push_back({"invert", "1 - v", 1, {}, [](const Inputs& in, const ParamValues&, const ProgressFn&, Report&) {
@@ -195,9 +191,9 @@ std::vector<OperationSpec> build_table() {
                     p_float("fine", 0, 10, 1, "weight of the finest band"), p_float("coarse", 0, 10, 1, "weight of the coarsest band"), p_edge()},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        HeightFromPhotoOptions o;
-                       o.bands = v.integer("bands");
-                       o.fine_weight = float(v.number("fine"));
-                       o.coarse_weight = float(v.number("coarse"));
+                       o.bands = v.get_int("bands");
+                       o.fine_weight = float(v.get("fine"));
+                       o.coarse_weight = float(v.get("coarse"));
                        o.edge = edge_of(v);
                        return make(height_from_photo(in[0].image, o, pr), MapKind::Height);
                    }});
@@ -205,18 +201,18 @@ std::vector<OperationSpec> build_table() {
     // ---- normal maps --------------------------------------------------------------------------------------
     ops.push_back({"normal", "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)", 1,
                    {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "derivative filter (gradient and sobel as in the seed)"),
-                    p_float("strength", 0, 1000, 2, "slope scale s: n ~ (-s dh/dx, -s dh/dup, 1)"), p_edge(),
+                    normal_strength_param(), p_edge(),
                     p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
                     p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        NormalOptions o;
-                       o.method = method_of(v.choice("method"));
-                       o.strength = float(v.number("strength"));
+                       o.method = method_of(v.get_choice("method"));
+                       o.strength = float(v.get("strength"));
                        o.edge = edge_of(v);
-                       o.green = v.choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
                        const ImageF h = as_height(in[0]);
                        ImageF n = height_to_normals(h, o, pr);
-                       if (v.flag("alpha")) n = pack_height_in_alpha(n, h);
+                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
                        Map m = make(std::move(n), MapKind::Normal);
                        m.green = o.green;
                        return m;
@@ -228,17 +224,17 @@ std::vector<OperationSpec> build_table() {
                     p_bool("normalize", true, "stretch to [0,1]")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        IntegrateOptions o;
-                       o.strength = float(v.number("strength"));
-                       o.method = method_of(v.choice("method"));
-                       o.green = v.choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
-                       o.normalize = v.flag("normalize");
+                       o.strength = float(v.get("strength"));
+                       o.method = method_of(v.get_choice("method"));
+                       o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       o.normalize = v.get_bool("normalize");
                        return make(normals_to_height(as_normals(in[0]), o, pr), MapKind::Height);
                    }});
     ops.push_back({"overlay", "the seed's four-photo recipe (5.4.1); inputs: left, right, top, bottom", 4,
                    {p_choice("blue", {"seed", "reconstruct"}, "seed: blue 128 as printed; reconstruct: z = sqrt(1 - x^2 - y^2)")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
                        Map m;
-                       m.image = overlay_four_photos(in[0].image, in[1].image, in[2].image, in[3].image, v.choice("blue") == "reconstruct");
+                       m.image = overlay_four_photos(in[0].image, in[1].image, in[2].image, in[3].image, v.get_choice("blue") == "reconstruct");
                        m.kind = MapKind::Color;  // 8-bit codes; decoded like a loaded normal map
                        m.bits_per_sample = 8;
                        return m;
@@ -249,37 +245,37 @@ std::vector<OperationSpec> build_table() {
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        std::vector<ImageF> photos;
                        for (const Map& m : in) photos.push_back(m.image.channels == 1 ? m.image : grayscale(m.image, GrayscaleMethod::Rec709));
-                       PhotometricResult r = photometric_stereo(photos, four_side_lights(float(v.number("elevation"))), pr);
-                       if (v.choice("output") == "albedo") return make(std::move(r.albedo), MapKind::Data);
+                       PhotometricResult r = photometric_stereo(photos, four_side_lights(float(v.get("elevation"))), pr);
+                       if (v.get_choice("output") == "albedo") return make(std::move(r.albedo), MapKind::Data);
                        return make(std::move(r.normals), MapKind::Normal);
                    }});
 
     // ---- extra maps and checks ----------------------------------------------------------------------------
     ops.push_back({"ao", "horizon-based ambient occlusion from height", 1,
-                   {p_int("radius", 1, 256, 16, "texels searched per direction"), p_int("directions", 1, 64, 8, "azimuths"),
+                   {ao_radius_param(), p_int("directions", 1, 64, 8, "azimuths"),
                     p_float("depth", 0, 4096, 8, "height range [0,1] in texels"), p_edge()},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        AmbientOcclusionOptions o;
-                       o.radius = v.integer("radius");
-                       o.directions = v.integer("directions");
-                       o.depth = float(v.number("depth"));
+                       o.radius = v.get_int("radius");
+                       o.directions = v.get_int("directions");
+                       o.depth = float(v.get("depth"));
                        o.edge = edge_of(v);
                        return make(ambient_occlusion(as_height(in[0]), o, pr), MapKind::Data);
                    }});
     ops.push_back({"cone", "cone map for cone step mapping: R = height, G = cone ratio", 1,
-                   {p_int("radius", 1, 512, 32, "search radius in texels (beyond it a conservative bound)")},
+                   {cone_radius_param()},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
-                       return make(cone_map(as_height(in[0]), v.integer("radius"), pr), MapKind::Data);
+                       return make(cone_map(as_height(in[0]), v.get_int("radius"), pr), MapKind::Data);
                    }});
     ops.push_back({"quantize", "heights rounded to 2^bits levels (shows banding)", 1,
                    {p_int("bits", 1, 32, 8, "bits per height")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
-                       return make(quantize_height(as_height(in[0]), v.integer("bits")), MapKind::Height);
+                       return make(quantize_height(as_height(in[0]), v.get_int("bits")), MapKind::Height);
                    }});
     ops.push_back({"pack", "height as an 8/16/24/32-bit integer over 1-4 bytes, high byte in R (seed 3.2)", 1,
                    {p_choice("bits", {"24", "8", "16", "32"}, "bits of the packed height")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn&, Report&) {
-                       const Image8 packed = pack_height_bytes(as_height(in[0]), std::stoi(v.choice("bits")));
+                       const Image8 packed = pack_height_bytes(as_height(in[0]), std::stoi(v.get_choice("bits")));
                        Map m = make(to_float(packed), MapKind::Data);
                        m.bits_per_sample = 8;
                        return m;
@@ -297,18 +293,6 @@ std::vector<OperationSpec> build_table() {
 
 }  // namespace
 
-double ParamValues::number(const std::string& name) const {
-    auto it = numbers_.find(name);
-    if (it == numbers_.end()) throw Error("internal: no numeric parameter '" + name + "'");
-    return it->second;
-}
-
-const std::string& ParamValues::choice(const std::string& name) const {
-    auto it = raw_.find(name);
-    if (it == raw_.end()) throw Error("internal: no parameter '" + name + "'");
-    return it->second;
-}
-
 std::vector<OperationSpec> all_operations() { return build_table(); }
 
 const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::string_view name) {
@@ -318,44 +302,9 @@ const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::
 }
 
 ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given) {
-    for (const auto& [key, value] : given) {
-        bool known = false;
-        for (const ParamSpec& p : spec.params) known = known || p.name == key;
-        if (!known) {
-            std::string names;
-            for (const ParamSpec& p : spec.params) names += (names.empty() ? "" : ", ") + p.name;
-            throw Error(spec.name + ": unknown parameter '" + key + "'" + (names.empty() ? " (it takes none)" : " (known: " + names + ")"));
-        }
-    }
-    ParamValues out;
-    for (const ParamSpec& p : spec.params) {
-        auto it = given.find(p.name);
-        const std::string text = it == given.end() ? p.default_value : it->second;
-        const std::string where = spec.name + ": " + p.name + "=" + text;
-        out.raw_[p.name] = text;
-        if (p.type == ParamType::Choice) {
-            if (std::find(p.choices.begin(), p.choices.end(), text) == p.choices.end()) {
-                std::string list;
-                for (const std::string& c : p.choices) list += (list.empty() ? "" : "|") + c;
-                throw Error(where + " is not one of " + list);
-            }
-            continue;
-        }
-        double v = 0;
-        if (p.type == ParamType::Bool) {
-            if (text == "1" || text == "true" || text == "yes" || text == "on") v = 1;
-            else if (text == "0" || text == "false" || text == "no" || text == "off") v = 0;
-            else throw Error(where + " is not a boolean (0/1)");
-        } else {
-            char* end = nullptr;
-            v = std::strtod(text.c_str(), &end);
-            if (text.empty() || *end != '\0' || !std::isfinite(v)) throw Error(where + " is not a number");
-            if (p.type == ParamType::Int && v != std::floor(v)) throw Error(where + " is not an integer");
-            if (v < p.min || v > p.max) throw Error(where + " is out of range [" + format_number(p.min) + ", " + format_number(p.max) + "]");
-        }
-        out.numbers_[p.name] = v;
-    }
-    return out;
+    ParamValues values(spec.name, spec.params, spec.name + ": ");  // "blur: r: must be ..."
+    values.set_texts(given);
+    return values;
 }
 
 PipelineStep parse_step(const std::string& text) {
@@ -412,16 +361,8 @@ std::string describe_operations(const std::vector<OperationSpec>& ops) {
         os << op.name << "  (" << (op.inputs == 0 ? "creates an image" : op.inputs == 1 ? "1 input" : std::to_string(op.inputs) + " inputs")
            << ")\n    " << op.summary << "\n";
         for (const ParamSpec& p : op.params) {
-            std::string range;
-            switch (p.type) {
-            case ParamType::Int: range = "int " + format_number(p.min) + ".." + format_number(p.max); break;
-            case ParamType::Float: range = "float " + format_number(p.min) + ".." + format_number(p.max); break;
-            case ParamType::Bool: range = "0|1"; break;
-            case ParamType::Choice:
-                for (const std::string& c : p.choices) range += (range.empty() ? "" : "|") + c;
-                break;
-            }
-            std::string left = "    " + p.name + "=" + p.default_value;
+            const std::string range = p.type == ParamType::Choice ? describe_range(p).substr(7) : describe_range(p);  // no "choice "
+            std::string left = "    " + p.key + "=" + format_value(p, p.default_value);
             os << left;
             for (size_t i = left.size(); i < 26; ++i) os << ' ';
             os << " [" << range << "] " << p.help << "\n";

@@ -4,6 +4,7 @@
 // type, range, default and help), and one function to run an operation on images. `relief gen --list`,
 // the `relief gen` pipeline parser and the viewer's map panel all read this table; nothing else lists
 // operations. A new operation: write the function in its maps/ file, then add one entry in operations.cpp.
+#include "core/params.h"
 #include "maps/image.h"
 #include "maps/normal_maps.h"
 #include "maps/progress.h"
@@ -31,37 +32,11 @@ struct Map {
     GreenAxis green = GreenAxis::OpenGL;  ///< for normal maps
 };
 
-enum class ParamType { Int, Float, Bool, Choice };
-
-struct ParamSpec {
-    std::string name;
-    ParamType type = ParamType::Float;
-    double min = 0, max = 1;           ///< inclusive range for Int and Float
-    std::string default_value;         ///< as it would be written on the command line
-    std::vector<std::string> choices;  ///< for Choice
-    std::string help;
-};
-
-/// Parameter values of one call, complete (defaults filled in) and validated.
-class ParamValues {
-public:
-    double number(const std::string& name) const;
-    int integer(const std::string& name) const { return int(number(name)); }
-    bool flag(const std::string& name) const { return number(name) != 0; }
-    const std::string& choice(const std::string& name) const;
-    const std::map<std::string, std::string>& raw() const { return raw_; }
-
-private:
-    friend ParamValues resolve_params(const struct OperationSpec&, const std::map<std::string, std::string>&);
-    std::map<std::string, std::string> raw_;
-    std::map<std::string, double> numbers_;
-};
-
 struct OperationSpec {
     std::string name;
     std::string summary;  ///< one line for --list and the viewer
     int inputs = 1;       ///< images consumed: 0 for generators, 1 for filters, 4 for the four-photo methods
-    std::vector<ParamSpec> params;
+    std::vector<ParamSpec> params;  ///< core/params.h; written `name:key=value,...` in a pipeline
     /// Runs the operation; `report` collects text lines (e.g. the check operation's findings).
     std::function<Map(const std::vector<Map>& inputs, const ParamValues& values, const ProgressFn& progress,
                       std::vector<std::string>& report)>
@@ -74,7 +49,7 @@ std::vector<OperationSpec> all_operations();
 const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::string_view name);
 
 /// Checks the given values against the spec (unknown name, bad number, out of range, unknown choice) and
-/// fills defaults. Throws relief::Error "op: param=value is out of range [lo, hi]" and the like.
+/// fills defaults. Throws relief::Error "op: key: must be ..., not 'text'" (core/params.h) and the like.
 ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given);
 
 /// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value".

@@ -45,7 +45,7 @@ shader::ObjectUniforms make_object_uniforms(const SceneView& view, bool has_albe
     o.model = view.model;
     o.normal_matrix = glm::transpose(glm::inverse(view.model));
     o.base_color = glm::vec4(view.material.base_color, 1.0f);
-    o.relief = glm::vec4(view.height_scale, has_albedo_map ? 1.0f : 0.0f, 0.0f, 0.0f);
+    o.maps = glm::vec4(has_albedo_map ? 1.0f : 0.0f, 0.0f, 0.0f, 0.0f);
     return o;
 }
 

@@ -37,12 +37,17 @@ struct Material {
     bool phong_specular = false;  ///< classic Phong (reflected vector) instead of Blinn-Phong
 };
 
+/// The height scale s (world units for the built-in meshes): its default and largest value, written once; the
+/// scene parameter scene.height_scale (scene_param_info()) declares its range with them.
+inline constexpr double kDefaultHeightScale = 0.06;
+inline constexpr double kMaxHeightScale = 0.25;
+
 struct SceneView {
     Camera camera;
     Light light;
     Material material;
     glm::mat4 model{1.0f};
-    float height_scale = 0.06f;  ///< s in p' = p + n*s*(h-1), world units
+    float height_scale = float(kDefaultHeightScale);  ///< s in p' = p + n*s*(h-1), world units
 };
 
 /// The built-in view of a built-in mesh: a camera framing it and a light at a grazing angle.

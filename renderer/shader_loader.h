@@ -3,6 +3,7 @@
 // GLSL loading with Relief's own #include, compile-time variants as #define lines, and compiler logs
 // mapped back to file:line.
 #include "renderer/gl/objects.h"
+#include "renderer/program_desc.h"
 
 #include <stdexcept>
 #include <string>
@@ -31,13 +32,6 @@ PreprocessedShader preprocess_shader(const std::string& root, const std::string&
 /// Rewrites Mesa ("0:12(5): error") and NVIDIA ("0(12) : error") log locations to "file:line".
 std::string map_shader_log(const std::string& log, const std::vector<std::string>& files);
 
-/// One program: stage files relative to the shader root (empty = stage absent) and variant defines
-/// ("NAME" or "NAME VALUE").
-struct ProgramDesc {
-    std::string label;
-    std::string vertex, tess_control, tess_eval, geometry, fragment;
-    std::vector<std::string> defines;
-};
 
 /// The shader root a program is built from; Relief's own shaders are at RELIEF_SHADER_DIR.
 struct ShaderLibrary {

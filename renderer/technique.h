@@ -13,10 +13,9 @@
 // needs (PipelineState) and leaves the program unbound.
 //
 // Height convention (all techniques, the ground truth included): shaders/common/height_convention.h.
+#include "core/params.h"
 #include "mesh/mesh.h"
-#include "renderer/gl/objects.h"
-#include "renderer/scene.h"
-#include "renderer/shader_loader.h"
+#include "renderer/program_desc.h"
 
 #include <cstdint>
 #include <map>
@@ -31,37 +30,8 @@ class TechniqueScene;        // renderer/technique_scene.h
 struct TechniqueSceneData;   // renderer/technique_scene.h
 
 // ---------------------------------------------------------------------------------------------------------
-// Declarations (plain data)
-
-enum class ParamType { Float, Int, Bool, Choice };
-
-/// One parameter, declared once. Values are held as double; Int and Choice values are whole numbers (a
-/// Choice's value is the index into `choices`), Bool is 0 or 1.
-struct ParamSpec {
-    ParamSpec() = default;
-    /// All fields in order; the trailing ones may be left out: {key, label, type, default, min, max, step, help,
-    /// uniform, choices, define}.
-    ParamSpec(std::string key_, std::string label_, ParamType type_, double default_value_, double min_, double max_,
-              double step_, std::string help_, std::string uniform_ = "", std::vector<std::string> choices_ = {},
-              std::string define_ = "")
-        : key(std::move(key_)), label(std::move(label_)), type(type_), default_value(default_value_), min(min_), max(max_),
-          step(step_), help(std::move(help_)), uniform(std::move(uniform_)), choices(std::move(choices_)),
-          define(std::move(define_)) {}
-
-    std::string key;      ///< "steps": set as `--set pom.steps=32`
-    std::string label;    ///< "Max steps": for UI widgets
-    ParamType type = ParamType::Float;
-    double default_value = 0;
-    double min = 0, max = 1;   ///< inclusive range (Bool: 0..1, Choice: 0..choices.size()-1)
-    double step = 0;      ///< UI step (0 = continuous)
-    std::string help;     ///< one sentence
-    std::string uniform;  ///< the GLSL uniform it sets ("" = used on the CPU side only); float uniform for
-                          ///< Float, int uniform for Int/Bool/Choice
-    std::vector<std::string> choices;  ///< Choice only: names accepted by --set (or the index)
-    /// Bool/Choice only, instead of `uniform`: a compile-time variant. Every value gets its own program built
-    /// with `#define <define> <value index>` (the program catalog lists them all); no run-time switch.
-    std::string define;
-};
+// Declarations (plain data, GL-free). Parameters are core/params.h ParamSpecs; how one reaches the shaders
+// (a uniform or a compile-time define) is the drawing side's business (ShaderTechnique::Config::bindings).
 
 /// Maps a technique samples (bit flags).
 enum MapNeed : unsigned {
@@ -84,54 +54,19 @@ struct TechniqueInfo {
     std::string display_name;  ///< "Parallax occlusion mapping"
     std::string short_name;    ///< pane label, <= 12 characters ("POM")
     std::string explanation;   ///< 3-6 sentences for students: what it does, what it cannot do, what it costs
-    std::vector<ParamSpec> params;
+    std::vector<ParamSpec> params;  ///< core/params.h; `--set <id>.<key>=value`, the viewer's widgets
     unsigned maps = kNeedsNoMaps;  ///< MapNeed flags
     MeshForm mesh_form = MeshForm::Triangles;
     bool is_ground_truth = false;  ///< the reference every other pane's error is measured against
 
-    const ParamSpec* find_param(const std::string& key) const;
+    const ParamSpec* find_param(const std::string& key) const { return relief::find_param(params, key); }
 };
-
-/// "steps (int 4..256, default 32), shadows (bool), basis (choice: vertex|triangle)": for error messages.
-std::string describe_params(const TechniqueInfo& info);
 
 // ---------------------------------------------------------------------------------------------------------
-// Values
+// Values: one relief::ParamValues per technique (ParamValues(info): owner = the id, errors "id.key: ...")
+// and one for the scene ("scene"). `renderer::ParamValues` names that same core type.
 
-/// The current values of one technique's (or the scene's) parameters; starts at the declared defaults.
-class ParamValues {
-public:
-    ParamValues() = default;
-    explicit ParamValues(const TechniqueInfo& info);
-
-    const std::string& owner_id() const { return owner_id_; }
-    const std::vector<ParamSpec>& specs() const { return specs_; }
-
-    /// Parses `text` for `key` ("32", "0.5", "true"/"false"/"on"/"off"/"1"/"0", or a choice name) and
-    /// range-checks it. Throws relief::Error with one line: an unknown key lists the valid keys with their
-    /// ranges; a bad or out-of-range value names the range.
-    void set_text(const std::string& key, const std::string& text);
-    /// Sets a numeric value (UI widgets); throws like set_text when out of range or unknown.
-    void set(const std::string& key, double value);
-
-    double get(const std::string& key) const;  ///< throws relief::Error for an unknown key
-    float get_float(const std::string& key) const { return float(get(key)); }
-    int get_int(const std::string& key) const { return int(get(key)); }
-    bool get_bool(const std::string& key) const { return get(key) != 0.0; }
-    /// A Choice parameter's current name.
-    const std::string& get_choice(const std::string& key) const;
-
-    /// "steps=32 shadows=off": every value, for labels and benchmark records.
-    std::string to_string() const;
-    /// Sets every spec's uniform on `program` (glProgramUniform*); uniforms the program lacks are skipped.
-    void apply_uniforms(GLuint program) const;
-
-private:
-    const ParamSpec& spec(const std::string& key) const;
-    std::string owner_id_;
-    std::vector<ParamSpec> specs_;
-    std::map<std::string, double> values_;
-};
+using relief::ParamValues;
 
 /// Parses repeated `--set id.key=value` arguments into `values` (keyed by owner id: technique ids and
 /// "scene"). Throws relief::Error "--set id.key=value: problem"; an unknown id lists the valid ids.

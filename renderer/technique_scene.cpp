@@ -24,16 +24,19 @@ const TechniqueInfo& scene_param_info() {
         i.short_name = "scene";
         i.explanation = "Settings shared by every pane: the height map's storage, the height scale s and the lighting model.";
         i.params = {
-            {"height_bits", "Height bits", ParamType::Choice, 1, 0, 3, 1,
-             "bits per height sample: 8 (R8), 16 (R16), 24 (RGB8 packed) or 32 (RGBA8 packed, seed 3.2)", "", {"8", "16", "24", "32"}},
-            {"height_scale", "Height scale s", ParamType::Float, 0.06, 0.0, 0.25, 0.005,
-             "depth of the relief: p' = p + n*s*(h-1), in world units for the built-in meshes (about unit size) and in units of a loaded model's bounding radius", "", {}},
-            {"map_size", "Map size", ParamType::Int, 512, 64, 2048, 64, "height map resolution (square, one tile)", "", {}},
-            {"heightmap", "Height map", ParamType::Choice, 0, 0, 1, 1,
-             "bricks (running bond, bevelled) or flat (h = 1 everywhere: every technique must equal Phong)", "",
-             {"bricks", "flat"}},
-            {"specular", "Specular", ParamType::Choice, 0, 0, 1, 1, "Blinn-Phong (half vector) or classic Phong (reflected vector)",
-             "", {"blinn-phong", "phong"}},
+            {.key = "height_bits", .label = "Height bits", .type = ParamType::Choice, .default_value = 1,
+             .choices = {"8", "16", "24", "32"},
+             .help = "bits per height sample: 8 (R8), 16 (R16), 24 (RGB8 packed) or 32 (RGBA8 packed, seed 3.2)"},
+            {.key = "height_scale", .label = "Height scale s", .type = ParamType::Float, .default_value = kDefaultHeightScale,
+             .min = 0.0, .max = kMaxHeightScale, .step = 0.005,
+             .help = "depth of the relief: p' = p + n*s*(h-1), in world units for the built-in meshes (about unit size) and in "
+                     "units of a loaded model's bounding radius"},
+            {.key = "map_size", .label = "Map size", .type = ParamType::Int, .default_value = 512, .min = 64, .max = 2048,
+             .step = 64, .help = "height map resolution (square, one tile)"},
+            {.key = "heightmap", .label = "Height map", .type = ParamType::Choice, .default_value = 0, .choices = {"bricks", "flat"},
+             .help = "bricks (running bond, bevelled) or flat (h = 1 everywhere: every technique must equal Phong)"},
+            {.key = "specular", .label = "Specular", .type = ParamType::Choice, .default_value = 0,
+             .choices = {"blinn-phong", "phong"}, .help = "Blinn-Phong (half vector) or classic Phong (reflected vector)"},
         };
         return i;
     }();

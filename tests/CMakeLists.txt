@@ -15,6 +15,7 @@ relief_add_test(test_core_maps SOURCES unit/test_image.cpp unit/test_atomic_file
   DEPS relief_maps LABELS cpu)
 relief_add_test(test_mesh_basics SOURCES unit/test_primitives.cpp DEPS relief_mesh LABELS cpu)
 relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS cpu)
+relief_add_test(test_params SOURCES unit/test_params.cpp DEPS relief_core LABELS cpu)
 relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS cpu)
 
 add_library(relief_golden_support STATIC support/golden.cpp)

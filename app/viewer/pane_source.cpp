@@ -58,7 +58,7 @@ bool TechniquePane::reload_if_changed() {
     return false;
 }
 
-renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width,
+renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, const ParamValues& values, int width,
                                         int height) {
     if (!technique_) {
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);

@@ -29,9 +29,9 @@ public:
     const std::string& error() const { return error_; }
 
     /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
-    renderer::DrawStats draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width, int height);
+    renderer::DrawStats draw(const renderer::TechniqueScene& scene, const ParamValues& values, int width, int height);
     /// The technique's Technique::prepared_mesh_key (nullopt before it is built or when it draws the scene's mesh).
-    std::optional<std::string> prepared_mesh_key(const renderer::TechniqueScene& scene, const renderer::ParamValues& values) const {
+    std::optional<std::string> prepared_mesh_key(const renderer::TechniqueScene& scene, const ParamValues& values) const {
         return technique_ ? technique_->prepared_mesh_key(scene.data(), values) : std::nullopt;
     }
 

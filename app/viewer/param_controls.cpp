@@ -9,15 +9,15 @@
 
 namespace relief::viewer {
 
-ParamEdit draw_param_controls(renderer::ParamValues& values) {
+ParamEdit draw_param_controls(ParamValues& values) {
     ParamEdit edit;
     ImGui::PushID(values.owner_id().c_str());
-    for (const renderer::ParamSpec& spec : values.specs()) {
+    for (const ParamSpec& spec : values.specs()) {
         const char* label = spec.label.empty() ? spec.key.c_str() : spec.label.c_str();
         bool changed = false;
         double v = values.get(spec.key);
         switch (spec.type) {
-            case renderer::ParamType::Float: {
+            case ParamType::Float: {
                 float f = float(v);
                 const bool wide = spec.max / std::max(spec.min, 1e-9) > 1000.0 && spec.min > 0.0;
                 changed = ImGui::SliderFloat(label, &f, float(spec.min), float(spec.max), "%.3f",
@@ -26,20 +26,20 @@ ParamEdit draw_param_controls(renderer::ParamValues& values) {
                 v = std::clamp(double(f), spec.min, spec.max);
                 break;
             }
-            case renderer::ParamType::Int: {
+            case ParamType::Int: {
                 int i = int(v);
                 changed = ImGui::SliderInt(label, &i, int(spec.min), int(spec.max));
                 if (changed && spec.step > 1.0) i = int(std::round(double(i) / spec.step) * spec.step);
                 v = std::clamp(double(i), spec.min, spec.max);
                 break;
             }
-            case renderer::ParamType::Bool: {
+            case ParamType::Bool: {
                 bool b = v != 0.0;
                 changed = ImGui::Checkbox(label, &b);
                 v = b ? 1.0 : 0.0;
                 break;
             }
-            case renderer::ParamType::Choice: {
+            case ParamType::Choice: {
                 const int current = int(v);
                 const char* preview = current >= 0 && current < int(spec.choices.size()) ? spec.choices[size_t(current)].c_str() : "?";
                 if (ImGui::BeginCombo(label, preview)) {
@@ -61,8 +61,8 @@ ParamEdit draw_param_controls(renderer::ParamValues& values) {
             edit.changed = true;
         }
         // Sliders commit on release; checkboxes and combos at once.
-        if (ImGui::IsItemDeactivatedAfterEdit() || (changed && (spec.type == renderer::ParamType::Bool ||
-                                                                 spec.type == renderer::ParamType::Choice))) {
+        if (ImGui::IsItemDeactivatedAfterEdit() || (changed && (spec.type == ParamType::Bool ||
+                                                                 spec.type == ParamType::Choice))) {
             edit.committed = true;
         }
     }
@@ -70,12 +70,12 @@ ParamEdit draw_param_controls(renderer::ParamValues& values) {
     return edit;
 }
 
-std::map<std::string, std::string> param_texts(const renderer::ParamValues& values) {
+std::map<std::string, std::string> param_texts(const ParamValues& values) {
     std::map<std::string, std::string> out;
-    for (const renderer::ParamSpec& spec : values.specs()) {
-        if (spec.type == renderer::ParamType::Choice) {
+    for (const ParamSpec& spec : values.specs()) {
+        if (spec.type == ParamType::Choice) {
             out[spec.key] = values.get_choice(spec.key);
-        } else if (spec.type == renderer::ParamType::Bool) {
+        } else if (spec.type == ParamType::Bool) {
             out[spec.key] = values.get_bool(spec.key) ? "true" : "false";
         } else {
             char buf[64];

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// ImGui controls generated from parameter declarations (renderer::ParamSpec): a slider per Float/Int, a
+// ImGui controls generated from parameter declarations (ParamSpec): a slider per Float/Int, a
 // checkbox per Bool, a combo per Choice, with the spec's help as a tooltip. Nothing is written per
 // technique: a new parameter in a TechniqueInfo appears here by itself.
 #include "renderer/technique.h"
@@ -15,12 +15,12 @@ struct ParamEdit {
     bool committed = false;  ///< an edit finished (slider released, box ticked): for costly rebuilds
 };
 
-ParamEdit draw_param_controls(renderer::ParamValues& values);
+ParamEdit draw_param_controls(ParamValues& values);
 
 /// A "(?)" on the same line that shows `text` as a tooltip (defined in viewer_ui.cpp).
 void help_marker(const char* text);
 
 /// Every value as text, keyed "key" (Choice by name), as `--set id.key=value` takes them.
-std::map<std::string, std::string> param_texts(const renderer::ParamValues& values);
+std::map<std::string, std::string> param_texts(const ParamValues& values);
 
 }  // namespace relief::viewer

@@ -205,11 +205,11 @@ void Viewer::start_scene_job() {
     // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
     auto maps = std::make_shared<renderer::SceneMaps>();
     if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
-    auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
+    auto params = std::make_shared<const ParamValues>(values_.at("scene"));
     bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
     // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
     // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
-    auto pane_values = std::make_shared<std::vector<std::pair<std::string, renderer::ParamValues>>>();
+    auto pane_values = std::make_shared<std::vector<std::pair<std::string, ParamValues>>>();
     for (const Pane& p : panes_) {
         object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
         pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
@@ -273,7 +273,7 @@ void Viewer::update_pane_meshes() {
     for (TechniquePane* t : shown) {
         if (!t->ensure_built()) continue;
         const std::string& id = t->id();
-        const renderer::ParamValues& wanted = values_.at(id);
+        const ParamValues& wanted = values_.at(id);
         const auto drawn = drawn_values_.find(id);
         if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
         const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
@@ -292,7 +292,7 @@ void Viewer::update_pane_meshes() {
     }
 }
 
-void Viewer::start_pane_mesh_job(const std::string& id, const renderer::ParamValues& values) {
+void Viewer::start_pane_mesh_job(const std::string& id, const ParamValues& values) {
     // A copy of the scene's CPU data without what the mesh hooks never read (prepared meshes, object normals).
     auto data = std::make_shared<renderer::TechniqueSceneData>();
     const renderer::TechniqueSceneData& scene = technique_scene_->data();
@@ -448,7 +448,7 @@ void Viewer::save_settings_now() {
     if (options_.settings_path.empty()) return;
     // Only values that differ from the declared defaults are remembered.
     settings_.parameters.clear();
-    const std::map<std::string, renderer::ParamValues> defaults = renderer::default_param_values();
+    const std::map<std::string, ParamValues> defaults = renderer::default_param_values();
     for (const auto& [id, values] : values_) {
         const auto base = param_texts(defaults.at(id));
         for (const auto& [key, text] : param_texts(values))

@@ -120,7 +120,7 @@ public:
     /// runs wait for it). The current mesh stays meanwhile; settings().mesh names it until the new one is in.
     bool model_loading() const { return model_job_.running() || model_job_.done() || queued_model_ != nullptr; }
     /// A technique's (or "scene"'s) parameter values: the UI edits them; tests may too (from the next frame).
-    renderer::ParamValues& edit_values(const std::string& id) { return values_.at(id); }
+    ParamValues& edit_values(const std::string& id) { return values_.at(id); }
     /// True while a pane's own mesh (ground truth, dense mesh) for changed parameters is made in the
     /// background; the pane draws its previous values meanwhile (deterministic and scripted runs wait).
     bool pane_mesh_preparing() const { return pane_mesh_job_.running() || pane_mesh_job_.done(); }
@@ -176,7 +176,7 @@ private:
     void start_scene_job();
     void take_scene_result();
     void update_pane_meshes();
-    void start_pane_mesh_job(const std::string& id, const renderer::ParamValues& values);
+    void start_pane_mesh_job(const std::string& id, const ParamValues& values);
     void load_map(MapKind kind, const std::string& path);
     void show_scene_maps();
     void set_map(MapKind kind, maps::ImageF image, std::string source);
@@ -218,7 +218,7 @@ private:
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
     ViewerSettings settings_;
-    std::map<std::string, renderer::ParamValues> values_;  ///< per technique id, and "scene"
+    std::map<std::string, ParamValues> values_;  ///< per technique id, and "scene"
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     std::vector<Pane> panes_;
 
@@ -236,10 +236,10 @@ private:
     /// Per technique id, the parameter values its pane draws with. They follow values_ at once, except when
     /// the change needs a new mesh of the technique's own (ground truth density, dense meshes): that mesh is
     /// made on pane_mesh_job_ while the pane keeps drawing the values it has (the UI never waits for it).
-    std::map<std::string, renderer::ParamValues> drawn_values_;
+    std::map<std::string, ParamValues> drawn_values_;
     struct PaneMesh {
         std::string id, key;
-        renderer::ParamValues values;
+        ParamValues values;
         mesh::Mesh mesh;
     };
     BackgroundJob<PaneMesh> pane_mesh_job_;

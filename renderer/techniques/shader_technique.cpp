@@ -5,13 +5,42 @@
 
 namespace relief::renderer {
 
+ParamUniforms::ParamUniforms(GLuint program, const std::vector<ParamBinding>& bindings) {
+    for (const ParamBinding& b : bindings)
+        if (!b.uniform.empty()) entries_.push_back({b.key, glGetUniformLocation(program, b.uniform.c_str())});
+}
+
+void ParamUniforms::apply(GLuint program, const ParamValues& values) const {
+    for (const Entry& e : entries_) {
+        if (e.location < 0) continue;  // not active in this variant
+        const ParamSpec* spec = values.find(e.key);
+        const double v = values.get(e.key);
+        if (spec->type == ParamType::Float) glProgramUniform1f(program, e.location, float(v));
+        else glProgramUniform1i(program, e.location, int(v));
+    }
+}
+
+GLint ParamUniforms::location(const std::string& key) const {
+    for (const Entry& e : entries_)
+        if (e.key == key) return e.location;
+    return -1;
+}
+
 ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
+    const std::string& id = config_.info.id;
+    for (const ParamBinding& b : config_.bindings) {
+        const ParamSpec* p = config_.info.find_param(b.key);
+        if (!p) throw Error(id + ": binding for undeclared parameter '" + b.key + "'");
+        if (b.uniform.empty() == b.define.empty()) throw Error(id + "." + b.key + ": a binding sets a uniform or a define");
+        if (!b.define.empty() && p->value_count() == 0)
+            throw Error(id + "." + b.key + ": only bool and choice parameters can be defines");
+    }
+    // Variants in declaration order (the program labels and the catalog's order follow it).
     for (const ParamSpec& p : config_.info.params)
-        if (!p.define.empty()) {
+        if (!define_of(p.key).empty()) {
             variant_params_.push_back(&p);
-            variant_count_ *= size_t(p.max - p.min + 1);
+            variant_count_ *= p.value_count();
         }
-    base_program_count_ = config_.programs.size();
     if (variant_params_.empty()) return;
     std::vector<ProgramDesc> expanded;
     for (const ProgramDesc& base : config_.programs) {
@@ -19,10 +48,10 @@ ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
             ProgramDesc d = base;
             size_t rest = combo;
             for (const ParamSpec* p : variant_params_) {
-                const size_t n = size_t(p->max - p->min + 1);
-                const int value = int(p->min) + int(rest % n);
+                const size_t n = p->value_count();
+                const int value = int(rest % n);
                 rest /= n;
-                d.defines.push_back(p->define + " " + std::to_string(value));
+                d.defines.push_back(define_of(p->key) + " " + std::to_string(value));
                 d.label += "." + p->key + std::to_string(value);
             }
             expanded.push_back(std::move(d));
@@ -31,13 +60,18 @@ ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
     config_.programs = std::move(expanded);
 }
 
+std::string ShaderTechnique::define_of(const std::string& key) const {
+    for (const ParamBinding& b : config_.bindings)
+        if (b.key == key && !b.define.empty()) return b.define;
+    return "";
+}
+
 size_t ShaderTechnique::program_index(const ParamValues& values) const {
     const size_t base = config_.choose_program ? config_.choose_program(values) : 0;
     size_t combo = 0, stride = 1;
     for (const ParamSpec* p : variant_params_) {
-        const size_t n = size_t(p->max - p->min + 1);
-        combo += size_t(values.get(p->key) - p->min) * stride;
-        stride *= n;
+        combo += size_t(values.get(p->key)) * stride;
+        stride *= p->value_count();
     }
     return base * variant_count_ + combo;
 }
@@ -64,12 +98,28 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
 
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
-    for (const ProgramDesc& desc : config_.programs) built_.push_back(shaders.build(desc));
+    uniforms_.clear();
+    for (const ProgramDesc& desc : config_.programs) {
+        built_.push_back(shaders.build(desc));
+        uniforms_.emplace_back(built_.back().id(), config_.bindings);
+    }
+}
+
+std::vector<std::string> ShaderTechnique::inactive_uniforms() const {
+    std::vector<std::string> out;
+    for (const ParamBinding& b : config_.bindings) {
+        if (b.uniform.empty()) continue;
+        bool active = false;
+        for (const ParamUniforms& u : uniforms_) active = active || u.location(b.key) >= 0;
+        if (!active) out.push_back(b.key + " (" + b.uniform + ")");
+    }
+    return out;
 }
 
 DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (built_.empty()) throw Error(config_.info.id + ": draw() before build()");
-    const GLuint program = built_.at(program_index(in.params)).id();
+    const size_t index = program_index(in.params);
+    const GLuint program = built_.at(index).id();
 
     const GpuMesh* mesh = &in.scene.gpu_mesh();
     if (config_.make_mesh) {
@@ -85,7 +135,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
 
     in.scene.bind_uniforms(in.width, in.height);
     in.scene.bind_maps(program, config_.info.maps);
-    in.params.apply_uniforms(program);
+    uniforms_.at(index).apply(program, in.params);
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;
     if (patches) state.patch_vertices = 3;

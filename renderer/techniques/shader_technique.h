@@ -3,8 +3,12 @@
 // The common shape of a technique: one or more programs (variants picked from the parameter values), the
 // scene's maps bound, parameter uniforms set, one mesh drawn. Each technique unit fills a Config; the
 // unusual parts (its own dense or displaced mesh, a triangle-count estimate) are hooks.
+//
+// The GL side of a technique's parameters lives here, not in its (GL-free) TechniqueInfo: each binding says
+// which uniform a parameter sets or which define makes it a compile-time variant.
 #include "renderer/gpu_mesh.h"
 #include "renderer/pipeline_state.h"
+#include "renderer/shader_loader.h"
 #include "renderer/technique.h"
 #include "renderer/technique_scene.h"
 
@@ -12,11 +16,41 @@
 
 namespace relief::renderer {
 
+/// How one parameter reaches the shaders: exactly one of
+/// - `uniform`: the GLSL uniform it sets before each draw (float for Float, int for Int/Bool/Choice);
+/// - `define`: (Bool/Choice only) a compile-time variant: every value gets its own program built with
+///   `#define <define> <value index>` (the program catalog lists them all); no run-time switch.
+/// A parameter with no binding is used on the CPU side only (mesh density, the amplification estimate).
+struct ParamBinding {
+    std::string key{};
+    std::string uniform{};
+    std::string define{};
+};
+
+/// The uniform locations of the bound parameters in one built program, looked up once.
+class ParamUniforms {
+public:
+    ParamUniforms() = default;
+    ParamUniforms(GLuint program, const std::vector<ParamBinding>& bindings);
+    /// Sets each active uniform from `values` (glProgramUniform*).
+    void apply(GLuint program, const ParamValues& values) const;
+    /// The binding's location in this program (-1: not active here, e.g. optimised out in this variant).
+    GLint location(const std::string& key) const;
+
+private:
+    struct Entry {
+        std::string key;
+        GLint location = -1;
+    };
+    std::vector<Entry> entries_;
+};
+
 class ShaderTechnique : public Technique {
 public:
     struct Config {
         TechniqueInfo info;
         std::vector<ProgramDesc> programs;
+        std::vector<ParamBinding> bindings;  ///< keys of info.params (checked by the constructor)
         /// Which program to use for these values (default: the first).
         std::function<size_t(const ParamValues&)> choose_program;
         PipelineState state{};
@@ -28,23 +62,30 @@ public:
         std::function<double(const ParamValues&)> amplification;
     };
 
-    /// Expands config.programs by every combination of the info's `define` parameters.
+    /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared
+    /// parameter, or a define on a Float/Int parameter, is a logic error (throws relief::Error naming it).
     explicit ShaderTechnique(Config config);
     const TechniqueInfo& info() const override { return config_.info; }
     std::vector<ProgramDesc> programs() const override { return config_.programs; }
+    const std::vector<ParamBinding>& bindings() const { return config_.bindings; }
     void build(const ShaderLibrary& shaders) override;
     DrawStats draw(const DrawInputs& inputs) override;
     std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const override;
     std::optional<std::string> prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const override;
 
+    /// After build(): the bound uniforms that are active in no program variant (a misspelt name, or a
+    /// uniform the shaders never read). The shader test requires none.
+    std::vector<std::string> inactive_uniforms() const;
+
 private:
     size_t program_index(const ParamValues& values) const;
+    std::string define_of(const std::string& key) const;  ///< "" when `key` is not a define
     std::string own_mesh_key(const std::string& scene_key, const ParamValues& values) const;
     Config config_;
-    size_t base_program_count_ = 0;
     std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order
     size_t variant_count_ = 1;                      ///< product of their value counts
     std::vector<gl::Program> built_;
+    std::vector<ParamUniforms> uniforms_;           ///< per built program
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
 };

@@ -44,7 +44,7 @@ RELIEF_BLOCK(ObjectUniforms, RELIEF_UBO_OBJECT) {
     mat4 model;
     mat4 normal_matrix;  // inverse transpose of model (upper 3x3 used)
     vec4 base_color;     // rgb: linear albedo
-    vec4 relief;         // x: height scale s in world units (p' = p + n*s*(h-1)), y: 1 if an albedo map is bound
+    vec4 maps;           // x: 1 if an albedo map is bound (the height scale s is the uniform u_height_scale, set per program)
 } RELIEF_INSTANCE(object);
 
 #ifdef __cplusplus

@@ -20,6 +20,7 @@
 #include "renderer/shader_loader.h"
 #include "renderer/technique.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/techniques/shader_technique.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/test_paths.h"
 
@@ -209,7 +210,8 @@ TEST_F(BakeRender, TheRenderersNormalMappingTechniqueDecodesTheBakedMap) {
     const auto normal = renderer::make_technique("normal"), phong = renderer::make_technique("phong");
     const renderer::gl::Program normal_program = library.build(normal->programs().at(0));
     const renderer::gl::Program phong_program = library.build(phong->programs().at(0));
-    const renderer::ParamValues normal_params(renderer::technique_info("normal"));  // basis=vertex, strength=1
+    const ParamValues normal_params(renderer::technique_info("normal"));  // basis=vertex, strength=1
+    const auto& normal_bindings = dynamic_cast<const renderer::ShaderTechnique&>(*normal).bindings();
     const renderer::gl::Texture texture = upload(map), texture_flipped = upload(flipped);
     const renderer::GpuMesh gpu_low(low), gpu_high(high);
     renderer::SceneUniforms uniforms;
@@ -221,7 +223,7 @@ TEST_F(BakeRender, TheRenderersNormalMappingTechniqueDecodesTheBakedMap) {
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         uniforms.upload(renderer::make_frame_uniforms(view, 128, 128), renderer::make_object_uniforms(view, false));
         uniforms.bind();
-        normal_params.apply_uniforms(program);
+        renderer::ParamUniforms(program, normal_bindings).apply(program, normal_params);
         glBindTextureUnit(RELIEF_TEX_NORMAL, tex);
         glUseProgram(program);
         gpu.draw();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The operation registry, file formats, and bad input (files in tests/data/maps/).
 #include "core/error.h"
+#include "maps/extra_maps.h"
+#include "maps/filters.h"
 #include "maps/image_io.h"
 #include "maps/operations.h"
 #include "tests/support/test_paths.h"
@@ -50,7 +52,8 @@ TEST(Operations, ListShowsEveryOperationAndParameterWithRanges) {
     const std::string list = describe_operations(ops);
     for (const OperationSpec& op : ops) {
         EXPECT_NE(list.find(op.name + "  ("), std::string::npos) << op.name;
-        for (const ParamSpec& p : op.params) EXPECT_NE(list.find(p.name + "=" + p.default_value), std::string::npos) << op.name << "." << p.name;
+        for (const ParamSpec& p : op.params)
+            EXPECT_NE(list.find(p.key + "=" + format_value(p, p.default_value)), std::string::npos) << op.name << "." << p.key;
     }
     EXPECT_NE(list.find("    method=sobel           [sobel|gradient|scharr|prewitt]"), std::string::npos);
     EXPECT_NE(list.find("    octaves=4              [int 1..16]"), std::string::npos);
@@ -59,12 +62,18 @@ TEST(Operations, ListShowsEveryOperationAndParameterWithRanges) {
 TEST(Operations, ParametersAreCheckedWithOneLineErrors) {
     const std::vector<OperationSpec> ops = all_operations();
     const OperationSpec& normal = *find_operation(ops, "normal");
-    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strength", "5000"}}); }), "normal: strength=5000 is out of range [0, 1000]");
-    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"method", "magic"}}); }), "normal: method=magic is not one of sobel|gradient|scharr|prewitt");
+    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strength", "5000"}}); }), "normal: strength: must be a number in 0..1000, not '5000'");
+    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"method", "magic"}}); }),
+              "normal: method: must be sobel, gradient, scharr or prewitt, not 'magic'");
     EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strenght", "2"}}); }),
-              "normal: unknown parameter 'strenght' (known: method, strength, edge, green, alpha)");
-    EXPECT_EQ(error_of([&] { resolve_params(*find_operation(ops, "median"), {{"r", "1.5"}}); }), "median: r=1.5 is not an integer");
-    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strength", "nan"}}); }), "normal: strength=nan is not a number");
+              "normal: unknown parameter 'strenght' (valid: method (choice sobel|gradient|scharr|prewitt), strength (float 0..1000), "
+              "edge (choice clamp|wrap), green (choice opengl|directx), alpha (bool))");
+    EXPECT_EQ(error_of([&] { resolve_params(*find_operation(ops, "median"), {{"r", "1.5"}}); }),
+              "median: r: must be a whole number in 0..16, not '1.5'");
+    EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strength", "nan"}}); }), "normal: strength: must be a number in 0..1000, not 'nan'");
+    // The kernels check the same declared ranges when called directly.
+    EXPECT_EQ(error_of([] { median_filter(ImageF(4, 4, 1), 17); }), "median: r: must be a whole number in 0..16, not '17'");
+    EXPECT_EQ(error_of([] { cone_map(ImageF(4, 4, 1), 0); }), "cone: radius: must be a whole number in 1..512, not '0'");
     EXPECT_EQ(error_of([&] { run_operation("sharpen", {}, {}); }), "unknown operation 'sharpen' (relief gen --list shows them)");
     EXPECT_EQ(error_of([&] { run_operation("blur", {}, {}); }), "blur: needs 1 input image(s), has 0");
     EXPECT_EQ(error_of([&] { parse_step("normal:strength"); }), "normal: 'strength' is not key=value (in 'normal:strength')");
@@ -183,8 +192,8 @@ TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
 }
 
 TEST(BadInput, OversizedAndEmptyGeneratorsAndSavesAreRefused) {
-    EXPECT_EQ(error_of([] { run_operation("perlin", {}, {{"size", "16385"}}); }), "perlin: size=16385 is out of range [1, 16384]");
-    EXPECT_EQ(error_of([] { run_operation("perlin", {}, {{"size", "0"}}); }), "perlin: size=0 is out of range [1, 16384]");
+    EXPECT_EQ(error_of([] { run_operation("perlin", {}, {{"size", "16385"}}); }), "perlin: size: must be a whole number in 1..16384, not '16385'");
+    EXPECT_EQ(error_of([] { run_operation("perlin", {}, {{"size", "0"}}); }), "perlin: size: must be a whole number in 1..16384, not '0'");
     Map empty;
     EXPECT_EQ(error_of([&] { run_operation("blur", {empty}, {}); }), "blur: an input image is empty");
     const std::string out = test::output_dir("maps_io") + "/never.png";

@@ -3,6 +3,7 @@
 // Renders one technique pane for tests: the scene, parameters from `--set`-style strings, an optional camera.
 #include "renderer/comparison.h"
 #include "renderer/render_target.h"
+#include "renderer/shader_loader.h"
 #include "renderer/technique_scene.h"
 #include "renderer/techniques/registry.h"
 
@@ -14,7 +15,7 @@ namespace relief::test {
 
 struct PaneRequest {
     std::string mesh = "plane";
-    std::vector<std::string> sets;  ///< "pom.steps=32", "scene.heightmap=flat"
+    std::vector<std::string> sets;  ///< "pom.max_steps=32", "scene.heightmap=flat"
     int width = 160, height = 120;
     std::optional<renderer::Camera> camera;
 };

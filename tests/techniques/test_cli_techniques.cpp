@@ -39,7 +39,7 @@ TEST(CliTechniques, BadTechniqueOrParameterIsOneLineListingTheValidOnes) {
     const auto range = test::run_command(kRelief + " render --techniques pom --set pom.max_steps=999 --out " + out);
     EXPECT_EQ(range.exit_code, 1);
     EXPECT_EQ(test::line_count(range.err), 1) << range.err;
-    EXPECT_NE(range.err.find("pom.max_steps: 999 is out of range (int 1..256)"), std::string::npos) << range.err;
+    EXPECT_NE(range.err.find("pom.max_steps: must be a whole number in 1..256, not '999'"), std::string::npos) << range.err;
 
     const auto key = test::run_command(kRelief + " render --techniques pom --set pom.stepz=9 --out " + out);
     EXPECT_EQ(key.exit_code, 1);

@@ -28,11 +28,10 @@ TEST(TechniqueRegistry, IdsAreUniqueAndEveryInfoIsComplete) {
         EXPECT_GE(info.explanation.size(), 120u) << info.id << ": the explanation is 3-6 sentences";
         EXPECT_FALSE(make_technique(info.id)->programs().empty()) << info.id;
         for (const ParamSpec& p : info.params) {
-            EXPECT_LE(p.min, p.default_value) << info.id << "." << p.key;
-            EXPECT_GE(p.max, p.default_value) << info.id << "." << p.key;
+            EXPECT_NO_THROW(check_value(p, p.default_value)) << info.id << "." << p.key << ": the default is in range";
             EXPECT_FALSE(p.help.empty()) << info.id << "." << p.key;
             if (p.type == ParamType::Choice) {
-                EXPECT_EQ(p.max, double(p.choices.size() - 1)) << info.id << "." << p.key;
+                EXPECT_GE(p.choices.size(), 2u) << info.id << "." << p.key;
             }
         }
     }
@@ -46,11 +45,11 @@ TEST(TechniqueParams, EveryDeclaredRangeIsAcceptedAndTheOutsideRefused) {
         for (const ParamSpec& p : info.params) {
             ParamValues v(info);
             const std::string name = info.id + "." + p.key;
-            EXPECT_NO_THROW(v.set(p.key, p.min)) << name;
-            EXPECT_NO_THROW(v.set(p.key, p.max)) << name;
-            EXPECT_EQ(v.get(p.key), p.max) << name;
-            EXPECT_THROW(v.set(p.key, p.max + 1.0), Error) << name;
-            EXPECT_THROW(v.set(p.key, p.min - 1.0), Error) << name;
+            EXPECT_NO_THROW(v.set(p.key, p.lowest())) << name;
+            EXPECT_NO_THROW(v.set(p.key, p.highest())) << name;
+            EXPECT_EQ(v.get(p.key), p.highest()) << name;
+            EXPECT_THROW(v.set(p.key, p.highest() + 1.0), Error) << name;
+            EXPECT_THROW(v.set(p.key, p.lowest() - 1.0), Error) << name;
             if (p.type == ParamType::Int) {
                 if (p.max > p.min) {
                     EXPECT_THROW(v.set(p.key, p.min + 0.5), Error) << name << ": ints are whole";
@@ -88,9 +87,11 @@ TEST(TechniqueParams, SetArgumentsParseAndErrorsNameTheValidChoices) {
     EXPECT_NE(unknown_key.find("height_scale (float 0..0.25)"), std::string::npos) << unknown_key;
 
     const std::string range = error_of([&] { apply_set_arguments({"scene.height_scale=9"}, values); });
-    EXPECT_EQ(range, "--set scene.height_scale: 9 is out of range (float 0..0.25)");
-    EXPECT_NE(error_of([&] { apply_set_arguments({"scene.height_bits=12"}, values); }).find("8|16|24|32"), std::string::npos);
-    EXPECT_NE(error_of([&] { apply_set_arguments({"scene.map_size=abc"}, values); }).find("not a number"), std::string::npos);
+    EXPECT_EQ(range, "--set scene.height_scale: must be a number in 0..0.25, not '9'");
+    EXPECT_EQ(error_of([&] { apply_set_arguments({"scene.height_bits=12"}, values); }),
+              "--set scene.height_bits: must be 8, 16, 24 or 32, not '12'");
+    EXPECT_EQ(error_of([&] { apply_set_arguments({"scene.map_size=abc"}, values); }),
+              "--set scene.map_size: must be a whole number in 64..2048, not 'abc'");
     EXPECT_NE(error_of([&] { apply_set_arguments({"noequals"}, values); }).find("expected id.key=value"), std::string::npos);
     // Each error is one line.
     EXPECT_EQ(range.find('\n'), std::string::npos);

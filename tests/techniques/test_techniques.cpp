@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Properties of the techniques, each rendered small through the same interface the comparison uses.
+#include "core/error.h"
 #include "renderer/gl_context.h"
+#include "renderer/techniques/shader_technique.h"
 #include "renderer/techniques/truth/truth.h"
 #include "tests/support/gl_test.h"
 #include "tests/techniques/technique_render.h"
@@ -203,4 +205,39 @@ TEST_F(Techniques, PaneTimingSaysWhereItCameFrom) {
     EXPECT_EQ(p.stats.triangles_drawn, scene.gpu_mesh().triangle_count());
     EXPECT_TRUE(p.error.measured);
     EXPECT_GT(p.error.mean_abs_linear, 0.01) << "Phong shows no bricks, so it differs from the truth";
+}
+
+// A parameter's uniform that no variant of its program declares as active is a misspelt name or a uniform
+// the shaders never read: the value would be dropped silently. Every technique's bindings must be live.
+TEST_F(Techniques, EveryBoundUniformIsActiveInSomeVariantOfItsProgram) {
+    const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
+    for (const renderer::TechniqueEntry& entry : renderer::technique_registry()) {
+        const auto technique = entry.make();
+        technique->build(shaders);
+        const auto* shader_technique = dynamic_cast<const renderer::ShaderTechnique*>(technique.get());
+        ASSERT_NE(shader_technique, nullptr) << technique->info().id;
+        const std::vector<std::string> inactive = shader_technique->inactive_uniforms();
+        std::string names;
+        for (const std::string& n : inactive) names += n + " ";
+        EXPECT_TRUE(inactive.empty()) << technique->info().id << ": bound but never active: " << names;
+    }
+    // The check can fail: a misspelt uniform is reported.
+    renderer::ShaderTechnique::Config c;
+    c.info = renderer::technique_info("bump");
+    c.programs = renderer::make_technique("bump")->programs();
+    c.bindings = {{.key = "strength", .uniform = "u_bump_strenght"}};
+    renderer::ShaderTechnique misspelt(std::move(c));
+    misspelt.build(shaders);
+    EXPECT_EQ(misspelt.inactive_uniforms(), std::vector<std::string>{"strength (u_bump_strenght)"});
+}
+
+TEST(TechniqueBindings, ABindingForAnUndeclaredParameterOrANumericDefineIsRefused) {
+    renderer::ShaderTechnique::Config c;
+    c.info = renderer::technique_info("bump");
+    c.bindings = {{.key = "strenght", .uniform = "u_bump_strength"}};
+    EXPECT_THROW(renderer::ShaderTechnique{c}, Error);
+    c.bindings = {{.key = "strength", .define = "BUMP_STRENGTH"}};
+    EXPECT_THROW(renderer::ShaderTechnique{c}, Error);
+    c.bindings = {{.key = "strength"}};
+    EXPECT_THROW(renderer::ShaderTechnique{c}, Error);
 }

@@ -16,10 +16,10 @@ TechniqueInfo bump_info() {
         "silhouette. Adding the two normals halves the tilt (combine=seed); combine=tilt uses the tilted normal "
         "alone. It costs four height reads per pixel and needs per-vertex tangents.";
     i.params = {
-        {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "multiplies the height differences H and V",
-         "u_bump_strength", {}},
-        {"combine", "Combine", ParamType::Choice, 0, 0, 1, 1,
-         "seed: N = normalize(N_interp + Nh); tilt: N = Nh (the surface's own slope)", "", {"seed", "tilt"}, "BUMP_COMBINE"},
+        {.key = "strength", .label = "Strength", .type = ParamType::Float, .default_value = 1.0, .min = 0.0, .max = 4.0,
+         .step = 0.05, .help = "multiplies the height differences H and V"},
+        {.key = "combine", .label = "Combine", .type = ParamType::Choice, .default_value = 0, .choices = {"seed", "tilt"},
+         .help = "seed: N = normalize(N_interp + Nh); tilt: N = Nh (the surface's own slope)"},
     };
     i.maps = kNeedsHeight;
     return i;
@@ -28,7 +28,8 @@ TechniqueInfo bump_info() {
 std::unique_ptr<Technique> make_bump() {
     ShaderTechnique::Config c;
     c.info = bump_info();
-    c.programs = {{"technique.bump", kMeshVertexShader, "", "", "", "techniques/bump/bump.frag", {}}};
+    c.programs = {{.label = "technique.bump", .vertex = kMeshVertexShader, .fragment = "techniques/bump/bump.frag"}};
+    c.bindings = {{.key = "strength", .uniform = "u_bump_strength"}, {.key = "combine", .define = "BUMP_COMBINE"}};
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

@@ -21,7 +21,7 @@ TechniqueInfo flat_info() {
 std::unique_ptr<Technique> make_flat() {
     ShaderTechnique::Config c;
     c.info = flat_info();
-    c.programs = {{"technique.flat", kMeshVertexShader, "", "", "", "scene/shaded.frag", {"SHADING_FLAT"}}};
+    c.programs = {{.label = "technique.flat", .vertex = kMeshVertexShader, .fragment = "scene/shaded.frag", .defines = {"SHADING_FLAT"}}};
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

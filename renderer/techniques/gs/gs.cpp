@@ -15,8 +15,8 @@ TechniqueInfo gs_info() {
         "but the amount of subdivision is capped by the geometry shader's output limit (level 7 here) and is the "
         "same everywhere; geometry shaders amplifying this much are slow on most GPUs, which is why tessellation "
         "replaced them.";
-    i.params = {{"level", "Subdivision level", ParamType::Int, 4, 1, 7, 1, "each triangle becomes level^2 triangles",
-                 "u_gs_level", {}}};
+    i.params = {{.key = "level", .label = "Subdivision level", .type = ParamType::Int, .default_value = 4, .min = 1, .max = 7,
+                 .step = 1, .help = "each triangle becomes level^2 triangles"}};
     i.maps = kNeedsHeight;
     return i;
 }
@@ -24,8 +24,9 @@ TechniqueInfo gs_info() {
 std::unique_ptr<Technique> make_gs() {
     ShaderTechnique::Config c;
     c.info = gs_info();
-    c.programs = {{"technique.gs", kMeshVertexShader, "", "", "techniques/gs/subdivide.geom",
-                   "techniques/common/height_normal.frag", {}}};
+    c.programs = {{.label = "technique.gs", .vertex = kMeshVertexShader, .geometry = "techniques/gs/subdivide.geom",
+                   .fragment = "techniques/common/height_normal.frag"}};
+    c.bindings = {{.key = "level", .uniform = "u_gs_level"}};
     c.amplification = [](const ParamValues& v) { return double(v.get_int("level") * v.get_int("level")); };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }

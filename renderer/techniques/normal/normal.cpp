@@ -19,12 +19,12 @@ TechniqueInfo normal_info() {
         "basis=face is the seed's frame taken literally (N = T x B of the triangle), which shows the facets and "
         "turns inside out on mirrored UVs. One texture read per pixel, but flat geometry: no parallax or silhouette.";
     i.params = {
-        {"basis", "Tangent basis", ParamType::Choice, 0, 0, 2, 1,
-         "vertex: per-vertex tangents + sign (mesh::compute_tangents); triangle: per-triangle Gram-Schmidt tangents "
-         "(mesh::with_per_triangle_tangents); face: the seed's N = T x B per triangle, computed in the shader", "",
-         {"vertex", "triangle", "face"}, "NORMAL_BASIS"},
-        {"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "scales the map's tangential components",
-         "u_normal_strength", {}},
+        {.key = "basis", .label = "Tangent basis", .type = ParamType::Choice, .default_value = 0,
+         .choices = {"vertex", "triangle", "face"},
+         .help = "vertex: per-vertex tangents + sign (mesh::compute_tangents); triangle: per-triangle Gram-Schmidt tangents "
+                 "(mesh::with_per_triangle_tangents); face: the seed's N = T x B per triangle, computed in the shader"},
+        {.key = "strength", .label = "Strength", .type = ParamType::Float, .default_value = 1.0, .min = 0.0, .max = 4.0,
+         .step = 0.05, .help = "scales the map's tangential components"},
     };
     i.maps = kNeedsTangentNormal;
     return i;
@@ -33,7 +33,8 @@ TechniqueInfo normal_info() {
 std::unique_ptr<Technique> make_normal() {
     ShaderTechnique::Config c;
     c.info = normal_info();
-    c.programs = {{"technique.normal", kMeshVertexShader, "", "", "", "techniques/normal/normal.frag", {}}};
+    c.programs = {{.label = "technique.normal", .vertex = kMeshVertexShader, .fragment = "techniques/normal/normal.frag"}};
+    c.bindings = {{.key = "basis", .define = "NORMAL_BASIS"}, {.key = "strength", .uniform = "u_normal_strength"}};
     // basis=triangle draws the mesh unwelded with per-triangle tangents; the others draw it as it is.
     c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) {
         return v.get_choice("basis") == "triangle" ? mesh::with_per_triangle_tangents(scene.cpu_mesh) : scene.cpu_mesh;

@@ -21,7 +21,7 @@ TechniqueInfo objnormal_info() {
 std::unique_ptr<Technique> make_objnormal() {
     ShaderTechnique::Config c;
     c.info = objnormal_info();
-    c.programs = {{"technique.objnormal", kMeshVertexShader, "", "", "", "techniques/objnormal/objnormal.frag", {}}};
+    c.programs = {{.label = "technique.objnormal", .vertex = kMeshVertexShader, .fragment = "techniques/objnormal/objnormal.frag"}};
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

@@ -11,19 +11,28 @@ enum class Method { OffsetLimited = 0, Steep = 1, Occlusion = 2, Relief = 3 };
 /// The options every member has: self-shadowing and silhouette clipping.
 inline std::vector<ParamSpec> option_params() {
     return {
-        {"shadows", "Self-shadowing", ParamType::Bool, 0, 0, 1, 1, "march from the hit towards the light", "", {}, "PARALLAX_SHADOWS"},
-        {"shadow_steps", "Shadow steps", ParamType::Int, 16, 1, 64, 1, "samples of the shadow ray", "u_shadow_steps", {}},
-        {"silhouette", "Silhouette clipping", ParamType::Bool, 0, 0, 1, 1,
-         "curved meshes: discard rays that leave the relief without a hit (bends the search by the curvature)",
-         "", {}, "PARALLAX_SILHOUETTE"},
+        {.key = "shadows", .label = "Self-shadowing", .type = ParamType::Bool, .default_value = 0,
+         .help = "march from the hit towards the light"},
+        {.key = "shadow_steps", .label = "Shadow steps", .type = ParamType::Int, .default_value = 16, .min = 1, .max = 64,
+         .step = 1, .help = "samples of the shadow ray"},
+        {.key = "silhouette", .label = "Silhouette clipping", .type = ParamType::Bool, .default_value = 0,
+         .help = "curved meshes: discard rays that leave the relief without a hit (bends the search by the curvature)"},
     };
 }
 
-inline std::unique_ptr<Technique> make(TechniqueInfo info, Method method) {
+/// A member's technique: `bindings` for its own parameters; the options' bindings are added for the options
+/// its info declares.
+inline std::unique_ptr<Technique> make(TechniqueInfo info, Method method, std::vector<ParamBinding> bindings = {}) {
     ShaderTechnique::Config c;
     c.info = std::move(info);
-    c.programs = {{"technique." + c.info.id, kMeshVertexShader, "", "", "", "techniques/parallax/parallax.frag",
-                   {"PARALLAX_METHOD " + std::to_string(int(method))}}};
+    c.programs = {{.label = "technique." + c.info.id, .vertex = kMeshVertexShader, .fragment = "techniques/parallax/parallax.frag",
+                   .defines = {"PARALLAX_METHOD " + std::to_string(int(method))}}};
+    const std::vector<ParamBinding> options = {{.key = "shadows", .define = "PARALLAX_SHADOWS"},
+                                               {.key = "shadow_steps", .uniform = "u_shadow_steps"},
+                                               {.key = "silhouette", .define = "PARALLAX_SILHOUETTE"}};
+    for (const ParamBinding& b : options)
+        if (c.info.find_param(b.key)) bindings.push_back(b);
+    c.bindings = std::move(bindings);
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

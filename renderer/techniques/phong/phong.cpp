@@ -22,7 +22,7 @@ TechniqueInfo phong_info() {
 std::unique_ptr<Technique> make_phong() {
     ShaderTechnique::Config c;
     c.info = phong_info();
-    c.programs = {{"technique.phong", kMeshVertexShader, "", "", "", "scene/shaded.frag", {}}};
+    c.programs = {{.label = "technique.phong", .vertex = kMeshVertexShader, .fragment = "scene/shaded.frag"}};
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

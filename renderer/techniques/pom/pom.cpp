@@ -17,14 +17,19 @@ TechniqueInfo pom_info() {
         "cost of tens of height reads per pixel; the silhouette stays the polygon's unless silhouette clipping is "
         "on.";
     i.params = {
-        {"min_steps", "Min steps", ParamType::Int, 8, 1, 256, 1, "samples when looking straight at the surface", "u_min_steps", {}},
-        {"max_steps", "Max steps", ParamType::Int, 48, 1, 256, 1, "samples at grazing views", "u_max_steps", {}},
+        {.key = "min_steps", .label = "Min steps", .type = ParamType::Int, .default_value = 8, .min = 1, .max = 256, .step = 1,
+         .help = "samples when looking straight at the surface"},
+        {.key = "max_steps", .label = "Max steps", .type = ParamType::Int, .default_value = 48, .min = 1, .max = 256, .step = 1,
+         .help = "samples at grazing views"},
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight;
     return i;
 }
 
-std::unique_ptr<Technique> make_pom() { return parallax::make(pom_info(), parallax::Method::Occlusion); }
+std::unique_ptr<Technique> make_pom() {
+    return parallax::make(pom_info(), parallax::Method::Occlusion,
+                          {{.key = "min_steps", .uniform = "u_min_steps"}, {.key = "max_steps", .uniform = "u_max_steps"}});
+}
 
 }  // namespace relief::renderer

@@ -15,14 +15,19 @@ TechniqueInfo relief_info() {
         "steps plus a handful of binary steps give an accurate hit; too few linear steps can jump over thin "
         "features entirely. Cost: linear plus binary steps, one height read each.";
     i.params = {
-        {"steps", "Linear steps", ParamType::Int, 16, 2, 256, 1, "layers of the coarse linear search", "u_max_steps", {}},
-        {"refine_steps", "Binary steps", ParamType::Int, 6, 0, 16, 1, "halvings of the crossing segment", "u_refine_steps", {}},
+        {.key = "steps", .label = "Linear steps", .type = ParamType::Int, .default_value = 16, .min = 2, .max = 256, .step = 1,
+         .help = "layers of the coarse linear search"},
+        {.key = "refine_steps", .label = "Binary steps", .type = ParamType::Int, .default_value = 6, .min = 0, .max = 16,
+         .step = 1, .help = "halvings of the crossing segment"},
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight;
     return i;
 }
 
-std::unique_ptr<Technique> make_relief() { return parallax::make(relief_info(), parallax::Method::Relief); }
+std::unique_ptr<Technique> make_relief() {
+    return parallax::make(relief_info(), parallax::Method::Relief,
+                          {{.key = "steps", .uniform = "u_max_steps"}, {.key = "refine_steps", .uniform = "u_refine_steps"}});
+}
 
 }  // namespace relief::renderer

@@ -15,8 +15,8 @@ TechniqueInfo sgbump_info() {
         "It needs no stored tangents, so mirrored or stretched UVs just work, and it models the same slope as the "
         "displaced surface. Like every bump method it changes only the lighting: no parallax, occlusion or "
         "silhouette. Two height reads per pixel plus screen-space derivatives.";
-    i.params = {{"strength", "Strength", ParamType::Float, 1.0, 0.0, 4.0, 0.05, "multiplies the surface gradient",
-                 "u_bump_strength", {}}};
+    i.params = {{.key = "strength", .label = "Strength", .type = ParamType::Float, .default_value = 1.0, .min = 0.0,
+                 .max = 4.0, .step = 0.05, .help = "multiplies the surface gradient"}};
     i.maps = kNeedsHeight;
     return i;
 }
@@ -24,7 +24,8 @@ TechniqueInfo sgbump_info() {
 std::unique_ptr<Technique> make_sgbump() {
     ShaderTechnique::Config c;
     c.info = sgbump_info();
-    c.programs = {{"technique.sgbump", kMeshVertexShader, "", "", "", "techniques/sgbump/sgbump.frag", {}}};
+    c.programs = {{.label = "technique.sgbump", .vertex = kMeshVertexShader, .fragment = "techniques/sgbump/sgbump.frag"}};
+    c.bindings = {{.key = "strength", .uniform = "u_bump_strength"}};
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

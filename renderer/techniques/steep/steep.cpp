@@ -14,12 +14,15 @@ TechniqueInfo steep_info() {
         "under the height field. It shows occlusion (bricks hide the mortar behind them) but without refinement "
         "the result snaps to the layers: at grazing angles the relief looks sliced into steps. Cost grows with "
         "the number of layers, one height read each.";
-    i.params = {{"steps", "Layers", ParamType::Int, 32, 2, 256, 1, "depth layers of the linear search", "u_max_steps", {}}};
+    i.params = {{.key = "steps", .label = "Layers", .type = ParamType::Int, .default_value = 32, .min = 2, .max = 256, .step = 1,
+                 .help = "depth layers of the linear search"}};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight;
     return i;
 }
 
-std::unique_ptr<Technique> make_steep() { return parallax::make(steep_info(), parallax::Method::Steep); }
+std::unique_ptr<Technique> make_steep() {
+    return parallax::make(steep_info(), parallax::Method::Steep, {{.key = "steps", .uniform = "u_max_steps"}});
+}
 
 }  // namespace relief::renderer

@@ -16,13 +16,14 @@ TechniqueInfo tess_info() {
         "neighbouring patches agree and no cracks open. Normals come from the height map. Real silhouettes; the "
         "cost grows with the square of the level.";
     i.params = {
-        {"mode", "Mode", ParamType::Choice, 0, 0, 1, 1, "uniform level or adaptive by screen-space edge length",
-         "", {"uniform", "adaptive"}, "TESS_ADAPTIVE"},
-        {"level", "Level", ParamType::Float, 8, 1, 64, 1, "uniform mode: tessellation level of every edge", "u_tess_level", {}},
-        {"edge_pixels", "Edge length (px)", ParamType::Float, 12, 2, 64, 1, "adaptive mode: target edge length on screen",
-         "u_tess_edge_pixels", {}},
-        {"max_level", "Max level", ParamType::Float, 32, 1, 64, 1, "adaptive mode: the largest level used",
-         "u_tess_max_level", {}},
+        {.key = "mode", .label = "Mode", .type = ParamType::Choice, .default_value = 0, .choices = {"uniform", "adaptive"},
+         .help = "uniform level or adaptive by screen-space edge length"},
+        {.key = "level", .label = "Level", .type = ParamType::Float, .default_value = 8, .min = 1, .max = 64, .step = 1,
+         .help = "uniform mode: tessellation level of every edge"},
+        {.key = "edge_pixels", .label = "Edge length (px)", .type = ParamType::Float, .default_value = 12, .min = 2, .max = 64,
+         .step = 1, .help = "adaptive mode: target edge length on screen"},
+        {.key = "max_level", .label = "Max level", .type = ParamType::Float, .default_value = 32, .min = 1, .max = 64, .step = 1,
+         .help = "adaptive mode: the largest level used"},
     };
     i.maps = kNeedsHeight;
     i.mesh_form = MeshForm::Patches;
@@ -32,8 +33,12 @@ TechniqueInfo tess_info() {
 std::unique_ptr<Technique> make_tess() {
     ShaderTechnique::Config c;
     c.info = tess_info();
-    c.programs = {{"technique.tess", kMeshVertexShader, "techniques/tess/tess.tesc", "techniques/tess/tess.tese", "",
-                   "techniques/common/height_normal.frag", {}}};
+    c.programs = {{.label = "technique.tess", .vertex = kMeshVertexShader, .tess_control = "techniques/tess/tess.tesc",
+                   .tess_eval = "techniques/tess/tess.tese", .fragment = "techniques/common/height_normal.frag"}};
+    c.bindings = {{.key = "mode", .define = "TESS_ADAPTIVE"},
+                  {.key = "level", .uniform = "u_tess_level"},
+                  {.key = "edge_pixels", .uniform = "u_tess_edge_pixels"},
+                  {.key = "max_level", .uniform = "u_tess_max_level"}};
     // Uniform: level^2 triangles per patch. Adaptive: an upper bound (max_level^2).
     c.amplification = [](const ParamValues& v) {
         const double level = v.get_choice("mode") == "uniform" ? v.get("level") : v.get("max_level");

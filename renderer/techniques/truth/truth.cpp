@@ -29,8 +29,8 @@ TechniqueInfo truth_info() {
         "displaced triangles, so silhouettes, occlusion and shading are those of real geometry. It is the reference "
         "every other pane's error is measured against, and it costs millions of triangles: what the techniques "
         "try to avoid.";
-    i.params = {{"density", "Subdivision", ParamType::Int, 12, 1, 32, 1,
-                 "subdivision factor of the scene mesh before displacement (plane: 16*density quads per side)", "", {}}};
+    i.params = {{.key = "density", .label = "Subdivision", .type = ParamType::Int, .default_value = 12, .min = 1, .max = 32,
+                 .step = 1, .help = "subdivision factor of the scene mesh before displacement (plane: 16*density quads per side)"}};
     i.maps = kNeedsNoMaps;
     i.mesh_form = MeshForm::GroundTruth;
     i.is_ground_truth = true;
@@ -40,7 +40,7 @@ TechniqueInfo truth_info() {
 std::unique_ptr<Technique> make_truth() {
     ShaderTechnique::Config c;
     c.info = truth_info();
-    c.programs = {{"technique.truth", kMeshVertexShader, "", "", "", "scene/shaded.frag", {}}};
+    c.programs = {{.label = "technique.truth", .vertex = kMeshVertexShader, .fragment = "scene/shaded.frag"}};
     c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) {
         return make_displaced_truth_mesh(scene, v.get_int("density"));
     };
