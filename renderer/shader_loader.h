@@ -33,7 +33,6 @@ PreprocessedShader preprocess_shader(const std::string& root, const std::string&
 /// Rewrites Mesa ("0:12(5): error") and NVIDIA ("0(12) : error") log locations to "file:line".
 std::string map_shader_log(const std::string& log, const std::vector<std::string>& files);
 
-
 /// The shader root a program is built from (default_shader_root() for Relief's own shaders).
 struct ShaderLibrary {
     std::string root;
