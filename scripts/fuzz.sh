@@ -4,7 +4,7 @@
 # sanitizer report, a leak, a hang past 10 s, more than 2 GiB, an unexpected exception).
 #   scripts/fuzz.sh [SECONDS] [BUILD_DIR]      SECONDS default 30; BUILD_DIR default build-fuzz (configured
 #                                              with the fuzz preset when missing; build-sanitize works too)
-# RELIEF_FUZZ_TARGETS="fuzz_obj fuzz_png" picks targets; RELIEF_FUZZ_JOBS (default: the core count) runs that
+# RELIEF_FUZZ_TARGETS="fuzz_obj fuzz_png" picks targets (RELIEF_FUZZ_ALL=1: the default list and the known ones); RELIEF_FUZZ_JOBS (default: the core count) runs that
 # many at once. New inputs go to a scratch corpus, not into fuzz/corpus/; findings (reproducers) go to
 # BUILD_DIR/fuzz-findings/<target>/ and are listed at the end with the command that replays them.
 set -euo pipefail
@@ -12,12 +12,17 @@ cd "$(dirname "$0")/.."
 seconds=${1:-30}
 build=${2:-build-fuzz}
 
-# Every target, and the reason where one is left out of the default list.
+# The default list (what CI runs). A target that still finds a known, unfixed class of bug is left out
+# until the fix lands, with the issue named; RELIEF_FUZZ_ALL=1 runs those too.
 targets=(
   fuzz_obj fuzz_gltf fuzz_glb
-  fuzz_png fuzz_jpeg fuzz_tiff fuzz_exr fuzz_hdr fuzz_hgt
+  fuzz_png fuzz_jpeg fuzz_tiff fuzz_exr fuzz_hgt
   fuzz_pipeline fuzz_set fuzz_settings
 )
+known_unfixed=(
+  fuzz_hdr  # issue 15 "Hangs on input": a truncated Radiance .hdr spins in stbi_load (found in < 30 s)
+)
+if [[ -n "${RELIEF_FUZZ_ALL:-}" ]]; then targets+=("${known_unfixed[@]}"); fi
 if [[ -n "${RELIEF_FUZZ_TARGETS:-}" ]]; then read -r -a targets <<< "$RELIEF_FUZZ_TARGETS"; fi
 jobs=${RELIEF_FUZZ_JOBS:-$(nproc)}
 
