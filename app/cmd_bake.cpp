@@ -67,9 +67,11 @@ private:
     std::string label_;
 };
 
-mesh::LoadedMesh load_reported(const std::string& role, const std::string& path) {
+mesh::LoadedMesh load_reported(const std::string& role, const std::string& path, const ParsedArgs& args) {
     const auto start = std::chrono::steady_clock::now();
-    mesh::LoadedMesh m = mesh::load_mesh(path);
+    mesh::MeshLoadOptions options;
+    options.allow_files_outside_folder = args.has("allow-outside-files");
+    mesh::LoadedMesh m = mesh::load_mesh(path, options);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s %s: %s (loaded in %.2f s)\n", role.c_str(), path.c_str(), m.report.summary().c_str(), s);
     return m;
@@ -88,7 +90,7 @@ int run_height(const ParsedArgs& args) {
     const float ray_distance = float(args.get_double("ray-distance", 0.0, 0.0, 1e9));
     const int miss = args.get_int("neutral", int(bake::neutral_level(bits)), 0, (1 << bits) - 1);
     check_output("out", out, {".png"});
-    const mesh::LoadedMesh loaded = load_reported("model", model);
+    const mesh::LoadedMesh loaded = load_reported("model", model, args);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
     if (method == "depth") {
@@ -144,12 +146,12 @@ int run_normals(const ParsedArgs& args) {
     for (const char* flag : {"out", "height-out", "ao-out", "mask-out"})
         if (args.has(flag)) check_output(flag, args.get(flag), {".png"});
 
-    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"));
+    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"), args);
     mesh::require_uvs(low, args.get("low"), "baking onto its UV layout");
-    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"));
+    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"), args);
     std::optional<mesh::LoadedMesh> cage;
     if (args.has("cage")) {
-        cage = load_reported("cage", args.get("cage"));
+        cage = load_reported("cage", args.get("cage"), args);
         s.cage = &cage->mesh;
     }
     ProgressBar bar("bake");
@@ -237,7 +239,8 @@ CommandSpec bake_command() {
                {"mask-out", "PATH", "normals: write the miss mask (255 = missed)"},
                {"width", "W", "terrain: world size along X (default 2)"},
                {"height-scale", "S", "terrain: world height of white (default 0.25)"},
-               {"max-error", "E", "terrain: simplify to this vertical error (world units)"}};
+               {"max-error", "E", "terrain: simplify to this vertical error (world units)"},
+               {"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"}};
     c.min_positionals = 1;
     c.max_positionals = 2;
     c.run = [](const ParsedArgs& args) {

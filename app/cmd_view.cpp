@@ -42,13 +42,18 @@ CommandSpec view_command() {
                {"screenshot", "OUT.png", "with --frames: save the last frame to OUT.png"},
                {"bake-high", "MODEL", "the high-poly of the Bake panel (baked onto the current mesh with its Bake button)"},
                {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
-               {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"}};
+               {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"},
+               {"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"}};
     c.max_positionals = 8;
     c.run = [started](const ParsedArgs& args) {
         viewer::WindowRunOptions run;
         run.started = started;
         viewer::ViewerOptions& v = run.viewer;
         v.settings_path = args.get("settings", viewer::default_settings_path());
+        // Models load in a child relief process: a library's abort() on a hostile file cannot end the viewer.
+        std::error_code exe_error;
+        v.mesh_loader = std::filesystem::read_symlink("/proc/self/exe", exe_error).string();
+        v.allow_files_outside_folder = args.has("allow-outside-files");
         if (args.has("mesh")) {
             const std::string m = args.get("mesh");
             const auto names = mesh::builtin_mesh_names();

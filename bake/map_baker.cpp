@@ -2,6 +2,7 @@
 #include "bake/map_baker.h"
 
 #include "bake/ray_scene.h"
+#include "bake/uv_layout.h"
 #include "core/error.h"
 #include "mesh/tangents.h"
 
@@ -24,120 +25,6 @@ namespace relief::bake {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct UvTriangle {
-    glm::vec2 p[3];  ///< texel coordinates: x = u*W, y = (1-v)*H
-    float area2;     ///< twice the signed area
-};
-
-/// Barycentric weights of q in triangle t (may be negative outside).
-glm::vec3 barycentric(const UvTriangle& t, glm::vec2 q) {
-    const glm::vec2 a = t.p[0], b = t.p[1], c = t.p[2];
-    const float w1 = ((q.x - a.x) * (c.y - a.y) - (c.x - a.x) * (q.y - a.y)) / t.area2;
-    const float w2 = ((b.x - a.x) * (q.y - a.y) - (q.x - a.x) * (b.y - a.y)) / t.area2;
-    return glm::vec3(1.0f - w1 - w2, w1, w2);
-}
-
-glm::vec2 closest_on_segment(glm::vec2 q, glm::vec2 a, glm::vec2 b) {
-    const glm::vec2 ab = b - a;
-    const float len2 = glm::dot(ab, ab);
-    const float s = len2 > 0.0f ? std::clamp(glm::dot(q - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
-    return a + s * ab;
-}
-
-/// Barycentric weights of the point of triangle t nearest to q, and that distance (0 inside).
-glm::vec3 clamped_barycentric(const UvTriangle& t, glm::vec2 q, float* distance) {
-    const glm::vec3 w = barycentric(t, q);
-    if (w.x >= 0.0f && w.y >= 0.0f && w.z >= 0.0f) {
-        if (distance) *distance = 0.0f;
-        return w;
-    }
-    float best = std::numeric_limits<float>::max();
-    glm::vec2 nearest = t.p[0];
-    for (int e = 0; e < 3; ++e) {
-        const glm::vec2 c = closest_on_segment(q, t.p[e], t.p[(e + 1) % 3]);
-        const float d = glm::distance(c, q);
-        if (d < best) {
-            best = d;
-            nearest = c;
-        }
-    }
-    if (distance) *distance = best;
-    glm::vec3 cw = glm::clamp(barycentric(t, nearest), 0.0f, 1.0f);
-    return cw / std::max(cw.x + cw.y + cw.z, 1e-12f);
-}
-
-/// Which low-poly triangle each texel belongs to (conservative: every texel within half a texel diagonal
-/// of a triangle), preferring a triangle that contains the texel centre, else the nearest one.
-struct TexelOwners {
-    std::vector<std::int32_t> triangle;  ///< -1: not in the layout
-    size_t covered = 0;
-    size_t overlapping = 0;
-};
-
-TexelOwners rasterise_uv_layout(const std::vector<UvTriangle>& tris, int width, int height) {
-    TexelOwners out;
-    const size_t n = size_t(width) * size_t(height);
-    out.triangle.assign(n, -1);
-    std::vector<float> distance(n, std::numeric_limits<float>::max());
-    std::vector<std::uint8_t> inside_count(n, 0);
-    constexpr float kReach = 0.70710678f;  // half a texel diagonal
-    constexpr float kInsideEps = 1e-4f;    // strictly inside: shared edges do not count as overlap
-    struct TexelRect {
-        int x0, x1, y0, y1;
-    };
-    std::vector<TexelRect> rects(tris.size());
-    // Bands of rows in parallel; each band visits its triangles in order, so later triangles still win ties.
-    constexpr int kBandRows = 16;
-    const int bands = (height + kBandRows - 1) / kBandRows;
-    std::vector<std::vector<std::uint32_t>> band_triangles(static_cast<size_t>(bands));
-    for (size_t f = 0; f < tris.size(); ++f) {
-        const UvTriangle& t = tris[f];
-        if (t.area2 == 0.0f) continue;
-        const glm::vec2 lo = glm::min(t.p[0], glm::min(t.p[1], t.p[2])) - kReach;
-        const glm::vec2 hi = glm::max(t.p[0], glm::max(t.p[1], t.p[2])) + kReach;
-        TexelRect& r = rects[f];
-        r.x0 = std::max(0, int(std::floor(lo.x - 0.5f)));
-        r.x1 = std::min(width - 1, int(std::ceil(hi.x - 0.5f)));
-        r.y0 = std::max(0, int(std::floor(lo.y - 0.5f)));
-        r.y1 = std::min(height - 1, int(std::ceil(hi.y - 0.5f)));
-        if (r.x0 > r.x1 || r.y0 > r.y1) continue;
-        for (int b = r.y0 / kBandRows; b <= r.y1 / kBandRows; ++b) band_triangles[size_t(b)].push_back(std::uint32_t(f));
-    }
-    std::atomic<size_t> covered{0}, overlapping{0};
-    tbb::parallel_for(0, bands, [&](int band) {
-        const int band_y0 = band * kBandRows, band_y1 = std::min(height, band_y0 + kBandRows) - 1;
-        for (const std::uint32_t f : band_triangles[size_t(band)]) {
-            const UvTriangle& t = tris[f];
-            const TexelRect& r = rects[f];
-            for (int y = std::max(r.y0, band_y0); y <= std::min(r.y1, band_y1); ++y)
-                for (int x = r.x0; x <= r.x1; ++x) {
-                    const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
-                    float d = 0.0f;
-                    clamped_barycentric(t, c, &d);
-                    if (d > kReach) continue;
-                    const size_t i = size_t(y) * size_t(width) + size_t(x);
-                    const glm::vec3 w = barycentric(t, c);
-                    if (std::min({w.x, w.y, w.z}) > kInsideEps && inside_count[i] < 255) ++inside_count[i];
-                    // Later triangles win ties, as in the seed's dice example ("the last triangle wins").
-                    if (d <= distance[i]) {
-                        distance[i] = d;
-                        out.triangle[i] = std::int32_t(f);
-                    }
-                }
-        }
-        size_t band_covered = 0, band_overlapping = 0;
-        for (size_t i = size_t(band_y0) * size_t(width); i < size_t(band_y1 + 1) * size_t(width); ++i) {
-            band_covered += out.triangle[i] >= 0;
-            band_overlapping += inside_count[i] >= 2;
-        }
-        covered += band_covered;
-        overlapping += band_overlapping;
-    });
-    out.covered = covered.load();
-    out.overlapping = overlapping.load();
-    return out;
-}
 
 /// For each UV triangle and corner k, the triangle across the UV edge facing corner k (corners k+1, k+2),
 /// or -1: the edge is an island border (or shared by more than two triangles). Zero-area triangles have none.
@@ -350,10 +237,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     const TexelOwners owners = rasterise_uv_layout(uv, W, H);
     report.texels_covered = owners.covered;
     report.overlapping_texels = owners.overlapping;
-    if (owners.overlapping)
-        report.warnings.push_back(std::to_string(owners.overlapping) +
-                                  " texels lie in two or more UV triangles: overlapping UV islands, the last triangle "
-                                  "wins (the seed's dice example)");
+    if (owners.overlapping) report.warnings.push_back(uv_overlap_warning(owners));
     report.hard_edges = count_hard_edges(low_in);
     if (report.hard_edges && !settings.cage)
         report.warnings.push_back(std::to_string(report.hard_edges) +

@@ -2,6 +2,7 @@
 #include "bake/ray_scene.h"
 
 #include "core/error.h"
+#include "mesh/mesh_io.h"
 
 #include <algorithm>
 #include <chrono>
@@ -25,6 +26,13 @@ std::string embree_error(RTCDevice device) {
 
 RayScene::RayScene(const mesh::Mesh& mesh, const RaySceneOptions& options) : mesh_(&mesh) {
     const auto start = std::chrono::steady_clock::now();
+    // Embree's builder asserts (aborts the process) on coordinates it cannot bound; loaded meshes are
+    // checked at load (mesh::load_mesh names the file), this catches meshes made in code.
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const glm::vec3 p = mesh.vertices[i].position;
+        if (!(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= mesh::kMaxCoordinate))
+            throw Error("mesh: vertex " + std::to_string(i) + " lies beyond the +-1e18 that Embree can trace (or is not finite)");
+    }
     device_ = rtcNewDevice(nullptr);
     if (!device_) throw Error("Embree: cannot create a device");
     scene_ = rtcNewScene(device_);

@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "mesh/checked_size.h"
 #include "mesh/tangents.h"
 
 #include <assimp/Importer.hpp>
@@ -52,6 +53,13 @@ void validate(const std::string& path, const Mesh& m, bool check_normals) {
     for (size_t i = 0; i < m.vertices.size(); ++i) {
         const Vertex& v = m.vertices[i];
         if (!finite(v.position)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite (NaN or inf) position");
+        const float extreme = std::max({std::abs(v.position.x), std::abs(v.position.y), std::abs(v.position.z)});
+        if (extreme > kMaxCoordinate) {
+            char value[32];
+            std::snprintf(value, sizeof value, "%g", double(extreme));
+            throw file_error(path, "vertex " + std::to_string(i) + " has a coordinate of " + value +
+                                       ", beyond the +-1e18 that ray tracing (Embree) and float maths handle; rescale the model");
+        }
         if (check_normals && !finite(v.normal)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite normal");
         if (m.has_uvs && !finite(v.uv)) throw file_error(path, "vertex " + std::to_string(i) + " has a non-finite UV");
     }
@@ -70,7 +78,14 @@ public:
         components_ = tinygltf::GetNumComponentsInType(std::uint32_t(acc_->type));
         component_size_ = tinygltf::GetComponentSizeInBytes(std::uint32_t(acc_->componentType));
         if (components_ <= 0 || component_size_ <= 0) throw file_error(path, "accessor with an unknown type");
+        element_bytes_ = size_t(components_) * size_t(component_size_);
         if (acc_->bufferView < 0) {  // all zeros, per the spec
+            // Nothing in the file backs such an accessor, so its count is bounded by what the file holds
+            // (no real model has more zero elements than bytes): a count of 2^62 is refused, not allocated.
+            size_t file_bytes = 0;
+            for (const tinygltf::Buffer& b : model.buffers) file_bytes += b.data.size();
+            if (acc_->count > std::max<size_t>(file_bytes, 1u << 16))
+                throw file_error(path, "accessor without a bufferView claims " + std::to_string(acc_->count) + " elements");
             zeros_ = true;
             return;
         }
@@ -78,12 +93,21 @@ public:
         const tinygltf::BufferView& view = model.bufferViews[size_t(acc_->bufferView)];
         if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size()) throw file_error(path, "buffer index out of range");
         const std::vector<unsigned char>& data = model.buffers[size_t(view.buffer)].data;
-        stride_ = size_t(acc_->ByteStride(view));
-        if (stride_ == 0 || stride_ == size_t(-1)) throw file_error(path, "accessor with an invalid byte stride");
+        // The spec's byteStride: 0 (tightly packed) or 4..252, a multiple of the component size.
+        if (view.byteStride == 0) {
+            stride_ = element_bytes_;
+        } else if (view.byteStride < 4 || view.byteStride > 252 || view.byteStride % size_t(component_size_) != 0) {
+            throw file_error(path, "bufferView with an invalid byteStride (" + std::to_string(view.byteStride) + ")");
+        } else {
+            stride_ = view.byteStride;
+        }
+        // Every offset, stride and count comes from the file: all sums and products are overflow-checked
+        // (mesh/checked_size.h), and the base pointer is formed only once the whole range is known to fit.
+        const std::optional<size_t> span = strided_span(acc_->count, stride_, element_bytes_);
+        if (!range_fits(view.byteOffset, view.byteLength, data.size()) || !span ||
+            !range_fits(acc_->byteOffset, *span, view.byteLength))
+            throw file_error(path, "accessor runs past the end of its buffer (truncated file, or a hostile count or offset)");
         base_ = data.data() + view.byteOffset + acc_->byteOffset;
-        const size_t needed = acc_->count == 0 ? 0 : (acc_->count - 1) * stride_ + size_t(components_ * component_size_);
-        if (view.byteOffset + acc_->byteOffset + needed > data.size() || acc_->byteOffset + needed > view.byteLength)
-            throw file_error(path, "accessor runs past the end of its buffer (truncated file?)");
     }
     size_t count() const { return acc_->count; }
     int components() const { return components_; }
@@ -121,7 +145,7 @@ private:
     std::string path_;
     const tinygltf::Accessor* acc_ = nullptr;
     const unsigned char* base_ = nullptr;
-    size_t stride_ = 0;
+    size_t stride_ = 0, element_bytes_ = 0;
     int components_ = 0, component_size_ = 0;
     bool zeros_ = false;
 };
@@ -168,6 +192,8 @@ struct GltfLoader {
         const bool mirrored = glm::determinant(glm::mat3(world)) < 0.0f;
         const auto base = std::uint32_t(out.vertices.size());
         const size_t count = pos.count();
+        if (count > std::numeric_limits<std::uint32_t>::max() - out.vertices.size())
+            throw file_error(path, "more than 2^32 - 1 vertices (the mesh's indices are 32-bit)");
         std::optional<AccessorReader> nrm, tex, tng;
         if (ni >= 0) nrm.emplace(path, model, ni);
         if (ti >= 0) tex.emplace(path, model, ti);
@@ -220,9 +246,14 @@ struct GltfLoader {
         ++report.source_meshes;
     }
 
+    size_t node_visits = 0;
+
     void add_node(int index, const glm::mat4& parent, int depth) {
         if (index < 0 || size_t(index) >= model.nodes.size()) throw file_error(path, "node index out of range");
         if (depth > 256) throw file_error(path, "node hierarchy too deep (a cycle?)");
+        // Nodes shared as children of several parents multiply: 40 levels of two children each would be
+        // 2^40 visits. Bounded work for any file.
+        if (++node_visits > 1'000'000) throw file_error(path, "node hierarchy expands to more than a million node instances");
         const tinygltf::Node& node = model.nodes[size_t(index)];
         const glm::mat4 world = parent * node_matrix(node);
         if (node.mesh >= 0) {
@@ -233,12 +264,71 @@ struct GltfLoader {
     }
 };
 
-LoadedMesh load_gltf(const std::string& path, bool binary) {
+/// What tinygltf may read besides the model file: buffers and images named by a relative `uri` inside the
+/// model's folder (unless allow_outside), regular files only (a FIFO would block the read forever).
+struct GltfFileAccess {
+    std::filesystem::path folder;  ///< the model's folder, canonical
+    bool allow_outside = false;
+    std::string refused;  ///< the first existing file refused (outside the folder)
+
+    bool inside_folder(const std::string& file) const {
+        std::error_code ec;
+        const std::filesystem::path p = std::filesystem::weakly_canonical(file, ec);
+        if (ec) return false;
+        const auto [f, q] = std::mismatch(folder.begin(), folder.end(), p.begin(), p.end());
+        return f == folder.end();
+    }
+    static bool exists(const std::string& file, void* self) {
+        auto* access = static_cast<GltfFileAccess*>(self);
+        std::error_code ec;
+        if (!std::filesystem::exists(file, ec)) return false;
+        if (!access->allow_outside && !access->inside_folder(file)) {
+            if (access->refused.empty()) access->refused = file;
+            return false;
+        }
+        return true;
+    }
+    /// No `~` or variable expansion (tinygltf's default runs wordexp on the uri).
+    static std::string expand(const std::string& file, void*) { return file; }
+    static bool read(std::vector<unsigned char>* out, std::string* err, const std::string& file, void* self) {
+        if (!exists(file, self)) {
+            if (err) *err = "refused";
+            return false;
+        }
+        std::error_code ec;
+        if (!std::filesystem::is_regular_file(file, ec)) {
+            if (err) *err = "not a regular file";
+            return false;
+        }
+        return tinygltf::ReadWholeFile(out, err, file, nullptr);
+    }
+    static bool write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+        if (err) *err = "writing is not allowed while loading";
+        return false;
+    }
+};
+
+/// Relief reads no textures from a model: image data is not decoded (no decoder runs on it at all).
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+LoadedMesh load_gltf(const std::string& path, bool binary, const MeshLoadOptions& options) {
     tinygltf::TinyGLTF loader;
+    GltfFileAccess access;
+    std::error_code ec;
+    access.folder = std::filesystem::weakly_canonical(std::filesystem::absolute(path, ec).parent_path(), ec);
+    access.allow_outside = options.allow_files_outside_folder;
+    loader.SetFsCallbacks({&GltfFileAccess::exists, &GltfFileAccess::expand, &GltfFileAccess::read,
+                           &GltfFileAccess::write, &access});
+    loader.SetImageLoader(&skip_image, nullptr);
     tinygltf::Model model;
     std::string err, warn;
     const bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
                            : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    if (!access.refused.empty())
+        throw file_error(path, "refers to '" + access.refused +
+                                   "', outside the model's folder (refused; --allow-outside-files allows it)");
     if (!ok) throw file_error(path, first_line(err.empty() ? "not a valid glTF file" : err));
     GltfLoader g{path, model, {}, {}};
     g.report.format = binary ? "GLB" : "glTF";
@@ -590,20 +680,107 @@ LoadedMesh load_obj(const std::string& path, size_t chunk_bytes) {
 
 // ---- Assimp -----------------------------------------------------------------------------------------
 
+/// Bytes one PLY property takes at least: its binary size, or in ASCII one digit and one separator.
+size_t ply_min_bytes(const std::string& type, bool ascii) {
+    if (ascii) return 2;
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
+    if (type == "double" || type == "float64") return 8;
+    return 4;  // int, uint, float and their sized names
+}
+
+/// A PLY header's element counts against the file's size, before Assimp allocates for them: a header that
+/// claims 4e12 vertices in a 300-byte file is refused here instead of ending in std::bad_alloc.
+void check_ply_counts(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string line;
+    if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;  // not PLY: Assimp decides
+    std::error_code ec;
+    const auto file_size = std::filesystem::file_size(path, ec);
+    if (ec) return;
+    bool ascii = true;
+    std::vector<std::pair<std::string, std::uint64_t>> elements;  // name, count
+    std::vector<size_t> element_bytes;  // minimal bytes per entry
+    for (int lines = 0; std::getline(in, line) && lines < 10000; ++lines) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();  // CRLF headers
+        std::istringstream words(line);
+        std::string key;
+        words >> key;
+        if (key == "format") {
+            std::string f;
+            words >> f;
+            ascii = f == "ascii";
+        } else if (key == "element") {
+            std::string name, count_text;
+            words >> name >> count_text;
+            std::uint64_t count = 0;
+            const auto [end, err] = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
+            if (err != std::errc() || end != count_text.data() + count_text.size())
+                throw file_error(path, "PLY element '" + name + "' has an invalid count '" + count_text + "'");
+            elements.emplace_back(name, count);
+            element_bytes.push_back(0);
+        } else if (key == "property" && !element_bytes.empty()) {
+            std::string type, count_type;
+            words >> type;
+            // A list takes at least its count (an empty list).
+            if (type == "list") words >> count_type;
+            element_bytes.back() += ply_min_bytes(type == "list" ? count_type : type, ascii);
+        } else if (key == "end_header") {
+            break;
+        }
+    }
+    const std::streamoff header = in ? std::streamoff(in.tellg()) : std::streamoff(file_size);
+    const std::uint64_t body = std::uint64_t(file_size) - std::min<std::uint64_t>(std::uint64_t(std::max<std::streamoff>(header, 0)), file_size);
+    for (size_t i = 0; i < elements.size(); ++i) {
+        const std::optional<size_t> need = checked_mul(size_t(elements[i].second), std::max<size_t>(element_bytes[i], 1));
+        if (!need || *need > body)
+            throw file_error(path, "PLY element '" + elements[i].first + "' claims " + std::to_string(elements[i].second) +
+                                       " entries, more than the file's " + std::to_string(body) +
+                                       " bytes of data can hold (truncated or corrupt)");
+    }
+}
+
 LoadedMesh load_with_assimp(const std::string& path) {
+    check_ply_counts(path);
     Assimp::Importer importer;
     // Points and lines are removed (they carry no surface); node transforms are baked into the vertices.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices |
-                           aiProcess_JoinIdenticalVertices;
-    const aiScene* scene = importer.ReadFile(path, flags);
-    if (!scene) {
-        const std::string e = importer.GetErrorString();
+    // Two steps: read and validate, then check what Assimp's own validation lets through and its later steps
+    // assert on (a truncated PLY gives faces with no indices: TriangulateProcess aborted the process), and
+    // only then post-process.
+    const auto fail = [&path](const std::string& e) {
+        if (e.find("bad_alloc") != std::string::npos || e.find("bad array new length") != std::string::npos)
+            throw file_error(path, "too large to load (counts beyond what memory holds: corrupt file?)");
         if (e.find("No suitable reader") != std::string::npos) throw file_error(path, "unknown mesh format");
         if (e.find("No meshes remaining") != std::string::npos || e.find("no meshes") != std::string::npos)
             throw file_error(path, "no triangles (the file holds no faces, or only points and lines)");
         throw file_error(path, first_line(e));
+    };
+    const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+    if (!scene) fail(importer.GetErrorString());
+    for (unsigned mi = 0; mi < scene->mNumMeshes; ++mi) {
+        aiMesh* m = scene->mMeshes[mi];
+        if (!m) throw file_error(path, "mesh " + std::to_string(mi) + " is missing (corrupt file)");
+        unsigned types = 0;
+        for (unsigned f = 0; f < m->mNumFaces; ++f) {
+            const aiFace& face = m->mFaces[f];
+            if (face.mNumIndices == 0 || !face.mIndices)
+                throw file_error(path, "face " + std::to_string(f) + " has no vertices (truncated or corrupt file)");
+            for (unsigned k = 0; k < face.mNumIndices; ++k)
+                if (face.mIndices[k] >= m->mNumVertices)
+                    throw file_error(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(face.mIndices[k]) +
+                                               " of " + std::to_string(m->mNumVertices) + " (truncated or corrupt file)");
+            types |= face.mNumIndices == 1 ? aiPrimitiveType_POINT
+                     : face.mNumIndices == 2 ? aiPrimitiveType_LINE
+                     : face.mNumIndices == 3 ? aiPrimitiveType_TRIANGLE
+                                             : aiPrimitiveType_POLYGON;
+        }
+        m->mPrimitiveTypes = types;  // what the faces are: the steps below trust this
     }
+    const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_PreTransformVertices |
+                           aiProcess_JoinIdenticalVertices;
+    scene = importer.ApplyPostProcessing(flags);
+    if (!scene) fail(importer.GetErrorString());
     LoadedMesh result;
     MeshReport& report = result.report;
     report.format = lower_extension(path).substr(std::min<size_t>(1, lower_extension(path).size()));
@@ -665,10 +842,18 @@ LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
     if (!std::filesystem::exists(path, ec)) throw file_error(path, "no such file");
     if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not a mesh file");
     const std::string ext = lower_extension(path);
-    LoadedMesh loaded = ext == ".gltf" ? load_gltf(path, false)
-                        : ext == ".glb" ? load_gltf(path, true)
-                        : ext == ".obj" && !options.assimp_for_obj ? load_obj(path, options.obj_chunk_bytes)
-                                                                   : load_with_assimp(path);
+    if (!std::filesystem::is_regular_file(path, ec)) throw file_error(path, "not a regular file (a FIFO or device?)");
+    LoadedMesh loaded;
+    try {
+        loaded = ext == ".gltf" ? load_gltf(path, false, options)
+                 : ext == ".glb" ? load_gltf(path, true, options)
+                 : ext == ".obj" && !options.assimp_for_obj ? load_obj(path, options.obj_chunk_bytes)
+                                                            : load_with_assimp(path);
+    } catch (const std::bad_alloc&) {
+        throw file_error(path, "too large to load (counts beyond what memory holds: corrupt file?)");
+    } catch (const std::length_error&) {
+        throw file_error(path, "too large to load (a count beyond what a vector holds: corrupt file?)");
+    }
     Mesh& m = loaded.mesh;
     m.name = std::filesystem::path(path).stem().string();
     m.has_uvs = loaded.report.had_uvs;

@@ -37,10 +37,18 @@ struct MeshLoadOptions {
     /// Relief's OBJ reader parses the file in chunks of about this many bytes, in parallel; 0: 1 MiB.
     /// The result does not depend on it (tests make it tiny to put many chunk boundaries in a small file).
     size_t obj_chunk_bytes = 0;
+    /// glTF buffers and images are read only from the model's own folder (and below), never through an
+    /// absolute `uri` or one that climbs out with `../`; true lifts that (the commands' --allow-outside-files).
+    bool allow_files_outside_folder = false;
 };
 
+/// Largest coordinate magnitude a loaded mesh may have. Embree's BVH builder asserts (aborts the process)
+/// beyond about 1.8e18, and squared lengths overflow float not much later.
+constexpr float kMaxCoordinate = 1e18f;
+
 /// Loads a mesh file. Throws relief::Error "path: problem" for a missing or unreadable file, an unknown
-/// format, a file without triangles, and non-finite (NaN/inf) positions, normals or UVs.
+/// format, a file without triangles, non-finite (NaN/inf) positions, normals or UVs, coordinates beyond
+/// kMaxCoordinate, and hostile sizes (counts or offsets that overflow, element counts the file cannot hold).
 LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options = {});
 
 /// Throws relief::Error "path: has no UVs (needed for PURPOSE)" unless the mesh has texture coordinates.

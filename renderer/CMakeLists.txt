@@ -9,7 +9,7 @@ relief_add_library(relief_renderer
           techniques/objnormal/objnormal.cpp techniques/parallax/parallax.cpp techniques/steep/steep.cpp
           techniques/pom/pom.cpp techniques/relief/relief.cpp techniques/vs/vs.cpp techniques/gs/gs.cpp
           techniques/tess/tess.cpp
-          comparison.cpp text_overlay.cpp
+          comparison.cpp text_overlay.cpp pane_budget.cpp
   DEPS relief_maps relief_mesh relief_bake glad glfw OpenGL::OpenGL PkgConfig::STB)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
                                                   RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")

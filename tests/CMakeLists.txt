@@ -33,6 +33,9 @@ relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS re
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
 add_subdirectory(mesh)
 add_subdirectory(bake)
+# Hostile meshes (issues 14/15), generated at test time; runs the relief binary and the libraries.
+relief_add_test(test_bad_meshes SOURCES badinput/test_bad_meshes.cpp DEPS relief_bake relief_mesh relief_renderer LABELS cli)
+add_dependencies(test_bad_meshes relief)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")

@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "maps/normal_encoding.h"
+#include "mesh/isolated_load.h"
 #include "mesh/mesh_io.h"
 
 #include <algorithm>
@@ -48,7 +49,7 @@ BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobContro
     }
     out.high_path = request.high_path;
     out.normal_space = request.settings.normal_space;
-    const mesh::LoadedMesh high = mesh::load_mesh(request.high_path);  // throws "path: problem"
+    const mesh::LoadedMesh high = mesh::load_mesh_isolated(request.high_path, request.load_options, request.mesh_loader);  // throws "path: problem"
     out.high_summary = high.report.summary();
     check();
     control.set_progress(0.05f);

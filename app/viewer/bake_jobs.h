@@ -7,6 +7,7 @@
 #include "app/viewer/background_job.h"
 #include "bake/height_from_model.h"
 #include "bake/map_baker.h"
+#include "mesh/mesh_io.h"
 
 #include <memory>
 #include <string>
@@ -20,6 +21,8 @@ enum class BakeKind { Normals, HeightFromModel };
 struct BakeRequest {
     BakeKind kind = BakeKind::Normals;
     std::string high_path;               ///< Normals: the high-poly model file
+    std::string mesh_loader;             ///< loads high_path in a child process (ViewerOptions::mesh_loader); empty: here
+    mesh::MeshLoadOptions load_options;
     bake::MapBakeSettings settings = default_bake_settings();  ///< Normals: size, samples, distances, rays, space, height
     int height_resolution = 512;         ///< HeightFromModel: image side
     glm::vec3 height_direction{0, -1, 0};  ///< HeightFromModel: view direction (from above by default)

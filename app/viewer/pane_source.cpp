@@ -4,6 +4,7 @@
 #include "app/viewer/hot_program.h"
 #include "renderer/basic_scene.h"
 #include "renderer/comparison.h"
+#include "renderer/pane_budget.h"
 #include "renderer/techniques/registry.h"
 
 #include <algorithm>
@@ -65,7 +66,14 @@ renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, c
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         return {};
     }
-    return renderer::draw_pane(*technique_, scene, values, width, height);
+    try {
+        renderer::DrawStats stats = renderer::draw_pane(*technique_, scene, values, width, height);
+        budget_error_.clear();
+        return stats;
+    } catch (const renderer::PaneOverBudget& e) {
+        budget_error_ = e.what();  // the pane stays empty (cleared by draw_pane) and shows why
+        return {};
+    }
 }
 
 }  // namespace relief::viewer

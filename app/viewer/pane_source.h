@@ -27,6 +27,14 @@ public:
     const std::string& id() const { return info_.id; }
     bool ready() const { return bool(technique_); }
     const std::string& error() const { return error_; }
+    /// Why the last draw was refused (renderer::PaneOverBudget), else empty.
+    const std::string& budget_error() const { return budget_error_; }
+    /// The budget refusal once, when it first appears or changes (for the viewer's messages).
+    std::optional<std::string> take_new_budget_error() {
+        if (budget_error_ == reported_budget_error_) return std::nullopt;
+        reported_budget_error_ = budget_error_;
+        return budget_error_.empty() ? std::nullopt : std::optional<std::string>(budget_error_);
+    }
 
     /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
     renderer::DrawStats draw(const renderer::TechniqueScene& scene, const renderer::ParamValues& values, int width, int height);
@@ -46,6 +54,7 @@ private:
     renderer::TechniqueInfo info_;
     std::unique_ptr<renderer::Technique> technique_;
     std::string error_;
+    std::string budget_error_, reported_budget_error_;  ///< renderer::PaneOverBudget of the last draw
     std::vector<std::string> files_;
     std::vector<std::filesystem::file_time_type> stamps_;
 };

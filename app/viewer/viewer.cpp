@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
+#include "mesh/isolated_load.h"
 #include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
 #include "mesh/tangents.h"
@@ -145,9 +146,12 @@ void Viewer::load_mesh(const std::string& name_or_path) {
 void Viewer::start_model_job(const std::string& path) {
     model_job_path_ = path;
     const std::function<void(const std::string&)> hook = options_.job_hook;
-    model_job_.start("model", [path, hook](JobControl&) {
+    mesh::MeshLoadOptions load_options;
+    load_options.allow_files_outside_folder = options_.allow_files_outside_folder;
+    model_job_.start("model", [path, hook, load_options, loader = options_.mesh_loader](JobControl&) {
         if (hook) hook("model");
-        mesh::LoadedMesh loaded = mesh::load_mesh(path);  // throws "path: problem"
+        // throws "path: problem"; in a child process when the viewer has a loader (a crash there is an error here)
+        mesh::LoadedMesh loaded = mesh::load_mesh_isolated(path, load_options, loader);
         if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
         return loaded;
     });
@@ -665,6 +669,7 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
     const auto drawn = drawn_values_.find(pane.source->id());
     if (technique && drawn != drawn_values_.end()) {
         pane.triangles = pane.source->draw(*technique_scene_, drawn->second, rect.width, rect.height).triangles_drawn;
+        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) add_message(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -59,6 +59,10 @@ struct ViewerOptions {
     std::optional<PaneLayout> layout;
     std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
     std::optional<std::string> bake_high;  ///< the Bake panel's high-poly model path (--bake-high)
+    /// Model files load in a child process running this executable (relief itself: mesh/isolated_load.h), so
+    /// a loader's abort() ends the child, not the viewer; empty: in this process (tests).
+    std::string mesh_loader;
+    bool allow_files_outside_folder = false;  ///< --allow-outside-files (glTF uris beyond the model's folder)
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;

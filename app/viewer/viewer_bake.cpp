@@ -23,7 +23,10 @@ std::string file_name(const std::string& path) { return std::filesystem::path(pa
 
 }  // namespace
 
-void Viewer::start_bake(const BakeRequest& request) {
+void Viewer::start_bake(const BakeRequest& panel_request) {
+    BakeRequest request = panel_request;
+    request.mesh_loader = options_.mesh_loader;
+    request.load_options.allow_files_outside_folder = options_.allow_files_outside_folder;
     if (bake_in_progress()) {
         add_message(MessageLevel::Error, "bake: one is already running (cancel it first)");
         return;

@@ -2,6 +2,7 @@
 #include "renderer/techniques/shader_technique.h"
 
 #include "core/error.h"
+#include "renderer/pane_budget.h"
 
 namespace relief::renderer {
 
@@ -83,6 +84,8 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
         mesh = &own_mesh_;
     }
 
+    const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
+    check_pane_budget(config_.info.id, mesh->triangle_count(), amp, pane_triangle_budget());  // before any GL work
     in.scene.bind_uniforms(in.width, in.height);
     in.scene.bind_maps(program, config_.info.maps);
     in.params.apply_uniforms(program);
@@ -97,7 +100,6 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
 
     DrawStats stats;
     stats.triangles_submitted = mesh->triangle_count();
-    const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
     stats.triangles_drawn = std::uint64_t(double(stats.triangles_submitted) * amp + 0.5);
     return stats;
 }
