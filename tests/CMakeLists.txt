@@ -37,6 +37,8 @@ add_subdirectory(bake)
 # Hostile meshes (issues 14/15), generated at test time; runs the relief binary and the libraries.
 relief_add_test(test_bad_meshes SOURCES badinput/test_bad_meshes.cpp DEPS relief_bake relief_mesh relief_renderer LABELS cli)
 add_dependencies(test_bad_meshes relief)
+relief_add_test(test_bad_meshes_viewer SOURCES badinput/test_bad_meshes_viewer.cpp DEPS relief_viewer LABELS gl)
+add_dependencies(test_bad_meshes_viewer relief)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
