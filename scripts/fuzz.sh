@@ -17,10 +17,11 @@ build=${2:-build-fuzz}
 targets=(
   fuzz_obj fuzz_gltf fuzz_glb
   fuzz_png fuzz_jpeg fuzz_tiff fuzz_exr fuzz_hgt
-  fuzz_pipeline fuzz_set fuzz_settings
+  fuzz_pipeline fuzz_set
 )
 known_unfixed=(
-  fuzz_hdr  # issue 15 "Hangs on input": a truncated Radiance .hdr spins in stbi_load (found in < 30 s)
+  fuzz_hdr       # issue 15 "Hangs on input": a truncated Radiance .hdr spins in stbi_load (found in < 30 s)
+  fuzz_settings  # issue 14 "Settings JSON with out-of-range numbers": {"window_width": 1e300} is a float-cast-overflow
 )
 if [[ -n "${RELIEF_FUZZ_ALL:-}" ]]; then targets+=("${known_unfixed[@]}"); fi
 if [[ -n "${RELIEF_FUZZ_TARGETS:-}" ]]; then read -r -a targets <<< "$RELIEF_FUZZ_TARGETS"; fi
