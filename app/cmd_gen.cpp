@@ -49,7 +49,7 @@ CommandSpec gen_command() {
     CommandSpec c;
     c.name = "gen";
     c.summary = "make height, normal and other maps with a pipeline of operations (--list shows them)";
-    c.synopsis = "relief gen [--in FILE]... STEP... --out FILE [--bits 8|16]   (STEP = name or name:key=value,...)";
+    c.synopsis = "relief gen [--in FILE]... STEP... --out FILE [--bits 8|16|32]   (STEP = name or name:key=value,...)";
     c.description =
         "Runs the steps left to right on the --in images (a generator such as perlin starts without one).\n"
         "Examples:\n"
@@ -57,13 +57,17 @@ CommandSpec gen_command() {
         "  relief gen perlin:size=512,octaves=4 normal --out n.png\n"
         "  relief gen --in l.png --in r.png --in t.png --in b.png photometric:elevation=45 --out n.png\n"
         "Normal maps are written with the 8-bit encoding whose flat normal is exactly (128,128,255)\n"
-        "(n = (code - 128)/127; 16-bit: n = (code - 32768)/32767) and their green convention in a PNG tEXt chunk.";
+        "(n = (code - 128)/127; 16-bit: n = (code - 32768)/32767); float files (EXR, 32-bit TIFF) store\n"
+        "c = (n + 1)/2 as Blender and Substance read it. Every normal map carries its green convention and\n"
+        "encoding as text (PNG tEXt, EXR attribute, TIFF ImageDescription), which relief reads back.";
     c.flags = {{"in", "FILE", "an input image (PNG/JPEG/TGA/BMP/TIFF/EXR/.hgt)", true},
-               {"out", "FILE", "the result (.png or .exr); written atomically"},
-               {"bits", "8|16", "bits per sample for PNG output (default 8)"},
+               {"out", "FILE", "the result (.png, .tif or .exr); written atomically"},
+               {"bits", "8|16|32", "bits per sample: PNG 8|16, TIFF 8|16|32 (float), EXR 16 (half)|32 (float); default: EXR 32, "
+                                   "heights computed in float 16, else 8"},
                {"list", "", "list every operation with its parameters, ranges and defaults"},
                {"progress", "", "draw the progress bar even when stderr is not a terminal"},
-               {"quiet", "", "no progress bar and no report"}};
+               {"quiet", "", "no progress bar and no report"},
+               {"verbose", "", "print the load, compute (per step) and save times"}};
     c.min_positionals = 0;
     c.max_positionals = 1000;
     c.run = [](const ParsedArgs& args) {
@@ -74,8 +78,13 @@ CommandSpec gen_command() {
         }
         if (args.positionals().empty()) throw UsageError("no steps given (relief gen --list shows the operations)");
         if (!args.has("out")) throw UsageError("--out is required");
-        const int bits = args.get_int("bits", 8, 8, 16);
-        if (bits != 8 && bits != 16) throw UsageError("--bits: " + std::to_string(bits) + " is not 8 or 16");
+        const int bits = args.get_int("bits", 0, 8, 32);
+        if (bits != 0 && bits != 8 && bits != 16 && bits != 32) throw UsageError("--bits: " + std::to_string(bits) + " is not 8, 16 or 32");
+        try {
+            maps::check_save_format(args.get("out"), bits);
+        } catch (const Error& e) {
+            throw UsageError(e.what());
+        }
         // Parse and check every step before any work, so a typo in the last one costs nothing.
         std::vector<maps::PipelineStep> steps;
         for (const std::string& text : args.positionals()) {
@@ -85,22 +94,35 @@ CommandSpec gen_command() {
             maps::resolve_params(*spec, s.params);
             steps.push_back(std::move(s));
         }
+        using Clock = std::chrono::steady_clock;
+        const bool verbose = args.has("verbose");
+        auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
         std::vector<maps::Map> current;
-        for (const std::string& path : args.get_all("in")) current.push_back(maps::load_map(path));
+        for (const std::string& path : args.get_all("in")) {
+            const auto t = Clock::now();
+            current.push_back(maps::load_map(path));
+            if (verbose) std::printf("load %s: %.3f s\n", path.c_str(), seconds_since(t));
+        }
         const bool quiet = args.has("quiet");
         ProgressBar bar(!quiet && (args.has("progress") || isatty(STDERR_FILENO)));
         for (size_t i = 0; i < steps.size(); ++i) {
             std::vector<std::string> report;
+            const auto t = Clock::now();
             maps::Map out = maps::run_operation(steps[i].operation, current, steps[i].params,
                                                 bar.callback(steps[i].operation, int(i + 1), int(steps.size())), &report);
             bar.finish();
+            if (verbose) std::printf("compute %s: %.3f s\n", steps[i].operation.c_str(), seconds_since(t));
             if (!quiet)
                 for (const std::string& line : report) std::printf("%s: %s\n", steps[i].operation.c_str(), line.c_str());
             current = {std::move(out)};
         }
         if (current.size() != 1) throw Error("the pipeline ends with " + std::to_string(current.size()) + " images; add a step that combines them");
-        maps::save_map(args.get("out"), current[0], bits);
-        if (!quiet) std::printf("wrote %s (%dx%d)\n", args.get("out").c_str(), current[0].image.width, current[0].image.height);
+        const auto t = Clock::now();
+        const int written_bits = bits ? bits : maps::default_save_bits(args.get("out"), current[0]);
+        maps::save_map(args.get("out"), current[0], written_bits);
+        if (verbose) std::printf("save %s: %.3f s\n", args.get("out").c_str(), seconds_since(t));
+        if (!quiet)
+            std::printf("wrote %s (%dx%d, %d bits)\n", args.get("out").c_str(), current[0].image.width, current[0].image.height, written_bits);
         return 0;
     };
     return c;

@@ -1,9 +1,15 @@
 # maps/: CPU images and map generators. Never includes a GL header.
 find_package(ZLIB REQUIRED)
+# Image codecs: libpng (reading PNG), libjpeg-turbo's TurboJPEG API (JPEG), libtiff, OpenEXR; zlib writes PNG.
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng16)
+pkg_check_modules(TURBOJPEG REQUIRED IMPORTED_TARGET libturbojpeg)
 relief_add_library(relief_maps
-  SOURCES image.cpp image_io.cpp image_compare.cpp progress.cpp height_generators.cpp filters.cpp
+  SOURCES image.cpp image_io.cpp image_io_png.cpp image_compare.cpp progress.cpp height_generators.cpp filters.cpp
           normal_maps.cpp extra_maps.cpp operations.cpp
-  DEPS relief_core PkgConfig::STB ZLIB::ZLIB TBB::tbb PkgConfig::TIFF PkgConfig::OPENEXR PkgConfig::FFTW)
+  DEPS relief_core ZLIB::ZLIB TBB::tbb PkgConfig::PNG PkgConfig::TURBOJPEG PkgConfig::TIFF PkgConfig::OPENEXR PkgConfig::FFTW)
+# stb_image is compiled into image_io.cpp with internal linkage (see there): only its header is needed, and
+# libstb is deliberately not linked.
+target_include_directories(relief_maps SYSTEM PRIVATE ${STB_INCLUDE_DIRS})
 # The generators' inner loops are written to vectorise: -O3 lets GCC do it in every build type, and
 # -fno-math-errno lets it vectorise sqrt (maps/ never reads errno).
-set_source_files_properties(height_generators.cpp normal_maps.cpp filters.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+set_source_files_properties(height_generators.cpp normal_maps.cpp filters.cpp image_io_png.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")

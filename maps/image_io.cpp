@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: MIT
+// Image loading and the TIFF / EXR writers; PNG is in image_io_png.cpp.
 #include "maps/image_io.h"
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "maps/image_io_internal.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -10,9 +12,27 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <ImfStringAttribute.h>
-#include <stb_image.h>
-#include <stb_image_write.h>
+#include <half.h>
+#include <tbb/parallel_for.h>
 #include <tiffio.h>
+#include <turbojpeg.h>
+
+// A private stb_image for the formats no better library reads here, compiled into this file with internal
+// linkage: Assimp's libdraco exports its own, older stbi_* symbols, and an extern stbi_load would bind to
+// whichever copy the dynamic linker met first. PNG, JPEG and HDR never reach stb.
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_NO_STDIO
+#define STBI_NO_HDR
+#define STBI_NO_LINEAR
+#define STBI_ONLY_TGA
+#define STBI_ONLY_BMP
+#define STBI_ONLY_PSD
+#define STBI_ONLY_GIF
+#define STBI_ONLY_PNM
+#define STBI_ONLY_PIC
+#define STBI_MAX_DIMENSIONS 16384
+#include <stb_image.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,18 +42,50 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
-#include <zlib.h>
 
 namespace relief::maps {
 
-namespace {
-
-void check_dimensions(const std::string& path, long long w, long long h) {
+void detail::check_dimensions(const std::string& path, long long w, long long h) {
     if (w <= 0 || h <= 0) throw file_error(path, "image has zero size");
     if (w > kMaxImageDimension || h > kMaxImageDimension) {
         throw file_error(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
                                    std::to_string(kMaxImageDimension) + " per side");
     }
+}
+
+std::string find_text(const ImageText& text, const std::string& key) {
+    for (const auto& [k, v] : text)
+        if (k == key) return v;
+    return {};
+}
+
+namespace {
+
+using detail::check_dimensions;
+
+// Files decoded from memory are read whole; this bounds that (a 16384^2 RGBA 16-bit PNG is far below it).
+constexpr std::uintmax_t kMaxInMemoryFile = std::uintmax_t(2) << 30;
+
+// Refuses what cannot be an image file before anything opens it: a FIFO or device would block a reader.
+void check_regular_file(const std::string& path) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) throw file_error(path, "file not found");
+    if (std::filesystem::is_directory(status)) throw file_error(path, "is a directory, not an image");
+    if (!std::filesystem::is_regular_file(status)) throw file_error(path, "is not a regular file (a FIFO, socket or device is not read as an image)");
+    if (std::filesystem::file_size(path, ec) == 0) throw file_error(path, "file is empty");
+}
+
+std::vector<std::uint8_t> read_whole_file(const std::string& path) {
+    std::error_code ec;
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (ec) throw file_error(path, "cannot read (" + ec.message() + ")");
+    if (size > kMaxInMemoryFile) throw file_error(path, "file is over 2 GiB");
+    std::vector<std::uint8_t> bytes(static_cast<size_t>(size));
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), std::fclose);
+    if (!f) throw file_error(path, std::string("cannot open (") + std::strerror(errno) + ")");
+    if (std::fread(bytes.data(), 1, bytes.size(), f.get()) != bytes.size()) throw file_error(path, "cannot read the whole file");
+    return bytes;
 }
 
 void check_finite(const std::string& path, const ImageF& img) {
@@ -50,6 +102,31 @@ std::string lower_extension(const std::string& path) {
     std::string e = std::filesystem::path(path).extension().string();
     std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
     return e;
+}
+
+ImageF codes_to_float(const std::uint8_t* codes, int w, int h, int c) {
+    ImageF img(w, h, c);
+    const size_t n = img.pixels.size();
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 16), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t i = r.begin(); i < r.end(); ++i) img.pixels[i] = float(codes[i]) * (1.0f / 255.0f);
+    });
+    return img;
+}
+
+// TIFF ImageDescription holds Relief's text as "keyword=text" lines; any other description is kept whole.
+ImageText parse_description(const std::string& description) {
+    ImageText text;
+    size_t start = 0;
+    while (start < description.size()) {
+        size_t end = description.find('\n', start);
+        if (end == std::string::npos) end = description.size();
+        const std::string line = description.substr(start, end - start);
+        const size_t eq = line.find('=');
+        if (eq != std::string::npos && eq > 0) text.emplace_back(line.substr(0, eq), line.substr(eq + 1));
+        start = end + 1;
+    }
+    if (text.empty()) text.emplace_back("ImageDescription", description);
+    return text;
 }
 
 // libtiff reports through callbacks; this collects the first error so it can be thrown as one line.
@@ -83,6 +160,9 @@ LoadedImage load_tiff(const std::string& path) {
     TIFFGetFieldDefaulted(tif.get(), TIFFTAG_PHOTOMETRIC, &photometric);
     check_dimensions(path, w, h);
     LoadedImage out;
+    out.format = "tiff";
+    if (char* description = nullptr; TIFFGetField(tif.get(), TIFFTAG_IMAGEDESCRIPTION, &description) && description)
+        out.text = parse_description(description);
     const bool direct = !TIFFIsTiled(tif.get()) && planar == PLANARCONFIG_CONTIG && spp >= 1 && spp <= 4 &&
                         (photometric == PHOTOMETRIC_MINISBLACK || photometric == PHOTOMETRIC_MINISWHITE || photometric == PHOTOMETRIC_RGB) &&
                         ((format == SAMPLEFORMAT_UINT && (bps == 8 || bps == 16)) || (format == SAMPLEFORMAT_IEEEFP && bps == 32));
@@ -108,7 +188,8 @@ LoadedImage load_tiff(const std::string& path) {
             for (float& v : img.pixels) v = 1.0f - v;
         out.image = std::move(img);
         out.bits_per_sample = bps;
-        if (format == SAMPLEFORMAT_IEEEFP) check_finite(path, out.image);
+        out.float_samples = format == SAMPLEFORMAT_IEEEFP;
+        if (out.float_samples) check_finite(path, out.image);
         return out;
     }
     // Anything else (palette, YCbCr, tiles, planar, odd depths): libtiff's RGBA reader, 8 bits per sample.
@@ -155,6 +236,10 @@ LoadedImage load_exr(const std::string& path) {
         LoadedImage out;
         out.image = std::move(img);
         out.bits_per_sample = 32;
+        out.float_samples = true;
+        out.format = "exr";
+        for (auto it = file.header().begin(); it != file.header().end(); ++it)
+            if (const auto* s = dynamic_cast<const Imf::StringAttribute*>(&it.attribute())) out.text.emplace_back(it.name(), s->value());
         check_finite(path, out.image);
         return out;
     } catch (const relief::Error&) {
@@ -167,9 +252,7 @@ LoadedImage load_exr(const std::string& path) {
 }
 
 LoadedImage load_hgt(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw file_error(path, "cannot open");
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> bytes = read_whole_file(path);
     const size_t samples = bytes.size() / 2;
     const auto side = size_t(std::llround(std::sqrt(double(samples))));
     if (bytes.size() % 2 != 0 || side * side != samples || side < 2) {
@@ -179,7 +262,7 @@ LoadedImage load_hgt(const std::string& path) {
     std::vector<int> v(samples);
     int lo = 32767, hi = -32768;
     for (size_t i = 0; i < samples; ++i) {
-        const int s = std::int16_t(std::uint16_t((unsigned char)bytes[2 * i] << 8 | (unsigned char)bytes[2 * i + 1]));
+        const int s = std::int16_t(std::uint16_t(bytes[2 * i] << 8 | bytes[2 * i + 1]));
         v[i] = s;
         if (s != -32768) {  // SRTM's void marker
             lo = std::min(lo, s);
@@ -192,176 +275,283 @@ LoadedImage load_hgt(const std::string& path) {
     const float scale = hi > lo ? 1.0f / float(hi - lo) : 0.0f;
     for (size_t i = 0; i < samples; ++i) out.image.pixels[i] = v[i] == -32768 ? 0.0f : float(v[i] - lo) * scale;
     out.bits_per_sample = 16;
+    out.format = "hgt";
     out.elevation_min = lo;
     out.elevation_max = hi;
     return out;
 }
 
-bool starts_with(const std::string& path, const unsigned char* magic, size_t n) {
+LoadedImage decode_jpeg(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    std::unique_ptr<void, int (*)(tjhandle)> tj(tjInitDecompress(), tjDestroy);
+    if (!tj) throw file_error(path, "cannot start the JPEG decoder");
+    int w = 0, h = 0, subsampling = 0, colorspace = 0;
+    if (tjDecompressHeader3(tj.get(), bytes.data(), (unsigned long)bytes.size(), &w, &h, &subsampling, &colorspace) != 0)
+        throw file_error(path, std::string("cannot decode JPEG (") + tjGetErrorStr2(tj.get()) + ")");
+    check_dimensions(path, w, h);
+    if (colorspace == TJCS_CMYK || colorspace == TJCS_YCCK) throw file_error(path, "CMYK JPEGs are not supported (convert to RGB)");
+    const int channels = colorspace == TJCS_GRAY ? 1 : 3;
+    std::vector<std::uint8_t> codes(size_t(w) * size_t(h) * size_t(channels));
+    if (tjDecompress2(tj.get(), bytes.data(), (unsigned long)bytes.size(), codes.data(), w, 0, h, channels == 1 ? TJPF_GRAY : TJPF_RGB, 0) != 0) {
+        // A warning leaves a complete image except for a truncated file, whose missing rows are grey: refuse that.
+        const std::string why = tjGetErrorStr2(tj.get());
+        if (tjGetErrorCode(tj.get()) == TJERR_FATAL || why.find("Premature end") != std::string::npos)
+            throw file_error(path, "cannot decode JPEG (" + why + ")");
+    }
+    LoadedImage out;
+    out.image = codes_to_float(codes.data(), w, h, channels);
+    out.format = "jpeg";
+    return out;
+}
+
+// Radiance RGBE (.hdr/.pic). Every loop step consumes input or fails, and every run is checked against the
+// row, so a truncated or hostile file ends in an error, never a spin (stb's copy looped on a zero count).
+LoadedImage decode_hdr(const std::string& path, const std::vector<std::uint8_t>& d) {
+    size_t pos = 0;
+    auto line = [&]() {
+        const size_t start = pos;
+        while (pos < d.size() && d[pos] != '\n') {
+            if (pos - start > 4096) throw file_error(path, "Radiance header line is over 4096 bytes");
+            ++pos;
+        }
+        if (pos >= d.size()) throw file_error(path, "Radiance header is truncated");
+        return std::string(reinterpret_cast<const char*>(&d[start]), reinterpret_cast<const char*>(&d[pos++]));
+    };
+    const std::string magic = line();
+    if (magic.rfind("#?", 0) != 0) throw file_error(path, "not a Radiance file");
+    for (std::string l = line(); !l.empty(); l = line()) {
+        if (l.rfind("FORMAT=", 0) == 0 && l != "FORMAT=32-bit_rle_rgbe") throw file_error(path, "Radiance format '" + l.substr(7) + "' is not supported (only RGBE)");
+    }
+    const std::string res = line();
+    char ys[3] = {}, xs[3] = {};
+    long long h = 0, w = 0;
+    if (std::sscanf(res.c_str(), "%2s %lld %2s %lld", ys, &h, xs, &w) != 4 || (std::strcmp(ys, "-Y") && std::strcmp(ys, "+Y")) || std::strcmp(xs, "+X"))
+        throw file_error(path, "Radiance resolution line '" + res + "' is not '-Y H +X W' or '+Y H +X W'");
+    check_dimensions(path, w, h);
+    const bool bottom_up = ys[0] == '+';
+    ImageF img(int(w), int(h), 3);
+    std::vector<std::uint8_t> scan(size_t(w) * 4);
+    const auto need = [&](size_t n) {
+        if (d.size() - pos < n) throw file_error(path, "Radiance pixel data is truncated");
+    };
+    for (long long y = 0; y < h; ++y) {
+        need(4);
+        const std::uint8_t* p = &d[pos];
+        if (w >= 8 && w < 32768 && p[0] == 2 && p[1] == 2 && (p[2] & 0x80) == 0) {
+            if ((p[2] << 8 | p[3]) != w) throw file_error(path, "Radiance scanline " + std::to_string(y) + " has the wrong width");
+            pos += 4;
+            for (int k = 0; k < 4; ++k) {
+                for (long long i = 0; i < w;) {
+                    need(1);
+                    int count = d[pos++];
+                    if (count > 128) {
+                        count -= 128;
+                        if (count > w - i) throw file_error(path, "Radiance run overflows scanline " + std::to_string(y));
+                        need(1);
+                        const std::uint8_t v = d[pos++];
+                        for (int j = 0; j < count; ++j) scan[size_t(i + j) * 4 + size_t(k)] = v;
+                    } else {
+                        if (count == 0 || count > w - i) throw file_error(path, "bad Radiance run length in scanline " + std::to_string(y));
+                        need(size_t(count));
+                        for (int j = 0; j < count; ++j) scan[size_t(i + j) * 4 + size_t(k)] = d[pos++];
+                    }
+                    i += count;
+                }
+            }
+        } else {
+            // Flat pixels, with the old run-length form (1,1,1,n): repeat the previous pixel n << shift times.
+            int shift = 0;
+            for (long long i = 0; i < w;) {
+                need(4);
+                const std::uint8_t* q = &d[pos];
+                pos += 4;
+                if (q[0] == 1 && q[1] == 1 && q[2] == 1) {
+                    const long long count = (long long)q[3] << shift;
+                    if (i == 0 || count > w - i || shift > 16) throw file_error(path, "bad Radiance run in scanline " + std::to_string(y));
+                    for (long long j = 0; j < count; ++j) std::memcpy(&scan[size_t(i + j) * 4], &scan[size_t(i - 1) * 4], 4);
+                    i += count;
+                    shift += 8;
+                } else {
+                    std::memcpy(&scan[size_t(i) * 4], q, 4);
+                    ++i;
+                    shift = 0;
+                }
+            }
+        }
+        float* dst = &img.pixels[size_t(bottom_up ? h - 1 - y : y) * size_t(w) * 3];
+        for (long long i = 0; i < w; ++i) {
+            const std::uint8_t* e = &scan[size_t(i) * 4];
+            const float f = e[3] ? std::ldexp(1.0f, int(e[3]) - (128 + 8)) : 0.0f;
+            for (int c = 0; c < 3; ++c) dst[i * 3 + c] = float(e[c]) * f;
+        }
+    }
+    LoadedImage out;
+    out.image = std::move(img);
+    out.bits_per_sample = 32;
+    out.float_samples = true;
+    out.format = "hdr";
+    return out;
+}
+
+LoadedImage decode_with_stb(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+    const auto* data = bytes.data();
+    const int size = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
+    int w = 0, h = 0, c = 0;
+    if (!stbi_info_from_memory(data, size, &w, &h, &c)) throw file_error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
+    check_dimensions(path, w, h);
+    LoadedImage out;
+    if (stbi_is_16_bit_from_memory(data, size)) {
+        std::unique_ptr<stbi_us, void (*)(void*)> px(stbi_load_16_from_memory(data, size, &w, &h, &c, 0), stbi_image_free);
+        if (!px) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        Image16 img(w, h, c);
+        std::copy(px.get(), px.get() + img.pixels.size(), img.pixels.begin());
+        out.image = to_float(img);
+        out.bits_per_sample = 16;
+    } else {
+        std::unique_ptr<stbi_uc, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &c, 0), stbi_image_free);
+        if (!px) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        out.image = codes_to_float(px.get(), w, h, c);
+    }
+    out.format = "stb";
+    return out;
+}
+
+bool has_prefix(const std::vector<std::uint8_t>& head, const void* magic, size_t n) {
+    return head.size() >= n && std::memcmp(head.data(), magic, n) == 0;
+}
+
+std::vector<std::uint8_t> read_head(const std::string& path, size_t n) {
     std::ifstream in(path, std::ios::binary);
-    unsigned char buf[8] = {};
-    in.read(reinterpret_cast<char*>(buf), std::streamsize(n));
-    return size_t(in.gcount()) == n && std::memcmp(buf, magic, n) == 0;
+    if (!in) throw file_error(path, "cannot open");
+    std::vector<std::uint8_t> head(n);
+    in.read(reinterpret_cast<char*>(head.data()), std::streamsize(n));
+    head.resize(size_t(in.gcount()));
+    return head;
 }
 
 }  // namespace
 
 LoadedImage load_image(const std::string& path, ColorSpace color_space) {
-    std::error_code ec;
-    if (!std::filesystem::exists(path, ec)) throw file_error(path, "file not found");
-    if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not an image");
-    if (std::filesystem::file_size(path, ec) == 0) throw file_error(path, "file is empty");
+    check_regular_file(path);
     static constexpr unsigned char kTiffLE[4] = {'I', 'I', 42, 0}, kTiffBE[4] = {'M', 'M', 0, 42}, kExr[4] = {0x76, 0x2f, 0x31, 0x01};
+    static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}, kJpeg[3] = {0xff, 0xd8, 0xff};
     const std::string ext = lower_extension(path);
-    LoadedImage special;
-    bool handled = true;
-    if (ext == ".hgt") special = load_hgt(path);
-    else if (starts_with(path, kTiffLE, 4) || starts_with(path, kTiffBE, 4)) special = load_tiff(path);
-    else if (starts_with(path, kExr, 4)) special = load_exr(path);
-    else if (ext == ".tif" || ext == ".tiff" || ext == ".exr") throw file_error(path, "not a " + ext.substr(1) + " file (bad signature)");
-    else handled = false;
-    if (handled) {
-        special.image.color_space = color_space;
-        return special;
-    }
-    // stb refuses huge PNGs with a vague "unknown image type": read the PNG header's size first, so the
-    // error says what is wrong.
-    static constexpr unsigned char kPng[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (starts_with(path, kPng, 8)) {
-        std::ifstream in(path, std::ios::binary);
-        unsigned char head[24] = {};
-        in.read(reinterpret_cast<char*>(head), 24);
-        if (in.gcount() == 24 && std::memcmp(head + 12, "IHDR", 4) == 0) {
-            auto be32 = [](const unsigned char* p) { return (long long)p[0] << 24 | p[1] << 16 | p[2] << 8 | p[3]; };
-            check_dimensions(path, be32(head + 16), be32(head + 20));
-        }
-    }
-    int w = 0, h = 0, c = 0;
-    if (!stbi_info(path.c_str(), &w, &h, &c)) {
-        throw file_error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
-    }
-    check_dimensions(path, w, h);
+    const std::vector<std::uint8_t> head = read_head(path, 24);
     LoadedImage out;
-    const bool sixteen = stbi_is_16_bit(path.c_str());
-    if (sixteen) {
-        std::unique_ptr<stbi_us, void (*)(void*)> data(stbi_load_16(path.c_str(), &w, &h, &c, 0), stbi_image_free);
-        if (!data) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
-        Image16 img(w, h, c);
-        std::copy(data.get(), data.get() + img.pixels.size(), img.pixels.begin());
-        out.image = to_float(img);
-        out.bits_per_sample = 16;
-    } else {
-        std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &c, 0), stbi_image_free);
-        if (!data) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
-        Image8 img(w, h, c);
-        std::copy(data.get(), data.get() + img.pixels.size(), img.pixels.begin());
-        out.image = to_float(img);
-        out.bits_per_sample = 8;
-    }
+    if (ext == ".hgt") out = load_hgt(path);
+    else if (has_prefix(head, kTiffLE, 4) || has_prefix(head, kTiffBE, 4)) out = load_tiff(path);
+    else if (has_prefix(head, kExr, 4)) out = load_exr(path);
+    else if (ext == ".tif" || ext == ".tiff" || ext == ".exr") throw file_error(path, "not a " + ext.substr(1) + " file (bad signature)");
+    else if (has_prefix(head, kPng, 8)) {
+        // The header's size first, so a huge or empty image is named as such before anything is allocated.
+        if (head.size() == 24 && std::memcmp(&head[12], "IHDR", 4) == 0) {
+            auto be32 = [](const std::uint8_t* p) { return (long long)p[0] << 24 | p[1] << 16 | p[2] << 8 | p[3]; };
+            check_dimensions(path, be32(&head[16]), be32(&head[20]));
+        }
+        const std::vector<std::uint8_t> bytes = read_whole_file(path);
+        out = detail::decode_png(path, bytes.data(), bytes.size());
+    } else if (has_prefix(head, kJpeg, 3)) out = decode_jpeg(path, read_whole_file(path));
+    else if (has_prefix(head, "#?RADIANCE", 10) || has_prefix(head, "#?RGBE", 6)) out = decode_hdr(path, read_whole_file(path));
+    else if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".hdr")
+        throw file_error(path, "not a readable image (no " + ext.substr(1) + " signature)");
+    else out = decode_with_stb(path, read_whole_file(path));
     out.image.color_space = color_space;
     return out;
 }
 
 namespace {
-void append(std::vector<unsigned char>& out, const void* data, size_t n) {
-    auto p = static_cast<const unsigned char*>(data);
-    out.insert(out.end(), p, p + n);
-}
+
 void check_savable(const std::string& path, int w, int h, int c) {
     if (w <= 0 || h <= 0) throw file_error(path, "cannot save an empty image");
     if (c < 1 || c > 4) throw file_error(path, "cannot save an image with " + std::to_string(c) + " channels");
 }
-void put_be32(std::vector<unsigned char>& v, std::uint32_t x) {
-    unsigned char b[4] = {static_cast<unsigned char>(x >> 24), static_cast<unsigned char>(x >> 16),
-                          static_cast<unsigned char>(x >> 8), static_cast<unsigned char>(x)};
-    append(v, b, 4);
-}
-void put_chunk(std::vector<unsigned char>& png, const char type[4], const std::vector<unsigned char>& data) {
-    put_be32(png, std::uint32_t(data.size()));
-    std::vector<unsigned char> body(type, type + 4);
-    body.insert(body.end(), data.begin(), data.end());
-    append(png, body.data(), body.size());
-    put_be32(png, std::uint32_t(crc32(0, body.data(), uInt(body.size()))));
-}
-// Inserts tEXt chunks before IEND (the last 12 bytes of a PNG).
-void add_text_chunks(std::vector<unsigned char>& png, const PngText& text) {
-    if (text.empty()) return;
-    std::vector<unsigned char> tail(png.end() - 12, png.end());
-    png.resize(png.size() - 12);
+
+template <class T>
+void save_tiff_impl(const std::string& path, const Image<T>& image, const ImageText& text) {
+    check_savable(path, image.width, image.height, image.channels);
+    constexpr bool kFloat = std::is_same_v<T, float>;
+    std::string description;
     for (const auto& [key, value] : text) {
-        std::vector<unsigned char> data(key.begin(), key.end());
-        data.push_back(0);
-        data.insert(data.end(), value.begin(), value.end());
-        put_chunk(png, "tEXt", data);
+        if (key.find_first_of("=\n") != std::string::npos || value.find('\n') != std::string::npos)
+            throw file_error(path, "TIFF text '" + key + "' must not hold '=' in the keyword or a line break");
+        description += key + "=" + value + "\n";
     }
-    png.insert(png.end(), tail.begin(), tail.end());
+    write_file_atomically(path, [&](const std::string& temp) {
+        std::string message;
+        TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
+        TIFFOpenOptionsSetErrorHandlerExtR(options, tiff_error_handler, &message);
+        TIFFOpenOptionsSetWarningHandlerExtR(options, tiff_warning_handler, nullptr);
+        std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpenExt(temp.c_str(), "w", options), TIFFClose);
+        TIFFOpenOptionsFree(options);
+        if (!tif) throw file_error(path, "cannot write TIFF (" + message + ")");
+        TIFF* t = tif.get();
+        const int c = image.channels;
+        TIFFSetField(t, TIFFTAG_IMAGEWIDTH, std::uint32_t(image.width));
+        TIFFSetField(t, TIFFTAG_IMAGELENGTH, std::uint32_t(image.height));
+        TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, std::uint16_t(c));
+        TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, std::uint16_t(8 * sizeof(T)));
+        TIFFSetField(t, TIFFTAG_SAMPLEFORMAT, std::uint16_t(kFloat ? SAMPLEFORMAT_IEEEFP : SAMPLEFORMAT_UINT));
+        TIFFSetField(t, TIFFTAG_PHOTOMETRIC, std::uint16_t(c >= 3 ? PHOTOMETRIC_RGB : PHOTOMETRIC_MINISBLACK));
+        TIFFSetField(t, TIFFTAG_PLANARCONFIG, std::uint16_t(PLANARCONFIG_CONTIG));
+        if (c == 2 || c == 4) {
+            const std::uint16_t extra = EXTRASAMPLE_UNASSALPHA;
+            TIFFSetField(t, TIFFTAG_EXTRASAMPLES, std::uint16_t(1), &extra);
+        }
+        TIFFSetField(t, TIFFTAG_COMPRESSION, std::uint16_t(COMPRESSION_ADOBE_DEFLATE));
+        TIFFSetField(t, TIFFTAG_PREDICTOR, std::uint16_t(kFloat ? PREDICTOR_FLOATINGPOINT : PREDICTOR_HORIZONTAL));
+        TIFFSetField(t, TIFFTAG_ORIENTATION, std::uint16_t(ORIENTATION_TOPLEFT));
+        TIFFSetField(t, TIFFTAG_SOFTWARE, "Relief");
+        if (!description.empty()) TIFFSetField(t, TIFFTAG_IMAGEDESCRIPTION, description.c_str());
+        const size_t row_bytes = size_t(image.width) * size_t(c) * sizeof(T);
+        const std::uint32_t rows_per_strip = std::uint32_t(std::clamp<size_t>((size_t(256) << 10) / row_bytes, 1, size_t(image.height)));
+        TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, rows_per_strip);
+        std::vector<T> strip;
+        for (std::uint32_t y = 0, s = 0; y < std::uint32_t(image.height); y += rows_per_strip, ++s) {
+            const std::uint32_t rows = std::min<std::uint32_t>(rows_per_strip, std::uint32_t(image.height) - y);
+            // libtiff's predictor works in place, so each strip is a copy.
+            strip.assign(image.pixels.begin() + std::ptrdiff_t(size_t(y) * size_t(image.width) * size_t(c)),
+                         image.pixels.begin() + std::ptrdiff_t(size_t(y + rows) * size_t(image.width) * size_t(c)));
+            if (TIFFWriteEncodedStrip(t, s, strip.data(), tmsize_t(rows * row_bytes)) < 0) throw file_error(path, "cannot write TIFF (" + message + ")");
+        }
+        if (!TIFFFlush(t)) throw file_error(path, "cannot write TIFF (" + message + ")");
+    });
 }
+
 }  // namespace
 
-void save_png(const std::string& path, const Image8& image, const PngText& text) {
-    check_savable(path, image.width, image.height, image.channels);
-    std::vector<unsigned char> bytes;
-    auto sink = [](void* ctx, void* data, int size) {
-        append(*static_cast<std::vector<unsigned char>*>(ctx), data, size_t(size));
-    };
-    if (!stbi_write_png_to_func(sink, &bytes, image.width, image.height, image.channels, image.pixels.data(),
-                                image.width * image.channels)) {
-        throw file_error(path, "PNG encoding failed");
-    }
-    add_text_chunks(bytes, text);
-    write_bytes_atomically(path, bytes);
+void save_tiff(const std::string& path, const Image8& image, const ImageText& text) { save_tiff_impl(path, image, text); }
+void save_tiff(const std::string& path, const Image16& image, const ImageText& text) { save_tiff_impl(path, image, text); }
+void save_tiff(const std::string& path, const ImageF& image, const ImageText& text) {
+    check_finite(path, image);
+    save_tiff_impl(path, image, text);
 }
 
-void save_png16(const std::string& path, const Image16& image, const PngText& text) {
-    // stb_image_write has no 16-bit PNG, so this writes the few chunks by hand with zlib.
+void save_exr(const std::string& path, const ImageF& image, const ImageText& text, ExrSamples samples) {
     check_savable(path, image.width, image.height, image.channels);
-    static const unsigned char kColorType[5] = {0, 0, 4, 2, 6};
-    std::vector<unsigned char> raw;
-    raw.reserve(size_t(image.height) * (1 + size_t(image.width) * image.channels * 2));
-    for (int y = 0; y < image.height; ++y) {
-        raw.push_back(0);  // filter: none
-        for (int x = 0; x < image.width; ++x)
-            for (int c = 0; c < image.channels; ++c) {
-                const std::uint16_t v = image.at(x, y, c);
-                raw.push_back(static_cast<unsigned char>(v >> 8));
-                raw.push_back(static_cast<unsigned char>(v & 0xff));
-            }
-    }
-    uLongf zsize = compressBound(uLong(raw.size()));
-    std::vector<unsigned char> z(zsize);
-    if (compress2(z.data(), &zsize, raw.data(), uLong(raw.size()), 6) != Z_OK) throw file_error(path, "zlib failed");
-    z.resize(zsize);
-    std::vector<unsigned char> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    std::vector<unsigned char> ihdr;
-    put_be32(ihdr, std::uint32_t(image.width));
-    put_be32(ihdr, std::uint32_t(image.height));
-    ihdr.push_back(16);
-    ihdr.push_back(kColorType[image.channels]);
-    ihdr.push_back(0);
-    ihdr.push_back(0);
-    ihdr.push_back(0);
-    put_chunk(png, "IHDR", ihdr);
-    put_chunk(png, "IDAT", z);
-    put_chunk(png, "IEND", {});
-    add_text_chunks(png, text);
-    write_bytes_atomically(path, png);
-}
-
-void save_exr(const std::string& path, const ImageF& image, const PngText& text) {
-    check_savable(path, image.width, image.height, image.channels);
+    check_finite(path, image);
     static const char* const kNames[5][4] = {{}, {"Y"}, {"Y", "A"}, {"R", "G", "B"}, {"R", "G", "B", "A"}};
+    const bool half_samples = samples == ExrSamples::Half;
+    std::vector<half> halves;
+    if (half_samples) {
+        halves.resize(image.pixels.size());
+        for (size_t i = 0; i < halves.size(); ++i) {
+            if (std::abs(image.pixels[i]) > 65504.0f) throw file_error(path, "sample " + std::to_string(image.pixels[i]) + " is beyond the half-float range (65504); save as float");
+            halves[i] = half(image.pixels[i]);
+        }
+    }
     write_file_atomically(path, [&](const std::string& temp) {
         try {
             Imf::Header header(image.width, image.height);
             header.compression() = Imf::ZIP_COMPRESSION;
             for (const auto& [key, value] : text) header.insert(key, Imf::StringAttribute(value));
-            for (int c = 0; c < image.channels; ++c) header.channels().insert(kNames[image.channels][c], Imf::Channel(Imf::FLOAT));
+            const Imf::PixelType type = half_samples ? Imf::HALF : Imf::FLOAT;
+            for (int c = 0; c < image.channels; ++c) header.channels().insert(kNames[image.channels][c], Imf::Channel(type));
             Imf::OutputFile file(temp.c_str(), header);
             Imf::FrameBuffer fb;
-            const size_t xs = sizeof(float) * size_t(image.channels), ys = xs * size_t(image.width);
-            char* base = const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
-            for (int c = 0; c < image.channels; ++c)
-                fb.insert(kNames[image.channels][c], Imf::Slice(Imf::FLOAT, base + sizeof(float) * size_t(c), xs, ys));
+            const size_t sample = half_samples ? sizeof(half) : sizeof(float);
+            const size_t xs = sample * size_t(image.channels), ys = xs * size_t(image.width);
+            char* base = half_samples ? reinterpret_cast<char*>(halves.data())
+                                      : const_cast<char*>(reinterpret_cast<const char*>(image.pixels.data()));
+            for (int c = 0; c < image.channels; ++c) fb.insert(kNames[image.channels][c], Imf::Slice(type, base + sample * size_t(c), xs, ys));
             file.setFrameBuffer(fb);
             file.writePixels(image.height);
         } catch (const std::exception& e) {

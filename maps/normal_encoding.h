@@ -12,8 +12,10 @@
 
 namespace relief::maps {
 
+// round(x) for x >= 0.5 is (int)(x + 0.5f) exactly (x + 0.5 is exact in float, or rounds only where it
+// crosses a power of two, which no integer lies just below): the same codes as lround, and it vectorises.
 inline std::uint8_t encode_normal_component(float n) {
-    return std::uint8_t(std::clamp(std::lround(128.0f + 127.0f * n), 1L, 255L));
+    return std::uint8_t(std::clamp(128.0f + 127.0f * n, 1.0f, 255.0f) + 0.5f);
 }
 inline float decode_normal_component(std::uint8_t code) {
     return std::max(-1.0f, (float(code) - 128.0f) / 127.0f);
@@ -21,7 +23,7 @@ inline float decode_normal_component(std::uint8_t code) {
 
 /// 16-bit twin: code = round(32768 + 32767*n), so 32768 decodes to exactly 0.
 inline std::uint16_t encode_normal_component16(float n) {
-    return std::uint16_t(std::clamp(std::lround(32768.0f + 32767.0f * n), 1L, 65535L));
+    return std::uint16_t(std::clamp(32768.0f + 32767.0f * n, 1.0f, 65535.0f) + 0.5f);
 }
 inline float decode_normal_component16(std::uint16_t code) {
     return std::max(-1.0f, (float(code) - 32768.0f) / 32767.0f);

@@ -10,6 +10,9 @@
 #include <immintrin.h>
 #endif
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -210,29 +213,34 @@ Image8 height_to_normal_map8(const ImageF& height, const NormalOptions& options,
     return out;
 }
 
-Image8 encode_normals8(const ImageF& n) {
-    Image8 out(n.width, n.height, n.channels);
-    const size_t count = size_t(n.width) * size_t(n.height);
-    for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < n.channels; ++c) {
-            const float v = n.pixels[i * size_t(n.channels) + size_t(c)];
-            out.pixels[i * size_t(n.channels) + size_t(c)] =
-                c < 3 ? encode_normal_component(v) : std::uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
+namespace {
+// Encodes rows in parallel: channels 0-2 are normal components, a 4th a [0,1] value (e.g. height).
+template <class T, class Encode>
+Image<T> encode_normal_image(const ImageF& n, float unit, Encode encode) {
+    Image<T> out(n.width, n.height, n.channels);
+    const size_t row = size_t(n.width) * size_t(n.channels);
+    tbb::parallel_for(tbb::blocked_range<int>(0, n.height, 8), [&](const tbb::blocked_range<int>& r) {
+        for (int y = r.begin(); y < r.end(); ++y) {
+            const float* src = &n.pixels[size_t(y) * row];
+            T* dst = &out.pixels[size_t(y) * row];
+            if (n.channels == 3) {
+                for (size_t i = 0; i < row; ++i) dst[i] = encode(src[i]);
+                continue;
+            }
+            for (size_t i = 0; i < row; ++i)
+                dst[i] = int(i % size_t(n.channels)) < 3 ? encode(src[i]) : T(std::clamp(src[i], 0.0f, 1.0f) * unit + 0.5f);
         }
+    });
     return out;
+}
+}  // namespace
+
+Image8 encode_normals8(const ImageF& n) {
+    return encode_normal_image<std::uint8_t>(n, 255.0f, [](float v) { return encode_normal_component(v); });
 }
 
 Image16 encode_normals16(const ImageF& n) {
-    Image16 out(n.width, n.height, n.channels);
-    const size_t count = size_t(n.width) * size_t(n.height);
-    for (size_t i = 0; i < count; ++i)
-        for (int c = 0; c < n.channels; ++c) {
-            const float v = n.pixels[i * size_t(n.channels) + size_t(c)];
-            out.pixels[i * size_t(n.channels) + size_t(c)] =
-                c < 3 ? encode_normal_component16(v)
-                      : std::uint16_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 65535.0f));
-        }
-    return out;
+    return encode_normal_image<std::uint16_t>(n, 65535.0f, [](float v) { return encode_normal_component16(v); });
 }
 
 ImageF decode_normals(const ImageF& codes, int bits) {

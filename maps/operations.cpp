@@ -430,55 +430,116 @@ std::string describe_operations(const std::vector<OperationSpec>& ops) {
     return os.str();
 }
 
+namespace {
+
+std::string lower_ext(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext;
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+// The text every saved normal map carries, so readers need not guess the green axis or the encoding.
+constexpr const char* kConventionKey = "Relief.NormalConvention";
+constexpr const char* kEncodingKey = "Relief.NormalEncoding";
+constexpr const char* kFloatEncoded = "c = (n + 1) / 2";   // float files: [0,1], what Blender and Substance read
+constexpr const char* kFloatSigned = "float n in [-1,1]";  // float files written with n as is (Relief before 0.2)
+
+ImageF srgb_decoded(const ImageF& image) {
+    ImageF linear = image;
+    const int colour = (linear.channels == 2 || linear.channels == 4) ? linear.channels - 1 : linear.channels;
+    for (size_t i = 0; i < linear.pixels.size(); ++i)
+        if (int(i % size_t(linear.channels)) < colour) linear.pixels[i] = srgb_to_linear(linear.pixels[i]);
+    linear.color_space = ColorSpace::Linear;
+    return linear;
+}
+
+}  // namespace
+
 Map load_map(const std::string& path) {
     LoadedImage loaded = load_image(path);
     Map m;
     // 8-bit colour files are photos (sRGB); 16-bit and float files and single channels are data (linear).
     const bool photo = loaded.bits_per_sample == 8 && loaded.image.channels >= 3;
     loaded.image.color_space = photo ? ColorSpace::Srgb : ColorSpace::Linear;
-    for (float v : loaded.image.pixels)
-        if (!std::isfinite(v)) throw file_error(path, "contains NaN or Inf samples");
     m.image = std::move(loaded.image);
     m.bits_per_sample = loaded.bits_per_sample;
     m.kind = m.image.channels == 1 ? MapKind::Height : MapKind::Color;
+    const std::string convention = find_text(loaded.text, kConventionKey), encoding = find_text(loaded.text, kEncodingKey);
+    if (starts_with(convention, "directx")) m.green = GreenAxis::DirectX;
+    // A float normal map that says it holds n itself is a decoded normal map already.
+    if (loaded.float_samples && encoding == kFloatSigned && m.image.channels >= 3) {
+        m.kind = MapKind::Normal;
+        m.image.color_space = ColorSpace::Linear;
+    }
     return m;
 }
 
+void check_save_format(const std::string& path, int bits) {
+    const std::string ext = lower_ext(path);
+    auto allowed = [&](std::initializer_list<int> ok, const char* what) {
+        if (bits == 0) return;
+        for (int b : ok)
+            if (b == bits) return;
+        throw file_error(path, std::string(what) + ", not " + std::to_string(bits));
+    };
+    if (ext == ".png") allowed({8, 16}, "PNG holds 8 or 16 bits per sample");
+    else if (ext == ".tif" || ext == ".tiff") allowed({8, 16, 32}, "TIFF is written with 8 or 16 bits per sample or 32-bit float");
+    else if (ext == ".exr") allowed({16, 32}, "EXR is written as 16-bit half or 32-bit float");
+    else throw file_error(path, "unsupported output format '" + ext + "' (use .png, .tif or .exr)");
+}
+
+int default_save_bits(const std::string& path, const Map& map) {
+    const std::string ext = lower_ext(path);
+    if (ext == ".exr") return 32;
+    // Heights computed in float (anything but an 8-bit file passed on as it is) keep 16 bits: 8-bit heights
+    // make grainy normals downstream.
+    if (map.kind == MapKind::Height && map.bits_per_sample != 8) return 16;
+    if (map.bits_per_sample == 16 && map.kind != MapKind::Normal) return 16;
+    return 8;
+}
+
 void save_map(const std::string& path, const Map& map, int bits) {
-    std::string ext = std::filesystem::path(path).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    check_save_format(path, bits);
     if (map.image.empty()) throw file_error(path, "nothing to save (empty image)");
-    // The green convention goes into the file (PNG tEXt, EXR attribute), so viewers need not guess from the name.
+    if (bits == 0) bits = default_save_bits(path, map);
+    const std::string ext = lower_ext(path);
+    const bool is_float = ext == ".exr" || bits == 32;
+    // The green convention goes into the file (PNG tEXt, EXR attribute, TIFF description), so readers need not
+    // guess from the name.
     const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
-    if (ext == ".exr" && map.kind == MapKind::Normal) {
-        save_exr(path, map.image, {{"Relief.NormalConvention", convention}, {"Relief.NormalEncoding", "float n in [-1,1]"}});
-        return;
-    }
-    if (ext == ".exr") {
-        // EXR holds linear light: an sRGB-tagged photo is decoded first (alpha, the 2nd/4th channel, is not).
-        if (map.image.color_space == ColorSpace::Srgb) {
-            ImageF linear = map.image;
-            const int colour = (linear.channels == 2 || linear.channels == 4) ? linear.channels - 1 : linear.channels;
-            for (size_t i = 0; i < linear.pixels.size(); ++i)
-                if (int(i % size_t(linear.channels)) < colour) linear.pixels[i] = srgb_to_linear(linear.pixels[i]);
-            linear.color_space = ColorSpace::Linear;
-            save_exr(path, linear);
-        } else {
-            save_exr(path, map.image);
-        }
-        return;
-    }
-    if (ext != ".png") throw file_error(path, "unsupported output format '" + ext + "' (use .png or .exr)");
-    if (bits != 8 && bits != 16) throw file_error(path, "PNG holds 8 or 16 bits per sample, not " + std::to_string(bits));
+    ImageText text;
     if (map.kind == MapKind::Normal) {
-        const PngText text = {{"Relief.NormalConvention", convention},
-                              {"Relief.NormalEncoding", bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
-        if (bits == 16) save_png16(path, encode_normals16(map.image), text);
-        else save_png(path, encode_normals8(map.image), text);
+        text = {{kConventionKey, convention},
+                {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
+    }
+    if (is_float) {
+        ImageF values;
+        if (map.kind == MapKind::Normal) {
+            // n -> n/2 + 1/2 in the three normal channels; a 4th (height) stays as it is.
+            values = map.image;
+            for (size_t i = 0; i < values.pixels.size(); ++i)
+                if (i % size_t(values.channels) < 3) values.pixels[i] = values.pixels[i] * 0.5f + 0.5f;
+        } else if (map.image.color_space == ColorSpace::Srgb) {
+            values = srgb_decoded(map.image);  // float files hold linear light; alpha is not decoded
+        } else {
+            values = map.image;
+        }
+        if (ext == ".exr") save_exr(path, values, text, bits == 16 ? ExrSamples::Half : ExrSamples::Float);
+        else save_tiff(path, values, text);
         return;
     }
-    if (bits == 16) save_png16(path, to_16bit(map.image));
-    else save_png(path, to_8bit(map.image));
+    const bool tiff = ext != ".png";
+    if (bits == 16) {
+        const Image16 codes = map.kind == MapKind::Normal ? encode_normals16(map.image) : to_16bit(map.image);
+        if (tiff) save_tiff(path, codes, text);
+        else save_png16(path, codes, text);
+    } else {
+        const Image8 codes = map.kind == MapKind::Normal ? encode_normals8(map.image) : to_8bit(map.image);
+        if (tiff) save_tiff(path, codes, text);
+        else save_png(path, codes, text);
+    }
 }
 
 }  // namespace relief::maps

@@ -95,10 +95,18 @@ Map run_operation(std::string_view name, const std::vector<Map>& inputs, const s
 std::string describe_operations(const std::vector<OperationSpec>& ops);
 
 /// Loads an image file as a pipeline input (kind Color; photos with 3-4 8-bit channels are tagged sRGB,
-/// everything else linear). Rejects NaN/Inf samples.
+/// everything else linear). Rejects NaN/Inf samples. Reads Relief's tags: the green convention
+/// ("Relief.NormalConvention") into Map::green, and a float file tagged "float n in [-1,1]" as decoded normals.
 Map load_map(const std::string& path);
-/// Saves a map: .png (8 or 16 bits per sample) or .exr (32-bit float, normals stored as [-1,1]).
-/// Normal maps are encoded with normal_encoding.h; DirectX-style maps get "-dx" noted by the caller's name.
-void save_map(const std::string& path, const Map& map, int bits = 8);
+/// Checks an output path and bit depth before any work: .png (8|16), .tif/.tiff (8|16|32 = float), .exr
+/// (16 = half | 32 = float); 0 = the default. Throws relief::Error naming the path.
+void check_save_format(const std::string& path, int bits);
+/// The depth save_map uses for bits = 0: EXR 32; heights computed in float 16 (8-bit heights make grainy
+/// normals); 16-bit inputs 16; else 8.
+int default_save_bits(const std::string& path, const Map& map);
+/// Saves a map as PNG, TIFF or EXR (see check_save_format). Normal maps are encoded with normal_encoding.h
+/// in integer files and as c = (n + 1)/2 in float files (the convention Blender and Substance read), and carry
+/// their green convention and encoding as text (PNG tEXt, EXR attributes, TIFF ImageDescription).
+void save_map(const std::string& path, const Map& map, int bits = 0);
 
 }  // namespace relief::maps

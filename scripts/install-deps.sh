@@ -7,12 +7,12 @@ PACKAGES=(
   libglfw3-dev libglm-dev libassimp-dev libimgui-dev libstb-dev libtinygltf-dev nlohmann-json3-dev
   python3-glad libegl-dev libgles-dev libgl-dev libegl-mesa0 libgl1-mesa-dri
   libembree-dev libtbb-dev libgtest-dev libbenchmark-dev
-  libtiff-dev libopenexr-dev libfftw3-dev
+  libtiff-dev libopenexr-dev libfftw3-dev libpng-dev libturbojpeg0-dev zlib1g-dev
   glslang-tools xvfb xauth mesa-utils imagemagick xdotool
 )
 # Benchmark-only peers (OpenCV, libnoise) are installed with --bench.
 if [[ "${1:-}" == "--bench" ]]; then
-  PACKAGES+=(libopencv-dev libnoise-dev blender)  # blender: the Cycles baker that bench/bake compares with
+  PACKAGES+=(libopencv-dev python3-opencv libnoise-dev blender)  # blender: the Cycles baker that bench/bake compares with; python3-opencv: bench/maps/gen_peer_opencv.py
 fi
 missing=()
 for p in "${PACKAGES[@]}"; do

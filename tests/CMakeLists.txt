@@ -29,7 +29,7 @@ add_dependencies(test_cli_foundation relief)
 # maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
 relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
   DEPS relief_maps LABELS cpu)
-relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp maps/test_image_codecs.cpp DEPS relief_maps LABELS cpu)
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
 add_subdirectory(mesh)
 add_subdirectory(bake)

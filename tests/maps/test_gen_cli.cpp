@@ -83,7 +83,7 @@ TEST(GenCli, ListAndErrorsExitCodes) {
     EXPECT_EQ(gen({"sharpen", "--out", out}), 1);            // unknown operation
     EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/truncated.png", "blur", "--out", out}), 1);
     EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/nan.exr", "normal", "--out", out}), 1);
-    EXPECT_EQ(gen({"perlin:size=16", "--out", test::output_dir("gen_cli") + "/x.bmp"}), 1);  // unsupported format
+    EXPECT_EQ(gen({"perlin:size=16", "--out", test::output_dir("gen_cli") + "/x.bmp"}), 2);  // usage: unsupported format, found before any work
     EXPECT_EQ(gen({"perlin:size=16"}), 2);                    // usage: no --out
     EXPECT_FALSE(std::filesystem::exists(out));
 }

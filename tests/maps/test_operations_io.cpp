@@ -162,7 +162,7 @@ TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
     const std::pair<const char*, const char*> cases[] = {
         {"empty.png", "file is empty"},
         {"not-an-image.png", "not a readable image"},
-        {"truncated.png", "cannot decode image"},
+        {"truncated.png", "cannot decode PNG"},
         {"huge.png", "image is 20000x20000, over the limit of 16384 per side"},
         {"zero-size.png", "image has zero size"},
         {"truncated.tif", "not a readable TIFF"},
@@ -171,6 +171,7 @@ TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
         {"nan.exr", "NaN sample at texel (3, 5)"},
         {"truncated.exr", "cannot read OpenEXR"},
         {"odd-size.hgt", "not an SRTM tile"},
+        {"truncated.hdr", "Radiance pixel data is truncated"},
         {"missing.png", "file not found"},
     };
     for (const auto& [file, problem] : cases) {
