@@ -9,6 +9,7 @@
 #include "maps/image.h"
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -70,6 +71,12 @@ std::vector<std::uint8_t> encode_png(const Image16& image, const ImageText& text
 void save_png(const std::string& path, const Image8& image, const ImageText& text = {}, const PngOptions& options = {});
 /// Saves a 16-bit PNG atomically.
 void save_png16(const std::string& path, const Image16& image, const ImageText& text = {}, const PngOptions& options = {});
+
+/// Saves a PNG whose rows are made on demand: row(y, dst) fills row y with width*channels samples (uint8 or
+/// native uint16 for bits = 16). Rows are encoded, filtered and compressed band by band on all cores, so
+/// no whole-image copy is made (save_map encodes normal maps this way). row() must be thread-safe.
+void save_png_rows(const std::string& path, int width, int height, int channels, int bits,
+                   const std::function<void(int y, void* row)>& row, const ImageText& text = {}, const PngOptions& options = {});
 
 /// Saves a TIFF atomically (Deflate with the horizontal / floating-point predictor; 1-4 channels; the text
 /// goes into ImageDescription as "keyword=text" lines).

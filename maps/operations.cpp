@@ -6,6 +6,7 @@
 #include "maps/filters.h"
 #include "maps/height_generators.h"
 #include "maps/image_io.h"
+#include "maps/normal_encoding.h"
 #include "maps/normal_maps.h"
 
 #include <algorithm>
@@ -455,6 +456,25 @@ ImageF srgb_decoded(const ImageF& image) {
     return linear;
 }
 
+// One row of a map as 8/16-bit codes: normal components through normal_encoding.h, anything else (and a
+// normal map's 4th channel) as round(v * max).
+template <class T>
+void encode_row(const float* src, T* dst, size_t n, int channels, bool normal) {
+    constexpr float kMax = float((1u << (8 * sizeof(T))) - 1u);
+    auto value = [](float v) { return T(std::clamp(v, 0.0f, 1.0f) * kMax + 0.5f); };
+    auto component = [](float v) {
+        if constexpr (sizeof(T) == 1) return encode_normal_component(v);
+        else return encode_normal_component16(v);
+    };
+    if (normal && channels == 3) {
+        for (size_t i = 0; i < n; ++i) dst[i] = component(src[i]);
+    } else if (normal) {
+        for (size_t i = 0; i < n; ++i) dst[i] = int(i % size_t(channels)) < 3 ? component(src[i]) : value(src[i]);
+    } else {
+        for (size_t i = 0; i < n; ++i) dst[i] = value(src[i]);
+    }
+}
+
 }  // namespace
 
 Map load_map(const std::string& path) {
@@ -531,14 +551,24 @@ void save_map(const std::string& path, const Map& map, int bits) {
         return;
     }
     const bool tiff = ext != ".png";
+    if (!tiff) {
+        // Encoded row by row inside the PNG writer's bands: no whole-image copy of codes.
+        const ImageF& img = map.image;
+        const size_t n = size_t(img.width) * size_t(img.channels);
+        const bool normal = map.kind == MapKind::Normal;
+        save_png_rows(path, img.width, img.height, img.channels, bits, [&](int y, void* row) {
+            const float* src = img.pixels.data() + size_t(y) * n;
+            if (bits == 16) encode_row(src, static_cast<std::uint16_t*>(row), n, img.channels, normal);
+            else encode_row(src, static_cast<std::uint8_t*>(row), n, img.channels, normal);
+        }, text);
+        return;
+    }
     if (bits == 16) {
         const Image16 codes = map.kind == MapKind::Normal ? encode_normals16(map.image) : to_16bit(map.image);
-        if (tiff) save_tiff(path, codes, text);
-        else save_png16(path, codes, text);
+        save_tiff(path, codes, text);
     } else {
         const Image8 codes = map.kind == MapKind::Normal ? encode_normals8(map.image) : to_8bit(map.image);
-        if (tiff) save_tiff(path, codes, text);
-        else save_png(path, codes, text);
+        save_tiff(path, codes, text);
     }
 }
 

@@ -115,6 +115,30 @@ TEST(PngCodec, ParallelBandsDecodeToTheSameImageAndCostUnderOnePercent) {
     EXPECT_LT(double(b.size()), double(a.size()) * 1.01);
 }
 
+TEST(PngCodec, EveryStrategyInOneBandOrManyDecodesExactly) {
+    // Noise makes Huffman blocks fall back to stored ones; the smooth half makes real codes; 1 x 1 and one
+    // row are the edges.
+    const std::pair<int, int> sizes[] = {{1, 1}, {300, 1}, {700, 900}};
+    for (const auto& [w, h] : sizes)
+        for (PngStrategy s : {PngStrategy::Auto, PngStrategy::Default, PngStrategy::Rle, PngStrategy::HuffmanOnly})
+            for (size_t above : {size_t(0), size_t(1)}) {
+                const Image8 img = test_pattern<std::uint8_t>(w, h, 3, unsigned(w + h), 255);
+                PngOptions o;
+                o.strategy = s;
+                o.parallel_above = above;
+                const std::string path = out_dir() + "/strategy.png";
+                write_file(path, encode_png(img, {}, o));
+                EXPECT_EQ(to_8bit(load_image(path).image).pixels, img.pixels) << w << "x" << h << " strategy " << int(s) << " bands " << above;
+            }
+    // A long run of one byte: one literal with a 1-bit code (the code-length code gets its second symbol).
+    Image8 flat(2000, 300, 1, 77);
+    PngOptions o;
+    o.strategy = PngStrategy::HuffmanOnly;
+    o.filter = PngFilter::None;
+    write_file(out_dir() + "/flat.png", encode_png(flat, {}, o));
+    EXPECT_EQ(to_8bit(load_image(out_dir() + "/flat.png").image).pixels, flat.pixels);
+}
+
 TEST(PngCodec, CompressionLevelAndFiltersChangeTheSize) {
     // Smooth with a little noise, as a scanned or baked map: exact repeats are rare, neighbours are close.
     Image8 smooth(256, 256, 3);
