@@ -520,9 +520,22 @@ int default_save_bits(const std::string& path, const Map& map) {
     return 8;
 }
 
-void save_map(const std::string& path, const Map& map, int bits) {
+void save_map(const std::string& path, const Map& original, int bits) {
     check_save_format(path, bits);
-    if (map.image.empty()) throw file_error(path, "nothing to save (empty image)");
+    if (original.image.empty()) throw file_error(path, "nothing to save (empty image)");
+    // Two-channel data (the cone map: height, ratio; pack:bits=16: high, low byte) is an R/G image: PNG and
+    // TIFF would otherwise read it as grey + alpha. Blue is 0.
+    Map widened;
+    const bool rg = original.kind == MapKind::Data && original.image.channels == 2;
+    if (rg) {
+        widened = original;
+        widened.image = ImageF(original.image.width, original.image.height, 3, 0.0f, original.image.color_space);
+        for (size_t i = 0, n = size_t(original.image.width) * size_t(original.image.height); i < n; ++i) {
+            widened.image.pixels[3 * i] = original.image.pixels[2 * i];
+            widened.image.pixels[3 * i + 1] = original.image.pixels[2 * i + 1];
+        }
+    }
+    const Map& map = rg ? widened : original;
     if (bits == 0) bits = default_save_bits(path, map);
     const std::string ext = lower_ext(path);
     const bool is_float = ext == ".exr" || bits == 32;

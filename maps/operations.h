@@ -106,7 +106,8 @@ void check_save_format(const std::string& path, int bits);
 int default_save_bits(const std::string& path, const Map& map);
 /// Saves a map as PNG, TIFF or EXR (see check_save_format). Normal maps are encoded with normal_encoding.h
 /// in integer files and as c = (n + 1)/2 in float files (the convention Blender and Substance read), and carry
-/// their green convention and encoding as text (PNG tEXt, EXR attributes, TIFF ImageDescription).
+/// their green convention and encoding as text (PNG tEXt, EXR attributes, TIFF ImageDescription). Two-channel
+/// data maps (cone map, pack:bits=16) are written as R/G images (blue 0), never as grey + alpha.
 void save_map(const std::string& path, const Map& map, int bits = 0);
 
 }  // namespace relief::maps

@@ -328,3 +328,54 @@ TEST(SaveMap, FormatsAndDepthsAreHonouredOrRefused) {
     EXPECT_NE(error_of([&] { save_map(d + "/x.jpg", h); }).find("unsupported output format '.jpg'"), std::string::npos);
     EXPECT_FALSE(std::filesystem::exists(d + "/x.png"));
 }
+
+// Issue 13 item 3: float normal maps were written as n in [-1,1] and read as (n + 1)/2 codes, so
+// `gen --in n.exr height` made heights from -0.71 to 1.81. Every format now integrates to the same heights.
+TEST(Conventions, NormalToFileToHeightIsTheSameForPngTiffAndExr) {
+    const Map h = run_operation("perlin", {}, {{"size", "64"}, {"octaves", "3"}});
+    const Map n = run_operation("normal", {h}, {{"edge", "wrap"}, {"strength", "4"}});
+    const Map direct = run_operation("height", {n}, {{"strength", "4"}, {"normalize", "0"}});
+    const std::string d = out_dir();
+    const std::pair<std::string, int> files[] = {{"/n16.png", 16}, {"/n.exr", 32}, {"/nh.exr", 16}, {"/n.tif", 32}, {"/n16.tif", 16}};
+    for (const auto& [name, bits] : files) {
+        save_map(d + name, n, bits);
+        const Map back = run_operation("height", {load_map(d + name)}, {{"strength", "4"}, {"normalize", "0"}});
+        double worst = 0;
+        for (size_t i = 0; i < direct.image.pixels.size(); ++i) worst = std::max(worst, double(std::abs(back.image.pixels[i] - direct.image.pixels[i])));
+        // 16-bit codes and half floats both keep n to about 3e-5; integrated over 64 texels, well under 1e-2.
+        EXPECT_LT(worst, 1e-2) << name;
+    }
+    EXPECT_EQ(find_text(load_image(d + "/n.exr").text, "Relief.NormalEncoding"), "c = (n + 1) / 2");
+    // A file written the old way, tagged as holding n itself, is honoured.
+    save_exr(d + "/old.exr", n.image, {{"Relief.NormalEncoding", "float n in [-1,1]"}});
+    const Map old = load_map(d + "/old.exr");
+    EXPECT_EQ(old.kind, MapKind::Normal);
+    EXPECT_EQ(old.image.pixels, n.image.pixels);
+}
+
+TEST(Conventions, TheGreenTagIsReadBack) {
+    const Map h = run_operation("perlin", {}, {{"size", "16"}});
+    const Map dx = run_operation("normal", {h}, {{"green", "directx"}});
+    for (const char* name : {"/dx.png", "/dx.exr", "/dx.tif"}) {
+        save_map(out_dir() + name, dx);
+        EXPECT_EQ(load_map(out_dir() + name).green, GreenAxis::DirectX) << name;
+    }
+    save_map(out_dir() + "/gl.png", run_operation("normal", {h}, {}));
+    EXPECT_EQ(load_map(out_dir() + "/gl.png").green, GreenAxis::OpenGL);
+}
+
+TEST(Conventions, ConeMapAndTwoBytePackAreWrittenAsRedGreen) {
+    const Map h = run_operation("perlin", {}, {{"size", "32"}});
+    for (const char* op : {"cone", "pack"}) {
+        const Map m = run_operation(op, {h}, op == std::string("pack") ? std::map<std::string, std::string>{{"bits", "16"}} : std::map<std::string, std::string>{});
+        ASSERT_EQ(m.image.channels, 2) << op;
+        save_map(out_dir() + "/rg.png", m);
+        const LoadedImage l = load_image(out_dir() + "/rg.png");
+        ASSERT_EQ(l.image.channels, 3) << op;
+        for (size_t i = 0; i < 32 * 32; ++i) {
+            ASSERT_NEAR(l.image.pixels[3 * i], m.image.pixels[2 * i], 0.6f / 255.0f) << op;
+            ASSERT_NEAR(l.image.pixels[3 * i + 1], m.image.pixels[2 * i + 1], 0.6f / 255.0f) << op;
+            ASSERT_EQ(l.image.pixels[3 * i + 2], 0.0f) << op;
+        }
+    }
+}
