@@ -342,8 +342,9 @@ TEST(Conventions, NormalToFileToHeightIsTheSameForPngTiffAndExr) {
         const Map back = run_operation("height", {load_map(d + name)}, {{"strength", "4"}, {"normalize", "0"}});
         double worst = 0;
         for (size_t i = 0; i < direct.image.pixels.size(); ++i) worst = std::max(worst, double(std::abs(back.image.pixels[i] - direct.image.pixels[i])));
-        // 16-bit codes and half floats both keep n to about 3e-5; integrated over 64 texels, well under 1e-2.
-        EXPECT_LT(worst, 1e-2) << name;
+        // 16-bit codes and float keep n to about 3e-5 (integrated over 64 texels: well under 1e-2); half keeps
+        // 11 significant bits, c near 1 to 5e-4, so n to 1e-3 and the heights to a few 1e-2.
+        EXPECT_LT(worst, name == "/nh.exr" ? 3e-2 : 1e-2) << name;
     }
     EXPECT_EQ(find_text(load_image(d + "/n.exr").text, "Relief.NormalEncoding"), "c = (n + 1) / 2");
     // A file written the old way, tagged as holding n itself, is honoured.
