@@ -230,6 +230,44 @@ TEST(BadMeshes, ValidGltfStillLoads) {
     EXPECT_FLOAT_EQ(m.mesh.vertices[1].position.x, 1.0f);
 }
 
+/// A GLB of one triangle; the lengths in its header and chunk headers can be replaced, and the file cut.
+std::string glb_bytes(std::uint32_t total, std::uint32_t json_length, std::uint32_t bin_length, size_t cut) {
+    std::string json = R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36}],"bufferViews":[{"buffer":0,"byteLength":36}],)"
+                       R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
+                       R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}],"scene":0})";
+    while (json.size() % 4) json += ' ';
+    const std::string bin = triangle_bytes().substr(0, 36);
+    const auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
+    const std::uint32_t real_total = std::uint32_t(12 + 8 + json.size() + 8 + bin.size());
+    std::string out = u32(0x46546C67) + u32(2) + u32(total ? total : real_total) + u32(json_length ? json_length : std::uint32_t(json.size())) +
+                      u32(0x4E4F534A) + json + u32(bin_length ? bin_length : std::uint32_t(bin.size())) + u32(0x004E4942) + bin;
+    return cut ? out.substr(0, cut) : out;
+}
+
+TEST(BadMeshes, HostileGlbHeadersAreOneLineErrors) {
+    const std::string dir = case_dir();
+    write_file(dir + "/ok.glb", glb_bytes(0, 0, 0, 0));
+    EXPECT_EQ(load_error(dir + "/ok.glb"), "") << "the generator makes a valid file";
+    struct Case {
+        const char* name;
+        std::uint32_t total, json, bin;
+        size_t cut;
+    } cases[] = {{"total_2_32", 0xFFFFFFFFu, 0, 0, 0}, {"json_wraps", 0, 0xFFFFFFFCu, 0, 0}, {"json_huge", 0, 0x7FFFFFF0u, 0, 0},
+                 {"bin_wraps", 0, 0, 0xFFFFFFFCu, 0},  {"bin_huge", 0, 0, 0x7FFFFFF0u, 0},    {"cut_in_header", 0, 0, 0, 10},
+                 {"cut_in_json", 0, 0, 0, 40},         {"cut_in_bin", 0, 0, 0, 0}};
+    for (Case c : cases) {
+        SCOPED_TRACE(c.name);
+        if (std::string(c.name) == "cut_in_bin") c.cut = glb_bytes(0, 0, 0, 0).size() - 10;
+        const std::string model = dir + "/" + c.name + ".glb";
+        write_file(model, glb_bytes(c.total, c.json, c.bin, c.cut));
+        const Outcome o = bake_height(model, dir);
+        EXPECT_EQ(o.run.exit_code, 1) << o.run.err;
+        EXPECT_EQ(test::line_count(o.run.err), 1) << o.run.err;
+        EXPECT_NE(o.run.err.find(model), std::string::npos) << o.run.err;
+        EXPECT_FALSE(o.output_left);
+    }
+}
+
 // ---- glTF: external files ---------------------------------------------------------------------------------
 
 TEST(BadMeshes, GltfUrisOutsideTheModelFolderAreRefused) {
