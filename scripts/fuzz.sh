@@ -20,7 +20,8 @@ targets=(
   fuzz_pipeline fuzz_set
 )
 known_unfixed=(
-  fuzz_hdr       # issue 15 "Hangs on input": a truncated Radiance .hdr spins in stbi_load (found in < 30 s)
+  fuzz_hdr       # issue 15 "Hangs on input": a truncated Radiance .hdr spun in stbi_load (found in < 30 s);
+                 # codecs' fix is on main since 36f742c: move it back after a clean run of this target
   fuzz_settings  # issue 14 "Settings JSON with out-of-range numbers": {"window_width": 1e300} is a float-cast-overflow
 )
 if [[ -n "${RELIEF_FUZZ_ALL:-}" ]]; then targets+=("${known_unfixed[@]}"); fi
