@@ -99,7 +99,9 @@ std::vector<OperationSpec> build_table() {
                        o.seed = std::uint64_t(v.get_int("seed"));
                        o.tileable = v.get_bool("tileable");
                        o.normalize = v.get_bool("normalize");
-                       return make(perlin_fbm(o, pr), MapKind::Height);
+                       Map m = make(perlin_fbm(o, pr), MapKind::Height);
+                       m.tileable = o.tileable;
+                       return m;
                    }});
     ops.push_back({"diamond-square", "diamond-square plasma fractal (seed 3.4.2, figure 3.5)", 0,
                    {p_size(), p_float("roughness", 0.05, 1, 0.5, "amplitude factor per halving of the step"), p_seed(),
@@ -110,7 +112,9 @@ std::vector<OperationSpec> build_table() {
                        o.roughness = v.get("roughness");
                        o.seed = std::uint64_t(v.get_int("seed"));
                        o.tileable = v.get_bool("tileable");
-                       return make(diamond_square(o, pr), MapKind::Height);
+                       Map m = make(diamond_square(o, pr), MapKind::Height);
+                       m.tileable = o.tileable;
+                       return m;
                    }});
     ops.push_back({"bricks", "bricks with mortar, bevel and per-brick variation (tiles when rows is even)", 0,
                    {p_size(), p_int("rows", 1, 1024, 8, "brick rows over the height"),
@@ -131,7 +135,9 @@ std::vector<OperationSpec> build_table() {
                        o.bevel = v.get("bevel");
                        o.variation = v.get("variation");
                        o.seed = std::uint64_t(v.get_int("seed"));
-                       return make(bricks(o, pr), MapKind::Height);
+                       Map m = make(bricks(o, pr), MapKind::Height);
+                       m.tileable = o.rows % 2 == 0;
+                       return m;
                    }});
     ops.push_back({"flat", "a constant height map", 0, {p_size(), p_float("level", 0, 1, 0.5, "the height")},
                    [](const Inputs&, const ParamValues& v, const ProgressFn&, Report&) {
@@ -202,32 +208,39 @@ std::vector<OperationSpec> build_table() {
     // ---- normal maps --------------------------------------------------------------------------------------
     ops.push_back({"normal", "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)", 1,
                    {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "derivative filter (gradient and sobel as in the seed)"),
-                    normal_strength_param(), p_edge(),
+                    normal_strength_param(),
+                    p_float("depth", 0, 1000, 0,
+                            "resolution-independent strength: the height range over the map's width (> 0 replaces strength: "
+                            "strength = depth x width)"),
+                    p_choice("edge", {"auto", "clamp", "wrap"}, "beyond the border: auto = wrap when the input tiles, else clamp"),
                     p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
                     p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        NormalOptions o;
                        o.method = method_of(v.get_choice("method"));
-                       o.strength = float(v.get("strength"));
-                       o.edge = edge_of(v);
+                       o.strength = v.get("depth") > 0 ? float(v.get("depth") * in[0].image.width) : float(v.get("strength"));
+                       const std::string& edge = v.get_choice("edge");
+                       o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
                        o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
                        const ImageF h = as_height(in[0]);
                        ImageF n = height_to_normals(h, o, pr);
                        if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
                        Map m = make(std::move(n), MapKind::Normal);
                        m.green = o.green;
+                       m.tileable = in[0].tileable && o.edge == Edge::Wrap;
                        return m;
                    }});
     ops.push_back({"height", "normal map -> height by Frankot-Chellappa integration (FFT; tileable)", 1,
                    {p_float("strength", 0.001, 1000, 2, "the strength the normals were made with"),
                     p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "the filter they were made with"),
-                    p_choice("green", {"opengl", "directx"}, "the map's green convention"),
+                    p_choice("green", {"auto", "opengl", "directx"}, "the map's green convention; auto = the one its file or step says"),
                     p_bool("normalize", true, "stretch to [0,1]")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
                        IntegrateOptions o;
                        o.strength = float(v.get("strength"));
                        o.method = method_of(v.get_choice("method"));
-                       o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       const std::string& green = v.get_choice("green");
+                       o.green = green == "auto" ? in[0].green : green == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
                        o.normalize = v.get_bool("normalize");
                        return make(normals_to_height(as_normals(in[0]), o, pr), MapKind::Height);
                    }});
@@ -429,6 +442,7 @@ Map load_map(const std::string& path) {
     m.kind = m.image.channels == 1 ? MapKind::Height : MapKind::Color;
     const std::string convention = find_text(loaded.text, kConventionKey), encoding = find_text(loaded.text, kEncodingKey);
     if (starts_with(convention, "directx")) m.green = GreenAxis::DirectX;
+    m.tileable = find_text(loaded.text, "Relief.Tileable") == "1";
     // A float normal map that says it holds n itself is a decoded normal map already.
     if (loaded.float_samples && encoding == kFloatSigned && m.image.channels >= 3) {
         m.kind = MapKind::Normal;
@@ -488,6 +502,7 @@ void save_map(const std::string& path, const Map& original, int bits) {
         text = {{kConventionKey, convention},
                 {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
     }
+    if (map.tileable) text.emplace_back("Relief.Tileable", "1");
     if (is_float) {
         ImageF values;
         if (map.kind == MapKind::Normal) {

@@ -30,6 +30,9 @@ struct Map {
     MapKind kind = MapKind::Color;
     int bits_per_sample = 8;  ///< of the file it came from (decoding a loaded normal map needs it)
     GreenAxis green = GreenAxis::OpenGL;  ///< for normal maps
+    /// The map tiles (a tileable generator made it, or its file says so: "Relief.Tileable"); `normal` then
+    /// wraps at the border unless told otherwise. Filters that keep the image pass it on.
+    bool tileable = false;
 };
 
 struct OperationSpec {

@@ -380,3 +380,47 @@ TEST(Conventions, ConeMapAndTwoBytePackAreWrittenAsRedGreen) {
         }
     }
 }
+
+// Issue 13 item 3: a DirectX map integrated with OpenGL's sign correlated -0.003 with its source; the tag in
+// its file now decides, and a flag still overrides.
+TEST(Conventions, ADirectXMapIntegratesCorrectlyWithoutAFlag) {
+    const Map h = run_operation("perlin", {}, {{"size", "64"}});
+    save_map(out_dir() + "/dx16.png", run_operation("normal", {h}, {{"green", "directx"}, {"strength", "4"}}), 16);
+    const Map loaded = load_map(out_dir() + "/dx16.png");
+    auto correlation = [&](const Map& a) {
+        double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+        const size_t n = a.image.pixels.size();
+        for (size_t i = 0; i < n; ++i) {
+            const double x = a.image.pixels[i], y = h.image.pixels[i];
+            sa += x, sb += y, saa += x * x, sbb += y * y, sab += x * y;
+        }
+        return (sab - sa * sb / double(n)) / std::sqrt((saa - sa * sa / double(n)) * (sbb - sb * sb / double(n)));
+    };
+    EXPECT_GT(correlation(run_operation("height", {loaded}, {{"strength", "4"}})), 0.99);
+    EXPECT_LT(correlation(run_operation("height", {loaded}, {{"strength", "4"}, {"green", "opengl"}})), 0.5);  // the flag overrides
+}
+
+// `relief gen perlin normal` had a seam: normal clamped at the border of a map that tiles.
+TEST(Conventions, NormalsOfATileableInputWrapAndTheFileSaysItTiles) {
+    const Map h = run_operation("perlin", {}, {{"size", "64"}});
+    ASSERT_TRUE(h.tileable);
+    const Map automatic = run_operation("normal", {h}, {}), wrapped = run_operation("normal", {h}, {{"edge", "wrap"}});
+    EXPECT_EQ(automatic.image.pixels, wrapped.image.pixels);
+    EXPECT_NE(run_operation("normal", {h}, {{"edge", "clamp"}}).image.pixels, wrapped.image.pixels);
+    save_map(out_dir() + "/tiles.png", h);
+    const Map back = load_map(out_dir() + "/tiles.png");
+    EXPECT_TRUE(back.tileable);
+    EXPECT_EQ(run_operation("normal", {back}, {}).image.pixels, run_operation("normal", {back}, {{"edge", "wrap"}}).image.pixels);
+    Map plain = h;
+    plain.tileable = false;
+    EXPECT_NE(run_operation("normal", {plain}, {}).image.pixels, wrapped.image.pixels);
+}
+
+TEST(Conventions, DepthIsStrengthTimesWidthAtAnySize) {
+    for (const char* size : {"32", "128"}) {
+        const Map h = run_operation("perlin", {}, {{"size", size}});
+        const double s = 0.05 * std::stod(size);
+        EXPECT_EQ(run_operation("normal", {h}, {{"depth", "0.05"}}).image.pixels,
+                  run_operation("normal", {h}, {{"strength", std::to_string(s)}}).image.pixels) << size;
+    }
+}

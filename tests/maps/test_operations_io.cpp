@@ -67,7 +67,7 @@ TEST(Operations, ParametersAreCheckedWithOneLineErrors) {
               "normal: method: must be sobel, gradient, scharr or prewitt, not 'magic'");
     EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strenght", "2"}}); }),
               "normal: unknown parameter 'strenght' (valid: method (choice sobel|gradient|scharr|prewitt), strength (float 0..1000), "
-              "edge (choice clamp|wrap), green (choice opengl|directx), alpha (bool))");
+              "depth (float 0..1000), edge (choice auto|clamp|wrap), green (choice opengl|directx), alpha (bool))");
     EXPECT_EQ(error_of([&] { resolve_params(*find_operation(ops, "median"), {{"r", "1.5"}}); }),
               "median: r: must be a whole number in 0..16, not '1.5'");
     EXPECT_EQ(error_of([&] { resolve_params(normal, {{"strength", "nan"}}); }), "normal: strength: must be a number in 0..1000, not 'nan'");
