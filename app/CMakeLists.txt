@@ -18,6 +18,7 @@ relief_add_library(relief_app_lib
     cmd_bake.cpp
     cmd_bench.cpp
     cmd_view.cpp
+    scene_flags.cpp
     program_catalog.cpp
   DEPS relief_renderer relief_maps relief_mesh relief_bake relief_viewer nlohmann_json::nlohmann_json)
 add_executable(relief main.cpp)

@@ -2,6 +2,7 @@
 // `relief bench`: each technique drawn full size for a warm-up plus N timed frames; JSON + CSV + a chart of
 // cost (ratio to the Phong pane) against error (vs the ground truth).
 #include "app/commands.h"
+#include "app/scene_flags.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "maps/image_io.h"
@@ -97,32 +98,38 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
 }
 
 int run_bench(const ParsedArgs& args) {
-    const std::vector<std::string> requested = renderer::parse_technique_list(args.get("techniques", "all"));
-    std::vector<std::string> ids = requested;
-    if (std::find(ids.begin(), ids.end(), "phong") == ids.end()) ids.insert(ids.begin(), "phong");  // the ratio's peer
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
     renderer::apply_set_arguments(args.get_all("set"), values);
+    // --techniques (default all unless --pane names the panes) then each --pane; Phong, the ratio's peer, first
+    // if no pane is plain Phong.
+    std::vector<std::string> pane_texts;
+    if (args.has("techniques") || !args.has("pane"))
+        for (const std::string& id : renderer::parse_technique_list(args.get("techniques", "all"))) pane_texts.push_back(id);
+    for (const std::string& p : args.get_all("pane")) pane_texts.push_back(p);
+    std::vector<renderer::PaneSpec> specs = renderer::parse_pane_specs(pane_texts, values);
+    const auto plain_phong = [](const renderer::PaneSpec& s) { return s.technique_id == "phong" && renderer::differing_params_text(s).empty(); };
+    if (std::none_of(specs.begin(), specs.end(), plain_phong)) specs.insert(specs.begin(), renderer::parse_pane_spec("phong", values));
     const auto [w, h] = args.get_size("size", {640, 360}, 16, 4096);
-    const std::string mesh_name = args.get("mesh", "plane");
+    const SceneFlags scene_flags = read_scene_flags(args, "plane");
+    const std::string mesh_name = scene_flags.mesh;
     const std::string out_dir = args.get("out-dir", "bench-out");
     std::filesystem::create_directories(out_dir);
 
     auto ctx = renderer::create_headless_context({});
     const renderer::GlInfo gl = renderer::query_gl_info();
     const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
-    const renderer::TechniqueScene scene(mesh_name, values.at("scene"));
-    renderer::TechniqueSet techniques(shaders, ids);
+    renderer::VariantPaneSet panes = make_variant_panes(shaders, std::move(specs), values, scene_flags, float(w) / float(h));
     renderer::PaneRenderOptions opts;
     opts.width = w;
     opts.height = h;
     opts.warmup_frames = args.get_int("warmup", 3, 0, 1000);
     opts.timed_frames = args.get_int("frames", 20, 1, 10000);
     const auto t0 = std::chrono::steady_clock::now();
-    const renderer::PaneSet set = renderer::render_panes(techniques, scene, values, ids, opts);
+    const renderer::PaneSet set = panes.render(opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double phong_ms = 1.0;
-    for (const renderer::Pane& p : set.panes)
-        if (p.technique_id == "phong") phong_ms = std::max(p.frame_ms, 1e-6);
+    for (size_t i = 0; i < set.panes.size(); ++i)
+        if (plain_phong(panes.specs()[i])) phong_ms = std::max(set.panes[i].frame_ms, 1e-6);
 
     nlohmann::json j;
     j["date_utc"] = utc_now();
@@ -134,12 +141,14 @@ int run_bench(const ParsedArgs& args) {
                      {"error_threshold", opts.error_threshold}};
     j["peer"] = "phong";
     j["total_seconds"] = total_s;
+    j["cone_map_ms"] = panes.base_scene().cone_build_ms(false);  // 0 when no pane needs it
+    j["relaxed_cone_map_ms"] = panes.base_scene().cone_build_ms(true);
     std::ostringstream csv;
     csv << "technique,median_ms,p95_ms,ratio_to_phong,cpu_submit_ms,timing_source,triangles_submitted,triangles_drawn,"
            "error_mean_abs_linear,error_share_over,silhouette_mismatch,params,gl_renderer\n";
     for (const renderer::Pane& p : set.panes) {
         const double ratio = p.frame_ms / phong_ms;
-        j["techniques"].push_back({{"id", p.technique_id}, {"median_ms", p.frame_ms}, {"p95_ms", p.frame_p95_ms},
+        j["techniques"].push_back({{"id", p.technique_id}, {"pane", p.label}, {"median_ms", p.frame_ms}, {"p95_ms", p.frame_p95_ms},
                                    {"ratio_to_phong", ratio}, {"cpu_submit_ms", p.cpu_submit_ms},
                                    {"timing_source", renderer::timing_source_name(p.timing_source)},
                                    {"triangles_submitted", p.stats.triangles_submitted},
@@ -160,11 +169,11 @@ int run_bench(const ParsedArgs& args) {
 
     std::printf("%s, %dx%d, mesh %s, %d warm-up + %d frames per technique\n", gl.renderer.c_str(), w, h, mesh_name.c_str(),
                 opts.warmup_frames, opts.timed_frames);
-    std::printf("%-10s %9s %9s %8s %-16s %9s %10s\n", "technique", "median", "p95", "x phong", "source", "err", "tris");
+    std::printf("%-10s %9s %9s %8s %-16s %9s %10s  %s\n", "technique", "median", "p95", "x phong", "source", "err", "tris", "pane");
     for (const renderer::Pane& p : set.panes)
-        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9.5f %10llu\n", p.technique_id.c_str(), p.frame_ms, p.frame_p95_ms,
+        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9.5f %10llu  %s\n", p.technique_id.c_str(), p.frame_ms, p.frame_p95_ms,
                     p.frame_ms / phong_ms, renderer::timing_source_name(p.timing_source), p.error.mean_abs_linear,
-                    static_cast<unsigned long long>(p.stats.triangles_drawn));
+                    static_cast<unsigned long long>(p.stats.triangles_drawn), p.label.c_str());
     std::printf("wrote %s/bench.json, bench.csv, bench_chart.png\n", out_dir.c_str());
     return 0;
 }
@@ -175,18 +184,19 @@ CommandSpec bench_command() {
     CommandSpec c;
     c.name = "bench";
     c.summary = "time every technique (warm-up + N frames) and write JSON, CSV and a cost-vs-error chart";
-    c.synopsis = "relief bench [--techniques LIST] [--mesh NAME] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
+    c.synopsis = "relief bench [--techniques LIST] [--pane ID:KEY=V,...]... [--mesh NAME|PATH] [--view Y,P[,D]] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
     c.description =
         "A benchmark, not a test. Each technique is drawn full size into its own target: warm-up frames first, then "
         "timed frames (GPU timer queries where trustworthy, else glFinish + steady clock; the source is recorded). "
         "Errors are measured against the ground truth from the same view. Phong is always included: ratios are to it.";
-    c.flags = {{"techniques", "LIST", "comma-separated technique ids or 'all' (default all)"},
-               {"mesh", "NAME", "plane (default), sphere, cube, torus or mirrored-plane"},
+    c.flags = {{"techniques", "LIST", "comma-separated technique ids or 'all' (default all, or none with --pane)"},
+               {"pane", "ID[:KEY=V,...]", "a variant pane, as relief render --pane (after --techniques' panes)", true},
                {"size", "WxH", "target size (default 640x360)"},
                {"warmup", "N", "untimed frames per technique (default 3)"},
                {"frames", "N", "timed frames per technique (default 20)"},
                {"set", "ID.KEY=VALUE", "technique or scene parameter", true},
                {"out-dir", "DIR", "where bench.json, bench.csv and bench_chart.png go (default bench-out)"}};
+    for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()}) c.flags.insert(c.flags.end(), more.begin(), more.end());
     c.run = run_bench;
     return c;
 }

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "app/scene_flags.h"
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "mesh/primitives.h"
@@ -15,26 +16,32 @@ namespace relief::app {
 namespace {
 
 int render_techniques(const ParsedArgs& args) {
-    const std::vector<std::string> ids = renderer::parse_technique_list(args.get("techniques"));
-    const renderer::Layout layout = renderer::parse_layout(args.get("layout", "grid"));
-    if (layout == renderer::Layout::Wipe && ids.size() != 2) throw UsageError("--layout wipe: needs exactly two techniques");
-    if (layout == renderer::Layout::Single && ids.size() != 1) throw UsageError("--layout single: needs exactly one technique");
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
     renderer::apply_set_arguments(args.get_all("set"), values);
+    std::vector<renderer::PaneSpec> specs = read_pane_specs(args, values);
+    const renderer::Layout layout = renderer::parse_layout(args.get("layout", "grid"));
+    if (layout == renderer::Layout::Wipe && specs.size() != 2) throw UsageError("--layout wipe: needs exactly two techniques");
+    if (layout == renderer::Layout::Single && specs.size() != 1) throw UsageError("--layout single: needs exactly one technique");
     const auto [w, h] = args.get_size("size", {1280, 720}, 16, 4096);
-    const std::string mesh_name = args.get("mesh", "plane");
+    const SceneFlags scene_flags = read_scene_flags(args, "plane");
+    const std::string& mesh_name = scene_flags.mesh;
+    const renderer::LayoutGeometry g = renderer::layout_geometry(layout, int(specs.size()), w, h);
 
     auto ctx = renderer::create_headless_context({});
     const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
-    const renderer::TechniqueScene scene(mesh_name, values.at("scene"));
-    renderer::TechniqueSet techniques(shaders, ids);
-    const renderer::LayoutGeometry g = renderer::layout_geometry(layout, int(ids.size()), w, h);
+    renderer::VariantPaneSet panes = make_variant_panes(shaders, std::move(specs), values, scene_flags,
+                                                        float(g.pane_width) / float(std::max(g.pane_height, 1)));
     renderer::PaneRenderOptions opts;
     opts.width = g.pane_width;
     opts.height = g.pane_height;
     opts.warmup_frames = 1;  // shader compilation and mesh upload happen on the first draw: keep them out of the timing
     opts.error_threshold = args.get_double("threshold", 0.05, 0.0, 1.0);
-    const renderer::PaneSet set = renderer::render_panes(techniques, scene, values, ids, opts);
+    renderer::PaneSet set = panes.render(opts);
+    for (const bool relaxed : {false, true})
+        if (const double ms = panes.base_scene().cone_build_ms(relaxed); ms > 0)
+            std::printf("%s made from the heights in %.0f ms\n", relaxed ? "relaxed cone map" : "cone map", ms);
+    if (args.has("deterministic"))
+        for (renderer::Pane& p : set.panes) p.timings_hidden = true;
     renderer::ComposeOptions compose;
     compose.labels = !args.has("no-labels");
     compose.heat_map = args.has("heat-map");
@@ -45,9 +52,9 @@ int render_techniques(const ParsedArgs& args) {
                 values.at("scene").to_string().c_str());
     std::printf("%-8s %10s %-16s %10s %9s %8s %10s\n", "pane", "ms", "source", "err", ">thr", "sil", "tris");
     for (const renderer::Pane& p : set.panes)
-        std::printf("%-8s %10.2f %-16s %10.5f %8.2f%% %7.2f%% %10llu\n", p.technique_id.c_str(), p.frame_ms,
+        std::printf("%-8s %10.2f %-16s %10.5f %8.2f%% %7.2f%% %10llu  %s\n", p.technique_id.c_str(), p.frame_ms,
                     renderer::timing_source_name(p.timing_source), p.error.mean_abs_linear, 100.0 * p.error.share_over,
-                    100.0 * p.error.silhouette_mismatch, static_cast<unsigned long long>(p.stats.triangles_drawn));
+                    100.0 * p.error.silhouette_mismatch, static_cast<unsigned long long>(p.stats.triangles_drawn), p.label.c_str());
     return 0;
 }
 
@@ -57,35 +64,52 @@ CommandSpec render_command() {
     CommandSpec c;
     c.name = "render";
     c.summary = "render a built-in scene or a technique comparison headless (EGL) to a PNG";
-    c.synopsis = "relief render --out OUT.png [--scene NAME] [--shading NAME] [--size WxH]\n"
-                 "       relief render --techniques a,b,... [--layout grid|wipe|single] [--mesh NAME] [--set id.key=value]... --out OUT.png";
+    c.synopsis = "relief render --out OUT.png [--scene NAME] [--shading NAME] [--size WxH] [--view Y,P[,D]] [--ortho] [--light AZ,EL]\n"
+                 "       relief render [--techniques a,b,...] [--pane ID:KEY=V,...]... [--layout grid|wipe|single] [--mesh NAME|PATH] [--height IMG] [--normal IMG]\n"
+                 "                     [--albedo IMG] [--view Y,P[,D]] [--ortho] [--light AZ,EL] [--set id.key=value]... --out OUT.png";
     c.description =
         "Deterministic: fixed camera, light and size. Output is written atomically. With --techniques, each technique "
         "is drawn in its own pane from the same view, labelled with its frame time (and where the time came from), its "
         "error against the ground truth (mean abs linear RGB, share over the threshold, silhouette mismatch) and its "
-        "triangle count. Parameters: `relief render --techniques X --set X.bogus=1` lists a technique's keys and ranges.";
+        "triangle count. Parameters: `relief render --techniques X --set X.bogus=1` lists a technique's keys and ranges. "
+        "--view, --ortho and --light take the numbers the viewer shows (its Camera section), so a view made there "
+        "can be rendered here; --pane pom:max_steps=8 --pane pom:max_steps=64 --pane truth shows one technique with "
+        "other parameters side by side (scene keys such as height_bits=8 too; labels show what differs from the defaults); --deterministic shows '--' for the times in the labels, so the image is byte-stable.";
     c.flags = {{"scene", "NAME", "plane, sphere, cube or torus (default sphere; without --techniques)"},
                {"shading", "NAME", "flat, blinn-phong or phong (default blinn-phong; without --techniques)"},
                {"techniques", "LIST", "comma-separated technique ids, or 'all'"},
+               {"pane", "ID[:KEY=V,...]", "a pane: a technique with its own parameters (its or the scene's keys), after --techniques' panes", true},
                {"layout", "NAME", "grid (default), wipe (two techniques) or single (one)"},
-               {"mesh", "NAME", "plane (default), sphere, cube, torus or mirrored-plane (with --techniques)"},
                {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.steps=32, scene.height_bits=8", true},
                {"heat-map", "", "draw each pane's error against the ground truth as a heat map"},
                {"wipe", "F", "wipe divider position, 0..1 of the width (default 0.5)"},
                {"threshold", "T", "linear error counted as 'over' (default 0.05)"},
                {"no-labels", "", "leave the labels out"},
+               {"deterministic", "", "labels show '--' for the times: the same command gives the same bytes"},
                {"size", "WxH", "image size, 16..4096 per side (default 256; 1280x720 with --techniques)"},
                {"out", "OUT.png", "where to write the image (required)"}};
+    for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()})
+        c.flags.insert(c.flags.end() - 1, more.begin(), more.end());
     c.run = [](const ParsedArgs& args) {
         if (!args.has("out")) throw UsageError("--out is required");
-        if (args.has("techniques")) return render_techniques(args);
+        if (args.has("techniques") || args.has("pane")) return render_techniques(args);
+        for (const char* flag : {"mesh", "height", "normal", "albedo"})
+            if (args.has(flag)) throw UsageError(std::string("--") + flag + ": needs --techniques (the basic scene is --scene NAME)");
         const std::string scene = args.get("scene", "sphere");
         const renderer::BasicShading shading = renderer::parse_basic_shading(args.get("shading", "blinn-phong"));
         const auto [w, h] = args.get_size("size", {256, 256}, 16, 4096);
         const mesh::Mesh mesh = mesh::make_builtin(scene);
+        SceneFlags camera_flags;
+        if (args.has("view")) camera_flags.view = parse_view_flag(args.get("view"));
+        if (args.has("light")) camera_flags.light = parse_light_flag(args.get("light"));
+        camera_flags.ortho = args.has("ortho");
+        renderer::SceneView view = renderer::builtin_view(scene);
+        std::vector<glm::vec3> points;
+        for (const mesh::Vertex& v : mesh.vertices) points.push_back(v.position);
+        apply_camera_flags(camera_flags, points, float(w) / float(h), view);
         auto ctx = renderer::create_headless_context({});
         const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
-        const maps::Image8 img = renderer::render_basic_scene(shaders, mesh, renderer::builtin_view(scene), shading, w, h);
+        const maps::Image8 img = renderer::render_basic_scene(shaders, mesh, view, shading, w, h);
         maps::save_png(args.get("out"), img);
         std::printf("wrote %s (%dx%d, %s, %s)\n", args.get("out").c_str(), w, h, scene.c_str(), args.get("shading", "blinn-phong").c_str());
         return 0;

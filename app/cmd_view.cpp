@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "app/scene_flags.h"
 #include "app/viewer/hosts.h"
 #include "app/viewer/map_textures.h"
 #include "core/error.h"
@@ -25,11 +26,12 @@ CommandSpec view_command() {
     CommandSpec c;
     c.name = "view";
     c.summary = "the interactive viewer: every technique and map generator live, with frame costs (needs a display)";
-    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [flags]";
+    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [--view Y,P[,D]] [--ortho] [--light AZ,EL] [flags]";
     c.description =
         "Opens a window (X11, or Xvfb). FILEs are opened as if dropped on the window: models by extension, images as "
         "height, normal or albedo maps by name. Settings (window size, panes, light, ...) are remembered in a JSON file. "
-        "With --frames N the viewer renders N frames, writes --screenshot if given, and exits.";
+        "With --frames N the viewer renders N frames, writes --screenshot if given, and exits. The Scene panel shows the "
+        "--view/--ortho/--light flags of the current camera and light; `relief render` takes the same.";
     c.flags = {{"mesh", "NAME|PATH", "built-in mesh (plane, sphere, cube, torus) or a model file"},
                {"height", "PNG", "height map"},
                {"normal", "PNG", "tangent-space normal map"},
@@ -43,6 +45,7 @@ CommandSpec view_command() {
                {"bake-high", "MODEL", "the high-poly of the Bake panel (baked onto the current mesh with its Bake button)"},
                {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
                {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"}};
+    for (const FlagSpec& f : camera_flag_specs()) c.flags.push_back(f);
     c.max_positionals = 8;
     c.run = [started](const ParsedArgs& args) {
         viewer::WindowRunOptions run;
@@ -85,6 +88,15 @@ CommandSpec view_command() {
             else throw UsageError("--layout: unknown layout '" + l + "' (valid: single, grid, wipe)");
         }
         v.parameter_overrides = args.get_all("set");
+        if (args.has("view")) {
+            const ViewFlag f = parse_view_flag(args.get("view"));
+            v.view = viewer::ViewerOptions::InitialView{f.yaw_degrees, f.pitch_degrees, f.distance};
+        }
+        v.orthographic = args.has("ortho");
+        if (args.has("light")) {
+            const LightFlag f = parse_light_flag(args.get("light"));
+            v.light = glm::vec2(f.azimuth_degrees, f.elevation_degrees);
+        }
         v.deterministic = args.has("deterministic");
         if (args.has("size")) run.size = args.get_size("size", {1280, 720}, 64, 8192);
         run.frames = args.get_int("frames", 0, 1, 100000);

@@ -50,24 +50,98 @@ ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& o,
 ImageF cone_map(const ImageF& height, int radius, const ProgressFn& progress) {
     if (height.empty()) throw Error("cone: the input image is empty");
     if (radius < 1 || radius > 512) throw Error("cone: radius is out of range [1, 512]");
-    const int w = height.width, h = height.height;
+    ConeMapOptions o;
+    o.radius = radius;
+    o.wrap = false;
+    const ImageF ratios = cone_ratio_map(height, o, progress);
+    ImageF out(height.width, height.height, 2);
+    for (int y = 0; y < height.height; ++y)
+        for (int x = 0; x < height.width; ++x) {
+            out.at(x, y, 0) = h0(height, x, y);
+            out.at(x, y, 1) = ratios.at(x, y);
+        }
+    return out;
+}
+
+ImageF cone_ratio_map(const ImageF& height, const ConeMapOptions& o, const ProgressFn& progress) {
+    if (height.empty()) throw Error("cone: the input image is empty");
+    if (o.radius < 1 || o.radius > 512) throw Error("cone: radius is out of range [1, 512]");
+    if (o.directions < 4 || o.directions > 256) throw Error("cone: directions is out of range [4, 256]");
+    const int w = height.width, h = height.height, r = o.radius;
     const float texel = 1.0f / float(w);
-    ImageF out(w, h, 2);
+    // The heights padded by the radius on every side (wrapped copies, or -1 = "no texel" when clamped), so the
+    // searches index without bounds checks or modulo.
+    const int pw = w + 2 * r, ph = h + 2 * r;
+    std::vector<float> pad(size_t(pw) * size_t(ph));
+    float highest = 0.0f;
+    for (int y = 0; y < ph; ++y)
+        for (int x = 0; x < pw; ++x) {
+            const int sx = x - r, sy = y - r;
+            float v = -1.0f;
+            if (o.wrap) v = h0(height, ((sx % w) + w) % w, ((sy % h) + h) % h);
+            else if (sx >= 0 && sy >= 0 && sx < w && sy < h) v = h0(height, sx, sy);
+            pad[size_t(y) * size_t(pw) + size_t(x)] = v;
+            highest = std::max(highest, v);
+        }
+    const auto at = [&](int x, int y) { return pad[size_t(y + r) * size_t(pw) + size_t(x + r)]; };
+    std::vector<int> step_x(size_t(o.directions) * size_t(r + 1)), step_y(step_x.size());
+    for (int k = 0; k < o.directions; ++k) {
+        const float a = 2.0f * std::numbers::pi_v<float> * float(k) / float(o.directions);
+        for (int i = 0; i <= r; ++i) {
+            step_x[size_t(k) * size_t(r + 1) + size_t(i)] = int(std::lround(std::cos(a) * float(i)));
+            step_y[size_t(k) * size_t(r + 1) + size_t(i)] = int(std::lround(std::sin(a) * float(i)));
+        }
+    }
+    ImageF out(w, h, 1);
     for_rows(h, progress, [&](int y0, int y1) {
+        std::vector<float> profile(size_t(r) + 1);  // relaxed: depths (1 - h) along one direction
         for (int y = y0; y < y1; ++y)
             for (int x = 0; x < w; ++x) {
                 const float hp = h0(height, x, y);
                 // Anything outside the radius is at least radius texels away and rises at most 1 - hp.
-                float ratio = hp < 1.0f ? float(radius) * texel / (1.0f - hp) : 1.0f;
-                for (int qy = std::max(0, y - radius); qy <= std::min(h - 1, y + radius); ++qy)
-                    for (int qx = std::max(0, x - radius); qx <= std::min(w - 1, x + radius); ++qx) {
-                        const float rise = h0(height, qx, qy) - hp;
-                        if (rise <= 0) continue;
-                        const float ddx = float(qx - x), ddy = float(qy - y);
-                        ratio = std::min(ratio, std::sqrt(ddx * ddx + ddy * ddy) * texel / rise);
+                float ratio = hp < 1.0f ? float(r) * texel / (1.0f - hp) : 1.0f;
+                ratio = std::min(ratio, 1.0f);
+                if (!o.relaxed) {
+                    // Square rings outwards; a ring k texels out cannot narrow the cone below k / (highest - hp).
+                    for (int k = 1; k <= r; ++k) {
+                        if (highest <= hp || float(k) * texel >= ratio * (highest - hp)) break;
+                        for (int qy = -k; qy <= k; ++qy) {
+                            const int stride = (qy == -k || qy == k) ? 1 : 2 * k;
+                            for (int qx = -k; qx <= k; qx += stride) {
+                                const float rise = at(x + qx, y + qy) - hp;
+                                if (rise <= 0) continue;
+                                ratio = std::min(ratio, std::sqrt(float(qx * qx + qy * qy)) * texel / rise);
+                            }
+                        }
                     }
-                out.at(x, y, 0) = hp;
-                out.at(x, y, 1) = std::min(ratio, 1.0f);
+                } else {
+                    // Depth convention here: 0 = the top of the layer, 1 - h = the surface. The ray from the top
+                    // above this texel through the top of texel t (depth p[t] < p[0]) runs at depth p[t] * i / t;
+                    // past t it stays in the relief while the surface is above it; its first exit bounds the cone.
+                    const float d0 = 1.0f - hp;
+                    for (int k = 0; k < o.directions; ++k) {
+                        const int* sx = &step_x[size_t(k) * size_t(r + 1)];
+                        const int* sy = &step_y[size_t(k) * size_t(r + 1)];
+                        int n = 0;
+                        for (int i = 0; i <= r; ++i, ++n) {
+                            const float v = at(x + sx[i], y + sy[i]);
+                            if (v < 0.0f) break;  // clamped edge
+                            profile[size_t(i)] = 1.0f - v;
+                        }
+                        for (int t = 1; t < n; ++t) {
+                            if (float(t + 1) * texel >= ratio * d0) break;  // exits past t cannot narrow the cone
+                            const float dt = profile[size_t(t)];
+                            if (dt >= d0) continue;  // not above this texel's top: its ray passes below the apex
+                            int e = t + 1;
+                            while (e < n && profile[size_t(e)] <= dt * float(e) / float(t)) ++e;  // still in the relief
+                            if (e >= n) continue;  // exits beyond the radius: the bound above covers it
+                            const float ze = dt * float(e) / float(t);
+                            if (ze >= d0) continue;
+                            ratio = std::min(ratio, float(e) * texel / (d0 - ze));
+                        }
+                    }
+                }
+                out.at(x, y) = std::min(ratio, 1.0f);
             }
     });
     return out;

@@ -25,6 +25,20 @@ ImageF ambient_occlusion(const ImageF& height, const AmbientOcclusionOptions& op
 /// which is never wider than the true cone (conservative, so marching never overshoots).
 ImageF cone_map(const ImageF& height, int radius = 32, const ProgressFn& progress = {});
 
+struct ConeMapOptions {
+    int radius = 16;       ///< texels searched around each texel (beyond: the conservative bound above)
+    bool relaxed = false;  ///< relaxed cones (Policarpo & Oliveira, GPU Gems 3 ch. 18), else Dummer's cones
+    bool wrap = true;      ///< the map tiles (neighbours across an edge count); false: clamped at the edges
+    int directions = 32;   ///< relaxed only: azimuths searched
+};
+/// One channel of cone ratios (horizontal distance in texture units of the width per unit of height, at most
+/// 1), the one implementation behind cone_map. Dummer (2006): the widest cone with its apex at the texel's
+/// top that no texel rises into, so a ray stepped to its boundary never passes under the surface. Relaxed:
+/// the widest cone that contains no point where a ray from the top of the layer above the texel, through
+/// another texel's top, leaves the relief again (the first exit past it): a ray stepped to its boundary
+/// crosses the surface at most once, so the crossing is found by a binary search over the last step.
+ImageF cone_ratio_map(const ImageF& height, const ConeMapOptions& options, const ProgressFn& progress = {});
+
 /// Normal map (3 channels, [-1,1]) plus height in a 4th channel ([0,1]), for parallax techniques.
 ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height);
 

@@ -8,8 +8,8 @@ relief_add_library(relief_renderer
           techniques/bump/bump.cpp techniques/sgbump/sgbump.cpp techniques/normal/normal.cpp
           techniques/objnormal/objnormal.cpp techniques/parallax/parallax.cpp techniques/steep/steep.cpp
           techniques/pom/pom.cpp techniques/relief/relief.cpp techniques/vs/vs.cpp techniques/gs/gs.cpp
-          techniques/tess/tess.cpp
-          comparison.cpp text_overlay.cpp
+          techniques/tess/tess.cpp techniques/cone/cone.cpp
+          comparison.cpp variant_panes.cpp text_overlay.cpp
   DEPS relief_maps relief_mesh relief_bake glad glfw OpenGL::OpenGL PkgConfig::STB)
 target_compile_definitions(relief_renderer PUBLIC RELIEF_SHADER_DIR="${RELIEF_SHADER_DIR}"
                                                   RELIEF_CONTENT_DIR="${RELIEF_CONTENT_DIR}")

@@ -204,31 +204,46 @@ DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const Par
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options) {
+    std::vector<PaneJob> jobs;
+    for (const std::string& id : ids) {
+        Technique& t = techniques.get(id);
+        jobs.push_back({&t, &scene, values.at(id), t.info().short_name});
+    }
+    PaneJob truth;
+    if (const std::string& truth_id = techniques.truth_id(); !truth_id.empty())
+        truth = {&techniques.get(truth_id), &scene, values.at(truth_id), ""};
+    return render_pane_jobs(jobs, truth, options);
+}
+
+PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth, const PaneRenderOptions& options) {
     const bool trustworthy = query_gl_info().timer_queries_trustworthy;
     RenderTarget target(options.width, options.height, "comparison.pane");
     // Round-robin: frame f of every technique before frame f + 1 of any, so a load spike on a shared machine
     // lands on all techniques alike instead of on whichever was being timed (ratios stay comparable).
-    const size_t n = ids.size();
+    const size_t n = jobs.size();
     std::vector<Pane> panes(n);
     std::vector<PaneTimer> timers;
+    const auto draw = [&](const PaneJob& j) { return draw_pane(*j.technique, *j.scene, j.values, options.width, options.height); };
+    const auto is_truth = [&](const PaneJob& j) {
+        return truth.technique && j.technique == truth.technique && j.scene == truth.scene && j.values.to_string() == truth.values.to_string();
+    };
     for (size_t i = 0; i < n; ++i) {
-        const Technique& t = techniques.get(ids[i]);
-        panes[i].technique_id = ids[i];
-        panes[i].label = t.info().short_name;
-        panes[i].params = values.at(ids[i]).to_string();
+        panes[i].technique_id = jobs[i].technique->info().id;
+        panes[i].label = jobs[i].label;
+        panes[i].params = jobs[i].values.to_string();
         timers.emplace_back(trustworthy);
     }
     target.bind();
     for (int f = 0; f < options.warmup_frames; ++f)
-        for (size_t i = 0; i < n; ++i) draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+        for (size_t i = 0; i < n; ++i) draw(jobs[i]);
     for (int f = 0; f < std::max(1, options.timed_frames); ++f)
         for (size_t i = 0; i < n; ++i) {
             timers[i].begin();
-            panes[i].stats = draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+            panes[i].stats = draw(jobs[i]);
             timers[i].end();
         }
-    const std::string& truth_id = techniques.truth_id();
     PaneSet set;
+    std::vector<bool> truth_pane(n, false);
     for (size_t i = 0; i < n; ++i) {
         Pane& pane = panes[i];
         pane.timing_source = timers[i].source();
@@ -236,19 +251,20 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
         pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
         pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
         pane.cpu_submit_ms = percentile(timers[i].cpu_times(), 0.5);
-        draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);  // untimed, for the image
+        draw(jobs[i]);  // untimed, for the image
         pane.image = target.read_rgba8();
         target.bind();
-        if (ids[i] == truth_id) set.truth = pane.image;
+        truth_pane[i] = is_truth(jobs[i]);
+        if (truth_pane[i] && set.truth.empty()) set.truth = pane.image;
         set.panes.push_back(std::move(pane));
     }
-    if (set.truth.empty() && !truth_id.empty()) {
-        draw_pane(techniques.get(truth_id), scene, values.at(truth_id), options.width, options.height);
+    if (set.truth.empty() && truth.technique) {
+        draw(truth);
         set.truth = target.read_rgba8();
     }
     if (!set.truth.empty())
-        for (Pane& p : set.panes)
-            if (p.technique_id != truth_id) p.error = measure_error(p.image, set.truth, options.error_threshold);
+        for (size_t i = 0; i < n; ++i)
+            if (!truth_pane[i]) set.panes[i].error = measure_error(set.panes[i].image, set.truth, options.error_threshold);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return set;
 }
@@ -316,13 +332,13 @@ void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>&
 std::vector<std::string> pane_label_lines(const Pane& p) {
     std::vector<std::string> lines;
     lines.push_back(p.label);
-    lines.push_back(format("%.2f ms ", p.frame_ms) + timing_source_name(p.timing_source));
+    lines.push_back((p.timings_hidden ? std::string("-- ms ") : format("%.2f ms ", p.frame_ms)) + timing_source_name(p.timing_source));
     if (p.error.measured)
         lines.push_back(format("err %.4f", p.error.mean_abs_linear) + format(" >%.1f%%", 100.0 * p.error.share_over) +
                         format(" sil %.1f%%", 100.0 * p.error.silhouette_mismatch));
     else
         lines.push_back("reference (ground truth)");
-    lines.push_back(count_text(p.stats.triangles_drawn) + " tris" + format("  cpu %.2f ms", p.cpu_submit_ms));
+    lines.push_back(count_text(p.stats.triangles_drawn) + " tris" + (p.timings_hidden ? std::string("  cpu -- ms") : format("  cpu %.2f ms", p.cpu_submit_ms)));
     return lines;
 }
 

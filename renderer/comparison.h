@@ -112,6 +112,7 @@ struct Pane {
     double cpu_submit_ms = 0; ///< median CPU time to submit the draw
     std::vector<double> frame_samples_ms;
     PaneError error;
+    bool timings_hidden = false;  ///< labels show "--" for times (deterministic renders: byte-stable images)
 };
 
 struct PaneRenderOptions {
@@ -133,6 +134,19 @@ struct PaneSet {
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options);
+
+/// One pane to draw: a technique with its values in a scene. Variant panes (renderer/variant_panes.h) repeat a
+/// technique with other values, or draw it in a scene made with other scene parameters.
+struct PaneJob {
+    Technique* technique = nullptr;
+    const TechniqueScene* scene = nullptr;
+    ParamValues values;
+    std::string label;  ///< the pane's label (its first line)
+};
+
+/// render_panes for any list of jobs, timed round-robin the same way; `truth` is the reference every other
+/// pane's error is measured against (a job equal to it supplies its image). Needs a current context.
+PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth, const PaneRenderOptions& options);
 
 /// Draws one technique into the bound framebuffer region after clearing it (background, alpha 0).
 DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const ParamValues& values, int width, int height);

@@ -7,6 +7,10 @@ namespace relief::renderer {
 
 glm::mat4 Camera::view() const { return glm::lookAt(position, target, up); }
 glm::mat4 Camera::projection(float aspect) const {
+    if (orthographic) {
+        const float h = ortho_half_height, w = h * aspect;
+        return glm::ortho(-w, w, -h, h, -far_plane, far_plane);
+    }
     return glm::perspective(glm::radians(fov_y_degrees), aspect, near_plane, far_plane);
 }
 
@@ -30,7 +34,9 @@ shader::FrameUniforms make_frame_uniforms(const SceneView& view, int width, int 
     f.view = view.camera.view();
     f.projection = view.camera.projection(float(width) / float(height));
     f.view_projection = f.projection * f.view;
-    f.camera_position = glm::vec4(view.camera.position, 1.0f);
+    // Orthographic: the eye is at infinity; w = 0 and xyz is the unit direction towards it (as light_vector).
+    f.camera_position = view.camera.orthographic ? glm::vec4(glm::normalize(view.camera.position - view.camera.target), 0.0f)
+                                                 : glm::vec4(view.camera.position, 1.0f);
     f.light_vector = view.light.is_point ? glm::vec4(view.light.position, 1.0f)
                                          : glm::vec4(glm::normalize(view.light.direction), 0.0f);
     f.light_color = glm::vec4(view.light.color * view.light.intensity, 0.0f);

@@ -16,6 +16,11 @@ struct Camera {
     float fov_y_degrees = 40.0f;
     float near_plane = 0.05f;
     float far_plane = 50.0f;
+    /// Orthographic projection (the seed's Height Maker view): parallel rays along target - position; the
+    /// view shows 2 * ortho_half_height world units vertically. Depth covers [-far_plane, far_plane] around
+    /// the eye, so nothing behind a close eye is clipped.
+    bool orthographic = false;
+    float ortho_half_height = 1.0f;
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;

@@ -69,6 +69,8 @@ enum MapNeed : unsigned {
     kNeedsHeight = 1u << 0,               ///< height map, h in [0,1] (quantised as the scene says)
     kNeedsTangentNormal = 1u << 1,        ///< tangent-space normal map (OpenGL style, +Y = +v)
     kNeedsObjectNormal = 1u << 2,         ///< object-space normal map
+    kNeedsConeMap = 1u << 3,              ///< cone ratios (Dummer), made from the heights on first use
+    kNeedsRelaxedConeMap = 1u << 4,       ///< relaxed cone ratios (Policarpo), made from the heights on first use
 };
 
 /// The geometry a technique draws.

@@ -2,6 +2,7 @@
 #include "renderer/technique_scene.h"
 
 #include "core/error.h"
+#include "maps/extra_maps.h"
 #include "maps/normal_encoding.h"
 #include "mesh/primitives.h"
 #include "mesh/tangents.h"
@@ -9,6 +10,7 @@
 #include "shaders/common/shared_layout.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -90,9 +92,9 @@ float quantise(float h, int bits) {
     return float(std::round(std::clamp(double(h), 0.0, 1.0) * levels) / levels);
 }
 
-gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum filter) {
+gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum filter, GLenum internal_format = GL_RGBA8) {
     gl::Texture t = gl::create_texture(GL_TEXTURE_2D, label);
-    glTextureStorage2D(t.id(), 1, GL_RGBA8, img.width, img.height);
+    glTextureStorage2D(t.id(), 1, internal_format, img.width, img.height);
     // Image rows are top first; GL rows are bottom first: upload bottom row first so v = 1 is the top row.
     for (int y = 0; y < img.height; ++y)
         glTextureSubImage2D(t.id(), 0, 0, img.height - 1 - y, img.width, 1, img.channels == 4 ? GL_RGBA : GL_RGB,
@@ -158,10 +160,11 @@ std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 146959
 }
 
 std::string maps_key(const SceneMaps& maps) {
-    if (maps.heights.empty() && maps.tangent_normals.empty() && maps.object_normals.empty()) return "";
+    if (maps.heights.empty() && maps.tangent_normals.empty() && maps.object_normals.empty() && maps.albedo.empty()) return "";
     std::uint64_t h = hash_bytes(maps.heights.pixels.data(), maps.heights.pixels.size() * sizeof(float));
     h = hash_bytes(maps.tangent_normals.pixels.data(), maps.tangent_normals.pixels.size() * sizeof(float), h);
     h = hash_bytes(maps.object_normals.pixels.data(), maps.object_normals.pixels.size() * sizeof(float), h);
+    h = hash_bytes(maps.albedo.pixels.data(), maps.albedo.pixels.size() * sizeof(float), h);
     std::string key = "|maps:";  // appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&
     key += std::to_string(maps.heights.width);
     key += 'x';
@@ -287,6 +290,14 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
         return out;
     };
     if (!maps.object_normals.empty()) data.object_normals = codes(maps.object_normals, "object-space");
+    if (!maps.albedo.empty()) {
+        const maps::ImageF& a = maps.albedo;
+        data.albedo = maps::Image8(a.width, a.height, 3);
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x)
+                for (int ch = 0; ch < 3; ++ch)
+                    data.albedo.at(x, y, ch) = std::uint8_t(std::lround(std::clamp(a.at(x, y, a.channels >= 3 ? ch : 0), 0.0f, 1.0f) * 255.0f));
+    }
     if (!maps.tangent_normals.empty()) {
         data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
     } else {
@@ -359,6 +370,7 @@ TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data))
     height_texture_ = upload_height(data_.heights, data_.encoding.bits);
     tangent_normal_texture_ = upload_rgba8(data_.tangent_normals, "tangent_normal_map", GL_LINEAR);
     if (!data_.object_normals.empty()) object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
+    if (!data_.albedo.empty()) albedo_texture_ = upload_rgba8(data_.albedo, "albedo_map", GL_LINEAR, GL_SRGB8_ALPHA8);
 }
 
 std::optional<mesh::Mesh> TechniqueScene::take_prepared_mesh(const std::string& key) const {
@@ -379,6 +391,33 @@ void TechniqueScene::ensure_object_normals() const {
     if (object_normal_texture_) return;
     data_.object_normals = bake_object_normals(data_.cpu_mesh, data_.tangent_normals, data_.mesh_info.uv_tiles);
     object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
+}
+
+void TechniqueScene::ensure_cone_map(bool relaxed) const {
+    const int k = relaxed ? 1 : 0;
+    if (cone_texture_[k]) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    maps::ConeMapOptions o;
+    o.radius = kConeRadius;
+    o.relaxed = relaxed;
+    o.wrap = true;  // the heights repeat over the mesh
+    cone_ratios_[k] = maps::cone_ratio_map(data_.heights, o);
+    cone_ms_[k] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const maps::ImageF& r = cone_ratios_[k];
+    gl::Texture t = gl::create_texture(GL_TEXTURE_2D, relaxed ? "relaxed_cone_map" : "cone_map");
+    glTextureStorage2D(t.id(), 1, GL_R32F, r.width, r.height);
+    for (int y = 0; y < r.height; ++y)  // bottom row first: v = 1 is the image's top row, as the height map
+        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RED, GL_FLOAT, &r.pixels[r.index(0, y)]);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // a cone belongs to its texel: never blended
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    cone_texture_[k] = std::move(t);
+}
+
+const maps::ImageF& TechniqueScene::cone_ratios(bool relaxed) const {
+    ensure_cone_map(relaxed);
+    return cone_ratios_[relaxed ? 1 : 0];
 }
 
 const maps::Image8& TechniqueScene::object_normal_map() const {
@@ -413,9 +452,15 @@ float TechniqueSceneData::sample_height(glm::vec2 uv) const {
 
 void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
     if (needs & kNeedsHeight) glBindTextureUnit(RELIEF_TEX_HEIGHT, height_texture_.id());
+    if (albedo_texture_) glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_texture_.id());
     if (needs & kNeedsTangentNormal) glBindTextureUnit(RELIEF_TEX_NORMAL, tangent_normal_texture_.id());
     if (needs & kNeedsObjectNormal) ensure_object_normals();
     if (needs & kNeedsObjectNormal) glBindTextureUnit(RELIEF_TEX_OBJECT_NORMAL, object_normal_texture_.id());
+    for (const bool relaxed : {false, true}) {
+        if (!(needs & (relaxed ? kNeedsRelaxedConeMap : kNeedsConeMap))) continue;
+        ensure_cone_map(relaxed);
+        glBindTextureUnit(RELIEF_TEX_CONE, cone_texture_[relaxed ? 1 : 0].id());
+    }
     auto set_int = [program](const char* name, int v) {
         const GLint loc = glGetUniformLocation(program, name);
         if (loc >= 0) glProgramUniform1i(program, loc, v);
@@ -432,7 +477,7 @@ void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
 }
 
 void TechniqueScene::bind_uniforms(int width, int height) const {
-    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, false));
+    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, !data_.albedo.empty()));
     uniforms_.bind();
 }
 

@@ -41,6 +41,9 @@ struct SceneMaps {
     /// An object-space normal map (an object-space bake), encoded like tangent_normals, covering the mesh's
     /// UV range [0, uv_tiles] once. Empty: baked from the tangent-space map when a technique needs it.
     maps::ImageF object_normals{};
+    /// A colour map, samples as stored in the file (sRGB-encoded, [0,1]; 1 channel = grey, 3 or 4 = RGB),
+    /// repeating like the heights. Empty: the material's base colour.
+    maps::ImageF albedo{};
 };
 
 /// Everything a TechniqueScene holds on the CPU: the mesh with its tangents, the view, the quantised heights
@@ -55,6 +58,7 @@ struct TechniqueSceneData {
     maps::ImageF heights;
     maps::Image8 tangent_normals;
     maps::Image8 object_normals;  ///< empty unless asked for (else baked on first use, on the GL thread)
+    maps::Image8 albedo;          ///< sRGB codes, RGB; empty = the material's base colour
     std::string cache_key;
     /// Meshes techniques draw instead of cpu_mesh (Technique::prepare_mesh), by key; each is uploaded and
     /// dropped on its technique's first draw.
@@ -123,7 +127,13 @@ public:
     /// Baked on first use (bake_object_normals costs ~0.7 s at 512²): only techniques that need it pay.
     const maps::Image8& object_normal_map() const;
 
-    /// Binds the maps `needs` asks for at the units of shared_layout.h and sets the surface uniforms
+    /// The cone ratios of the heights (maps::cone_ratio_map, tiling), Dummer's or the relaxed ones; made on first
+    /// use (bind_maps with kNeedsConeMap / kNeedsRelaxedConeMap, or here) and kept, with the time it took.
+    const maps::ImageF& cone_ratios(bool relaxed) const;
+    double cone_build_ms(bool relaxed) const { return cone_ms_[relaxed ? 1 : 0]; }
+    static constexpr int kConeRadius = 16;  ///< texels searched around each texel for its cone
+
+    /// Binds the maps `needs` asks for (and the albedo map, if any) at the units of shared_layout.h and sets the surface uniforms
     /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
     void bind_maps(GLuint program, unsigned needs) const;
     /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
@@ -136,8 +146,12 @@ private:
 
     mutable TechniqueSceneData data_;  ///< mutable: object_normals is baked on first use, prepared meshes are taken
     GpuMesh gpu_mesh_;
-    gl::Texture height_texture_, tangent_normal_texture_;
+    gl::Texture height_texture_, tangent_normal_texture_, albedo_texture_;
     mutable gl::Texture object_normal_texture_;
+    mutable maps::ImageF cone_ratios_[2];  ///< [0] Dummer, [1] relaxed; empty until first use
+    mutable gl::Texture cone_texture_[2];
+    mutable double cone_ms_[2] = {0.0, 0.0};
+    void ensure_cone_map(bool relaxed) const;
     SceneUniforms uniforms_;
 };
 

@@ -45,3 +45,11 @@ relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEP
 relief_add_test(test_viewer_bake SOURCES viewer/test_viewer_bake.cpp DEPS relief_viewer relief_bake relief_golden_support LABELS "gl;golden")
 relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "viewer;golden")
 add_dependencies(test_viewer_window relief)
+
+# The students' lab (issue 12): cameras (arcball, orthographic), scene and camera flags, variant panes.
+relief_add_test(test_lab_cameras SOURCES lab/test_lab_cameras.cpp DEPS relief_app_lib LABELS cpu)
+relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps LABELS cli)
+add_dependencies(test_lab_cli relief)
+relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS gl)
+relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")

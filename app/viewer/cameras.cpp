@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace relief::viewer {
 
@@ -129,6 +130,83 @@ void fit_front(OrbitCamera& camera, std::span<const glm::vec3> points, float asp
     camera.pitch_degrees = 0.0f;
     camera.yaw_degrees = 0.0f;
     fit_any_angle(camera, points, aspect);
+}
+
+renderer::Camera ArcballCamera::camera(float scene_radius) const {
+    renderer::Camera c;
+    c.position = eye();
+    c.target = target;
+    c.up = up();
+    c.fov_y_degrees = fov_y_degrees;
+    set_planes(c, scene_radius, glm::length(c.position) + distance);
+    return c;
+}
+
+glm::vec3 ArcballCamera::sphere_point(glm::vec2 p, glm::vec2 center, float radius) {
+    const glm::vec2 q = (p - center) / std::max(radius, 1e-6f) * glm::vec2(1.0f, -1.0f);
+    const float r2 = glm::dot(q, q);
+    if (r2 > 1.0f) return glm::vec3(q / std::sqrt(r2), 0.0f);
+    return glm::vec3(q, std::sqrt(1.0f - r2));
+}
+
+glm::quat ArcballCamera::drag_rotation(glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 axis = glm::cross(a, b);
+    return glm::normalize(glm::quat(glm::dot(a, b), axis.x, axis.y, axis.z));
+}
+
+void ArcballCamera::drag(glm::vec2 from, glm::vec2 to, glm::vec2 center, float radius) {
+    if (from == to) return;
+    const glm::quat q = drag_rotation(sphere_point(from, center, radius), sphere_point(to, center, radius));
+    // The view turns the object by q (view' = q * view), so the camera-to-world rotation turns by q's inverse.
+    orientation = glm::normalize(orientation * glm::conjugate(q));
+}
+
+void ArcballCamera::pan(float dx, float dy, float viewport_height) {
+    const glm::vec3 right = orientation * glm::vec3(1.0f, 0.0f, 0.0f);
+    const float world_per_pixel = 2.0f * distance * std::tan(glm::radians(fov_y_degrees) * 0.5f) / std::max(viewport_height, 1.0f);
+    target += (-dx * right + dy * up()) * world_per_pixel;
+}
+
+void ArcballCamera::zoom(float wheel_steps) { distance = std::clamp(distance * std::pow(0.9f, wheel_steps), 1e-3f, 1e4f); }
+
+ArcballCamera arcball_from_orbit(const OrbitCamera& orbit) {
+    const renderer::Camera c = orbit.camera(1.0f);
+    ArcballCamera a;
+    a.target = orbit.target;
+    a.distance = orbit.distance;
+    a.fov_y_degrees = orbit.fov_y_degrees;
+    // Columns of the camera-to-world rotation: right, up, back (the inverse of the look-at view's rotation).
+    const glm::mat3 view(c.view());
+    a.orientation = glm::normalize(glm::quat_cast(glm::transpose(view)));
+    return a;
+}
+
+OrbitCamera orbit_from_arcball(const ArcballCamera& arcball) {
+    OrbitCamera o;
+    o.target = arcball.target;
+    o.distance = arcball.distance;
+    o.fov_y_degrees = arcball.fov_y_degrees;
+    const glm::vec3 f = arcball.forward();
+    o.pitch_degrees = clamp_pitch(glm::degrees(std::asin(std::clamp(f.y, -1.0f, 1.0f))));
+    o.yaw_degrees = glm::degrees(std::atan2(f.x, -f.z));
+    return o;
+}
+
+void make_orthographic(renderer::Camera& camera, float target_distance) {
+    camera.orthographic = true;
+    camera.ortho_half_height = std::max(target_distance, 1e-4f) * std::tan(glm::radians(camera.fov_y_degrees) * 0.5f);
+}
+
+glm::vec3 light_direction(float azimuth_degrees, float elevation_degrees) {
+    const float az = glm::radians(azimuth_degrees), el = glm::radians(elevation_degrees);
+    return glm::normalize(glm::vec3(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el)));
+}
+
+std::string view_flags_text(const OrbitCamera& orbit, bool orthographic, float light_azimuth_degrees, float light_elevation_degrees) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "--view %.2f,%.2f,%.4g%s --light %.2f,%.2f", double(orbit.yaw_degrees), double(orbit.pitch_degrees),
+                  double(orbit.distance), orthographic ? " --ortho" : "", double(light_azimuth_degrees), double(light_elevation_degrees));
+    return buf;
 }
 
 FlyCamera fly_from_orbit(const OrbitCamera& orbit) {

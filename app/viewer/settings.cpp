@@ -22,11 +22,11 @@ struct EnumNames {
     const char* name;
 };
 constexpr EnumNames<PaneLayout> kLayouts[] = {{PaneLayout::Single, "single"}, {PaneLayout::Grid, "grid"}, {PaneLayout::Wipe, "wipe"}};
-constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}};
+constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}, {CameraMode::Arcball, "arcball"}};
 constexpr EnumNames<DebugView> kDebugViews[] = {
     {DebugView::Off, "off"},           {DebugView::UvChecker, "uv-checker"}, {DebugView::WorldNormal, "world-normal"},
     {DebugView::Tangent, "tangent"},   {DebugView::Bitangent, "bitangent"}, {DebugView::TbnBasis, "tbn"},
-    {DebugView::HeightMap, "height-map"}, {DebugView::NormalMap, "normal-map"}};
+    {DebugView::HeightMap, "height-map"}, {DebugView::NormalMap, "normal-map"}, {DebugView::HeightColor, "height-color"}};
 
 template <class E, size_t N>
 const char* name_of(const EnumNames<E> (&table)[N], E v) {
@@ -75,6 +75,7 @@ const char* label(DebugView v) {
         case DebugView::TbnBasis: return "TBN basis (T=red, B=green, N=blue)";
         case DebugView::HeightMap: return "Height map on the mesh";
         case DebugView::NormalMap: return "Normal map on the mesh";
+        case DebugView::HeightColor: return "Colour by height (RecolorFromY)";
     }
     return "?";
 }
@@ -108,6 +109,7 @@ std::string settings_to_json(const ViewerSettings& s) {
     j["light"] = l;
     j["debug_view"] = to_string(s.debug_view);
     j["wireframe"] = s.wireframe;
+    j["orthographic"] = s.orthographic;
     j["show_normals"] = s.show_normals;
     j["show_tangents"] = s.show_tangents;
     j["show_bitangents"] = s.show_bitangents;
@@ -158,6 +160,7 @@ ViewerSettings settings_from_json(const std::string& text) {
     text_value.clear();
     if (read(j, "debug_view", text_value), !text_value.empty()) s.debug_view = parse_enum(kDebugViews, text_value, s.debug_view);
     read(j, "wireframe", s.wireframe);
+    read(j, "orthographic", s.orthographic);
     read(j, "show_normals", s.show_normals);
     read(j, "show_tangents", s.show_tangents);
     read(j, "show_bitangents", s.show_bitangents);

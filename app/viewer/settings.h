@@ -13,9 +13,10 @@
 namespace relief::viewer {
 
 enum class PaneLayout { Single, Grid, Wipe };
-enum class CameraMode { Orbit, Fly };
+enum class CameraMode { Orbit, Fly, Arcball };
 /// What the panes show: the technique's shading or one of the debug views.
-enum class DebugView { Off, UvChecker, WorldNormal, Tangent, Bitangent, TbnBasis, HeightMap, NormalMap };
+/// HeightColor is the seed's RecolorFromY (Height Maker): grey by (y - min y) / (max y - min y) of the mesh.
+enum class DebugView { Off, UvChecker, WorldNormal, Tangent, Bitangent, TbnBasis, HeightMap, NormalMap, HeightColor };
 
 const char* to_string(PaneLayout v);
 const char* to_string(CameraMode v);
@@ -42,6 +43,7 @@ struct ViewerSettings {
     std::vector<std::string> panes;     ///< technique ids, in order; empty = the default selection
     float wipe_position = 0.5f;         ///< wipe: the divider's place across the scene area, 0..1
     CameraMode camera_mode = CameraMode::Orbit;
+    bool orthographic = false;          ///< every camera mode; the orbit/arcball view size is kept at the target
     LightSettings light;
     DebugView debug_view = DebugView::Off;
     bool wireframe = false;

@@ -79,6 +79,17 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     }
     renderer::apply_set_arguments(options_.parameter_overrides, values_);
 
+    if (options_.orthographic) settings_.orthographic = true;
+    if (options_.light) {
+        settings_.light.azimuth_degrees = options_.light->x;
+        settings_.light.elevation_degrees = options_.light->y;
+        settings_.light.point_light = false;
+        settings_.light.animate = false;
+    }
+    if (options_.view) {
+        initial_view_pending_ = true;
+        settings_.camera_mode = CameraMode::Orbit;
+    }
     if (!options_.panes.empty()) settings_.panes = options_.panes;
     if (settings_.panes.empty()) settings_.panes = default_pane_ids();
     rebuild_panes();
@@ -180,6 +191,11 @@ void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
     mesh_is_builtin_ = is_builtin_mesh(name_or_path);
     settings_.mesh = name_or_path;
     scene_radius_ = bounding_radius(positions_of(mesh_));
+    mesh_y_range_ = glm::vec2(0.0f, 1.0f);
+    if (!mesh_.vertices.empty()) {
+        mesh_y_range_ = glm::vec2(mesh_.vertices[0].position.y);
+        for (const mesh::Vertex& v : mesh_.vertices) mesh_y_range_ = glm::vec2(std::min(mesh_y_range_.x, v.position.y), std::max(mesh_y_range_.y, v.position.y));
+    }
     orbit_ = OrbitCamera{};
     pending_fit_ = 2;  // at the next frame, when the panes' aspect is known
     scene_dirty_ = true;
@@ -205,6 +221,7 @@ void Viewer::start_scene_job() {
     // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
     auto maps = std::make_shared<renderer::SceneMaps>();
     if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
+    maps->albedo = albedo_.image;
     auto params = std::make_shared<const renderer::ParamValues>(values_.at("scene"));
     bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
     // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
@@ -332,6 +349,7 @@ SceneMap& Viewer::map_slot(MapKind kind) {
 
 void Viewer::set_map(MapKind kind, maps::ImageF image, std::string source) {
     if (kind != MapKind::Albedo) baked_object_normals_ = maps::ImageF{};
+    else scene_dirty_ = true;  // the technique panes shade with it (renderer::SceneMaps::albedo)
     SceneMap& slot = map_slot(kind);
     slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
     slot.image = std::move(image);
@@ -358,10 +376,20 @@ void Viewer::open_file(const std::string& path) {
 
 renderer::SceneView Viewer::scene_view() const {
     renderer::SceneView v = technique_scene_ ? technique_scene_->view() : renderer::SceneView{};
-    v.camera = settings_.camera_mode == CameraMode::Orbit ? orbit_.camera(scene_radius_) : fly_.camera(scene_radius_);
-    const float az = glm::radians(settings_.light.azimuth_degrees), el = glm::radians(settings_.light.elevation_degrees);
-    const glm::vec3 dir(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
-    v.light.direction = glm::normalize(dir);
+    switch (settings_.camera_mode) {
+        case CameraMode::Orbit: v.camera = orbit_.camera(scene_radius_); break;
+        case CameraMode::Arcball: v.camera = arcball_.camera(scene_radius_); break;
+        case CameraMode::Fly: v.camera = fly_.camera(scene_radius_); break;
+    }
+    if (settings_.orthographic) {
+        // Orbit and arcball keep the view size at their target; free fly shows the scene's diameter.
+        const float d = settings_.camera_mode == CameraMode::Orbit     ? orbit_.distance
+                        : settings_.camera_mode == CameraMode::Arcball ? arcball_.distance
+                                                                       : scene_radius_ / std::tan(glm::radians(v.camera.fov_y_degrees) * 0.5f);
+        make_orthographic(v.camera, d);
+    }
+    const glm::vec3 dir = light_direction(settings_.light.azimuth_degrees, settings_.light.elevation_degrees);
+    v.light.direction = dir;
     v.light.is_point = settings_.light.point_light;
     v.light.position = dir * settings_.light.point_distance * scene_radius_;
     v.light.color = settings_.light.color;
@@ -373,10 +401,30 @@ void Viewer::fit(int which) {
     if (mesh_.vertices.empty()) return;  // the first model is still loading
     const std::vector<glm::vec3> points = positions_of(mesh_);
     const float aspect = pane_aspect_;
-    if (which == 0) fit_from_above(orbit_, points, aspect);
-    else if (which == 1) fit_front(orbit_, points, aspect);
-    else fit_any_angle(orbit_, points, aspect);
+    if (which == 2 && initial_view_pending_ && options_.view) {  // --view: its angles, and its distance if given
+        orbit_.yaw_degrees = options_.view->yaw_degrees;
+        orbit_.pitch_degrees = options_.view->pitch_degrees;
+        fit_any_angle(orbit_, points, aspect);
+        if (options_.view->distance) orbit_.distance = *options_.view->distance;
+        initial_view_pending_ = false;
+    } else if (which == 2 && settings_.camera_mode == CameraMode::Arcball) {
+        orbit_ = orbit_from_arcball(arcball_);  // keep the arcball's direction (its roll is fitted away)
+        fit_any_angle(orbit_, points, aspect);
+    } else if (which == 0) {
+        fit_from_above(orbit_, points, aspect);
+    } else if (which == 1) {
+        fit_front(orbit_, points, aspect);
+    } else {
+        fit_any_angle(orbit_, points, aspect);
+    }
     fly_ = fly_from_orbit(orbit_);
+    arcball_ = arcball_from_orbit(orbit_);
+}
+
+std::string Viewer::view_flags() const {
+    if (settings_.camera_mode == CameraMode::Fly) return "";
+    const OrbitCamera o = settings_.camera_mode == CameraMode::Orbit ? orbit_ : orbit_from_arcball(arcball_);
+    return view_flags_text(o, settings_.orthographic, settings_.light.azimuth_degrees, settings_.light.elevation_degrees);
 }
 
 void Viewer::rebuild_panes() {
@@ -562,6 +610,14 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
         if (pan) orbit_.pan(in.mouse_delta.x, in.mouse_delta.y, float(scene_area.height));
         else if (in.mouse_left) orbit_.rotate(in.mouse_delta.x, in.mouse_delta.y);
         if (in.wheel != 0.0f) orbit_.zoom(in.wheel);
+    } else if (settings_.camera_mode == CameraMode::Arcball) {
+        // The virtual sphere fills the scene area's shorter side, centred on it.
+        const bool pan = in.mouse_middle || (in.mouse_left && in.down(Key::Shift));
+        const glm::vec2 centre(float(scene_area.x) + 0.5f * float(scene_area.width), float(scene_area.y) + 0.5f * float(scene_area.height));
+        const float radius = 0.5f * float(std::min(scene_area.width, scene_area.height));
+        if (pan) arcball_.pan(in.mouse_delta.x, in.mouse_delta.y, float(scene_area.height));
+        else if (in.mouse_left) arcball_.drag(in.mouse - in.mouse_delta, in.mouse, centre, radius);
+        if (in.wheel != 0.0f) arcball_.zoom(in.wheel);
     } else {
         if (in.mouse_right || in.mouse_left) fly_.look(in.mouse_delta.x, in.mouse_delta.y);
         if (in.wheel != 0.0f) fly_.fov_y_degrees = std::clamp(fly_.fov_y_degrees - 2.0f * in.wheel, 10.0f, 100.0f);
@@ -729,6 +785,8 @@ void Viewer::draw_debug_view() {
     if (!program.ensure_built()) return;
     renderer::apply(renderer::PipelineState{});
     glUseProgram(program.id());
+    if (const GLint loc = glGetUniformLocation(program.id(), "u_y_range"); loc >= 0)
+        glProgramUniform2f(program.id(), loc, mesh_y_range_.x, mesh_y_range_.y);
     gpu_mesh_.draw();
     glUseProgram(0);
 }

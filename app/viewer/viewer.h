@@ -59,6 +59,15 @@ struct ViewerOptions {
     std::optional<PaneLayout> layout;
     std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
     std::optional<std::string> bake_high;  ///< the Bake panel's high-poly model path (--bake-high)
+    /// --view YAW,PITCH[,DISTANCE]: the orbit camera's angles for the first mesh (its distance fitted to the
+    /// panes when absent), as `relief render --view` takes them.
+    struct InitialView {
+        float yaw_degrees = 0.0f, pitch_degrees = -20.0f;
+        std::optional<float> distance;
+    };
+    std::optional<InitialView> view;
+    bool orthographic = false;              ///< --ortho (overrides settings)
+    std::optional<glm::vec2> light;         ///< --light AZIMUTH,ELEVATION in degrees (overrides settings)
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;
@@ -153,6 +162,13 @@ public:
     /// False until a frame has drawn every pane with its technique and the scene's maps. The first frame
     /// only shows the window and the UI; the technique scene (maps) is made at the start of the second.
     bool complete_frame_drawn() const { return complete_frame_drawn_; }
+    /// The command-line flags that reproduce the current camera and light (`--view Y,P,D [--ortho] --light A,E`;
+    /// empty in free-fly mode, which has no orbit equivalent). Shown in the Scene panel.
+    std::string view_flags() const;
+    /// The camera the panes draw from this frame (after the mode, the fit and the orthographic toggle).
+    renderer::Camera current_camera() const { return scene_view().camera; }
+    /// The arcball camera (tests drive it; the UI selects it with CameraMode::Arcball).
+    ArcballCamera& arcball() { return arcball_; }
     /// The pane ids currently shown.
     std::vector<std::string> pane_ids() const;
 
@@ -254,6 +270,9 @@ private:
 
     OrbitCamera orbit_;
     FlyCamera fly_;
+    ArcballCamera arcball_;
+    bool initial_view_pending_ = false;  ///< options_.view is applied at the first fit
+    glm::vec2 mesh_y_range_{0.0f, 1.0f};  ///< min and max y of the mesh (the RecolorFromY debug view)
     bool dragging_wipe_ = false;
     int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
     float pane_aspect_ = 16.0f / 9.0f;

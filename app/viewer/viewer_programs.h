@@ -12,7 +12,7 @@ namespace relief::viewer {
 /// Debug-surface variants, in the order of DebugView after Off (settings.h).
 inline std::vector<renderer::ProgramDesc> debug_surface_programs() {
     std::vector<renderer::ProgramDesc> out;
-    for (const char* variant : {"UV_CHECKER", "WORLD_NORMAL", "TANGENT", "BITANGENT", "TBN_BASE", "HEIGHT_MAP", "NORMAL_MAP"}) {
+    for (const char* variant : {"UV_CHECKER", "WORLD_NORMAL", "TANGENT", "BITANGENT", "TBN_BASE", "HEIGHT_MAP", "NORMAL_MAP", "HEIGHT_COLOR"}) {
         out.push_back({std::string("viewer.debug.") + variant, "scene/mesh.vert", "", "", "", "viewer/debug_surface.frag",
                        {std::string("DEBUG_") + variant}});
     }

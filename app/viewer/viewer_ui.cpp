@@ -97,12 +97,25 @@ void Viewer::draw_scene_section() {
     ImGui::SameLine();
     bool changed = ImGui::RadioButton("Orbit", &mode, int(CameraMode::Orbit));
     ImGui::SameLine();
+    changed |= ImGui::RadioButton("Arcball", &mode, int(CameraMode::Arcball));
+    ImGui::SameLine();
     changed |= ImGui::RadioButton("Free fly", &mode, int(CameraMode::Fly));
     if (changed && CameraMode(mode) != settings_.camera_mode) {
+        // The new camera starts where the old one was.
+        if (settings_.camera_mode == CameraMode::Arcball) orbit_ = orbit_from_arcball(arcball_);
         if (CameraMode(mode) == CameraMode::Fly) fly_ = fly_from_orbit(orbit_);
+        if (CameraMode(mode) == CameraMode::Arcball) arcball_ = arcball_from_orbit(orbit_);
         settings_.camera_mode = CameraMode(mode);
     }
     if (settings_.camera_mode == CameraMode::Fly) ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
+    if (settings_.camera_mode == CameraMode::Arcball) ImGui::TextDisabled("drag turns on a virtual sphere (Shoemake), rolls near its rim");
+    ImGui::Checkbox("Orthographic", &settings_.orthographic);
+    // The flags that give this view in `relief render` / `relief view` (rounded to 0.01 degree).
+    if (const std::string flags = view_flags(); !flags.empty()) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("Copy flags")) ImGui::SetClipboardText(flags.c_str());
+        ImGui::TextWrapped("%s", flags.c_str());
+    }
 }
 
 bool Viewer::draw_light_gizmo() {
@@ -260,7 +273,7 @@ void Viewer::draw_maps_section() {
         ImGui::PopID();
     }
     ImGui::PushTextWrapPos(0.0f);
-    ImGui::TextDisabled("Loaded or generated height and normal maps replace the scene's in the technique panes; albedo shows in the previews.");
+    ImGui::TextDisabled("Loaded or generated height and normal maps replace the scene's in the technique panes; an albedo map colours them.");
     ImGui::PopTextWrapPos();
     if (ImGui::Button(settings_.generator_open ? "Close map generator" : "Open map generator")) settings_.generator_open = !settings_.generator_open;
     if (generator_.running()) {
@@ -271,6 +284,7 @@ void Viewer::draw_maps_section() {
     if (ImGui::Button("Restore scene maps")) {
         show_scene_maps();
         if (user_maps_) user_maps_ = false, scene_dirty_ = true;
+        if (albedo_.present()) scene_dirty_ = true;
         albedo_ = SceneMap{};
         settings_.height_map.clear();
         settings_.normal_map.clear();
@@ -281,7 +295,7 @@ void Viewer::draw_maps_section() {
 void Viewer::draw_debug_section() {
     if (!ImGui::CollapsingHeader("Debug views")) return;
     if (ImGui::BeginCombo("Surface", label(settings_.debug_view))) {
-        for (int v = 0; v <= int(DebugView::NormalMap); ++v) {
+        for (int v = 0; v <= int(DebugView::HeightColor); ++v) {
             if (ImGui::Selectable(label(DebugView(v)), int(settings_.debug_view) == v)) settings_.debug_view = DebugView(v);
         }
         ImGui::EndCombo();

@@ -22,6 +22,8 @@ RELIEF_TECHNIQUE(parallax)
 RELIEF_TECHNIQUE(steep)
 RELIEF_TECHNIQUE(pom)
 RELIEF_TECHNIQUE(relief)
+RELIEF_TECHNIQUE(cone)
+RELIEF_TECHNIQUE(rcone)
 RELIEF_TECHNIQUE(vs)
 RELIEF_TECHNIQUE(gs)
 RELIEF_TECHNIQUE(tess)
@@ -40,6 +42,8 @@ std::vector<TechniqueEntry> technique_registry() {
         {steep_info, make_steep},
         {pom_info, make_pom},
         {relief_info, make_relief},
+        {cone_info, make_cone},
+        {rcone_info, make_rcone},
         {vs_info, make_vs},
         {gs_info, make_gs},
         {tess_info, make_tess},

@@ -27,12 +27,13 @@ using vec4 = glm::vec4;
 #define RELIEF_TEX_NORMAL 1
 #define RELIEF_TEX_ALBEDO 2
 #define RELIEF_TEX_OBJECT_NORMAL 3
+#define RELIEF_TEX_CONE 4  // cone ratios: Dummer's or the relaxed ones, whichever the technique needs
 
 RELIEF_BLOCK(FrameUniforms, RELIEF_UBO_FRAME) {
     mat4 view;
     mat4 projection;
     mat4 view_projection;
-    vec4 camera_position;  // xyz: world-space eye
+    vec4 camera_position;  // w = 1: xyz is the world-space eye; w = 0 (orthographic): xyz is the unit direction towards the eye
     vec4 light_vector;     // w = 0: xyz is the unit direction towards a directional light; w = 1: xyz is a point light's position
     vec4 light_color;      // rgb: linear radiance times intensity
     vec4 ambient;          // rgb: linear ambient term

@@ -21,6 +21,6 @@ void main() {
     vec3 n = normalize(fs_in.normal);
     if (!gl_FrontFacing) n = -n;
 #endif
-    vec3 color = shade(n, fs_in.world_position, object.base_color.rgb, 1.0);
+    vec3 color = shade(n, fs_in.world_position, surface_albedo(fs_in.uv), 1.0);
     out_color = vec4(linear_to_srgb(color), 1.0);
 }

@@ -2,7 +2,8 @@
 // The viewer's debug views of a surface (app/viewer/debug_views.cpp). One variant per view:
 // DEBUG_UV_CHECKER (8x8 checker per UV unit, red/green ramps for u/v), DEBUG_WORLD_NORMAL, DEBUG_TANGENT,
 // DEBUG_BITANGENT (unit vector v shown as colour v/2 + 1/2), DEBUG_TBN_BASE (plain grey under the basis
-// lines), DEBUG_HEIGHT_MAP, DEBUG_NORMAL_MAP (the maps as colour on the mesh).
+// lines), DEBUG_HEIGHT_MAP, DEBUG_NORMAL_MAP (the maps as colour on the mesh), DEBUG_HEIGHT_COLOR (the seed's
+// RecolorFromY: grey (y - min y) / (max y - min y) over the mesh, u_y_range = (min y, max y), white highest).
 #include "common/shared_layout.h"
 #include "common/color.glsl"
 #include "common/lighting.glsl"
@@ -18,6 +19,8 @@ in VertexData {
 } fs_in;
 
 layout(location = 0) out vec4 out_color;
+
+uniform vec2 u_y_range;
 
 void main() {
     vec3 n = normalize(fs_in.normal);
@@ -42,6 +45,8 @@ void main() {
     srgb = vec3(texture(height_map, fs_in.uv).r);
 #elif defined(DEBUG_NORMAL_MAP)
     srgb = texture(normal_map, fs_in.uv).rgb;
+#elif defined(DEBUG_HEIGHT_COLOR)
+    srgb = vec3(clamp((fs_in.world_position.y - u_y_range.x) / max(u_y_range.y - u_y_range.x, 1e-20), 0.0, 1.0));
 #else
 #error "debug_surface.frag needs a DEBUG_* variant"
 #endif

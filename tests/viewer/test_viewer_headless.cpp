@@ -89,7 +89,7 @@ TEST_F(ViewerHeadless, EveryDebugViewDrawsSomethingOfItsOwn) {
     host.render(viewer);  // the first frame only shows the UI; the scene comes with the second
     const maps::Image8 shaded = host.render(viewer);
     std::vector<maps::Image8> seen{shaded};
-    for (int v = 1; v <= int(DebugView::NormalMap); ++v) {
+    for (int v = 1; v <= int(DebugView::HeightColor); ++v) {
         viewer.edit_settings().debug_view = DebugView(v);
         const maps::Image8 img = host.render(viewer);
         for (const maps::Image8& other : seen) {

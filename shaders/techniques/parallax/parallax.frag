@@ -17,51 +17,19 @@
 #ifndef PARALLAX_METHOD
 #define PARALLAX_METHOD 2
 #endif
-#ifndef PARALLAX_SHADOWS
-#define PARALLAX_SHADOWS 0
-#endif
-#ifndef PARALLAX_SILHOUETTE
-#define PARALLAX_SILHOUETTE 0
-#endif
+#include "techniques/common/parallax_ray.glsl"
 
 uniform int u_min_steps;
 uniform int u_max_steps;
 uniform int u_refine_steps;
-uniform int u_shadow_steps;
 
 const int kLoopLimit = 512;
 
-vec3 g_n = vec3(0.0, 0.0, 1.0), g_dpdu = vec3(1.0, 0.0, 0.0), g_dpdv = vec3(0.0, 1.0, 0.0);
-mat2 g_inv_gram = mat2(1.0);
-float g_bend = 0.0;  // depth (in units of s) the curved surface drops below the tangent plane per unit depth^2 marched
-
-// A world direction's tangential part in uv units.
-vec2 uv_of(vec3 d) { return g_inv_gram * vec2(dot(g_dpdu, d), dot(g_dpdv, d)); }
-
-// Depth (units of s, 0 = polygon) of the relief under uv, at ray depth d (for the curvature term).
-float surface_depth(vec2 uv, float d) { return 1.0 - height_at(uv) + g_bend * d * d; }
-
 void main() {
-    vec3 p = fs_in.world_position;
-    g_n = normalize(fs_in.normal);
-    vec3 dpdu, dpdv;
-    uv_frame(p, fs_in.uv, dpdu, dpdv);
-    g_dpdu = dpdu - g_n * dot(g_n, dpdu);
-    g_dpdv = dpdv - g_n * dot(g_n, dpdv);
-    g_inv_gram = inverse(mat2(dot(g_dpdu, g_dpdu), dot(g_dpdu, g_dpdv), dot(g_dpdu, g_dpdv), dot(g_dpdv, g_dpdv)));
-    float s = max(u_height_scale, 1e-6);
-
-    vec3 dir = normalize(p - frame.camera_position.xyz);  // eye -> surface
-    float cos_view = max(-dot(dir, g_n), 1e-3);
-    vec2 uv_per_depth = uv_of(dir) * (s / cos_view);       // uv travelled per unit depth (units of s)
-    g_bend = 0.0;
-#if PARALLAX_SILHOUETTE
-    {
-        float curvature = 0.5 * (length(dFdx(g_n)) / max(length(dFdx(p)), 1e-8) + length(dFdy(g_n)) / max(length(dFdy(p)), 1e-8));
-        float dist_per_depth = length(dir + g_n * cos_view) * s / cos_view;  // tangential world distance per unit depth
-        g_bend = 0.5 * curvature * dist_per_depth * dist_per_depth / s;
-    }
-#endif
+    ParallaxRay ray = parallax_ray();
+    vec2 uv_per_depth = ray.uv_per_depth;
+    float s = ray.s, cos_view = ray.cos_view;
+    vec3 dir = ray.dir;
 
     vec2 uv = fs_in.uv;
     float depth_hit = 0.0;
@@ -107,22 +75,5 @@ void main() {
     uv = fs_in.uv + uv_per_depth * depth_hit;
 #endif
 
-    vec3 p_hit = p + dir * (depth_hit * s / cos_view);
-    vec3 m = displaced_normal(g_n, dpdu, dpdv, height_gradient(uv));
-
-    float shadow = 1.0;
-    vec3 l = light_direction_at(p_hit);
-    float cos_light = dot(l, g_n);
-#if PARALLAX_SHADOWS
-    if (cos_light > 0.0 && depth_hit > 0.0) {
-        vec2 uv_per_rise = uv_of(l) * (s / cos_light);  // uv travelled per unit of depth climbed
-        int n_steps = max(u_shadow_steps, 1);
-        for (int i = 1; i <= n_steps; ++i) {
-            float dd = depth_hit * (1.0 - float(i) / float(n_steps));  // ray depth climbing to the polygon
-            float occluder = 1.0 - height_at(uv + uv_per_rise * (depth_hit - dd));
-            shadow = min(shadow, clamp(1.0 - (dd - occluder) * 12.0, 0.0, 1.0));
-        }
-    }
-#endif
-    write_color(shade(m, p_hit, object.base_color.rgb, shadow));
+    shade_parallax_hit(ray, depth_hit, uv);
 }

@@ -1,0 +1,61 @@
+#version 450 core
+// Cone step mapping (Dummer 2006) and relaxed cone step mapping (Policarpo & Oliveira, GPU Gems 3 ch. 18),
+// variant CONE_RELAXED. Each step reads the height and the cone ratio c (uv per unit of height, nearest
+// texel) under the ray and advances to the cone's boundary: with the ray's uv per unit depth r and the gap g
+// between the ray and the surface below it, the step is c * g / (c + r).
+//   Dummer's cones contain no relief: the ray never passes under the surface and closes in on it from above.
+//   Relaxed cones may contain relief but no second crossing: the ray may step under the surface once, and a
+//   binary search over that last step finds the crossing.
+// The march runs from the polygon (h = 1) down to depth s (h = 0), as the parallax family's (height convention).
+#include "common/lighting.glsl"
+#include "techniques/common/surface.glsl"
+#include "techniques/common/uv_frame.glsl"
+#include "techniques/common/output.glsl"
+#include "techniques/common/mesh_varyings.glsl"
+#include "techniques/common/parallax_ray.glsl"
+
+#ifndef CONE_RELAXED
+#define CONE_RELAXED 0
+#endif
+
+layout(binding = RELIEF_TEX_CONE) uniform sampler2D cone_map;  // r: cone ratio, GL_NEAREST, repeating
+
+uniform int u_cone_steps;
+uniform int u_refine_steps;
+
+void main() {
+    ParallaxRay ray = parallax_ray();
+    float ray_ratio = length(ray.uv_per_depth);  // uv per unit depth
+    float d = 0.0, prev_d = 0.0;
+    vec2 uv = fs_in.uv;
+    bool under = false;
+    for (int i = 0; i < u_cone_steps; ++i) {
+        float gap = surface_depth(uv, d) - d;  // > 0: the ray is above the surface
+        if (gap <= 0.0) {
+            under = true;
+            break;
+        }
+        float c = texture(cone_map, uv).r;
+        prev_d = d;
+        d = min(d + c * gap / (c + ray_ratio), 1.0);
+        uv = fs_in.uv + ray.uv_per_depth * d;
+        if (d >= 1.0) break;
+    }
+#if CONE_RELAXED
+    // The last step may have passed under the surface, but only once: halve it towards the crossing.
+    if (!under && surface_depth(uv, d) - d <= 0.0) under = true;
+    if (under) {
+        float lo = prev_d, hi = d;
+        for (int i = 0; i < u_refine_steps; ++i) {
+            float mid = 0.5 * (lo + hi);
+            if (mid >= surface_depth(fs_in.uv + ray.uv_per_depth * mid, mid)) hi = mid; else lo = mid;
+        }
+        d = hi;
+        uv = fs_in.uv + ray.uv_per_depth * d;
+    }
+#endif
+#if PARALLAX_SILHOUETTE
+    if (d >= 1.0 && surface_depth(uv, d) > 1.0) discard;  // the ray left the relief layer: beyond the silhouette
+#endif
+    shade_parallax_hit(ray, d, uv);
+}
