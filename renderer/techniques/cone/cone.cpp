@@ -11,8 +11,13 @@ namespace {
 std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed) {
     ShaderTechnique::Config c;
     c.info = std::move(info);
-    c.programs = {{"technique." + c.info.id, kMeshVertexShader, "", "", "", "techniques/cone/cone.frag",
-                   {std::string("CONE_RELAXED ") + (relaxed ? "1" : "0")}}};
+    c.programs = {{.label = "technique." + c.info.id, .vertex = kMeshVertexShader, .fragment = "techniques/cone/cone.frag",
+                   .defines = {std::string("CONE_RELAXED ") + (relaxed ? "1" : "0")}}};
+    c.bindings = {{.key = "steps", .uniform = "u_cone_steps"},
+                  {.key = "shadows", .define = "PARALLAX_SHADOWS"},
+                  {.key = "shadow_steps", .uniform = "u_shadow_steps"},
+                  {.key = "silhouette", .define = "PARALLAX_SILHOUETTE"}};
+    if (relaxed) c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 
@@ -29,7 +34,8 @@ TechniqueInfo cone_info() {
         "walls, and it never passes under the surface, so there is no overshoot and no stair-stepping. It closes in "
         "on the hit from above and never quite reaches it, so the few last steps are spent creeping; the map costs "
         "a pre-pass (the cone search) and one more texture read per step.";
-    i.params = {{"steps", "Cone steps", ParamType::Int, 24, 1, 256, 1, "cone steps along the view ray", "u_cone_steps", {}}};
+    i.params = {{.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 24, .min = 1, .max = 256, .step = 1,
+                 .help = "cone steps along the view ray"}};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight | kNeedsConeMap;
     return i;
@@ -46,8 +52,10 @@ TechniqueInfo rcone_info() {
         "surface, but then the crossing lies within the last jump and a short binary search finds it. Fewer steps "
         "than cone stepping or POM reach the same hit; the price is the cone map's longer pre-pass.";
     i.params = {
-        {"steps", "Cone steps", ParamType::Int, 10, 1, 256, 1, "relaxed cone steps along the view ray", "u_cone_steps", {}},
-        {"refine_steps", "Binary steps", ParamType::Int, 6, 0, 16, 1, "halvings of the last step", "u_refine_steps", {}},
+        {.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 10, .min = 1, .max = 256, .step = 1,
+         .help = "relaxed cone steps along the view ray"},
+        {.key = "refine_steps", .label = "Binary steps", .type = ParamType::Int, .default_value = 6, .min = 0, .max = 16, .step = 1,
+         .help = "halvings of the last step"},
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight | kNeedsRelaxedConeMap;
