@@ -68,6 +68,10 @@ struct ViewerOptions {
     std::optional<InitialView> view;
     bool orthographic = false;              ///< --ortho (overrides settings)
     std::optional<glm::vec2> light;         ///< --light AZIMUTH,ELEVATION in degrees (overrides settings)
+    /// Model files load in a child process running this executable (relief itself: mesh/isolated_load.h), so
+    /// a loader's abort() ends the child, not the viewer; empty: in this process (tests).
+    std::string mesh_loader;
+    bool allow_files_outside_folder = false;  ///< --allow-outside-files (glTF uris beyond the model's folder)
     /// For tests and screenshots in docs: a fixed animation clock and timing figures shown as "--", so the
     /// same command gives the same pixels.
     bool deterministic = false;

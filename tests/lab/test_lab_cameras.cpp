@@ -223,7 +223,7 @@ TEST(VariantPanes, BadSpecsAreOneLineErrorsNamingThePane) {
         << message("pom:stepz=3");
     EXPECT_NE(message("pom:stepz=3").find("; scene: height_bits"), std::string::npos) << message("pom:stepz=3");
     EXPECT_NE(message("pom:max_steps=999").find("--pane pom:max_steps=999: "), std::string::npos);
-    EXPECT_NE(message("pom:max_steps=999").find("out of range"), std::string::npos) << message("pom:max_steps=999");
+    EXPECT_NE(message("pom:max_steps=999").find("1..256"), std::string::npos) << message("pom:max_steps=999");
     EXPECT_NE(message("pom:").find("expected ID:KEY=VALUE"), std::string::npos);
     EXPECT_NE(message("pom:max_steps").find("'max_steps' is not KEY=VALUE"), std::string::npos);
     EXPECT_NE(message("scene:height_bits=8").find("unknown technique 'scene'"), std::string::npos);

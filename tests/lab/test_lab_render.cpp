@@ -2,6 +2,7 @@
 // Variant panes rendered (issue 12 item 1): one technique with other parameters and other scene values side
 // by side, labelled with what differs from the defaults; a small golden of the labelled image.
 #include "renderer/comparison.h"
+#include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 #include "renderer/variant_panes.h"
 #include "tests/support/gl_test.h"
