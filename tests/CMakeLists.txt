@@ -56,6 +56,14 @@ relief_add_test(test_viewer_bake SOURCES viewer/test_viewer_bake.cpp DEPS relief
 relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "app;viewer;golden")
 add_dependencies(test_viewer_window relief)
 
+# The students' lab (issue 12): cameras (arcball, orthographic), scene and camera flags, variant panes.
+relief_add_test(test_lab_cameras SOURCES lab/test_lab_cameras.cpp DEPS relief_app_lib LABELS "app;cpu")
+relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps LABELS "app;cli")
+add_dependencies(test_lab_cli relief)
+relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
+relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")
+relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
+
 # Relief as an installed package (issue 10): install, find_package consumer, relocated binary finds its shaders.
 add_test(NAME install_find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
