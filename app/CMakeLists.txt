@@ -10,6 +10,7 @@ relief_add_library(relief_viewer
 relief_add_library(relief_app_lib
   SOURCES
     cli.cpp
+    technique_flags.cpp
     commands.cpp
     cmd_info.cpp
     cmd_render.cpp

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "app/cli.h"
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <new>
 #include <charconv>
 #include <cstdio>
 #include <iostream>
@@ -120,6 +124,61 @@ std::string command_help(const CommandSpec& spec) {
 }
 
 namespace {
+std::string lower_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext;
+}
+}  // namespace
+
+void check_outputs(const ParsedArgs& args, const std::vector<OutputFlag>& outputs, const std::vector<std::string>& inputs) {
+    std::vector<std::pair<std::string, std::string>> seen;  // {flag, path}
+    for (const OutputFlag& o : outputs) {
+        if (!args.has(o.flag)) continue;
+        const std::string path = args.get_all(o.flag).back();
+        if (path.empty()) throw UsageError("--" + o.flag + ": the path is empty");
+        for (const std::string& in : inputs)
+            if (same_file(path, in)) throw UsageError("--" + o.flag + ": " + path + " is also an input; refusing to overwrite it");
+        for (const auto& [flag, other] : seen)
+            if (same_file(path, other)) throw UsageError("--" + o.flag + ": " + path + " is also the output of --" + flag);
+        const OutputTarget t = check_output_path(path);
+        if (!t.in_place && !o.extensions.empty()) {
+            const std::string ext = lower_extension(path);
+            if (std::find(o.extensions.begin(), o.extensions.end(), ext) == o.extensions.end()) {
+                std::string valid;
+                for (const std::string& e : o.extensions) valid += (valid.empty() ? "" : ", ") + e;
+                throw UsageError("--" + o.flag + ": '" + path + "' must end in " + valid +
+                                 (ext.empty() ? "" : " (this command does not write " + ext.substr(1) + " files)"));
+            }
+        }
+        seen.emplace_back(o.flag, path);
+    }
+}
+
+void require_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other) {
+    if (args.has(other)) return;
+    for (const std::string& f : flags)
+        if (args.has(f)) throw UsageError("--" + f + ": only with --" + other);
+}
+
+void forbid_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other) {
+    if (!args.has(other)) return;
+    for (const std::string& f : flags)
+        if (args.has(f)) throw UsageError("--" + f + ": not with --" + other);
+}
+
+namespace {
+/// Messages are printed as one line: a library message with a newline in it is joined with "; ".
+std::string one_line(std::string text) {
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    std::string out;
+    for (char c : text) {
+        if (c == '\n') out += "; ";
+        else if (c != '\r') out += c;
+    }
+    return out;
+}
+
 std::string main_usage(const std::vector<CommandSpec>& commands) {
     std::ostringstream os;
     os << "usage: relief <command> [flags]   (relief <command> --help for its flags)\n\ncommands:\n";
@@ -148,7 +207,7 @@ int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::st
     for (const CommandSpec& c : commands)
         if (c.name == args[0]) spec = &c;
     if (!spec) {
-        std::cerr << "relief: unknown command '" << args[0] << "'\n" << main_usage(commands);
+        std::cerr << "relief: unknown command '" << one_line(args[0]) << "'\nsee relief --help\n";
         return 2;
     }
     const std::vector<std::string> rest(args.begin() + 1, args.end());
@@ -162,10 +221,19 @@ int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::st
         const ParsedArgs parsed = parse_args(*spec, rest);
         return spec->run(parsed);
     } catch (const UsageError& e) {
-        std::cerr << "relief " << spec->name << ": " << e.what() << "\n" << command_help(*spec);
+        std::cerr << "relief " << spec->name << ": " << one_line(e.what()) << "\nsee relief " << spec->name << " --help\n";
         return 2;
+    } catch (const relief::Error& e) {
+        std::cerr << "relief " << spec->name << ": " << one_line(e.what()) << "\n";
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "relief " << spec->name << ": out of memory (an input or a size is too large for this machine)\n";
+        return 1;
+    } catch (const std::length_error& e) {
+        std::cerr << "relief " << spec->name << ": a size is too large (" << one_line(e.what()) << ")\n";
+        return 1;
     } catch (const std::exception& e) {
-        std::cerr << "relief " << spec->name << ": " << e.what() << "\n";
+        std::cerr << "relief " << spec->name << ": " << one_line(e.what()) << "\n";
         return 1;
     }
 }

@@ -2,6 +2,8 @@
 #pragma once
 // Relief's command line: `relief <command> [flags]`. Each command declares its flags once; parsing, --help
 // and usage errors come from the declarations. Unknown commands or flags print usage to stderr and exit 2.
+#include "core/error.h"
+
 #include <functional>
 #include <map>
 #include <optional>
@@ -11,11 +13,27 @@
 
 namespace relief::app {
 
-/// Bad command line: printed with the command's usage, exit code 2.
+/// Bad command line: printed as one line plus "see relief CMD --help", exit code 2. Anything decidable
+/// from the command line alone is one (unknown or conflicting flags, bad values, a --set or pipeline step
+/// that does not parse or is out of range, an output with the wrong extension, an output that names another
+/// output or an input). Exit code 1 is left for failures of files and work (docs/CLI.md).
 class UsageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// Runs f() and turns a relief::Error it throws into a UsageError with the same message: for library calls
+/// that only parse or check arguments (--set values, pipeline steps, technique and layout names).
+template <class F>
+decltype(auto) as_usage(F&& f) {
+    try {
+        return f();
+    } catch (const UsageError&) {
+        throw;
+    } catch (const relief::Error& e) {
+        throw UsageError(e.what());
+    }
+}
 
 struct FlagSpec {
     std::string name;        ///< without the leading "--"
@@ -56,6 +74,23 @@ struct CommandSpec {
 
 ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& args);
 std::string command_help(const CommandSpec& spec);
+
+/// An output flag and the extensions it may end in (lower case, with the dot; empty: any).
+struct OutputFlag {
+    std::string flag;  ///< without "--"
+    std::vector<std::string> extensions;
+};
+
+/// Checks every given output before any work, so a bad one costs nothing: each must end in one of its
+/// extensions (UsageError; devices and FIFOs, written in place, are exempt), its directory must exist and
+/// be writable (relief::Error), no two may name the same file and none may name one of `inputs`
+/// (UsageError). Absent flags are skipped.
+void check_outputs(const ParsedArgs& args, const std::vector<OutputFlag>& outputs, const std::vector<std::string>& inputs = {});
+
+/// Flags that do not apply are usage errors: require_with throws "--FLAG: only with --OTHER" for the first
+/// given flag of `flags` when --OTHER is absent; forbid_with throws "--FLAG: not with --OTHER" when it is present.
+void require_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other);
+void forbid_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other);
 
 /// Runs `relief` with argv; the full program, testable in-process.
 int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::string>& args);

@@ -4,6 +4,7 @@
 #include "bake/height_from_model.h"
 #include "bake/map_baker.h"
 #include "bake/terrain.h"
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
@@ -26,19 +27,6 @@ std::string extension_of(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
     for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
     return ext;
-}
-
-/// Checks an output path before any work, so a bad one fails fast and nothing is written.
-void check_output(const std::string& flag, const std::string& path, const std::vector<std::string>& extensions) {
-    const std::string ext = extension_of(path);
-    if (std::find(extensions.begin(), extensions.end(), ext) == extensions.end()) {
-        std::string valid;
-        for (const std::string& e : extensions) valid += (valid.empty() ? "" : ", ") + e;
-        throw UsageError("--" + flag + ": '" + path + "' must end in " + valid);
-    }
-    const std::filesystem::path dir = std::filesystem::absolute(path).parent_path();
-    std::error_code ec;
-    if (!std::filesystem::is_directory(dir, ec)) throw file_error(path, "directory " + dir.string() + " does not exist");
 }
 
 glm::vec3 parse_direction(const std::string& text) {
@@ -87,7 +75,7 @@ int run_height(const ParsedArgs& args) {
     const glm::vec3 direction = parse_direction(args.get("direction", "0,-1,0"));
     const float ray_distance = float(args.get_double("ray-distance", 0.0, 0.0, 1e9));
     const int miss = args.get_int("neutral", int(bake::neutral_level(bits)), 0, (1 << bits) - 1);
-    check_output("out", out, {".png"});
+    check_outputs(args, {{"out", {".png"}}}, {model});
     const mesh::LoadedMesh loaded = load_reported("model", model);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
@@ -141,8 +129,8 @@ int run_normals(const ParsedArgs& args) {
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
-    for (const char* flag : {"out", "height-out", "ao-out", "mask-out"})
-        if (args.has(flag)) check_output(flag, args.get(flag), {".png"});
+    check_outputs(args, {{"out", {".png"}}, {"height-out", {".png"}}, {"ao-out", {".png"}}, {"mask-out", {".png"}}},
+                  {args.get("low"), args.get("high"), args.get("cage")});
 
     const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"));
     mesh::require_uvs(low, args.get("low"), "baking onto its UV layout");
@@ -156,17 +144,22 @@ int run_normals(const ParsedArgs& args) {
     s.progress = [&bar](double f) { bar(f); };
     bake::MapBakeResult r = bake::bake_maps(low.mesh, high.mesh, s);
     std::printf("%s\n", r.report.summary().c_str());
-    if (args.has("out")) maps::save_png(args.get("out"), encode_normals(r.normal));
+    // Several outputs, one decision: all are written to temporaries and renamed only when every one is complete.
+    AtomicFileSet outputs;
+    if (args.has("out")) outputs.add(args.get("out"), [&](const std::string& t) { maps::save_png(t, encode_normals(r.normal)); });
     if (args.has("height-out")) {
         // h = (d + back)/(front + back): 0 at the back distance, 1 at the front distance.
-        maps::ImageF hn = r.height;
         const float front = r.report.front_distance, back = r.report.back_distance;
-        for (float& v : hn.pixels) v = std::clamp((v + back) / (front + back), 0.0f, 1.0f);
-        maps::save_png16(args.get("height-out"), maps::to_16bit(hn));
+        outputs.add(args.get("height-out"), [&r, front, back](const std::string& t) {
+            maps::ImageF hn = r.height;
+            for (float& v : hn.pixels) v = std::clamp((v + back) / (front + back), 0.0f, 1.0f);
+            maps::save_png16(t, maps::to_16bit(hn));
+        });
         std::printf("height: h = (d + %.4g)/%.4g, d = signed distance from the low-poly along the ray\n", double(back), double(front + back));
     }
-    if (args.has("ao-out")) maps::save_png(args.get("ao-out"), to_gray8(r.ambient_occlusion));
-    if (args.has("mask-out")) maps::save_png(args.get("mask-out"), r.miss_mask);
+    if (args.has("ao-out")) outputs.add(args.get("ao-out"), [&](const std::string& t) { maps::save_png(t, to_gray8(r.ambient_occlusion)); });
+    if (args.has("mask-out")) outputs.add(args.get("mask-out"), [&](const std::string& t) { maps::save_png(t, r.miss_mask); });
+    outputs.commit();
     for (const char* flag : {"out", "height-out", "ao-out", "mask-out"})
         if (args.has(flag)) std::printf("wrote %s\n", args.get(flag).c_str());
     return 0;
@@ -176,7 +169,7 @@ int run_terrain(const ParsedArgs& args) {
     if (args.positionals().size() != 2) throw UsageError("bake terrain: needs one HEIGHT image");
     if (!args.has("out")) throw UsageError("--out is required");
     const std::string out = args.get("out");
-    check_output("out", out, {".obj", ".gltf", ".glb"});
+    check_outputs(args, {{"out", {".obj", ".gltf", ".glb"}}}, {args.positionals()[1]});
     bake::TerrainSettings s;
     s.width = float(args.get_double("width", 2.0, 1e-6, 1e9));
     s.height_scale = float(args.get_double("height-scale", 0.25, 0.0, 1e9));

@@ -2,6 +2,7 @@
 // `relief bench`: each technique drawn full size for a warm-up plus N timed frames; JSON + CSV + a chart of
 // cost (ratio to the Phong pane) against error (vs the ground truth).
 #include "app/commands.h"
+#include "app/technique_flags.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "maps/image_io.h"
@@ -31,8 +32,21 @@ std::string utc_now() {
     return buf;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-    write_bytes_atomically(path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+/// Checks --out-dir before any work: an existing directory that is writable, or a name whose parent is
+/// one (the directory is made only when the results are written, so a failed run leaves no empty folder).
+void check_out_dir(const std::string& dir) {
+    namespace fs = std::filesystem;
+    if (dir.empty()) throw UsageError("--out-dir: the path is empty");
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (fs::exists(st)) {
+        if (!fs::is_directory(st)) throw file_error(dir, "is not a directory (--out-dir)");
+        check_output_path((fs::path(dir) / "bench.json").string());
+        return;
+    }
+    const fs::path parent = fs::absolute(dir).parent_path();
+    if (!fs::is_directory(parent, ec)) throw file_error(dir, "directory '" + parent.string() + "' does not exist (--out-dir)");
+    check_output_path(fs::absolute(dir).string());  // the parent must be writable
 }
 
 /// Cost (x, log scale, ratio to Phong) against error (y, mean abs linear), one labelled dot per technique.
@@ -97,15 +111,16 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
 }
 
 int run_bench(const ParsedArgs& args) {
-    const std::vector<std::string> requested = renderer::parse_technique_list(args.get("techniques", "all"));
+    const std::vector<std::string> requested = technique_ids_from(args, "all");
     std::vector<std::string> ids = requested;
     if (std::find(ids.begin(), ids.end(), "phong") == ids.end()) ids.insert(ids.begin(), "phong");  // the ratio's peer
-    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments(args.get_all("set"), values);
+    std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
     const auto [w, h] = args.get_size("size", {640, 360}, 16, 4096);
-    const std::string mesh_name = args.get("mesh", "plane");
-    const std::string out_dir = args.get("out-dir", "bench-out");
-    std::filesystem::create_directories(out_dir);
+    const std::string mesh_name = technique_mesh_from(args, "plane");
+    const std::string out_dir = args.get_all("out-dir").empty() ? "bench-out" : args.get_all("out-dir").back();
+    const int warmup_frames = args.get_int("warmup", 3, 0, 1000);
+    const int timed_frames = args.get_int("frames", 20, 1, 10000);
+    check_out_dir(out_dir);
 
     auto ctx = renderer::create_headless_context({});
     const renderer::GlInfo gl = renderer::query_gl_info();
@@ -115,8 +130,8 @@ int run_bench(const ParsedArgs& args) {
     renderer::PaneRenderOptions opts;
     opts.width = w;
     opts.height = h;
-    opts.warmup_frames = args.get_int("warmup", 3, 0, 1000);
-    opts.timed_frames = args.get_int("frames", 20, 1, 10000);
+    opts.warmup_frames = warmup_frames;
+    opts.timed_frames = timed_frames;
     const auto t0 = std::chrono::steady_clock::now();
     const renderer::PaneSet set = renderer::render_panes(techniques, scene, values, ids, opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -152,11 +167,21 @@ int run_bench(const ParsedArgs& args) {
             << p.stats.triangles_drawn << ',' << p.error.mean_abs_linear << ',' << p.error.share_over << ','
             << p.error.silhouette_mismatch << ",\"" << p.params << "\",\"" << gl.renderer << "\"\n";
     }
-    write_text(out_dir + "/bench.json", j.dump(2) + "\n");
-    write_text(out_dir + "/bench.csv", csv.str());
-    maps::save_png(out_dir + "/bench_chart.png",
-                   cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
-                                                             std::to_string(h) + ", " + gl.renderer));
+    const maps::Image8 chart = cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
+                                                                         std::to_string(h) + ", " + gl.renderer);
+    // The folder is made only now, and removed again if the write fails: a failed run leaves no empty folder.
+    std::error_code ec;
+    const bool made_dir = std::filesystem::create_directories(out_dir, ec);
+    try {
+        AtomicFileSet outputs;  // the three files together or none
+        outputs.add_text(out_dir + "/bench.json", j.dump(2) + "\n");
+        outputs.add_text(out_dir + "/bench.csv", csv.str());
+        outputs.add(out_dir + "/bench_chart.png", [&chart](const std::string& t) { maps::save_png(t, chart); });
+        outputs.commit();
+    } catch (...) {
+        if (made_dir) std::filesystem::remove(out_dir, ec);
+        throw;
+    }
 
     std::printf("%s, %dx%d, mesh %s, %d warm-up + %d frames per technique\n", gl.renderer.c_str(), w, h, mesh_name.c_str(),
                 opts.warmup_frames, opts.timed_frames);

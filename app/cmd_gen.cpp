@@ -78,13 +78,26 @@ CommandSpec gen_command() {
         if (bits != 8 && bits != 16) throw UsageError("--bits: " + std::to_string(bits) + " is not 8 or 16");
         // Parse and check every step before any work, so a typo in the last one costs nothing.
         std::vector<maps::PipelineStep> steps;
+        // Every problem found here is in the command line: a usage error (exit 2).
         for (const std::string& text : args.positionals()) {
-            maps::PipelineStep s = maps::parse_step(text);
+            maps::PipelineStep s = as_usage([&] { return maps::parse_step(text); });
             const maps::OperationSpec* spec = maps::find_operation(ops, s.operation);
-            if (!spec) throw Error("unknown operation '" + s.operation + "' (relief gen --list shows them)");
-            maps::resolve_params(*spec, s.params);
+            if (!spec) throw UsageError("unknown operation '" + s.operation + "' (relief gen --list shows them)");
+            as_usage([&] { maps::resolve_params(*spec, s.params); });
             steps.push_back(std::move(s));
         }
+        // Each step's number of inputs is known from the command line too: --in images, then one per step.
+        size_t images = args.get_all("in").size();
+        for (const maps::PipelineStep& s : steps) {
+            const maps::OperationSpec& spec = *maps::find_operation(ops, s.operation);
+            if (spec.inputs == 0 && images != 0)
+                throw UsageError(spec.name + ": creates an image, so it must come first (no --in and no earlier step)");
+            if (spec.inputs != 0 && size_t(spec.inputs) != images)
+                throw UsageError(spec.name + ": needs " + std::to_string(spec.inputs) + " input image(s), has " + std::to_string(images));
+            images = 1;
+        }
+        // And the output, before the work (an 8192² pipeline takes minutes): extension, directory, not an input.
+        check_outputs(args, {{"out", {".png", ".exr"}}}, args.get_all("in"));
         std::vector<maps::Map> current;
         for (const std::string& path : args.get_all("in")) current.push_back(maps::load_map(path));
         const bool quiet = args.has("quiet");

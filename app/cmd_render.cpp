@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "app/technique_flags.h"
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "mesh/primitives.h"
@@ -15,14 +16,17 @@ namespace relief::app {
 namespace {
 
 int render_techniques(const ParsedArgs& args) {
-    const std::vector<std::string> ids = renderer::parse_technique_list(args.get("techniques"));
-    const renderer::Layout layout = renderer::parse_layout(args.get("layout", "grid"));
+    forbid_with(args, {"scene", "shading"}, "techniques");
+    const std::vector<std::string> ids = technique_ids_from(args, "");
+    const renderer::Layout layout = as_usage([&] { return renderer::parse_layout(args.get("layout", "grid")); });
     if (layout == renderer::Layout::Wipe && ids.size() != 2) throw UsageError("--layout wipe: needs exactly two techniques");
     if (layout == renderer::Layout::Single && ids.size() != 1) throw UsageError("--layout single: needs exactly one technique");
-    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments(args.get_all("set"), values);
+    std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
     const auto [w, h] = args.get_size("size", {1280, 720}, 16, 4096);
-    const std::string mesh_name = args.get("mesh", "plane");
+    const std::string mesh_name = technique_mesh_from(args, "plane");
+    const double threshold = args.get_double("threshold", 0.05, 0.0, 1.0);
+    const double wipe = args.get_double("wipe", 0.5, 0.0, 1.0);
+    check_outputs(args, {{"out", {".png"}}});
 
     auto ctx = renderer::create_headless_context({});
     const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
@@ -33,12 +37,12 @@ int render_techniques(const ParsedArgs& args) {
     opts.width = g.pane_width;
     opts.height = g.pane_height;
     opts.warmup_frames = 1;  // shader compilation and mesh upload happen on the first draw: keep them out of the timing
-    opts.error_threshold = args.get_double("threshold", 0.05, 0.0, 1.0);
+    opts.error_threshold = threshold;
     const renderer::PaneSet set = renderer::render_panes(techniques, scene, values, ids, opts);
     renderer::ComposeOptions compose;
     compose.labels = !args.has("no-labels");
     compose.heat_map = args.has("heat-map");
-    compose.wipe_position = args.get_double("wipe", 0.5, 0.0, 1.0);
+    compose.wipe_position = wipe;
     const maps::Image8 img = renderer::compose_layout(layout, set.panes, &set.truth, w, h, compose);
     maps::save_png(args.get("out"), img);
     std::printf("wrote %s (%dx%d, mesh %s, %s)\n", args.get("out").c_str(), w, h, mesh_name.c_str(),
@@ -79,10 +83,17 @@ CommandSpec render_command() {
     c.run = [](const ParsedArgs& args) {
         if (!args.has("out")) throw UsageError("--out is required");
         if (args.has("techniques")) return render_techniques(args);
+        require_with(args, {"layout", "mesh", "set", "heat-map", "wipe", "threshold", "no-labels"}, "techniques");
         const std::string scene = args.get("scene", "sphere");
-        const renderer::BasicShading shading = renderer::parse_basic_shading(args.get("shading", "blinn-phong"));
+        const renderer::BasicShading shading = as_usage([&] { return renderer::parse_basic_shading(args.get("shading", "blinn-phong")); });
         const auto [w, h] = args.get_size("size", {256, 256}, 16, 4096);
-        const mesh::Mesh mesh = mesh::make_builtin(scene);
+        mesh::Mesh mesh;
+        try {
+            mesh = mesh::make_builtin(scene);
+        } catch (const Error& e) {
+            throw UsageError(std::string("--scene: ") + e.what());
+        }
+        check_outputs(args, {{"out", {".png"}}});
         auto ctx = renderer::create_headless_context({});
         const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
         const maps::Image8 img = renderer::render_basic_scene(shaders, mesh, renderer::builtin_view(scene), shading, w, h);

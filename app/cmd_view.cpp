@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "app/technique_flags.h"
 #include "app/viewer/hosts.h"
 #include "app/viewer/map_textures.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/primitives.h"
+#include "renderer/techniques/registry.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +19,7 @@ void require_file(const std::string& flag, const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error(path + ": file not found (" + flag + ")");
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file (" + flag + ")");
+    check_input_file(path);  // a FIFO or device would block the viewer's loader
 }
 
 }  // namespace
@@ -77,6 +81,14 @@ CommandSpec view_command() {
             v.bake_high = args.get("bake-high");
         }
         v.panes = args.get_all("pane");
+        for (const std::string& id : v.panes) {
+            try {
+                renderer::technique_info(id);
+            } catch (const Error& e) {
+                throw UsageError(std::string("--pane: ") + e.what());
+            }
+        }
+        technique_values_from(args);  // every --set checked now (exit 2), not as a message in the window
         if (args.has("layout")) {
             const std::string l = args.get("layout");
             if (l == "single") v.layout = viewer::PaneLayout::Single;
@@ -90,6 +102,10 @@ CommandSpec view_command() {
         run.frames = args.get_int("frames", 0, 1, 100000);
         run.screenshot_path = args.get("screenshot");
         if (!run.screenshot_path.empty() && run.frames == 0) throw UsageError("--screenshot needs --frames N");
+        std::vector<std::string> inputs = args.positionals();
+        for (const char* flag : {"mesh", "height", "normal", "albedo", "bake-high"})
+            if (args.has(flag)) inputs.push_back(args.get(flag));
+        check_outputs(args, {{"screenshot", {".png"}}}, inputs);
         return viewer::run_viewer_window(run);
     };
     return c;

@@ -57,7 +57,8 @@ ImageF grayscale(const ImageF& src, GrayscaleMethod method, const ProgressFn& pr
 }
 
 ImageF gaussian_blur(const ImageF& src, float sigma, Edge edge, const ProgressFn& progress) {
-    if (!(sigma >= 0) || sigma > 256) throw Error("blur: radius is out of range [0, 256]");
+    // 512: height-from-photo's coarsest band (bands=10) blurs with sigma 2^9; `blur`'s own range is [0, 256].
+    if (!(sigma >= 0) || sigma > 512) throw Error("blur: radius is out of range [0, 512]");
     if (sigma == 0 || src.empty()) return src;
     const int r = int(std::ceil(3.0f * sigma));
     std::vector<float> k(size_t(2 * r + 1));

@@ -2,6 +2,7 @@
 #include "maps/image_io.h"
 
 #include "core/atomic_file.h"
+#include "core/input_file.h"
 #include "core/error.h"
 
 #include <ImfChannelList.h>
@@ -52,6 +53,11 @@ std::string lower_extension(const std::string& path) {
     return e;
 }
 
+// A decoder's reason for a failure, never empty (stb and libtiff sometimes give none).
+std::string decoder_reason(const char* reason) {
+    return reason && *reason ? std::string(reason) : std::string("corrupt or truncated data; the decoder gave no reason");
+}
+
 // libtiff reports through callbacks; this collects the first error so it can be thrown as one line.
 int tiff_error_handler(TIFF*, void* user, const char* module, const char* fmt, va_list ap) {
     auto* message = static_cast<std::string*>(user);
@@ -71,7 +77,7 @@ LoadedImage load_tiff(const std::string& path) {
     TIFFOpenOptionsSetWarningHandlerExtR(options, tiff_warning_handler, nullptr);
     std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpenExt(path.c_str(), "r", options), TIFFClose);
     TIFFOpenOptionsFree(options);
-    if (!tif) throw file_error(path, "not a readable TIFF (" + message + ")");
+    if (!tif) throw file_error(path, "not a readable TIFF (" + decoder_reason(message.c_str()) + ")");
     std::uint32_t w = 0, h = 0;
     std::uint16_t spp = 1, bps = 8, format = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG, photometric = PHOTOMETRIC_MINISBLACK;
     TIFFGetField(tif.get(), TIFFTAG_IMAGEWIDTH, &w);
@@ -210,6 +216,7 @@ LoadedImage load_image(const std::string& path, ColorSpace color_space) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw file_error(path, "file not found");
     if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not an image");
+    check_input_file(path);  // a FIFO or device would block or never end
     if (std::filesystem::file_size(path, ec) == 0) throw file_error(path, "file is empty");
     static constexpr unsigned char kTiffLE[4] = {'I', 'I', 42, 0}, kTiffBE[4] = {'M', 'M', 0, 42}, kExr[4] = {0x76, 0x2f, 0x31, 0x01};
     const std::string ext = lower_extension(path);
@@ -238,21 +245,21 @@ LoadedImage load_image(const std::string& path, ColorSpace color_space) {
     }
     int w = 0, h = 0, c = 0;
     if (!stbi_info(path.c_str(), &w, &h, &c)) {
-        throw file_error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
+        throw file_error(path, "not a readable image (" + decoder_reason(stbi_failure_reason()) + ")");
     }
     check_dimensions(path, w, h);
     LoadedImage out;
     const bool sixteen = stbi_is_16_bit(path.c_str());
     if (sixteen) {
         std::unique_ptr<stbi_us, void (*)(void*)> data(stbi_load_16(path.c_str(), &w, &h, &c, 0), stbi_image_free);
-        if (!data) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        if (!data) throw file_error(path, "cannot decode image (" + decoder_reason(stbi_failure_reason()) + ")");
         Image16 img(w, h, c);
         std::copy(data.get(), data.get() + img.pixels.size(), img.pixels.begin());
         out.image = to_float(img);
         out.bits_per_sample = 16;
     } else {
         std::unique_ptr<stbi_uc, void (*)(void*)> data(stbi_load(path.c_str(), &w, &h, &c, 0), stbi_image_free);
-        if (!data) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        if (!data) throw file_error(path, "cannot decode image (" + decoder_reason(stbi_failure_reason()) + ")");
         Image8 img(w, h, c);
         std::copy(data.get(), data.get() + img.pixels.size(), img.pixels.begin());
         out.image = to_float(img);

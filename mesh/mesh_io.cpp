@@ -3,6 +3,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/tangents.h"
 
 #include <assimp/Importer.hpp>
@@ -19,6 +20,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -664,6 +666,7 @@ LoadedMesh load_mesh(const std::string& path, const MeshLoadOptions& options) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw file_error(path, "no such file");
     if (std::filesystem::is_directory(path, ec)) throw file_error(path, "is a directory, not a mesh file");
+    check_input_file(path);  // a FIFO or device would block or never end
     const std::string ext = lower_extension(path);
     LoadedMesh loaded = ext == ".gltf" ? load_gltf(path, false)
                         : ext == ".glb" ? load_gltf(path, true)
@@ -689,13 +692,14 @@ void require_uvs(const LoadedMesh& loaded, const std::string& path, const std::s
 void save_obj(const std::string& path, const Mesh& mesh) {
     write_file_atomically(path, [&](const std::string& temp) {
         std::FILE* f = std::fopen(temp.c_str(), "wb");
-        if (!f) throw file_error(path, "cannot write");
+        if (!f) throw file_error(path, std::string("cannot write: ") + std::strerror(errno));
+        int write_errno = 0;  // the first failure's reason, for the message
         std::string buf;
         buf.reserve(1 << 20);
         char line[160];
         const auto flush = [&](bool force) {
             if (buf.size() > (1u << 20) || force) {
-                std::fwrite(buf.data(), 1, buf.size(), f);
+                if (std::fwrite(buf.data(), 1, buf.size(), f) != buf.size() && write_errno == 0) write_errno = errno;
                 buf.clear();
             }
         };
@@ -721,8 +725,9 @@ void save_obj(const std::string& path, const Mesh& mesh) {
             flush(false);
         }
         flush(true);
-        const bool ok = std::ferror(f) == 0;
-        if (std::fclose(f) != 0 || !ok) throw file_error(path, "write failed");
+        if ((std::fflush(f) != 0 || std::ferror(f) != 0) && write_errno == 0) write_errno = errno ? errno : EIO;
+        if (std::fclose(f) != 0 && write_errno == 0) write_errno = errno;
+        if (write_errno != 0) throw file_error(path, std::string("write failed: ") + std::strerror(write_errno));
     });
 }
 

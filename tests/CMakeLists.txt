@@ -25,6 +25,11 @@ relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LAB
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)
+# docs/CLI.md's exit-code table, row by row; output-path faults (kill -9, full disk, concurrent jobs).
+relief_add_test(test_exit_codes SOURCES cli/test_exit_codes.cpp DEPS relief_app_lib LABELS cli)
+add_dependencies(test_exit_codes relief)
+relief_add_test(test_output_faults SOURCES cli/test_output_faults.cpp DEPS relief_maps LABELS cli)
+add_dependencies(test_output_faults relief)
 
 # maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
 relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
@@ -33,6 +38,7 @@ relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp DEPS re
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
 add_subdirectory(mesh)
 add_subdirectory(bake)
+add_subdirectory(badinput)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")

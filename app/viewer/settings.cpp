@@ -6,9 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <span>
+#include <type_traits>
 
 namespace relief::viewer {
 
@@ -41,23 +46,60 @@ E parse_enum(const EnumNames<E> (&table)[N], const std::string& s, E fallback) {
     return fallback;
 }
 
+/// A JSON number as T, or nothing when it is not a number or does not fit T: converting an out-of-range
+/// double (a window width of 1e300) to int or float is undefined behaviour, so the range is checked first.
+template <class T>
+std::optional<T> number_as(const json& v) {
+    if (!v.is_number()) return std::nullopt;
+    if (v.is_number_integer()) {
+        // Integers: compare in their own type (a double cannot hold every int64).
+        if (v.is_number_unsigned()) {
+            const auto u = v.get<std::uint64_t>();
+            if (u > std::uint64_t(std::numeric_limits<std::int64_t>::max())) return std::nullopt;
+        }
+        const auto i = v.get<std::int64_t>();
+        if constexpr (std::is_integral_v<T>) {
+            if (i < std::int64_t(std::numeric_limits<T>::min()) || i > std::int64_t(std::numeric_limits<T>::max())) return std::nullopt;
+            return T(i);
+        } else {
+            return T(double(i));  // |int64| < FLT_MAX: always in range
+        }
+    }
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) return std::nullopt;
+    if constexpr (std::is_integral_v<T>) {
+        if (d != std::trunc(d) || d < double(std::numeric_limits<T>::min()) || d > double(std::numeric_limits<T>::max())) return std::nullopt;
+    } else {
+        if (std::abs(d) > double(std::numeric_limits<T>::max())) return std::nullopt;
+    }
+    return T(d);
+}
+
 template <class T>
 void read(const json& j, const char* key, T& out) {
     auto it = j.find(key);
     if (it == j.end()) return;
-    try {
-        out = it->get<T>();
-    } catch (const json::exception&) {
-        // A value of the wrong type keeps the default, like a missing key.
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+        if (const std::optional<T> v = number_as<T>(*it)) out = *v;  // out of range: the default, like a missing key
+    } else {
+        try {
+            out = it->get<T>();
+        } catch (const json::exception&) {
+            // A value of the wrong type keeps the default, like a missing key.
+        }
     }
 }
 
 glm::vec3 read_vec3(const json& j, const char* key, glm::vec3 fallback) {
     auto it = j.find(key);
     if (it == j.end() || !it->is_array() || it->size() != 3) return fallback;
-    for (int i = 0; i < 3; ++i)
-        if (!(*it)[size_t(i)].is_number()) return fallback;
-    return {(*it)[0].get<float>(), (*it)[1].get<float>(), (*it)[2].get<float>()};
+    glm::vec3 v;
+    for (int i = 0; i < 3; ++i) {
+        const std::optional<float> c = number_as<float>((*it)[size_t(i)]);
+        if (!c) return fallback;
+        v[i] = *c;
+    }
+    return v;
 }
 
 }  // namespace

@@ -49,7 +49,25 @@ TEST(Cli, UnknownCommandAndFlagExitTwo) {
     const std::string err = testing::internal::GetCapturedStderr();
     EXPECT_NE(err.find("unknown command 'nope'"), std::string::npos);
     EXPECT_NE(err.find("unknown flag --bogus for 'toy'"), std::string::npos);
-    EXPECT_NE(err.find("usage: relief toy"), std::string::npos);
+    // One error line and a one-line hint, not the whole help.
+    EXPECT_EQ(err, "relief: unknown command 'nope'\nsee relief --help\n"
+                   "relief toy: unknown flag --bogus for 'toy'\nsee relief toy --help\n");
+}
+
+TEST(Cli, LibraryErrorsAboutArgumentsAreUsageErrors) {
+    CommandSpec c = toy();
+    c.run = [](const ParsedArgs&) -> int { return as_usage([]() -> int { throw relief::Error("blur: r: -3 is out of range"); }); };
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(run_main({c}, {"toy"}), 2);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "relief toy: blur: r: -3 is out of range\nsee relief toy --help\n");
+    c.run = [](const ParsedArgs&) -> int { throw relief::Error("a.png: file not found\n(second line)"); };
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(run_main({c}, {"toy"}), 1);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "relief toy: a.png: file not found; (second line)\n");
+    c.run = [](const ParsedArgs&) -> int { std::vector<int> v; v.resize(v.max_size() + 1); return 0; };
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(run_main({c}, {"toy"}), 1);
+    EXPECT_NE(testing::internal::GetCapturedStderr().find("relief toy: a size is too large"), std::string::npos);
 }
 
 TEST(Cli, EveryRealCommandHasHelp) {

@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: MIT
+#include "app/technique_flags.h"
+
+#include "mesh/primitives.h"
+#include "renderer/techniques/registry.h"
+
+#include <algorithm>
+
+namespace relief::app {
+
+std::vector<std::string> technique_ids_from(const ParsedArgs& args, const std::string& fallback) {
+    return as_usage([&] { return renderer::parse_technique_list(args.get("techniques", fallback)); });
+}
+
+void check_parameter_bounds(const std::map<std::string, renderer::ParamValues>& values) {
+    // {owner, lower, upper}: the lower bound may not exceed the upper one.
+    struct Bound {
+        const char* owner;
+        const char* low;
+        const char* high;
+    };
+    static constexpr Bound kBounds[] = {{"pom", "min_steps", "max_steps"}};
+    for (const Bound& b : kBounds) {
+        auto it = values.find(b.owner);
+        if (it == values.end()) continue;
+        const double lo = it->second.get(b.low), hi = it->second.get(b.high);
+        if (lo > hi) {
+            throw UsageError(std::string("--set: ") + b.owner + "." + b.low + " (" + std::to_string(int(lo)) + ") is above " + b.owner + "." + b.high + " (" + std::to_string(int(hi)) + ")");
+        }
+    }
+}
+
+std::map<std::string, renderer::ParamValues> technique_values_from(const ParsedArgs& args) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    as_usage([&] { renderer::apply_set_arguments(args.get_all("set"), values); });
+    check_parameter_bounds(values);
+    return values;
+}
+
+std::string technique_mesh_from(const ParsedArgs& args, const std::string& fallback) {
+    const std::string name = args.get("mesh", fallback);
+    std::vector<std::string> valid = mesh::builtin_mesh_names();
+    valid.push_back("mirrored-plane");
+    if (std::find(valid.begin(), valid.end(), name) != valid.end()) return name;
+    std::string list;
+    for (const std::string& v : valid) list += (list.empty() ? "" : ", ") + v;
+    throw UsageError("--mesh: unknown mesh '" + name + "' (valid: " + list + ")");
+}
+
+}  // namespace relief::app

@@ -1,0 +1,97 @@
+// SPDX-License-Identifier: MIT
+// Bad input files: images for gen/compare/terrain, meshes for bake, and files that are not regular files
+// (FIFOs, devices, directories, broken symlinks), which must be refused at once instead of blocking.
+// Exit code 1: the command line is fine, the file is not. (Hostile meshes in depth: test_bad_meshes.cpp.)
+#include "tests/badinput/bad_input.h"
+
+namespace {
+
+using namespace relief::test;
+
+const std::string kGen = "gen --in {dir}/in grayscale --out {out}";  // the image under test is {dir}/in
+
+/// A row whose input image `in` has these bytes.
+BadInputCase image(const std::string& name, const std::string& bytes, const std::string& error_has, const std::string& file = "in") {
+    std::string args = kGen;
+    if (file != "in") args.replace(args.find("{dir}/in"), 8, "{dir}/" + file);
+    return {name, args, 1, error_has, [bytes, file](const std::string& d) { write_file(d, file, bytes); }};
+}
+
+std::string be32(std::uint32_t v) {
+    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+CaseList image_cases() {
+    const std::string png = tiny_png();
+    const std::string png_sig = png.substr(0, 8);
+    // An IHDR claiming 100000 x 100000 (CRC not checked before the size).
+    const std::string huge_png = png_sig + be32(13) + "IHDR" + be32(100000) + be32(100000) + std::string("\x08\x02\x00\x00\x00", 5) + be32(0);
+    std::string bad_crc = png;
+    bad_crc[png.size() / 2] = char(bad_crc[png.size() / 2] ^ 0x5a);
+    return {
+        {"missing_file", kGen, 1, "in: file not found"},
+        {"directory", kGen, 1, "is a directory", [](const std::string& d) { make_dir(d, "in"); }},
+        {"fifo", kGen, 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "in"); }},
+        {"char_device", "gen --in /dev/zero grayscale --out {out}", 1, "/dev/zero: is a character device"},
+        {"broken_symlink", kGen, 1, "broken symlink", [](const std::string& d) { make_symlink(d, "in", "nowhere.png"); }},
+        image("empty", "", "file is empty", "in.png"),
+        image("png_signature_only", png_sig, "in.png:", "in.png"),
+        image("png_truncated_header", png.substr(0, 20), "in.png:", "in.png"),
+        image("png_truncated_data", png.substr(0, png.size() - 30), "in.png:", "in.png"),
+        image("png_corrupt_data", bad_crc, "in.png:", "in.png"),
+        image("png_huge_dimensions", huge_png, "in.png:", "in.png"),
+        image("text_named_png", "this is not an image\n", "in.png:", "in.png"),
+        image("random_bytes", std::string("\x13\x37\xde\xad\xbe\xef\x00\x01\x02\x03\x04\x05\x06\x07", 14), "in.bin:", "in.bin"),
+        image("tiff_signature_only", std::string("II*\0", 4), "not a readable TIFF", "in.tif"),
+        image("tiff_bad_directory", std::string("MM\0*\xff\xff\xff\xf0", 8), "not a readable TIFF", "in.tif"),
+        image("tif_without_signature", "plain text", "bad signature", "in.tif"),
+        image("exr_signature_only", std::string("\x76\x2f\x31\x01", 4), "in.exr:", "in.exr"),
+        image("exr_without_signature", "plain text", "bad signature", "in.exr"),
+        image("hgt_wrong_size", std::string(1000, '\x01'), "in.hgt:", "in.hgt"),
+        image("jpeg_signature_only", std::string("\xff\xd8\xff\xe0", 4), "in.jpg:", "in.jpg"),
+        image("bmp_truncated", std::string("BM\x46\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18), "in.bmp:", "in.bmp"),
+        image("gif_header_only", "GIF89a", "in.gif:", "in.gif"),
+        {"compare_fifo", "compare {dir}/a.png {dir}/in", 1, "is a FIFO",
+         [png](const std::string& d) { write_file(d, "a.png", png), make_fifo(d, "in"); }, "", OutputCheck::None},
+        {"compare_missing", "compare {dir}/a.png {dir}/nope.png", 1, "nope.png: file not found",
+         [png](const std::string& d) { write_file(d, "a.png", png); }, "", OutputCheck::None},
+        {"terrain_fifo", "bake terrain {dir}/in --out {out}", 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "in"); }, "t.obj"},
+        {"terrain_one_pixel", "bake terrain {dir}/in.png --out {out}", 1, "at least 2x2",
+         [](const std::string& d) { write_file(d, "in.png", tiny_png(1, 1)); }, "t.obj"},
+    };
+}
+
+/// A row baking the height of model `m.<ext>` with these bytes.
+BadInputCase model(const std::string& name, const std::string& file, const std::string& bytes, const std::string& error_has) {
+    return {name, "bake height {dir}/" + file + " --method rays --resolution 16 --out {out}", 1, error_has,
+            [file, bytes](const std::string& d) { write_file(d, file, bytes); }};
+}
+
+CaseList mesh_cases() {
+    return {
+        {"missing", "bake height {dir}/m.obj --method rays --out {out}", 1, "m.obj: no such file"},
+        {"fifo", "bake height {dir}/m.obj --method rays --out {out}", 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "m.obj"); }},
+        {"directory", "bake height {dir}/m.obj --method rays --out {out}", 1, "is a directory",
+         [](const std::string& d) { make_dir(d, "m.obj"); }},
+        {"char_device", "bake height /dev/zero --method rays --out {out}", 1, "/dev/zero"},
+        {"normals_high_fifo", "bake normals --low {dir}/low.obj --high {dir}/m.obj --size 16 --out {out}", 1, "is a FIFO",
+         [](const std::string& d) { write_file(d, "low.obj", tiny_obj()), make_fifo(d, "m.obj"); }},
+        model("empty_obj", "m.obj", "", "m.obj:"),
+        model("obj_no_faces", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "m.obj:"),
+        model("obj_index_out_of_range", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "m.obj:"),
+        model("obj_nan_vertex", "m.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "m.obj:"),
+        model("obj_garbage", "m.obj", std::string("\x01\x02\x03garbage\xff\xfe", 12), "m.obj:"),
+        model("gltf_not_json", "m.gltf", "{ this is not json", "m.gltf:"),
+        model("glb_truncated", "m.glb", "glTF\x02\0\0\0", "m.glb:"),
+        model("ply_header_only", "m.ply", "ply\nformat ascii 1.0\n", "m.ply:"),
+        model("stl_empty", "m.stl", "", "m.stl:"),
+        model("unknown_extension", "m.xyz", "1 2 3\n", "m.xyz:"),
+        {"normals_low_without_uvs", "bake normals --low {dir}/m.obj --high {dir}/m.obj --size 16 --out {out}", 1, "has no UVs",
+         [](const std::string& d) { write_file(d, "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"); }},
+    };
+}
+
+}  // namespace
+
+RELIEF_BAD_INPUT_CASES(Images, image_cases());
+RELIEF_BAD_INPUT_CASES(Meshes, mesh_cases());
