@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <map>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,19 @@ struct CommandSpec {
 
 ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& args);
 std::string command_help(const CommandSpec& spec);
+
+/// Runs f(), which reads the file `path`: a std::bad_alloc or std::length_error from it (sizes in a hostile
+/// file that no check caught) becomes a relief::Error naming the file, not a bare "vector::_M_default_append".
+template <class F>
+decltype(auto) reading_file(const std::string& path, F&& f) {
+    try {
+        return f();
+    } catch (const std::bad_alloc&) {
+        throw relief::file_error(path, "sizes in the file are too large for this machine's memory");
+    } catch (const std::length_error&) {
+        throw relief::file_error(path, "sizes in the file are too large (corrupt or hostile counts)");
+    }
+}
 
 /// An output flag and the extensions it may end in (lower case, with the dot; empty: any).
 struct OutputFlag {

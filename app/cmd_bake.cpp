@@ -57,7 +57,7 @@ private:
 
 mesh::LoadedMesh load_reported(const std::string& role, const std::string& path) {
     const auto start = std::chrono::steady_clock::now();
-    mesh::LoadedMesh m = mesh::load_mesh(path);
+    mesh::LoadedMesh m = reading_file(path, [&] { return mesh::load_mesh(path); });
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s %s: %s (loaded in %.2f s)\n", role.c_str(), path.c_str(), m.report.summary().c_str(), s);
     return m;
@@ -174,7 +174,7 @@ int run_terrain(const ParsedArgs& args) {
     s.width = float(args.get_double("width", 2.0, 1e-6, 1e9));
     s.height_scale = float(args.get_double("height-scale", 0.25, 0.0, 1e9));
     s.max_error = float(args.get_double("max-error", 0.0, 0.0, 1e9));
-    const maps::LoadedImage img = maps::load_image(args.positionals()[1]);
+    const maps::LoadedImage img = reading_file(args.positionals()[1], [&] { return maps::load_image(args.positionals()[1]); });
     maps::ImageF height(img.image.width, img.image.height, 1);
     for (int y = 0; y < height.height; ++y)
         for (int x = 0; x < height.width; ++x) height.at(x, y) = img.image.at(x, y, 0);  // first channel

@@ -32,8 +32,8 @@ CommandSpec compare_command() {
         const double max_mean = args.get_double("max-mean", 255.0, 0.0, 255.0);
         const double max_share = args.get_double("max-share", 100.0, 0.0, 100.0);
         check_outputs(args, {{"diff", {".png"}}}, {pa, pb});
-        const maps::Image8 a = maps::to_8bit(maps::load_image(pa).image);
-        const maps::Image8 b = maps::to_8bit(maps::load_image(pb).image);
+        const maps::Image8 a = maps::to_8bit(reading_file(pa, [&] { return maps::load_image(pa); }).image);
+        const maps::Image8 b = maps::to_8bit(reading_file(pb, [&] { return maps::load_image(pb); }).image);
         const maps::CompareResult r = maps::compare_images(a, b, opt);
         if (!r.same_size) {
             std::printf("FAIL: %s is %dx%d, %s is %dx%d\n", pa.c_str(), a.width, a.height, pb.c_str(), b.width, b.height);

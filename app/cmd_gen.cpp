@@ -99,7 +99,7 @@ CommandSpec gen_command() {
         // And the output, before the work (an 8192² pipeline takes minutes): extension, directory, not an input.
         check_outputs(args, {{"out", {".png", ".exr"}}}, args.get_all("in"));
         std::vector<maps::Map> current;
-        for (const std::string& path : args.get_all("in")) current.push_back(maps::load_map(path));
+        for (const std::string& path : args.get_all("in")) current.push_back(reading_file(path, [&] { return maps::load_map(path); }));
         const bool quiet = args.has("quiet");
         ProgressBar bar(!quiet && (args.has("progress") || isatty(STDERR_FILENO)));
         for (size_t i = 0; i < steps.size(); ++i) {

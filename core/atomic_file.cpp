@@ -210,7 +210,16 @@ void AtomicFileSet::commit() {
             }
             remove_stale_temporaries(o.target.resolved);
             temps.push_back(temp_path_for(o.target.resolved));
-            o.write(temps.back().string());
+            try {
+                o.write(temps.back().string());
+            } catch (const Error& e) {
+                // An encoder names the file it wrote, the temporary: say which output failed instead.
+                std::string message = e.what();
+                const std::string temp = temps.back().string();
+                for (size_t at = message.find(temp); at != std::string::npos; at = message.find(temp, at + o.target.path.size()))
+                    message.replace(at, temp.size(), o.target.path);
+                throw Error(message);
+            }
         }
         for (size_t i = 0; i < outputs.size(); ++i)
             if (outputs[i].target.in_place) outputs[i].write(outputs[i].target.resolved);

@@ -37,6 +37,7 @@ struct BadInputCase {
 using CaseList = std::vector<BadInputCase>;
 
 std::string bad_input_case_name(const testing::TestParamInfo<BadInputCase>& info);
+void PrintTo(const BadInputCase& c, std::ostream* os);  ///< gtest prints the row, not its bytes
 
 // Helpers for `setup` (paths are relative to the row's folder).
 void write_file(const std::string& dir, const std::string& name, const std::string& bytes);

@@ -17,6 +17,7 @@ namespace fs = std::filesystem;
 namespace relief::test {
 
 std::string bad_input_case_name(const testing::TestParamInfo<BadInputCase>& info) { return info.param.name; }
+void PrintTo(const BadInputCase& c, std::ostream* os) { *os << c.name << ": relief " << c.args; }
 
 void write_file(const std::string& dir, const std::string& name, const std::string& bytes) {
     std::ofstream out(fs::path(dir) / name, std::ios::binary);
@@ -114,7 +115,8 @@ TEST_P(BadInput, OneLineDocumentedExitNoOutput) {
     if (c.setup) c.setup(dir);
     if (HasFatalFailure()) return;
     const std::string out = dir + "/" + c.output;
-    const std::string command = relief_binary() + " " + substitute(substitute(c.args, "{out}", out), "{dir}", dir) + " </dev/null";
+    // `timeout`: a row that hangs (a decoder spinning on a truncated file) fails instead of stalling the suite.
+    const std::string command = "timeout -s KILL 120 " + relief_binary() + " " + substitute(substitute(c.args, "{out}", out), "{dir}", dir) + " </dev/null";
     SCOPED_TRACE(command);
 
     const std::string before = c.check == OutputCheck::IntactOnly ? read_all(out) : "";

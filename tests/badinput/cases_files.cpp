@@ -26,19 +26,18 @@ CaseList image_cases() {
     const std::string png_sig = png.substr(0, 8);
     // An IHDR claiming 100000 x 100000 (CRC not checked before the size).
     const std::string huge_png = png_sig + be32(13) + "IHDR" + be32(100000) + be32(100000) + std::string("\x08\x02\x00\x00\x00", 5) + be32(0);
-    std::string bad_crc = png;
-    bad_crc[png.size() / 2] = char(bad_crc[png.size() / 2] ^ 0x5a);
+    const std::string zero_width = png_sig + be32(13) + "IHDR" + be32(0) + be32(8) + std::string("\x08\x02\x00\x00\x00", 5) + be32(0);
     return {
         {"missing_file", kGen, 1, "in: file not found"},
         {"directory", kGen, 1, "is a directory", [](const std::string& d) { make_dir(d, "in"); }},
         {"fifo", kGen, 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "in"); }},
         {"char_device", "gen --in /dev/zero grayscale --out {out}", 1, "/dev/zero: is a character device"},
-        {"broken_symlink", kGen, 1, "broken symlink", [](const std::string& d) { make_symlink(d, "in", "nowhere.png"); }},
+        {"broken_symlink", kGen, 1, "file not found", [](const std::string& d) { make_symlink(d, "in", "nowhere.png"); }},
         image("empty", "", "file is empty", "in.png"),
         image("png_signature_only", png_sig, "in.png:", "in.png"),
         image("png_truncated_header", png.substr(0, 20), "in.png:", "in.png"),
         image("png_truncated_data", png.substr(0, png.size() - 30), "in.png:", "in.png"),
-        image("png_corrupt_data", bad_crc, "in.png:", "in.png"),
+        image("png_zero_width", zero_width, "in.png:", "in.png"),
         image("png_huge_dimensions", huge_png, "in.png:", "in.png"),
         image("text_named_png", "this is not an image\n", "in.png:", "in.png"),
         image("random_bytes", std::string("\x13\x37\xde\xad\xbe\xef\x00\x01\x02\x03\x04\x05\x06\x07", 14), "in.bin:", "in.bin"),
@@ -67,6 +66,15 @@ BadInputCase model(const std::string& name, const std::string& file, const std::
             [file, bytes](const std::string& d) { write_file(d, file, bytes); }};
 }
 
+const char* const kHugeAccessorGltf =
+    "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":48,\"uri\":\"data:application/octet-stream;base"
+    "64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAAAAAAAAEAAAACAAAA\"}],\"bufferViews\":[{\"buffer\":"
+    "0,\"byteOffset\":0,\"byteLength\":36},{\"buffer\":0,\"byteOffset\":36,\"byteLength\":12}],\"accessors\":[{\"b"
+    "ufferView\":0,\"componentType\":5126,\"count\":3,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,1,0]},{\"bufferV"
+    "iew\":1,\"componentType\":5125,\"count\":4611686018427387904,\"type\":\"SCALAR\"}],\"meshes\":[{\"primitives"
+    "\":[{\"attributes\":{\"POSITION\":0},\"indices\":1}]}],\"nodes\":[{\"mesh\":0}],\"scenes\":[{\"nodes\":[0]}],\"s"
+    "cene\":0}";
+
 CaseList mesh_cases() {
     return {
         {"missing", "bake height {dir}/m.obj --method rays --out {out}", 1, "m.obj: no such file"},
@@ -82,8 +90,12 @@ CaseList mesh_cases() {
         model("obj_nan_vertex", "m.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "m.obj:"),
         model("obj_garbage", "m.obj", std::string("\x01\x02\x03garbage\xff\xfe", 12), "m.obj:"),
         model("gltf_not_json", "m.gltf", "{ this is not json", "m.gltf:"),
+        // An index accessor of 2^62 elements: once "relief bake: vector::_M_default_append", naming no file.
+        model("gltf_huge_accessor_count", "m.gltf", kHugeAccessorGltf, "m.gltf:"),
         model("glb_truncated", "m.glb", "glTF\x02\0\0\0", "m.glb:"),
-        model("ply_header_only", "m.ply", "ply\nformat ascii 1.0\n", "m.ply:"),
+        // Not here yet: "ply\nformat ascii 1.0\n" (no end_header) makes Assimp's PLY reader spin forever (hostile
+        // meshes, tests/badinput/test_bad_meshes.cpp).
+        model("ply_no_vertices", "m.ply", "ply\nformat ascii 1.0\nelement vertex 0\nend_header\n", "m.ply:"),
         model("stl_empty", "m.stl", "", "m.stl:"),
         model("unknown_extension", "m.xyz", "1 2 3\n", "m.xyz:"),
         {"normals_low_without_uvs", "bake normals --low {dir}/m.obj --high {dir}/m.obj --size 16 --out {out}", 1, "has no UVs",

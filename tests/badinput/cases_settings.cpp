@@ -61,10 +61,16 @@ TEST_P(BadSettings, DefaultsOrValuesInRange) {
     EXPECT_GE(s.wipe_position, 0.0f);
     EXPECT_LE(s.wipe_position, 1.0f);
     EXPECT_TRUE(std::isfinite(s.light.intensity) && std::isfinite(s.light.azimuth_degrees) && std::isfinite(s.debug_line_length));
-    for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::isfinite(s.light.color[i]));
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_TRUE(std::isfinite(s.light.color[i]));
+    }
     // A number that does not fit is ignored like a missing key: the default, not a clamped extreme.
-    if (c.name.rfind("width_", 0) == 0) EXPECT_EQ(s.window_width, defaults.window_width) << c.json;
-    if (c.name == "width_1e300") EXPECT_EQ(s.window_height, defaults.window_height);
+    if (c.name.rfind("width_", 0) == 0) {
+        EXPECT_EQ(s.window_width, defaults.window_width) << c.json;
+    }
+    if (c.name == "width_1e300") {
+        EXPECT_EQ(s.window_height, defaults.window_height);
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Settings, BadSettings, testing::ValuesIn(settings_cases()),

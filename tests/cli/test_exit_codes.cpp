@@ -87,7 +87,11 @@ TEST(ExitCodes, EveryCommandHasRowsForEachCode) {
     for (const app::CommandSpec& c : app::all_commands()) {
         const std::set<int>& have = codes[c.name];
         EXPECT_TRUE(have.count(2)) << c.name << ": no usage-error row in docs/CLI.md";
-        if (c.name != "view") EXPECT_TRUE(have.count(0)) << c.name << ": no success row in docs/CLI.md";
-        if (c.name != "info") EXPECT_TRUE(have.count(1)) << c.name << ": no failure row in docs/CLI.md";
+        if (c.name != "view") {
+            EXPECT_TRUE(have.count(0)) << c.name << ": no success row in docs/CLI.md";
+        }
+        if (c.name != "info") {
+            EXPECT_TRUE(have.count(1)) << c.name << ": no failure row in docs/CLI.md";
+        }
     }
 }

@@ -128,7 +128,9 @@ TEST(OutputFaults, SeveralOutputsAreWrittenTogetherOrNotAtAll) {
     const CommandResult ok = run_command(relief_binary() + " bench --techniques phong --size 32 --warmup 0 --frames 1 --out-dir " + out +
                                          " >/dev/null");
     ASSERT_EQ(ok.exit_code, 0) << ok.err;
-    for (const char* f : {"bench.json", "bench.csv", "bench_chart.png"}) EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+    for (const char* f : {"bench.json", "bench.csv", "bench_chart.png"}) {
+        EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+    }
 }
 
 TEST(OutputFaults, FourJobsAtOnceGiveTheBytesOfSingleRuns) {
@@ -197,7 +199,7 @@ TEST(OutputFaults, FifoOutputIsWrittenInPlace) {
 
 TEST(OutputFaults, CharacterDeviceOutputIsWrittenInPlace) {
     const std::string dir = fresh_dir("device");
-    const std::string dev = dir + "/null";
+    const std::string dev = dir + "/null.png";  // gen picks the format by the extension
     // A private node with /dev/null's numbers, so a regression cannot break the machine's /dev/null.
     if (::mknod(dev.c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0) GTEST_SKIP() << "cannot make a device node (needs root)";
     const CommandResult r = run_command(relief_binary() + " gen perlin:size=16 --quiet --out " + dev);

@@ -138,9 +138,9 @@ TEST(AtomicFileSet, AFailingOutputLeavesEveryDestinationAsItWas) {
     set.add_bytes(dir + "/b.bin", kBytes);
     set.add(dir + "/c.bin", [](const std::string& temp) {
         write_bytes_atomically(temp, std::vector<std::uint8_t>{1});
-        throw Error("disk full");
+        throw Error(temp + ": write failed: No space left on device");
     });
-    EXPECT_THROW(set.commit(), Error);
+    EXPECT_EQ(message_of([&] { set.commit(); }), dir + "/c.bin: write failed: No space left on device");  // not the temporary's name
     EXPECT_EQ(read_text_file(dir + "/a.bin"), "old");
     EXPECT_EQ(names_in(dir), std::vector<std::string>{"a.bin"});  // no b.bin, no temporaries
 }
