@@ -19,6 +19,8 @@ struct SettingsCase {
     bool warns = false;  ///< the whole file is refused (one warning line, defaults)
 };
 
+void PrintTo(const SettingsCase& c, std::ostream* os) { *os << c.name; }
+
 class BadSettings : public testing::TestWithParam<SettingsCase> {};
 
 const std::vector<SettingsCase>& settings_cases() {

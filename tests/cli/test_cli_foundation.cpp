@@ -43,14 +43,14 @@ TEST(CliRender, UnwritablePathIsOneLineAndLeavesNothing) {
 
 TEST(CliRender, BadArgumentsAreUsageErrors) {
     const auto scene = test::run_command(kRelief + " render --scene teapot --out /tmp/x.png");
-    EXPECT_EQ(scene.exit_code, 1);
-    EXPECT_NE(scene.err.find("unknown mesh 'teapot' (valid: plane, sphere, cube, torus)"), std::string::npos) << scene.err;
+    EXPECT_EQ(scene.exit_code, 2);
+    EXPECT_NE(scene.err.find("--scene: unknown mesh 'teapot' (valid: plane, sphere, cube, torus)"), std::string::npos) << scene.err;
     const auto size = test::run_command(kRelief + " render --size 0x5 --out /tmp/x.png");
     EXPECT_EQ(size.exit_code, 2);
     EXPECT_NE(size.err.find("--size: 0x5 is out of range"), std::string::npos) << size.err;
     const auto flag = test::run_command(kRelief + " render --frobnicate");
     EXPECT_EQ(flag.exit_code, 2);
-    EXPECT_NE(flag.err.find("usage: relief render"), std::string::npos);
+    EXPECT_EQ(flag.err, "relief render: unknown flag --frobnicate for 'render'\nsee relief render --help\n");
     const auto cmd = test::run_command(kRelief + " frobnicate");
     EXPECT_EQ(cmd.exit_code, 2);
     EXPECT_NE(cmd.err.find("unknown command 'frobnicate'"), std::string::npos);

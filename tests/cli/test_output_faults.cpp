@@ -111,6 +111,15 @@ TEST(OutputFaults, FullDiskGivesOneLineAndLeavesNoTemporary) {
     EXPECT_EQ(lines(r.err), 2) << r.err;
     EXPECT_NE(r.err.find("new.png: write failed: No space left on device"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("old.png: write failed: No space left on device"), std::string::npos) << r.err;
+
+    // A terrain OBJ (written by the mesh code's own writer): once "write failed" with no reason.
+    const std::string height = dir + "/height.png";
+    ASSERT_EQ(run_command(relief_binary() + " gen perlin:size=128 --quiet --out " + height).exit_code, 0);
+    const CommandResult t = run_command("unshare -m sh -c 'mount -t tmpfs -o size=64k relief-test " + mnt + " && " + relief_binary() +
+                                        " bake terrain " + height + " --out " + mnt + "/t.obj; echo rc=$?; ls -A " + mnt + "'");
+    EXPECT_EQ(t.out, "rc=1\n") << t.err;
+    EXPECT_EQ(lines(t.err), 1) << t.err;
+    EXPECT_NE(t.err.find("t.obj: write failed: No space left on device"), std::string::npos) << t.err;
 }
 
 TEST(OutputFaults, SeveralOutputsAreWrittenTogetherOrNotAtAll) {

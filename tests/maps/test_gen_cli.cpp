@@ -72,18 +72,18 @@ TEST(GenCli, FourPhotoMethodsTakeFourInputs) {
     EXPECT_EQ(gen(args), 0);
     args = ins;
     args.insert(args.end(), {"blur", "--out", dir + "/bad.png", "--quiet"});
-    EXPECT_EQ(gen(args), 1);  // blur takes one image, not four
+    EXPECT_EQ(gen(args), 2);  // blur takes one image, not four: known from the command line, a usage error
 }
 
 TEST(GenCli, ListAndErrorsExitCodes) {
     EXPECT_EQ(gen({"--list"}), 0);
     const std::string out = test::output_dir("gen_cli") + "/must-not-exist.png";
     std::filesystem::remove(out);
-    EXPECT_EQ(gen({"perlin:size=99999", "--out", out}), 1);  // out-of-range parameter
-    EXPECT_EQ(gen({"sharpen", "--out", out}), 1);            // unknown operation
+    EXPECT_EQ(gen({"perlin:size=99999", "--out", out}), 2);  // out-of-range parameter: a usage error
+    EXPECT_EQ(gen({"sharpen", "--out", out}), 2);            // unknown operation: a usage error
     EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/truncated.png", "blur", "--out", out}), 1);
     EXPECT_EQ(gen({"--in", test::data_dir() + "/maps/nan.exr", "normal", "--out", out}), 1);
-    EXPECT_EQ(gen({"perlin:size=16", "--out", test::output_dir("gen_cli") + "/x.bmp"}), 1);  // unsupported format
+    EXPECT_EQ(gen({"perlin:size=16", "--out", test::output_dir("gen_cli") + "/x.bmp"}), 2);  // unsupported format, before the work
     EXPECT_EQ(gen({"perlin:size=16"}), 2);                    // usage: no --out
     EXPECT_FALSE(std::filesystem::exists(out));
 }

@@ -32,17 +32,17 @@ TEST(CliTechniques, RendersALabelledGridWithNumbers) {
 TEST(CliTechniques, BadTechniqueOrParameterIsOneLineListingTheValidOnes) {
     const std::string out = test::output_dir("cli_techniques") + "/bad.png";
     const auto unknown = test::run_command(kRelief + " render --techniques phong,warp --out " + out);
-    EXPECT_EQ(unknown.exit_code, 1);
-    EXPECT_EQ(test::line_count(unknown.err), 1) << unknown.err;
+    EXPECT_EQ(unknown.exit_code, 2);  // a usage error: the line, then "see relief render --help"
+    EXPECT_EQ(test::line_count(unknown.err), 2) << unknown.err;
     EXPECT_NE(unknown.err.find("unknown technique 'warp' (valid: flat, phong,"), std::string::npos) << unknown.err;
 
     const auto range = test::run_command(kRelief + " render --techniques pom --set pom.max_steps=999 --out " + out);
-    EXPECT_EQ(range.exit_code, 1);
-    EXPECT_EQ(test::line_count(range.err), 1) << range.err;
+    EXPECT_EQ(range.exit_code, 2);
+    EXPECT_EQ(test::line_count(range.err), 2) << range.err;
     EXPECT_NE(range.err.find("pom.max_steps: must be a whole number in 1..256, not '999'"), std::string::npos) << range.err;
 
     const auto key = test::run_command(kRelief + " render --techniques pom --set pom.stepz=9 --out " + out);
-    EXPECT_EQ(key.exit_code, 1);
+    EXPECT_EQ(key.exit_code, 2);
     EXPECT_NE(key.err.find("unknown parameter 'stepz' (valid: min_steps (int 1..256), max_steps"), std::string::npos) << key.err;
     EXPECT_FALSE(fs::exists(out)) << "a failed render wrote an image";
 }
