@@ -24,10 +24,10 @@ void check_input_file(const std::string& path) {
         throw file_error(path, std::string("cannot read: ") + std::strerror(err));
     }
     if (S_ISDIR(st.st_mode)) throw file_error(path, "is a directory, not a file");
-    if (S_ISFIFO(st.st_mode)) throw file_error(path, "is a FIFO (named pipe), not a regular file");
-    if (S_ISCHR(st.st_mode)) throw file_error(path, "is a character device, not a regular file");
-    if (S_ISBLK(st.st_mode)) throw file_error(path, "is a block device, not a regular file");
-    if (S_ISSOCK(st.st_mode)) throw file_error(path, "is a socket, not a regular file");
+    if (S_ISFIFO(st.st_mode)) throw file_error(path, "is not a regular file but a FIFO (named pipe)");
+    if (S_ISCHR(st.st_mode)) throw file_error(path, "is not a regular file but a character device");
+    if (S_ISBLK(st.st_mode)) throw file_error(path, "is not a regular file but a block device");
+    if (S_ISSOCK(st.st_mode)) throw file_error(path, "is not a regular file but a socket");
     if (!S_ISREG(st.st_mode)) throw file_error(path, "is not a regular file");
     // O_NONBLOCK: should the file be swapped for a FIFO after the stat, the open still does not block.
     const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);

@@ -30,8 +30,8 @@ CaseList image_cases() {
     return {
         {"missing_file", kGen, 1, "in: file not found"},
         {"directory", kGen, 1, "is a directory", [](const std::string& d) { make_dir(d, "in"); }},
-        {"fifo", kGen, 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "in"); }},
-        {"char_device", "gen --in /dev/zero grayscale --out {out}", 1, "/dev/zero: is a character device"},
+        {"fifo", kGen, 1, "is not a regular file but a FIFO", [](const std::string& d) { make_fifo(d, "in"); }},
+        {"char_device", "gen --in /dev/zero grayscale --out {out}", 1, "/dev/zero: is not a regular file but a character device"},
         {"broken_symlink", kGen, 1, "file not found", [](const std::string& d) { make_symlink(d, "in", "nowhere.png"); }},
         image("empty", "", "file is empty", "in.png"),
         image("png_signature_only", png_sig, "in.png:", "in.png"),
@@ -50,11 +50,11 @@ CaseList image_cases() {
         image("jpeg_signature_only", std::string("\xff\xd8\xff\xe0", 4), "in.jpg:", "in.jpg"),
         image("bmp_truncated", std::string("BM\x46\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18), "in.bmp:", "in.bmp"),
         image("gif_header_only", "GIF89a", "in.gif:", "in.gif"),
-        {"compare_fifo", "compare {dir}/a.png {dir}/in", 1, "is a FIFO",
+        {"compare_fifo", "compare {dir}/a.png {dir}/in", 1, "is not a regular file but a FIFO",
          [png](const std::string& d) { write_file(d, "a.png", png), make_fifo(d, "in"); }, "", OutputCheck::None},
         {"compare_missing", "compare {dir}/a.png {dir}/nope.png", 1, "nope.png: file not found",
          [png](const std::string& d) { write_file(d, "a.png", png); }, "", OutputCheck::None},
-        {"terrain_fifo", "bake terrain {dir}/in --out {out}", 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "in"); }, "t.obj"},
+        {"terrain_fifo", "bake terrain {dir}/in --out {out}", 1, "is not a regular file but a FIFO", [](const std::string& d) { make_fifo(d, "in"); }, "t.obj"},
         {"terrain_one_pixel", "bake terrain {dir}/in.png --out {out}", 1, "at least 2x2",
          [](const std::string& d) { write_file(d, "in.png", tiny_png(1, 1)); }, "t.obj"},
     };
@@ -78,11 +78,11 @@ const char* const kHugeAccessorGltf =
 CaseList mesh_cases() {
     return {
         {"missing", "bake height {dir}/m.obj --method rays --out {out}", 1, "m.obj: no such file"},
-        {"fifo", "bake height {dir}/m.obj --method rays --out {out}", 1, "is a FIFO", [](const std::string& d) { make_fifo(d, "m.obj"); }},
+        {"fifo", "bake height {dir}/m.obj --method rays --out {out}", 1, "is not a regular file but a FIFO", [](const std::string& d) { make_fifo(d, "m.obj"); }},
         {"directory", "bake height {dir}/m.obj --method rays --out {out}", 1, "is a directory",
          [](const std::string& d) { make_dir(d, "m.obj"); }},
         {"char_device", "bake height /dev/zero --method rays --out {out}", 1, "/dev/zero"},
-        {"normals_high_fifo", "bake normals --low {dir}/low.obj --high {dir}/m.obj --size 16 --out {out}", 1, "is a FIFO",
+        {"normals_high_fifo", "bake normals --low {dir}/low.obj --high {dir}/m.obj --size 16 --out {out}", 1, "is not a regular file but a FIFO",
          [](const std::string& d) { write_file(d, "low.obj", tiny_obj()), make_fifo(d, "m.obj"); }},
         model("empty_obj", "m.obj", "", "m.obj:"),
         model("obj_no_faces", "m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "m.obj:"),

@@ -161,10 +161,10 @@ TEST(InputFile, NonRegularFilesAreRefusedWithoutBlocking) {
     const std::string dir = fresh("input_file");
     ASSERT_EQ(::mkfifo((dir + "/fifo").c_str(), 0644), 0);
     fs::create_symlink("nowhere", dir + "/broken");
-    EXPECT_EQ(message_of([&] { check_input_file(dir + "/fifo"); }), dir + "/fifo: is a FIFO (named pipe), not a regular file");
-    EXPECT_EQ(message_of([&] { check_input_file("/dev/zero"); }), "/dev/zero: is a character device, not a regular file");
+    EXPECT_EQ(message_of([&] { check_input_file(dir + "/fifo"); }), dir + "/fifo: is not a regular file but a FIFO (named pipe)");
+    EXPECT_EQ(message_of([&] { check_input_file("/dev/zero"); }), "/dev/zero: is not a regular file but a character device");
     EXPECT_EQ(message_of([&] { check_input_file(dir); }), dir + ": is a directory, not a file");
     EXPECT_EQ(message_of([&] { check_input_file(dir + "/broken"); }), dir + "/broken: is a broken symlink");
     EXPECT_EQ(message_of([&] { check_input_file(dir + "/missing"); }), dir + "/missing: file not found");
-    EXPECT_EQ(message_of([&] { read_text_file(dir + "/fifo"); }), dir + "/fifo: is a FIFO (named pipe), not a regular file");
+    EXPECT_EQ(message_of([&] { read_text_file(dir + "/fifo"); }), dir + "/fifo: is not a regular file but a FIFO (named pipe)");
 }
