@@ -109,8 +109,12 @@ TEST(OutputFaults, FullDiskGivesOneLineAndLeavesNoTemporary) {
     const CommandResult r = run_command(script);
     EXPECT_EQ(r.out, "rc=1\nrc=1\nold.png\nold\n") << "stderr:\n" << r.err;
     EXPECT_EQ(lines(r.err), 2) << r.err;
-    EXPECT_NE(r.err.find("new.png: write failed: No space left on device"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("old.png: write failed: No space left on device"), std::string::npos) << r.err;
+    // Each line names the file and the system's reason (the PNG writer words it "write failed (reason)").
+    EXPECT_NE(r.err.find("new.png: write failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("old.png: write failed"), std::string::npos) << r.err;
+    int reasons = 0;
+    for (size_t at = r.err.find("No space left on device"); at != std::string::npos; at = r.err.find("No space left on device", at + 1)) ++reasons;
+    EXPECT_EQ(reasons, 2) << "the reason on each line: " << r.err;
 
     // A terrain OBJ (written by the mesh code's own writer): once "write failed" with no reason.
     const std::string height = dir + "/height.png";
@@ -131,7 +135,8 @@ TEST(OutputFaults, SeveralOutputsAreWrittenTogetherOrNotAtAll) {
                                         " bench --techniques phong --size 32 --warmup 0 --frames 1 --out-dir " + out + "' >/dev/null");
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_EQ(lines(r.err), 1) << r.err;
-    EXPECT_NE(r.err.find("bench_chart.png: write failed: File too large"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("bench_chart.png: write failed"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("File too large"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out)) << "a failed bench left its folder (or some of its files)";
     // Without the limit all three appear.
     const CommandResult ok = run_command(relief_binary() + " bench --techniques phong --size 32 --warmup 0 --frames 1 --out-dir " + out +
