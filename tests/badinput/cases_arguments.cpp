@@ -79,7 +79,7 @@ CaseList flag_cases() {
         {"render_techniques_bogus", "render --techniques bogus --out {out}", 2, "--techniques"},
         {"render_techniques_empty", "render --techniques '' --out {out}", 2, "--techniques"},
         {"render_techniques_empty_item", "render --techniques phong,,pom --out {out}", 2, "--techniques"},
-        {"render_mesh_bogus", "render --techniques phong --mesh bogus --out {out}", 2, "--mesh: unknown mesh 'bogus'"},
+        {"render_mesh_bogus", "render --techniques phong --mesh bogus --out {out}", 1, "bogus"},  // not a built-in: a file
         {"render_shading_bogus", "render --shading bogus --out {out}", 2, "--shading"},
         {"render_scene_bogus", "render --scene bogus --out {out}", 2, "--scene"},
         {"render_scene_with_techniques", "render --techniques phong --scene sphere --out {out}", 2, "--scene: not with --techniques"},
@@ -96,7 +96,7 @@ CaseList flag_cases() {
         {"view_screenshot_without_frames", "view --screenshot {out}", 2, "--screenshot needs --frames"},
         {"view_size_tiny", "view --frames 1 --size 1x1", 2, "--size", {}, "", OutputCheck::None},
         {"bench_techniques_bogus", "bench --techniques bogus --out-dir {out}", 2, "--techniques", {}, "b"},
-        {"bench_mesh_bogus", "bench --mesh bogus --out-dir {out}", 2, "--mesh", {}, "b"},
+        {"bench_mesh_bogus", "bench --mesh bogus --out-dir {out}", 1, "bogus", {}, "b"},
         {"bench_warmup_negative", "bench --warmup -1 --out-dir {out}", 2, "--warmup", {}, "b"},
         {"compare_one_image", "compare {dir}/a.png", 2, "expects 2 arguments", png, "", OutputCheck::None},
         {"compare_threshold_300", "compare {dir}/a.png {dir}/a.png --threshold 300", 2, "--threshold", png, "", OutputCheck::None},
