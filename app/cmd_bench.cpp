@@ -3,6 +3,7 @@
 // cost (ratio to the Phong pane) against error (vs the ground truth).
 #include "app/commands.h"
 #include "app/scene_flags.h"
+#include "app/technique_flags.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "maps/image_io.h"
@@ -33,9 +34,23 @@ std::string utc_now() {
     return buf;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-    write_bytes_atomically(path, std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(text.data()), text.size()));
+/// Checks --out-dir before any work: an existing directory that is writable, or a name whose parent is
+/// one (the directory is made only when the results are written, so a failed run leaves no empty folder).
+void check_out_dir(const std::string& dir) {
+    namespace fs = std::filesystem;
+    if (dir.empty()) throw UsageError("--out-dir: the path is empty");
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (fs::exists(st)) {
+        if (!fs::is_directory(st)) throw file_error(dir, "is not a directory (--out-dir)");
+        check_output_path((fs::path(dir) / "bench.json").string());
+        return;
+    }
+    const fs::path parent = fs::absolute(dir).parent_path();
+    if (!fs::is_directory(parent, ec)) throw file_error(dir, "directory '" + parent.string() + "' does not exist (--out-dir)");
+    check_output_path(fs::absolute(dir).string());  // the parent must be writable
 }
+
 
 /// Cost (x, log scale, ratio to Phong) against error (y, mean abs linear), one labelled dot per technique.
 maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double phong_ms, const std::string& title) {
@@ -99,22 +114,23 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
 }
 
 int run_bench(const ParsedArgs& args) {
-    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments(args.get_all("set"), values);
+    std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
     // --techniques (default all unless --pane names the panes) then each --pane; Phong, the ratio's peer, first
     // if no pane is plain Phong.
     std::vector<std::string> pane_texts;
     if (args.has("techniques") || !args.has("pane"))
-        for (const std::string& id : renderer::parse_technique_list(args.get("techniques", "all"))) pane_texts.push_back(id);
+        for (const std::string& id : technique_ids_from(args, "all")) pane_texts.push_back(id);
     for (const std::string& p : args.get_all("pane")) pane_texts.push_back(p);
-    std::vector<renderer::PaneSpec> specs = renderer::parse_pane_specs(pane_texts, values);
+    std::vector<renderer::PaneSpec> specs = as_usage([&] { return renderer::parse_pane_specs(pane_texts, values); });
     const auto plain_phong = [](const renderer::PaneSpec& s) { return s.technique_id == "phong" && renderer::differing_params_text(s).empty(); };
     if (std::none_of(specs.begin(), specs.end(), plain_phong)) specs.insert(specs.begin(), renderer::parse_pane_spec("phong", values));
     const auto [w, h] = args.get_size("size", {640, 360}, 16, 4096);
     const SceneFlags scene_flags = read_scene_flags(args, "plane");
     const std::string mesh_name = scene_flags.mesh;
     const std::string out_dir = args.get("out-dir", "bench-out");
-    std::filesystem::create_directories(out_dir);
+    const int warmup_frames = args.get_int("warmup", 3, 0, 1000);
+    const int timed_frames = args.get_int("frames", 20, 1, 10000);
+    check_out_dir(out_dir);
 
     auto ctx = renderer::create_headless_context({});
     const renderer::GlInfo gl = renderer::query_gl_info();
@@ -123,8 +139,8 @@ int run_bench(const ParsedArgs& args) {
     renderer::PaneRenderOptions opts;
     opts.width = w;
     opts.height = h;
-    opts.warmup_frames = args.get_int("warmup", 3, 0, 1000);
-    opts.timed_frames = args.get_int("frames", 20, 1, 10000);
+    opts.warmup_frames = warmup_frames;
+    opts.timed_frames = timed_frames;
     const auto t0 = std::chrono::steady_clock::now();
     const renderer::PaneSet set = panes.render(opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -162,11 +178,21 @@ int run_bench(const ParsedArgs& args) {
             << p.stats.triangles_drawn << ',' << p.error.mean_abs_linear << ',' << p.error.share_over << ','
             << p.error.silhouette_mismatch << ",\"" << p.params << "\",\"" << gl.renderer << "\"\n";
     }
-    write_text(out_dir + "/bench.json", j.dump(2) + "\n");
-    write_text(out_dir + "/bench.csv", csv.str());
-    maps::save_png(out_dir + "/bench_chart.png",
-                   cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
-                                                             std::to_string(h) + ", " + gl.renderer));
+    const maps::Image8 chart = cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
+                                                                         std::to_string(h) + ", " + gl.renderer);
+    // The folder is made only now, and removed again if the write fails: a failed run leaves no empty folder.
+    std::error_code ec;
+    const bool made_dir = std::filesystem::create_directories(out_dir, ec);
+    try {
+        AtomicFileSet outputs;  // the three files together or none
+        outputs.add_text(out_dir + "/bench.json", j.dump(2) + "\n");
+        outputs.add_text(out_dir + "/bench.csv", csv.str());
+        outputs.add(out_dir + "/bench_chart.png", [&chart](const std::string& t) { maps::save_png(t, chart); });
+        outputs.commit();
+    } catch (...) {
+        if (made_dir) std::filesystem::remove(out_dir, ec);
+        throw;
+    }
 
     std::printf("%s, %dx%d, mesh %s, %d warm-up + %d frames per technique\n", gl.renderer.c_str(), w, h, mesh_name.c_str(),
                 opts.warmup_frames, opts.timed_frames);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
 #include "app/scene_flags.h"
+#include "app/technique_flags.h"
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "mesh/primitives.h"
@@ -17,16 +18,23 @@ namespace relief::app {
 namespace {
 
 int render_techniques(const ParsedArgs& args) {
-    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments(args.get_all("set"), values);
-    std::vector<renderer::PaneSpec> specs = read_pane_specs(args, values);
-    const renderer::Layout layout = renderer::parse_layout(args.get("layout", "grid"));
+    forbid_with(args, {"scene", "shading"}, "techniques");
+    forbid_with(args, {"scene", "shading"}, "pane");
+    std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
+    std::vector<renderer::PaneSpec> specs = as_usage([&] { return read_pane_specs(args, values); });
+    const renderer::Layout layout = as_usage([&] { return renderer::parse_layout(args.get("layout", "grid")); });
     if (layout == renderer::Layout::Wipe && specs.size() != 2) throw UsageError("--layout wipe: needs exactly two techniques");
     if (layout == renderer::Layout::Single && specs.size() != 1) throw UsageError("--layout single: needs exactly one technique");
     const auto [w, h] = args.get_size("size", {1280, 720}, 16, 4096);
     const SceneFlags scene_flags = read_scene_flags(args, "plane");
     const std::string& mesh_name = scene_flags.mesh;
     const renderer::LayoutGeometry g = renderer::layout_geometry(layout, int(specs.size()), w, h);
+    args.get_double("threshold", 0.05, 0.0, 1.0);  // every flag checked before the work
+    args.get_double("wipe", 0.5, 0.0, 1.0);
+    std::vector<std::string> inputs;
+    for (const std::string* f : {&scene_flags.height, &scene_flags.normal, &scene_flags.albedo}) inputs.push_back(*f);
+    if (scene_flags.mesh_is_file) inputs.push_back(scene_flags.mesh);
+    check_outputs(args, {{"out", {".png"}}}, inputs);
 
     auto ctx = renderer::create_headless_context({});
     const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
@@ -96,10 +104,16 @@ CommandSpec render_command() {
         if (args.has("techniques") || args.has("pane")) return render_techniques(args);
         for (const char* flag : {"mesh", "height", "normal", "albedo"})
             if (args.has(flag)) throw UsageError(std::string("--") + flag + ": needs --techniques (the basic scene is --scene NAME)");
+        require_with(args, {"layout", "set", "heat-map", "wipe", "threshold", "no-labels"}, "techniques");
         const std::string scene = args.get("scene", "sphere");
-        const renderer::BasicShading shading = renderer::parse_basic_shading(args.get("shading", "blinn-phong"));
+        const renderer::BasicShading shading = as_usage([&] { return renderer::parse_basic_shading(args.get("shading", "blinn-phong")); });
         const auto [w, h] = args.get_size("size", {256, 256}, 16, 4096);
-        const mesh::Mesh mesh = mesh::make_builtin(scene);
+        mesh::Mesh mesh;
+        try {
+            mesh = mesh::make_builtin(scene);
+        } catch (const Error& e) {
+            throw UsageError(std::string("--scene: ") + e.what());
+        }
         SceneFlags camera_flags;
         if (args.has("view")) camera_flags.view = parse_view_flag(args.get("view"));
         if (args.has("light")) camera_flags.light = parse_light_flag(args.get("light"));
@@ -108,6 +122,7 @@ CommandSpec render_command() {
         std::vector<glm::vec3> points;
         for (const mesh::Vertex& v : mesh.vertices) points.push_back(v.position);
         apply_camera_flags(camera_flags, points, float(w) / float(h), view);
+        check_outputs(args, {{"out", {".png"}}});
         auto ctx = renderer::create_headless_context({});
         const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
         const maps::Image8 img = renderer::render_basic_scene(shaders, mesh, view, shading, w, h);
