@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
 // `relief bake height|normals|terrain`: maps from 3D models and models from maps (bake/, renderer/depth_height_map).
+// Each mode's settings are the bake library's parameter declarations (bake::height_bake_params,
+// map_bake_params, terrain_params): their flags, --help lines and checks are generated from them; files and the
+// view direction are this command's own flags. A mode accepts only its own flags.
 #include "app/commands.h"
 #include "bake/height_from_model.h"
 #include "bake/map_baker.h"
 #include "bake/terrain.h"
 #include "core/error.h"
+#include "core/params.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
 #include "mesh/mesh_io.h"
@@ -75,18 +79,27 @@ mesh::LoadedMesh load_reported(const std::string& role, const std::string& path)
     return m;
 }
 
-int run_height(const ParsedArgs& args) {
-    if (args.positionals().size() != 2) throw UsageError("bake height: needs one MODEL file");
-    if (!args.has("out")) throw UsageError("--out is required");
+/// One bake mode: its settings (declared in bake/, generated as flags) and its own file/vector flags.
+struct BakeMode {
+    std::string name;
+    std::vector<ParamSpec> settings;
+    std::vector<FlagSpec> own_flags;
+    int positionals;  ///< including the mode word
+    std::string positional_hint;
+    int (*run)(const ParsedArgs&, const ParamValues&);
+};
+
+int run_height(const ParsedArgs& args, const ParamValues& v) {
     const std::string model = args.positionals()[1], out = args.get("out");
-    const std::string method = args.get("method", "depth");
-    if (method != "depth" && method != "rays") throw UsageError("--method: unknown method '" + method + "' (valid: depth, rays)");
-    const int bits = args.get_int("bits", 8, 8, 16);
-    if (bits != 8 && bits != 16) throw UsageError("--bits: must be 8 or 16");
-    const int resolution = args.get_int("resolution", 512, bake::kMinHeightResolution, bake::kMaxHeightResolution);
+    const std::string method = v.get_choice("method");
+    const int bits = std::stoi(v.get_choice("bits"));
+    const int resolution = v.get_int("resolution");
     const glm::vec3 direction = parse_direction(args.get("direction", "0,-1,0"));
-    const float ray_distance = float(args.get_double("ray-distance", 0.0, 0.0, 1e9));
-    const int miss = args.get_int("neutral", int(bake::neutral_level(bits)), 0, (1 << bits) - 1);
+    const float ray_distance = v.get_float("ray-distance");
+    const int neutral = v.get_int("neutral");
+    if (neutral > (1 << bits) - 1)
+        throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " + std::to_string(bits) +
+                         ", not '" + std::to_string(neutral) + "'");
     check_output("out", out, {".png"});
     const mesh::LoadedMesh loaded = load_reported("model", model);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
@@ -99,7 +112,7 @@ int run_height(const ParsedArgs& args) {
         map = bake::ray_cast_height_map(loaded.mesh, view, ray_distance);
     }
     // The seed's depth method writes 0 (black) where nothing was drawn; ray casting writes the neutral level.
-    const std::uint32_t miss_level = method == "depth" && !args.has("neutral") ? 0u : std::uint32_t(miss);
+    const std::uint32_t miss_level = neutral >= 0 ? std::uint32_t(neutral) : method == "depth" ? 0u : bake::neutral_level(bits);
     if (bits == 8) maps::save_png(out, bake::quantise_height8(map, miss_level));
     else maps::save_png16(out, bake::quantise_height16(map, miss_level));
     std::printf("wrote %s (%dx%d, %d-bit, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution,
@@ -115,29 +128,12 @@ maps::Image8 encode_normals(const maps::ImageF& n) {
 
 maps::Image8 to_gray8(const maps::ImageF& f) { return maps::to_8bit(f); }
 
-int run_normals(const ParsedArgs& args) {
-    if (args.positionals().size() != 1) throw UsageError("bake normals: takes no positional arguments (use --low/--high)");
+int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (!args.has("low") || !args.has("high")) throw UsageError("--low and --high are required");
     if (!args.has("out") && !args.has("height-out") && !args.has("ao-out"))
         throw UsageError("--out (normal map), --height-out or --ao-out is required");
     bake::MapBakeSettings s;
-    const auto [w, h] = args.get_size("size", {1024, 1024}, 16, 8192);
-    s.width = w;
-    s.height = h;
-    s.samples_per_texel = args.get_int("samples", 1, 1, 16);
-    if (s.samples_per_texel != 1 && s.samples_per_texel != 4 && s.samples_per_texel != 16)
-        throw UsageError("--samples: must be 1, 4 or 16");
-    s.front_distance = float(args.get_double("front", 0.0, 0.0, 1e9));
-    s.back_distance = float(args.get_double("back", 0.0, 0.0, 1e9));
-    s.dilation = args.get_int("dilation", 4, 0, 256);
-    s.ao_rays = args.get_int("ao-rays", 16, 1, 1024);
-    s.ao_distance = float(args.get_double("ao-distance", 0.0, 0.0, 1e9));
-    const std::string space = args.get("space", "tangent");
-    if (space != "tangent" && space != "object") throw UsageError("--space: unknown space '" + space + "' (valid: tangent, object)");
-    s.normal_space = space == "tangent" ? bake::NormalSpace::Tangent : bake::NormalSpace::Object;
-    const std::string rays = args.get("rays", "nearest");
-    if (rays != "nearest" && rays != "outermost") throw UsageError("--rays: unknown mode '" + rays + "' (valid: nearest, outermost)");
-    s.ray_mode = rays == "nearest" ? bake::RayMode::Nearest : bake::RayMode::Outermost;
+    bake::apply_map_bake_values(v, s);
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
@@ -161,7 +157,7 @@ int run_normals(const ParsedArgs& args) {
         // h = (d + back)/(front + back): 0 at the back distance, 1 at the front distance.
         maps::ImageF hn = r.height;
         const float front = r.report.front_distance, back = r.report.back_distance;
-        for (float& v : hn.pixels) v = std::clamp((v + back) / (front + back), 0.0f, 1.0f);
+        for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
         maps::save_png16(args.get("height-out"), maps::to_16bit(hn));
         std::printf("height: h = (d + %.4g)/%.4g, d = signed distance from the low-poly along the ray\n", double(back), double(front + back));
     }
@@ -172,15 +168,11 @@ int run_normals(const ParsedArgs& args) {
     return 0;
 }
 
-int run_terrain(const ParsedArgs& args) {
-    if (args.positionals().size() != 2) throw UsageError("bake terrain: needs one HEIGHT image");
-    if (!args.has("out")) throw UsageError("--out is required");
+int run_terrain(const ParsedArgs& args, const ParamValues& v) {
     const std::string out = args.get("out");
     check_output("out", out, {".obj", ".gltf", ".glb"});
     bake::TerrainSettings s;
-    s.width = float(args.get_double("width", 2.0, 1e-6, 1e9));
-    s.height_scale = float(args.get_double("height-scale", 0.25, 0.0, 1e9));
-    s.max_error = float(args.get_double("max-error", 0.0, 0.0, 1e9));
+    bake::apply_terrain_values(v, s);
     const maps::LoadedImage img = maps::load_image(args.positionals()[1]);
     maps::ImageF height(img.image.width, img.image.height, 1);
     for (int y = 0; y < height.height; ++y)
@@ -195,6 +187,83 @@ int run_terrain(const ParsedArgs& args) {
     return 0;
 }
 
+std::vector<BakeMode> bake_modes() {
+    const FlagSpec out{"out", "PATH", "output file (required)"};
+    return {
+        {"height", bake::height_bake_params(), {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}}, 2,
+         "one MODEL file", run_height},
+        {"normals", bake::map_bake_params(),
+         {{"low", "MESH", "the low-poly (needs UVs)"},
+          {"high", "MESH", "the high-poly"},
+          {"cage", "MESH", "cage with the low-poly's topology"},
+          {"out", "PATH", "the normal map"},
+          {"height-out", "PATH", "also bake height (16-bit PNG)"},
+          {"ao-out", "PATH", "also bake ambient occlusion"},
+          {"mask-out", "PATH", "write the miss mask (255 = missed)"}},
+         1, "no positional arguments (use --low/--high)", run_normals},
+        {"terrain", bake::terrain_params(), {out}, 2, "one HEIGHT image", run_terrain},
+    };
+}
+
+std::vector<std::string> flag_names(const BakeMode& m) {
+    std::vector<std::string> names;
+    for (const FlagSpec& f : m.own_flags) names.push_back(f.name);
+    for (const ParamSpec& p : m.settings) names.push_back(p.key);
+    return names;
+}
+
+/// A setting as a flag: value name and help from its declaration.
+FlagSpec setting_flag(const ParamSpec& p) {
+    std::string value_name = p.type == ParamType::Choice ? "" : p.type == ParamType::Int ? "N" : "X";
+    if (p.type == ParamType::Choice)
+        for (const std::string& c : p.choices) value_name += (value_name.empty() ? "" : "|") + c;
+    std::string help = p.help + " (";
+    if (p.type == ParamType::Int || (p.type == ParamType::Float && p.max < 1e9)) help += describe_range(p).substr(p.type == ParamType::Int ? 4 : 6) + ", ";
+    help += "default " + format_value(p, p.default_value) + ")";
+    return {p.key, value_name, help};
+}
+
+/// Every mode's flags, each once, its help prefixed with the modes that take it ("normals: ...").
+std::vector<FlagSpec> all_flags(const std::vector<BakeMode>& modes) {
+    std::vector<FlagSpec> flags;
+    std::vector<std::string> owners;
+    const auto add = [&](const FlagSpec& f, const std::string& mode) {
+        for (size_t i = 0; i < flags.size(); ++i)
+            if (flags[i].name == f.name) return void(owners[i] += ", " + mode);
+        flags.push_back(f);
+        owners.push_back(mode);
+    };
+    for (const BakeMode& m : modes) {
+        for (const FlagSpec& f : m.own_flags) add(f, m.name);
+        for (const ParamSpec& p : m.settings) add(setting_flag(p), m.name);
+    }
+    for (size_t i = 0; i < flags.size(); ++i) flags[i].help = owners[i] + ": " + flags[i].help;
+    return flags;
+}
+
+int run_mode(const BakeMode& mode, const std::vector<BakeMode>& modes, const ParsedArgs& args) {
+    const std::vector<std::string> mine = flag_names(mode);
+    for (const BakeMode& other : modes)
+        for (const std::string& flag : flag_names(other))
+            if (args.has(flag) && std::find(mine.begin(), mine.end(), flag) == mine.end()) {
+                std::string list;
+                for (const std::string& f : mine) list += (list.empty() ? "--" : ", --") + f;
+                throw UsageError("--" + flag + ": not a flag of 'bake " + mode.name + "' (its flags: " + list + ")");
+            }
+    if (int(args.positionals().size()) != mode.positionals) throw UsageError("bake " + mode.name + ": needs " + mode.positional_hint);
+    if (mode.name != "normals" && !args.has("out")) throw UsageError("--out is required");
+    ParamValues values(mode.name, mode.settings, "");
+    for (const ParamSpec& p : mode.settings) {
+        if (!args.has(p.key)) continue;
+        try {
+            values.set_text(p.key, args.get(p.key));
+        } catch (const Error& e) {
+            throw UsageError(std::string("--") + e.what());  // the library names the setting; the flag is it with "--"
+        }
+    }
+    return mode.run(args, values);
+}
+
 }  // namespace
 
 CommandSpec bake_command() {
@@ -203,7 +272,7 @@ CommandSpec bake_command() {
     c.summary = "maps from 3D models (height, high->low normals/height/AO) and terrain meshes from height maps";
     c.synopsis =
         "relief bake height MODEL --out H.png [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits 8|16]\n"
-        "       relief bake normals --low LOW --high HIGH --out N.png [--cage CAGE] [--size WxH] [--samples 1|4|16] ...\n"
+        "       relief bake normals --low LOW --high HIGH --out N.png [--cage CAGE] [--size N] [--samples 1|4|16] ...\n"
         "       relief bake terrain HEIGHT.png --out T.obj|T.gltf|T.glb [--max-error E]";
     c.description =
         "height: the seed's Height Maker, orthographic from --direction (default from above, 0,-1,0), auto-fitted to the "
@@ -211,40 +280,17 @@ CommandSpec bake_command() {
         "at the neutral level). normals: bakes the high-poly onto the low-poly's UV layout in the renderer's tangent "
         "basis (or --space object), rays along the low-poly normal within --front/--back (or from --cage); also "
         "--height-out, --ao-out, --mask-out (missed texels). terrain: a height map as a grid mesh, simplified to "
-        "--max-error (world units) when given. Meshes: OBJ, FBX, PLY, DAE, glTF/GLB. Outputs are written atomically, "
-        "and only after the whole job succeeded.";
-    c.flags = {{"out", "PATH", "output file"},
-               {"method", "NAME", "height: depth or rays (default depth)"},
-               {"resolution", "N", "height: image side, 16..8192 (default 512)"},
-               {"direction", "X,Y,Z", "height: view direction (default 0,-1,0: from above)"},
-               {"bits", "N", "height: 8 or 16 bits per sample (default 8)"},
-               {"ray-distance", "D", "height, rays: half the segment length around the mid plane (default: half the model's depth)"},
-               {"neutral", "LEVEL", "height: level written where nothing is hit (default 127 / 32767; depth method: 0)"},
-               {"low", "MESH", "normals: the low-poly (needs UVs)"},
-               {"high", "MESH", "normals: the high-poly"},
-               {"cage", "MESH", "normals: cage with the low-poly's topology"},
-               {"size", "WxH", "normals: map size, 16..8192 (default 1024)"},
-               {"samples", "N", "normals: rays per texel, 1, 4 or 16 (default 1)"},
-               {"front", "D", "normals: ray reach outside the low-poly (default 5% of its diagonal)"},
-               {"back", "D", "normals: ray reach inside (default = front)"},
-               {"space", "NAME", "normals: tangent or object (default tangent)"},
-               {"rays", "MODE", "normals: nearest (both ways, nearest hit; default) or outermost (one ray inwards from the front distance)"},
-               {"dilation", "N", "normals: gutter texels to fill (default 4)"},
-               {"height-out", "PATH", "normals: also bake height (16-bit PNG)"},
-               {"ao-out", "PATH", "normals: also bake ambient occlusion"},
-               {"ao-rays", "N", "normals: AO rays per texel (default 16)"},
-               {"ao-distance", "D", "normals: AO ray length (default 10% of the high-poly's diagonal)"},
-               {"mask-out", "PATH", "normals: write the miss mask (255 = missed)"},
-               {"width", "W", "terrain: world size along X (default 2)"},
-               {"height-scale", "S", "terrain: world height of white (default 0.25)"},
-               {"max-error", "E", "terrain: simplify to this vertical error (world units)"}};
+        "--max-error (world units) when given. Each mode takes only its own flags (listed below with their modes). "
+        "Meshes: OBJ, FBX, PLY, DAE, glTF/GLB. Outputs are written atomically, and only after the whole job succeeded.";
+    const std::vector<BakeMode> modes = bake_modes();
+    c.flags = all_flags(modes);
     c.min_positionals = 1;
     c.max_positionals = 2;
     c.run = [](const ParsedArgs& args) {
+        const std::vector<BakeMode> modes = bake_modes();
         const std::string mode = args.positionals()[0];
-        if (mode == "height") return run_height(args);
-        if (mode == "normals") return run_normals(args);
-        if (mode == "terrain") return run_terrain(args);
+        for (const BakeMode& m : modes)
+            if (m.name == mode) return run_mode(m, modes, args);
         throw UsageError("unknown bake mode '" + mode + "' (valid: height, normals, terrain)");
     };
     return c;

@@ -37,11 +37,24 @@ glm::mat4 HeightView::projection_matrix(float margin) const {
     return glm::ortho(-h, h, -h, h, near_depth - margin, far_depth + margin);
 }
 
+std::vector<ParamSpec> height_bake_params() {
+    return {
+        {.key = "resolution", .label = "Resolution", .type = ParamType::Int, .default_value = 512,
+         .min = double(kMinHeightResolution), .max = double(kMaxHeightResolution), .step = 16, .help = "image side in pixels"},
+        {.key = "method", .label = "Method", .type = ParamType::Choice, .default_value = 0, .choices = {"depth", "rays"},
+         .help = "depth: the GPU depth buffer (misses black); rays: ray casting from a mid-height plane (misses neutral)"},
+        {.key = "bits", .label = "Bits", .type = ParamType::Choice, .default_value = 0, .choices = {"8", "16"},
+         .help = "bits per sample"},
+        {.key = "ray-distance", .label = "Ray distance", .type = ParamType::Float, .default_value = 0, .min = 0, .max = 1e9,
+         .help = "rays: half the segment length around the mid plane (0: half the model's depth)"},
+        {.key = "neutral", .label = "Neutral level", .type = ParamType::Int, .default_value = -1, .min = -1, .max = 65535,
+         .step = 1, .help = "level written where nothing is hit (-1: 127 / 32767 by bits; the depth method writes 0)"},
+    };
+}
+
 HeightView fit_height_view(const mesh::Mesh& mesh, glm::vec3 direction, int resolution, float padding) {
-    if (resolution < kMinHeightResolution || resolution > kMaxHeightResolution)
-        throw Error("--resolution: " + std::to_string(resolution) + " is outside " + std::to_string(kMinHeightResolution) +
-                    ".." + std::to_string(kMaxHeightResolution));
-    if (!(glm::length(direction) > 1e-12f)) throw Error("--direction: must not be zero");
+    check_value(*find_param(height_bake_params(), "resolution"), resolution);
+    if (!(glm::length(direction) > 1e-12f)) throw Error("direction: must not be zero");
     if (mesh.vertices.empty() || mesh.indices.empty()) throw Error("height map: the mesh has no triangles");
     HeightView v;
     v.resolution = resolution;

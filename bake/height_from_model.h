@@ -5,6 +5,7 @@
 // and one quantiser so they agree: (a) the renderer's depth buffer (renderer/depth_height_map.h) and
 // (b) ray casting from a projection plane (here). Heights are h = (far - depth)/(far - near) in [0,1]:
 // 1 at the point nearest the viewer, 0 at the farthest; a level is round(h*(levels-1)).
+#include "core/params.h"
 #include "maps/image.h"
 #include "mesh/mesh.h"
 
@@ -14,6 +15,12 @@ namespace relief::bake {
 
 inline constexpr int kMinHeightResolution = 16;
 inline constexpr int kMaxHeightResolution = 8192;
+
+/// `relief bake height`'s settings, declared once (its flags and --help; the viewer's Height Maker shows
+/// `resolution`): resolution (kMinHeightResolution..kMaxHeightResolution, default 512), method (depth: the
+/// renderer's depth buffer, rays: ray_cast_height_map), bits (8 or 16), ray-distance (0: half the model's
+/// depth), neutral (the level written where nothing is hit; -1: neutral_level(bits), the depth method 0).
+std::vector<ParamSpec> height_bake_params();
 
 /// An orthographic view: square image of `resolution` pixels covering `extent` world units, centred on
 /// `center`, looking along `forward`. Pixel (x,y) (row 0 at the top) looks through

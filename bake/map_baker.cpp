@@ -293,12 +293,86 @@ std::string MapBakeReport::summary() const {
     return s.str();
 }
 
+namespace {
+
+const char* const kSampleChoices[] = {"1", "4", "16"};
+
+double sample_index(int samples) {
+    for (int i = 0; i < 3; ++i)
+        if (std::to_string(samples) == kSampleChoices[i]) return double(i);
+    return -1.0;  // refused by check_value
+}
+
+}  // namespace
+
+std::vector<ParamSpec> map_bake_params() {
+    const MapBakeSettings d;  // the defaults are MapBakeSettings' own
+    return {
+        {.key = "size", .label = "Map size", .type = ParamType::Int, .default_value = double(d.width), .min = 16, .max = 8192, .step = 16,
+         .help = "map side in texels (square)"},
+        {.key = "samples", .label = "Samples", .type = ParamType::Choice, .default_value = sample_index(d.samples_per_texel),
+         .choices = {"1", "4", "16"},
+         .help = "rays per texel (a 1x1, 2x2 or 4x4 grid inside the texel)"},
+        {.key = "front", .label = "Front", .type = ParamType::Float, .default_value = d.front_distance, .min = 0, .max = 1e9,
+         .help = "ray reach outside the low-poly (0: 5% of its bounds' diagonal)"},
+        {.key = "back", .label = "Back", .type = ParamType::Float, .default_value = d.back_distance, .min = 0, .max = 1e9,
+         .help = "ray reach inside the low-poly (0: the front distance)"},
+        {.key = "space", .label = "Space", .type = ParamType::Choice, .default_value = 0, .choices = {"tangent", "object"},
+         .help = "normals in the low-poly's tangent space (the renderer's basis) or in object space"},
+        {.key = "rays", .label = "Rays", .type = ParamType::Choice, .default_value = 0, .choices = {"nearest", "outermost"},
+         .help = "nearest: both ways, the hit nearest the low-poly; outermost: one ray inwards from the front distance"},
+        {.key = "dilation", .label = "Dilation", .type = ParamType::Int, .default_value = double(d.dilation), .min = 0, .max = 256, .step = 1,
+         .help = "gutter texels filled around each UV island"},
+        {.key = "ao-rays", .label = "AO rays", .type = ParamType::Int, .default_value = double(d.ao_rays), .min = 1, .max = 1024, .step = 1,
+         .help = "ambient occlusion rays per texel"},
+        {.key = "ao-distance", .label = "AO distance", .type = ParamType::Float, .default_value = d.ao_distance, .min = 0, .max = 1e9,
+         .help = "ambient occlusion ray length (0: 10% of the high-poly's bounds' diagonal)"},
+    };
+}
+
+void check_map_bake_settings(const MapBakeSettings& s) {
+    const std::vector<ParamSpec> p = map_bake_params();
+    const auto spec = [&p](const char* key) -> const ParamSpec& { return *find_param(p, key); };
+    check_value(spec("size"), s.width);
+    check_value(spec("size"), s.height);
+    if (sample_index(s.samples_per_texel) < 0)  // a choice held as its number: say the number
+        throw Error("samples: must be " + describe_allowed(spec("samples")) + ", not '" + std::to_string(s.samples_per_texel) + "'");
+    check_value(spec("front"), s.front_distance);
+    check_value(spec("back"), s.back_distance);
+    check_value(spec("dilation"), s.dilation);
+    check_value(spec("ao-rays"), s.ao_rays);
+    check_value(spec("ao-distance"), s.ao_distance);
+}
+
+ParamValues map_bake_values(const MapBakeSettings& s) {
+    ParamValues v("bake", map_bake_params(), "");
+    v.set("size", s.width);
+    v.set("samples", sample_index(s.samples_per_texel));
+    v.set("front", s.front_distance);
+    v.set("back", s.back_distance);
+    v.set("space", s.normal_space == NormalSpace::Tangent ? 0 : 1);
+    v.set("rays", s.ray_mode == RayMode::Nearest ? 0 : 1);
+    v.set("dilation", s.dilation);
+    v.set("ao-rays", s.ao_rays);
+    v.set("ao-distance", s.ao_distance);
+    return v;
+}
+
+void apply_map_bake_values(const ParamValues& v, MapBakeSettings& s) {
+    s.width = s.height = v.get_int("size");
+    s.samples_per_texel = std::stoi(v.get_choice("samples"));
+    s.front_distance = v.get_float("front");
+    s.back_distance = v.get_float("back");
+    s.normal_space = v.get_choice("space") == "tangent" ? NormalSpace::Tangent : NormalSpace::Object;
+    s.ray_mode = v.get_choice("rays") == "nearest" ? RayMode::Nearest : RayMode::Outermost;
+    s.dilation = v.get_int("dilation");
+    s.ao_rays = v.get_int("ao-rays");
+    s.ao_distance = v.get_float("ao-distance");
+}
+
 MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const MapBakeSettings& settings) {
     const int W = settings.width, H = settings.height;
-    if (W < 1 || H < 1 || W > 16384 || H > 16384) throw Error("--size: must be 1..16384 per side");
-    if (settings.samples_per_texel != 1 && settings.samples_per_texel != 4 && settings.samples_per_texel != 16)
-        throw Error("--samples: must be 1, 4 or 16");
-    if (settings.dilation < 0) throw Error("--dilation: must be >= 0");
+    check_map_bake_settings(settings);
     if (low_in.indices.empty()) throw Error("low-poly: no triangles");
     if (high.indices.empty()) throw Error("high-poly: no triangles");
     if (!low_in.has_uvs) throw Error("low-poly: has no UVs (needed for baking onto its UV layout)");

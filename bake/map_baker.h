@@ -11,6 +11,7 @@
 // B = tangent.w * cross(N, T), and a tangent-space normal t decodes as normalize(t.x*T + t.y*B + t.z*N).
 // The baker stores t = normalize(inverse([T B N]) * n_high), which that decode inverts exactly.
 #include "core/error.h"
+#include "core/params.h"
 #include "maps/image.h"
 #include "mesh/mesh.h"
 
@@ -50,6 +51,18 @@ struct MapBakeSettings {
     /// BakeCancelled, writing nothing. Lets a viewer's Cancel button stop a long bake.
     std::function<bool()> cancelled;
 };
+
+/// The settings a user chooses, declared once (core/params.h): `relief bake normals` makes its flags and
+/// --help from them, the viewer's Bake panel its widgets, and bake_maps checks settings against them.
+/// Keys: size (square side), samples, front, back, space, rays, dilation, ao-rays, ao-distance.
+std::vector<ParamSpec> map_bake_params();
+/// Throws relief::Error naming the parameter ("samples: must be 1, 4 or 16, not '3'") for settings outside
+/// the declarations (width and height are each checked as `size`).
+void check_map_bake_settings(const MapBakeSettings& settings);
+/// The declared settings of `settings` as values (owner "bake"); check_map_bake_settings first.
+ParamValues map_bake_values(const MapBakeSettings& settings);
+/// Writes the values of map_bake_params() into `settings` (size sets width and height); the rest is kept.
+void apply_map_bake_values(const ParamValues& values, MapBakeSettings& settings);
 
 /// Thrown by bake_maps when MapBakeSettings::cancelled said so.
 struct BakeCancelled : Error {

@@ -39,6 +39,24 @@ struct Rect {
 
 }  // namespace
 
+std::vector<ParamSpec> terrain_params() {
+    const TerrainSettings d;
+    return {
+        {.key = "width", .label = "Width", .type = ParamType::Float, .default_value = d.width, .min = 1e-6, .max = 1e9,
+         .help = "world size along X"},
+        {.key = "height-scale", .label = "Height scale", .type = ParamType::Float, .default_value = d.height_scale, .min = 0,
+         .max = 1e9, .help = "world height of white"},
+        {.key = "max-error", .label = "Max error", .type = ParamType::Float, .default_value = d.max_error, .min = 0, .max = 1e9,
+         .help = "simplify to this vertical error in world units (0: the dense grid)"},
+    };
+}
+
+void apply_terrain_values(const ParamValues& v, TerrainSettings& s) {
+    s.width = v.get_float("width");
+    s.height_scale = v.get_float("height-scale");
+    s.max_error = v.get_float("max-error");
+}
+
 mesh::Mesh terrain_from_height(const maps::ImageF& height, const TerrainSettings& settings, TerrainReport* report) {
     if (height.channels != 1) throw Error("terrain: the height map must have one channel");
     if (height.width < 2 || height.height < 2) throw Error("terrain: the height map must be at least 2x2");

@@ -2,6 +2,7 @@
 #pragma once
 // The seed's "generating 3D models from height maps" (SEED-NOTES 3.5.3): a height map becomes a triangle
 // grid, optionally simplified so that no height sample is further than an error bound from the surface.
+#include "core/params.h"
 #include "maps/image.h"
 #include "mesh/mesh.h"
 
@@ -13,6 +14,11 @@ struct TerrainSettings {
     float max_error = 0.0f;     ///< > 0: simplify; the largest vertical distance allowed between any
                                 ///< height sample and the mesh, in world units
 };
+
+/// `relief bake terrain`'s settings, declared once (its flags and --help), defaults from TerrainSettings:
+/// width, height-scale, max-error.
+std::vector<ParamSpec> terrain_params();
+void apply_terrain_values(const ParamValues& values, TerrainSettings& settings);
 
 struct TerrainReport {
     size_t dense_triangles = 0;  ///< 2*(W-1)*(H-1)

@@ -12,9 +12,11 @@ namespace relief::viewer {
 std::string check_bake_request(const BakeRequest& request, const mesh::Mesh& low) {
     if (low.indices.empty()) return "bake: the current mesh has no triangles";
     if (request.kind == BakeKind::HeightFromModel) {
-        if (request.height_resolution < bake::kMinHeightResolution || request.height_resolution > bake::kMaxHeightResolution)
-            return "bake: height resolution must be " + std::to_string(bake::kMinHeightResolution) + ".." +
-                   std::to_string(bake::kMaxHeightResolution);
+        try {
+            check_value(*find_param(bake::height_bake_params(), "resolution"), request.height_resolution);
+        } catch (const Error& e) {
+            return std::string("bake: ") + e.what();
+        }
         return "";
     }
     if (request.high_path.empty()) return "bake: no high-poly model: type its path (or drop it on the window with 'drop sets the high-poly' ticked)";
@@ -22,10 +24,11 @@ std::string check_bake_request(const BakeRequest& request, const mesh::Mesh& low
         return "bake: the current mesh" + (low.name.empty() ? std::string() : " (" + low.name + ")") +
                " has no UVs: load a low-poly with a UV layout to bake onto";
     }
-    const bake::MapBakeSettings& s = request.settings;
-    if (s.width < 16 || s.height < 16 || s.width > 8192 || s.height > 8192) return "bake: map size must be 16..8192";
-    if (s.samples_per_texel != 1 && s.samples_per_texel != 4 && s.samples_per_texel != 16) return "bake: samples must be 1, 4 or 16";
-    if (!(s.front_distance >= 0.0f) || !(s.back_distance >= 0.0f)) return "bake: front and back distances must be >= 0";
+    try {
+        bake::check_map_bake_settings(request.settings);  // the declared ranges (bake/map_baker.h), as the CLI's
+    } catch (const Error& e) {
+        return std::string("bake: ") + e.what();
+    }
     return "";
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/viewer/map_generator.h"
 
+#include "app/viewer/param_controls.h"
+
 #include "core/error.h"
 #include "maps/normal_encoding.h"
 
@@ -127,57 +129,7 @@ void MapGeneratorPanel::upload_views() {
 }
 
 bool MapGeneratorPanel::draw_params(const maps::OperationSpec& spec, std::map<std::string, std::string>& values) {
-    bool changed = false;
-    for (const ParamSpec& p : spec.params) {
-        const std::string text = values.count(p.key) ? values[p.key] : format_value(p, p.default_value);
-        ImGui::PushID(p.key.c_str());
-        switch (p.type) {
-            case ParamType::Int: {
-                int v = std::atoi(text.c_str());
-                const bool wide = p.max - p.min > 4096;  // seeds and sizes: type the number
-                if (wide ? ImGui::InputInt(p.key.c_str(), &v) : ImGui::SliderInt(p.key.c_str(), &v, int(p.min), int(p.max))) {
-                    v = std::clamp(v, int(p.min), int(p.max));
-                    values[p.key] = std::to_string(v);
-                    changed = true;
-                }
-                break;
-            }
-            case ParamType::Float: {
-                float v = float(std::atof(text.c_str()));
-                if (ImGui::SliderFloat(p.key.c_str(), &v, float(p.min), float(p.max), "%.3f",
-                                       p.max / std::max(p.min, 1e-6) > 1000.0 ? ImGuiSliderFlags_Logarithmic : 0)) {
-                    char buf[32];
-                    std::snprintf(buf, sizeof buf, "%.6g", std::clamp(double(v), p.min, p.max));
-                    values[p.key] = buf;
-                    changed = true;
-                }
-                break;
-            }
-            case ParamType::Bool: {
-                bool v = text == "true" || text == "1" || text == "on";
-                if (ImGui::Checkbox(p.key.c_str(), &v)) {
-                    values[p.key] = v ? "true" : "false";
-                    changed = true;
-                }
-                break;
-            }
-            case ParamType::Choice: {
-                if (ImGui::BeginCombo(p.key.c_str(), text.c_str())) {
-                    for (const std::string& c : p.choices) {
-                        if (ImGui::Selectable(c.c_str(), c == text)) {
-                            values[p.key] = c;
-                            changed = true;
-                        }
-                    }
-                    ImGui::EndCombo();
-                }
-                break;
-            }
-        }
-        if (!p.help.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.help.c_str());
-        ImGui::PopID();
-    }
-    return changed;
+    return draw_param_texts(spec.name, spec.params, values);  // the viewer's one widget generator
 }
 
 void MapGeneratorPanel::draw(bool* open) {

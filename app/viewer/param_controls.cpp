@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/viewer/param_controls.h"
 
+#include "core/error.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -9,17 +11,19 @@
 
 namespace relief::viewer {
 
-ParamEdit draw_param_controls(ParamValues& values) {
+ParamEdit draw_param_controls(ParamValues& values, const ParamHint& hint, const std::vector<std::string>& skip) {
     ParamEdit edit;
     ImGui::PushID(values.owner_id().c_str());
     for (const ParamSpec& spec : values.specs()) {
-        const char* label = spec.label.empty() ? spec.key.c_str() : spec.label.c_str();
+        if (std::find(skip.begin(), skip.end(), spec.key) != skip.end()) continue;
+        ImGui::PushID(spec.key.c_str());
+        const char* label = spec.display_label().c_str();
         bool changed = false;
         double v = values.get(spec.key);
         switch (spec.type) {
             case ParamType::Float: {
                 float f = float(v);
-                const bool wide = spec.max / std::max(spec.min, 1e-9) > 1000.0 && spec.min > 0.0;
+                const bool wide = spec.min > 0.0 && spec.max / spec.min > 1000.0;
                 changed = ImGui::SliderFloat(label, &f, float(spec.min), float(spec.max), "%.3f",
                                              wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
                 if (changed && spec.step > 0.0) f = float(std::round(f / spec.step) * spec.step);
@@ -28,7 +32,9 @@ ParamEdit draw_param_controls(ParamValues& values) {
             }
             case ParamType::Int: {
                 int i = int(v);
-                changed = ImGui::SliderInt(label, &i, int(spec.min), int(spec.max));
+                // Seeds and image sizes: a slider over thousands of values cannot hit one; type it.
+                const bool typed = spec.max - spec.min > 4096;
+                changed = typed ? ImGui::InputInt(label, &i) : ImGui::SliderInt(label, &i, int(spec.min), int(spec.max));
                 if (changed && spec.step > 1.0) i = int(std::round(double(i) / spec.step) * spec.step);
                 v = std::clamp(double(i), spec.min, spec.max);
                 break;
@@ -54,20 +60,42 @@ ParamEdit draw_param_controls(ParamValues& values) {
                 break;
             }
         }
-        if (!spec.help.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s  (--set %s.%s=...)", spec.help.c_str(),
-                                                                            values.owner_id().c_str(), spec.key.c_str());
-        if (changed) {
+        if (!spec.help.empty() && ImGui::IsItemHovered()) {
+            const std::string how = hint ? hint(spec) : std::string();
+            if (how.empty()) ImGui::SetTooltip("%s", spec.help.c_str());
+            else ImGui::SetTooltip("%s  (%s)", spec.help.c_str(), how.c_str());
+        }
+        if (changed && v != values.get(spec.key)) {
             values.set(spec.key, v);
             edit.changed = true;
         }
         // Sliders commit on release; checkboxes and combos at once.
-        if (ImGui::IsItemDeactivatedAfterEdit() || (changed && (spec.type == ParamType::Bool ||
-                                                                 spec.type == ParamType::Choice))) {
+        if (ImGui::IsItemDeactivatedAfterEdit() || (changed && (spec.type == ParamType::Bool || spec.type == ParamType::Choice))) {
             edit.committed = true;
         }
+        ImGui::PopID();
     }
     ImGui::PopID();
     return edit;
+}
+
+ParamHint set_flag_hint(const std::string& owner_id) {
+    return [owner_id](const ParamSpec& spec) { return "--set " + owner_id + "." + spec.key + "=..."; };
+}
+
+bool draw_param_texts(const std::string& owner, const std::vector<ParamSpec>& specs, std::map<std::string, std::string>& texts,
+                      const ParamHint& hint) {
+    ParamValues values(owner, specs);
+    for (const auto& [key, text] : texts) {
+        try {
+            values.set_text(key, text);
+        } catch (const Error&) {
+            // Shown at the default; the evaluation reports the bad text.
+        }
+    }
+    if (!draw_param_controls(values, hint).changed) return false;
+    texts = param_texts(values);
+    return true;
 }
 
 std::map<std::string, std::string> param_texts(const ParamValues& values) {

@@ -21,6 +21,11 @@ std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_s
 
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
+/// "relief bake normals --samples ...": where the same setting is a flag.
+ParamHint bake_flag_hint(const std::string& mode) {
+    return [mode](const ParamSpec& spec) { return "relief bake " + mode + " --" + spec.key + " ..."; };
+}
+
 }  // namespace
 
 void Viewer::start_bake(const BakeRequest& request) {
@@ -131,15 +136,6 @@ void Viewer::draw_bake_section() {
     ImGui::RadioButton("Height from model", &kind, int(BakeKind::HeightFromModel));
     r.kind = BakeKind(kind);
     ImGui::PushItemWidth(170.0f);
-    const auto size_combo = [](const char* label, int* value) {
-        static const int sizes[] = {64, 128, 256, 512, 1024, 2048, 4096};
-        const std::string current = std::to_string(*value);
-        if (ImGui::BeginCombo(label, current.c_str())) {
-            for (int s : sizes)
-                if (ImGui::Selectable(std::to_string(s).c_str(), s == *value)) *value = s;
-            ImGui::EndCombo();
-        }
-    };
     if (r.kind == BakeKind::Normals) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.", file_name(settings_.mesh).c_str(),
@@ -149,39 +145,29 @@ void Viewer::draw_bake_section() {
             r.high_path = bake_high_input_;
         ImGui::Checkbox("Drop sets the high-poly", &drop_sets_high_poly_);
         help_marker("Ticked: the next model dropped on the window becomes the high-poly instead of the scene mesh.");
-        int size = r.settings.width;
-        size_combo("Map size", &size);
-        r.settings.width = r.settings.height = size;
-        int samples = r.settings.samples_per_texel;
-        ImGui::TextUnformatted("Samples:");
-        for (int s : {1, 4, 16}) {
-            ImGui::SameLine();
-            ImGui::RadioButton(std::to_string(s).c_str(), &samples, s);
+        // The settings' widgets come from their declarations (bake::map_bake_params, the CLI's flags too); the
+        // viewer does not bake AO, so its two settings are left out.
+        ParamValues values("bake", bake::map_bake_params());
+        try {
+            values = bake::map_bake_values(r.settings);
+        } catch (const Error&) {
+            // Settings set outside the panel and out of range: shown at the defaults (start_bake reports them).
         }
-        r.settings.samples_per_texel = samples;
-        ImGui::DragFloat("Front", &r.settings.front_distance, 0.001f, 0.0f, 100.0f, r.settings.front_distance > 0 ? "%.3f" : "auto");
-        ImGui::DragFloat("Back", &r.settings.back_distance, 0.001f, 0.0f, 100.0f, r.settings.back_distance > 0 ? "%.3f" : "auto");
-        help_marker("Ray reach outside / inside the low-poly. auto: 5% of its bounds' diagonal (back: same as front).");
-        int rays = int(r.settings.ray_mode), space = int(r.settings.normal_space);
-        ImGui::TextUnformatted("Rays:");
-        ImGui::SameLine();
-        ImGui::RadioButton("nearest", &rays, int(bake::RayMode::Nearest));
-        ImGui::SameLine();
-        ImGui::RadioButton("outermost", &rays, int(bake::RayMode::Outermost));
-        ImGui::TextUnformatted("Space:");
-        ImGui::SameLine();
-        ImGui::RadioButton("tangent", &space, int(bake::NormalSpace::Tangent));
-        ImGui::SameLine();
-        ImGui::RadioButton("object", &space, int(bake::NormalSpace::Object));
-        r.settings.ray_mode = bake::RayMode(rays);
-        r.settings.normal_space = bake::NormalSpace(space);
+        if (draw_param_controls(values, bake_flag_hint("normals"), {"ao-rays", "ao-distance"}).changed)
+            bake::apply_map_bake_values(values, r.settings);
         ImGui::Checkbox("Also bake height", &r.settings.bake_height);
     } else {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextDisabled("The seed's Height Maker: the current mesh (%s) seen orthographically, fitted to its bounds, by ray "
                             "casting. The result replaces the height map of the panes.", file_name(settings_.mesh).c_str());
         ImGui::PopTextWrapPos();
-        size_combo("Resolution", &r.height_resolution);
+        // Only `resolution` of `relief bake height`'s settings applies here (ray casting, 16-bit).
+        ParamValues values("height", {*find_param(bake::height_bake_params(), "resolution")});
+        try {
+            values.set("resolution", r.height_resolution);
+        } catch (const Error&) {
+        }
+        if (draw_param_controls(values, bake_flag_hint("height")).changed) r.height_resolution = values.get_int("resolution");
         int dir = r.height_direction.y < -0.5f ? 0 : 1;
         ImGui::RadioButton("From above", &dir, 0);
         ImGui::SameLine();

@@ -205,7 +205,7 @@ void Viewer::draw_panes_section() {
         ImGui::PopTextWrapPos();
         if (t.info().params.empty()) ImGui::TextDisabled("no parameters");
         ImGui::PushItemWidth(170.0f);
-        draw_param_controls(values_.at(t.id()));
+        draw_param_controls(values_.at(t.id()), set_flag_hint(t.id()));
         ImGui::PopItemWidth();
         if (!t.error().empty()) {
             ImGui::PushTextWrapPos(0.0f);
@@ -225,7 +225,7 @@ void Viewer::draw_panes_section() {
 void Viewer::draw_maps_section() {
     if (!ImGui::CollapsingHeader("Maps and relief", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushItemWidth(170.0f);
-    const ParamEdit edit = draw_param_controls(values_.at("scene"));
+    const ParamEdit edit = draw_param_controls(values_.at("scene"), set_flag_hint("scene"));
     ImGui::PopItemWidth();
     if (edit.committed) scene_dirty_ = true;  // prepared in the background from this frame on
     const MapKind kinds[] = {MapKind::Height, MapKind::Normal, MapKind::Albedo};

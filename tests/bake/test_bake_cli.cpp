@@ -120,6 +120,31 @@ TEST(BakeCli, UsageErrorsExitTwo) {
     EXPECT_EQ(run_relief("bake terrain x.png --out " + out("x.stl")).exit_code, 2);
 }
 
+// Each mode takes only its own flags (they are generated from the bake library's declarations): a normals
+// setting given to `bake height` is a usage error naming the flag, not silently ignored.
+TEST(BakeCli, EachModeAcceptsOnlyItsOwnFlags) {
+    const CliRun wrong = run_relief("bake height " + data("quad_high.obj") + " --samples 4 --out " + out("x.png"));
+    EXPECT_EQ(wrong.exit_code, 2);
+    const std::string first = wrong.stderr_text.substr(0, wrong.stderr_text.find('\n'));
+    EXPECT_EQ(first, "relief bake: --samples: not a flag of 'bake height' (its flags: --out, --direction, --resolution, --method, "
+                     "--bits, --ray-distance, --neutral)");
+    EXPECT_FALSE(std::filesystem::exists(out("x.png")));
+    EXPECT_EQ(run_relief("bake normals --low a --high b --resolution 32 --out " + out("x.png")).exit_code, 2);
+    EXPECT_EQ(run_relief("bake terrain x.png --size 16 --out " + out("x.obj")).exit_code, 2);
+    // The library names the setting; the CLI adds the "--".
+    const CliRun samples = run_relief("bake normals --low a --high b --samples 3 --out " + out("x.png"));
+    EXPECT_EQ(samples.exit_code, 2);
+    EXPECT_EQ(samples.stderr_text.substr(0, samples.stderr_text.find('\n')), "relief bake: --samples: must be 1, 4 or 16, not '3'");
+    // --help is generated from the same declarations, each flag with its modes, range and default.
+    const CliRun help = run_relief("bake --help");
+    EXPECT_EQ(help.exit_code, 0);
+    EXPECT_NE(help.stdout_text.find("--samples 1|4|16"), std::string::npos) << help.stdout_text;
+    EXPECT_NE(help.stdout_text.find("normals: rays per texel (a 1x1, 2x2 or 4x4 grid inside the texel) (default 1)"), std::string::npos)
+        << help.stdout_text;
+    EXPECT_NE(help.stdout_text.find("normals: map side in texels (square) (16..8192, default 1024)"), std::string::npos);
+    EXPECT_NE(help.stdout_text.find("height, normals, terrain: "), std::string::npos) << "--out is shared";
+}
+
 TEST(BakeCli, CageBakeWorks) {
     const CliRun r = run_relief("bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") + " --cage " +
                          data("quad_cage.obj") + " --size 16 --back 0.5 --out " + out("cage.png"));

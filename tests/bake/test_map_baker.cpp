@@ -14,6 +14,16 @@ using namespace relief::bake;
 
 namespace {
 
+template <class F>
+std::string test_error(F f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
 MapBakeSettings small(int size = 64) {
     MapBakeSettings s;
     s.width = s.height = size;
@@ -265,6 +275,35 @@ TEST(MapBaker, BadInputIsOneClearError) {
     partly.vertices.back().position += glm::vec3(0.0f, 0.0f, 0.1f);
     const MapBakeResult r = bake_maps(partly, plane, small());
     EXPECT_EQ(r.report.zero_area_uv_triangles, 1u);
+}
+
+// The settings' declarations (bake::map_bake_params) are the one source of their defaults and ranges: the
+// CLI's flags and the viewer's Bake panel are made from them, and bake_maps checks against them.
+TEST(MapBaker, SettingsDeclarationsMatchTheStructAndCheckWithOneLineErrors) {
+    const MapBakeSettings defaults;
+    ParamValues v = map_bake_values(defaults);
+    for (const ParamSpec& p : map_bake_params()) EXPECT_TRUE(v.is_default(p.key)) << p.key << ": the declared default is the struct's";
+    v.set_text("samples", "16");
+    v.set_text("size", "256");
+    v.set_text("rays", "outermost");
+    v.set_text("space", "object");
+    MapBakeSettings s;
+    apply_map_bake_values(v, s);
+    EXPECT_EQ(s.samples_per_texel, 16);
+    EXPECT_EQ(s.width, 256);
+    EXPECT_EQ(s.height, 256);
+    EXPECT_EQ(s.ray_mode, RayMode::Outermost);
+    EXPECT_EQ(s.normal_space, NormalSpace::Object);
+    EXPECT_EQ(map_bake_values(s).to_string(), v.to_string()) << "values -> settings -> values";
+    s.samples_per_texel = 3;
+    EXPECT_EQ(test_error([&] { check_map_bake_settings(s); }), "samples: must be 1, 4 or 16, not '3'");
+    s.samples_per_texel = 4;
+    s.height = 9000;
+    EXPECT_EQ(test_error([&] { check_map_bake_settings(s); }), "size: must be a whole number in 16..8192, not '9000'");
+    s.height = 256;
+    s.dilation = -1;
+    EXPECT_EQ(test_error([&] { bake_maps(mesh::make_plane(2.0f, 2), mesh::make_plane(2.0f, 2), s); }),
+              "dilation: must be a whole number in 0..256, not '-1'");
 }
 
 TEST(MapBaker, NearestAndOutermostRayModesPickDifferentLayers) {

@@ -222,7 +222,7 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     request.settings.samples_per_texel = 3;
     viewer.start_bake(request);
     EXPECT_FALSE(viewer.bake_in_progress());
-    EXPECT_TRUE(any_message_contains(viewer, "bake: samples must be 1, 4 or 16", MessageLevel::Error));
+    EXPECT_TRUE(any_message_contains(viewer, "bake: samples: must be 1, 4 or 16, not '3'", MessageLevel::Error));
     EXPECT_EQ(viewer.last_bake(), nullptr);
     EXPECT_EQ(viewer.map_source(MapKind::Normal), before);
 
