@@ -43,7 +43,36 @@ const TechniqueInfo& scene_param_info() {
     return info;
 }
 
+std::vector<SceneMapKind> scene_map_kinds() {
+    return {
+        {.need = kNeedsHeight, .name = "height", .texture_unit = RELIEF_TEX_HEIGHT, .sampler = "height_map"},
+        {.need = kNeedsTangentNormal, .name = "tangent_normal", .texture_unit = RELIEF_TEX_NORMAL, .sampler = "normal_map"},
+        {.need = kNeedsObjectNormal, .name = "object_normal", .texture_unit = RELIEF_TEX_OBJECT_NORMAL,
+         .sampler = "object_normal_map", .lazy = true,
+         .make = [](const TechniqueSceneData& d) { return bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles); }},
+    };
+}
+
+SceneProgramUniforms prepare_scene_program(GLuint program) {
+    for (const SceneMapKind& k : scene_map_kinds()) {
+        const GLint loc = glGetUniformLocation(program, k.sampler.c_str());
+        if (loc >= 0) glProgramUniform1i(program, loc, k.texture_unit);
+    }
+    SceneProgramUniforms u;
+    u.height_bits = glGetUniformLocation(program, "u_height_bits");
+    u.height_size = glGetUniformLocation(program, "u_height_size");
+    u.uv_tiles = glGetUniformLocation(program, "u_uv_tiles");
+    u.height_scale = glGetUniformLocation(program, "u_height_scale");
+    return u;
+}
+
 namespace {
+
+/// Makes the maps of the kinds with a maker that are not lazy, or whose bits are in `ahead` (CPU only).
+void make_kinds(TechniqueSceneData& data, unsigned ahead) {
+    for (const SceneMapKind& k : scene_map_kinds())
+        if (k.make && (!k.lazy || (ahead & k.need)) && !data.made_maps.count(k.name)) data.made_maps[k.name] = k.make(data);
+}
 
 struct BuiltMesh {
     SceneMeshInfo info;
@@ -289,7 +318,7 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
                 for (int c = 0; c < 3; ++c) out.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
         return out;
     };
-    if (!maps.object_normals.empty()) data.object_normals = codes(maps.object_normals, "object-space");
+    if (!maps.object_normals.empty()) data.made_maps["object_normal"] = codes(maps.object_normals, "object-space");
     if (!maps.tangent_normals.empty()) {
         data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
     } else {
@@ -300,7 +329,7 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
 }  // namespace
 
 TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps,
-                                           bool object_normals) {
+                                           unsigned maps_ahead) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     TechniqueSceneData data;
     BuiltMesh built = build_mesh(mesh_name, 1);
@@ -309,12 +338,11 @@ TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const P
     data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
     data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
     make_maps(data, scene_params, maps, built.uv_world_scale);
-    if (object_normals && data.object_normals.empty())
-        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    make_kinds(data, maps_ahead);
     return data;
 }
 
-TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps, bool object_normals) {
+TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps, unsigned maps_ahead) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     const std::string name = mesh.name.empty() ? std::string("mesh") : mesh.name;
     if (!mesh.has_uvs) throw Error(name + ": the techniques need UVs and this mesh has none");
@@ -352,16 +380,40 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += scene_params.to_string();
     key += maps_key(maps);
     make_maps(data, scene_params, maps, uv_world_scale_of(m), radius);
-    if (object_normals && data.object_normals.empty())
-        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    make_kinds(data, maps_ahead);
     return data;
 }
 
-TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data)) {
+TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data)), kinds_(scene_map_kinds()) {
     gpu_mesh_ = GpuMesh(data_.cpu_mesh);
-    height_texture_ = upload_height(data_.heights, data_.encoding.bits);
-    tangent_normal_texture_ = upload_rgba8(data_.tangent_normals, "tangent_normal_map", GL_LINEAR);
-    if (!data_.object_normals.empty()) object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
+    textures_.resize(kinds_.size());
+    for (size_t i = 0; i < kinds_.size(); ++i)
+        if (!kinds_[i].make || data_.made_maps.count(kinds_[i].name)) ensure_map(i);  // what is made is uploaded now
+}
+
+void TechniqueScene::ensure_map(size_t i) const {
+    if (textures_[i]) return;
+    const SceneMapKind& k = kinds_[i];
+    if (k.need == kNeedsHeight) {
+        textures_[i] = upload_height(data_.heights, data_.encoding.bits);  // R8/R16, or packed bytes (seed 3.2)
+        return;
+    }
+    if (!k.make) {
+        textures_[i] = upload_rgba8(data_.tangent_normals, k.sampler, GL_LINEAR);
+        return;
+    }
+    auto it = data_.made_maps.find(k.name);
+    if (it == data_.made_maps.end()) it = data_.made_maps.emplace(k.name, k.make(data_)).first;
+    textures_[i] = upload_rgba8(it->second, k.sampler, GL_LINEAR);
+}
+
+const maps::Image8& TechniqueScene::made_map(unsigned need) const {
+    for (size_t i = 0; i < kinds_.size(); ++i)
+        if (kinds_[i].need == need && kinds_[i].make) {
+            ensure_map(i);
+            return data_.made_maps.at(kinds_[i].name);
+        }
+    throw Error("TechniqueScene: no made map kind for need " + std::to_string(need));
 }
 
 std::optional<mesh::Mesh> TechniqueScene::take_prepared_mesh(const std::string& key) const {
@@ -378,16 +430,6 @@ TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& 
 TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps)
     : TechniqueScene(prepare_technique_scene(std::move(mesh), scene_params, maps)) {}
 
-void TechniqueScene::ensure_object_normals() const {
-    if (object_normal_texture_) return;
-    data_.object_normals = bake_object_normals(data_.cpu_mesh, data_.tangent_normals, data_.mesh_info.uv_tiles);
-    object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
-}
-
-const maps::Image8& TechniqueScene::object_normal_map() const {
-    ensure_object_normals();
-    return data_.object_normals;
-}
 
 mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
     if (builtin) return build_mesh(mesh_info.name, density).mesh;
@@ -414,24 +456,16 @@ float TechniqueSceneData::sample_height(glm::vec2 uv) const {
     return a * (1 - fy) + b * fy;
 }
 
-void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
-    if (needs & kNeedsHeight) glBindTextureUnit(RELIEF_TEX_HEIGHT, height_texture_.id());
-    if (needs & kNeedsTangentNormal) glBindTextureUnit(RELIEF_TEX_NORMAL, tangent_normal_texture_.id());
-    if (needs & kNeedsObjectNormal) ensure_object_normals();
-    if (needs & kNeedsObjectNormal) glBindTextureUnit(RELIEF_TEX_OBJECT_NORMAL, object_normal_texture_.id());
-    auto set_int = [program](const char* name, int v) {
-        const GLint loc = glGetUniformLocation(program, name);
-        if (loc >= 0) glProgramUniform1i(program, loc, v);
-    };
-    auto set_vec2 = [program](const char* name, glm::vec2 v) {
-        const GLint loc = glGetUniformLocation(program, name);
-        if (loc >= 0) glProgramUniform2f(program, loc, v.x, v.y);
-    };
-    set_int("u_height_bits", data_.encoding.bits);
-    set_vec2("u_height_size", glm::vec2(float(data_.heights.width), float(data_.heights.height)));
-    set_vec2("u_uv_tiles", data_.mesh_info.uv_tiles);
-    const GLint loc = glGetUniformLocation(program, "u_height_scale");
-    if (loc >= 0) glProgramUniform1f(program, loc, data_.view.height_scale);
+void TechniqueScene::bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& u) const {
+    for (size_t i = 0; i < kinds_.size(); ++i) {
+        if (!(needs & kinds_[i].need)) continue;
+        ensure_map(i);
+        glBindTextureUnit(GLuint(kinds_[i].texture_unit), textures_[i].id());
+    }
+    if (u.height_bits >= 0) glProgramUniform1i(program, u.height_bits, data_.encoding.bits);
+    if (u.height_size >= 0) glProgramUniform2f(program, u.height_size, float(data_.heights.width), float(data_.heights.height));
+    if (u.uv_tiles >= 0) glProgramUniform2f(program, u.uv_tiles, data_.mesh_info.uv_tiles.x, data_.mesh_info.uv_tiles.y);
+    if (u.height_scale >= 0) glProgramUniform1f(program, u.height_scale, data_.view.height_scale);
 }
 
 void TechniqueScene::bind_uniforms(int width, int height) const {

@@ -9,17 +9,17 @@
 #include "renderer/scene.h"
 #include "renderer/technique.h"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace relief::renderer {
 
 /// The scene's own parameters (`--set scene.key=value`): quantisation, height scale, map size, specular model.
 const TechniqueInfo& scene_param_info();
 
-/// GLSL uniform names every technique program may declare (shaders/techniques/common/surface.glsl); the
-/// scene sets them on each program with bind_maps().
 struct HeightEncoding {
     int bits = 16;  ///< 8: R8, 16: R16 (hardware-filtered); 24: RGB8, 32: RGBA8 packed (seed 3.2), filtered in the shader
 };
@@ -43,6 +43,32 @@ struct SceneMaps {
     maps::ImageF object_normals{};
 };
 
+/// One kind of map the scene gives techniques. scene_map_kinds() is THE table: a new kind (a cone map, a
+/// curvature map) is one row there plus its MapNeed bit (renderer/technique.h); a technique asks for it in
+/// TechniqueInfo::maps, its shader declares `uniform sampler2D <sampler>;`, and the scene makes the map (ahead
+/// on prepare_technique_scene's thread, or on the first bind for a lazy kind), uploads it (RGB(A)8, linear,
+/// repeating), binds it at `texture_unit` and points every technique program's `sampler` at that unit.
+struct SceneMapKind {
+    unsigned need = 0;        ///< the MapNeed bit
+    std::string name{};       ///< "object_normal": its key in TechniqueSceneData::made_maps
+    int texture_unit = 0;     ///< the first four are shared_layout.h's RELIEF_TEX_* (shaders may bind them by layout too)
+    std::string sampler{};    ///< the GLSL sampler uniform; also the texture's debug label
+    bool lazy = false;        ///< made on first use (costly, rarely needed) unless asked for ahead
+    /// Makes the map from the scene data: CPU only, no GL, any thread. Empty for the two maps every scene makes
+    /// from its parameters or given maps (the quantised heights and the tangent-space normals).
+    std::function<maps::Image8(const struct TechniqueSceneData&)> make{};
+};
+/// The map kinds, in texture-unit order (a fresh table per call).
+std::vector<SceneMapKind> scene_map_kinds();
+
+/// The scene's uniforms in one program (surface.glsl: u_height_bits, u_height_size, u_uv_tiles,
+/// u_height_scale), looked up once per built program (-1: not active there).
+struct SceneProgramUniforms {
+    GLint height_bits = -1, height_size = -1, uv_tiles = -1, height_scale = -1;
+};
+/// Looks the scene's uniforms up in a freshly built program and points its map samplers at their units.
+SceneProgramUniforms prepare_scene_program(GLuint program);
+
 /// Everything a TechniqueScene holds on the CPU: the mesh with its tangents, the view, the quantised heights
 /// and the normal maps. Made by prepare_technique_scene with no GL call, so a caller may make it on any
 /// thread (the viewer does it in the background) and upload it with TechniqueScene(data) on the GL thread.
@@ -54,7 +80,9 @@ struct TechniqueSceneData {
     HeightEncoding encoding;
     maps::ImageF heights;
     maps::Image8 tangent_normals;
-    maps::Image8 object_normals;  ///< empty unless asked for (else baked on first use, on the GL thread)
+    /// The maps of the kinds with a maker (scene_map_kinds()), by kind name: the object-space normals
+    /// ("object_normal") when given or asked for ahead; lazy kinds are added on first use, on the GL thread.
+    std::map<std::string, maps::Image8> made_maps;
     std::string cache_key;
     /// Meshes techniques draw instead of cpu_mesh (Technique::prepare_mesh), by key; each is uploaded and
     /// dropped on its technique's first draw.
@@ -67,12 +95,12 @@ struct TechniqueSceneData {
     float height_scale() const { return view.height_scale; }
 };
 
-/// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the
-/// object-space normal map when `object_normals` is set.
+/// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the lazy maps
+/// whose MapNeed bits are in `maps_ahead` (e.g. kNeedsObjectNormal when a shown pane will draw with it).
 TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params,
-                                           const SceneMaps& maps = {}, bool object_normals = false);
+                                           const SceneMaps& maps = {}, unsigned maps_ahead = kNeedsNoMaps);
 TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps = {},
-                                           bool object_normals = false);
+                                           unsigned maps_ahead = kNeedsNoMaps);
 
 class TechniqueScene {
 public:
@@ -120,24 +148,27 @@ public:
     size_t prepared_mesh_count() const { return data_.prepared_meshes.size(); }
 
     const maps::Image8& tangent_normal_map() const { return data_.tangent_normals; }
-    /// Baked on first use (bake_object_normals costs ~0.7 s at 512²): only techniques that need it pay.
-    const maps::Image8& object_normal_map() const;
+    /// A made map kind's image (one with a maker in scene_map_kinds()), made first if it is lazy and not yet
+    /// there (the object-space bake costs ~0.7 s at 512²: only techniques that need it pay).
+    const maps::Image8& made_map(unsigned need) const;
+    const maps::Image8& object_normal_map() const { return made_map(kNeedsObjectNormal); }
 
-    /// Binds the maps `needs` asks for at the units of shared_layout.h and sets the surface uniforms
-    /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
-    void bind_maps(GLuint program, unsigned needs) const;
+    /// Binds the maps `needs` asks for at their kinds' units and sets the surface uniforms on `program`
+    /// (locations from prepare_scene_program).
+    void bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& uniforms) const;
     /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
     const std::string& cache_key() const { return data_.cache_key; }
     /// Uploads the frame/object uniform blocks for a width x height target and binds them.
     void bind_uniforms(int width, int height) const;
 
 private:
-    void ensure_object_normals() const;
+    /// Makes (lazy kinds) and uploads kind `i` if not done yet.
+    void ensure_map(size_t i) const;
 
-    mutable TechniqueSceneData data_;  ///< mutable: object_normals is baked on first use, prepared meshes are taken
+    mutable TechniqueSceneData data_;  ///< mutable: lazy maps are made on first use, prepared meshes are taken
     GpuMesh gpu_mesh_;
-    gl::Texture height_texture_, tangent_normal_texture_;
-    mutable gl::Texture object_normal_texture_;
+    std::vector<SceneMapKind> kinds_;
+    mutable std::vector<gl::Texture> textures_;  ///< per kind; empty until made and uploaded
     SceneUniforms uniforms_;
 };
 

@@ -8,11 +8,11 @@
 
 namespace relief::viewer {
 
-const char* to_string(MapKind kind) {
+const char* to_string(MapSlot kind) {
     switch (kind) {
-        case MapKind::Height: return "height";
-        case MapKind::Normal: return "normal";
-        case MapKind::Albedo: return "albedo";
+        case MapSlot::Height: return "height";
+        case MapSlot::Normal: return "normal";
+        case MapSlot::Albedo: return "albedo";
     }
     return "?";
 }
@@ -27,7 +27,7 @@ std::string extension(const std::string& path) { return lower(std::filesystem::p
 
 }  // namespace
 
-renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::string_view label) {
+renderer::gl::Texture upload_map(const maps::ImageF& image, MapSlot kind, std::string_view label) {
     namespace gl = renderer::gl;
     gl::Texture tex = gl::create_texture(GL_TEXTURE_2D, label);
     const int w = image.width, h = image.height, c = image.channels;
@@ -35,7 +35,7 @@ renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::s
     // mipmaps of a 512² map, which the time to first frame cannot afford.
     const int levels = 1;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    if (kind == MapKind::Height) {
+    if (kind == MapSlot::Height) {
         std::vector<float> texels(size_t(w) * size_t(h));
         for (int y = 0; y < h; ++y) {
             for (int x = 0; x < w; ++x) {
@@ -61,7 +61,7 @@ renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::s
                 }
             }
         }
-        glTextureStorage2D(tex.id(), levels, kind == MapKind::Albedo ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h);
+        glTextureStorage2D(tex.id(), levels, kind == MapSlot::Albedo ? GL_SRGB8_ALPHA8 : GL_RGBA8, w, h);
         glTextureSubImage2D(tex.id(), 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, texels.data());
     }
     glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -71,13 +71,13 @@ renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::s
     return tex;
 }
 
-MapKind guess_map_kind(const std::string& path) {
+MapSlot guess_map_kind(const std::string& path) {
     const std::string name = lower(std::filesystem::path(path).filename().string());
     for (const char* n : {"normal", "nrm", "_n."})
-        if (name.find(n) != std::string::npos) return MapKind::Normal;
+        if (name.find(n) != std::string::npos) return MapSlot::Normal;
     for (const char* a : {"albedo", "color", "colour", "diffuse", "basecolor"})
-        if (name.find(a) != std::string::npos) return MapKind::Albedo;
-    return MapKind::Height;
+        if (name.find(a) != std::string::npos) return MapSlot::Albedo;
+    return MapSlot::Height;
 }
 
 bool is_image_path(const std::string& path) {

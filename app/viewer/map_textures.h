@@ -11,8 +11,8 @@
 
 namespace relief::viewer {
 
-enum class MapKind { Height, Normal, Albedo };
-const char* to_string(MapKind kind);
+enum class MapSlot { Height, Normal, Albedo };
+const char* to_string(MapSlot kind);
 
 struct SceneMap {
     maps::ImageF image;       ///< what was uploaded (CPU copy, for the generator panel and saving)
@@ -21,11 +21,11 @@ struct SceneMap {
     bool present() const { return bool(texture); }
 };
 
-renderer::gl::Texture upload_map(const maps::ImageF& image, MapKind kind, std::string_view label);
+renderer::gl::Texture upload_map(const maps::ImageF& image, MapSlot kind, std::string_view label);
 
 /// Picks the kind from a file name: "normal", "nrm", "_n." → normal; "albedo", "color", "colour",
 /// "diffuse", "basecolor" → albedo; otherwise height.
-MapKind guess_map_kind(const std::string& path);
+MapSlot guess_map_kind(const std::string& path);
 
 /// True for extensions the map loader reads (png, jpg, jpeg, tga, bmp), case-insensitive.
 bool is_image_path(const std::string& path);

@@ -95,9 +95,9 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
         return cli ? *cli : remembered;
     };
-    if (const std::string p = map_path(options_.height_map, settings_.height_map); !p.empty()) load_map(MapKind::Height, p);
-    if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapKind::Normal, p);
-    if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapKind::Albedo, p);
+    if (const std::string p = map_path(options_.height_map, settings_.height_map); !p.empty()) load_map(MapSlot::Height, p);
+    if (const std::string p = map_path(options_.normal_map, settings_.normal_map); !p.empty()) load_map(MapSlot::Normal, p);
+    if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapSlot::Albedo, p);
 
     if (options_.bake_high) {
         bake_request_.high_path = *options_.bake_high;
@@ -206,12 +206,12 @@ void Viewer::start_scene_job() {
     auto maps = std::make_shared<renderer::SceneMaps>();
     if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
     auto params = std::make_shared<const ParamValues>(values_.at("scene"));
-    bool object_normals = false;  // baked with the rest when a shown pane needs it, not later on the UI thread
+    unsigned maps_ahead = renderer::kNeedsNoMaps;  // lazy maps a shown pane needs: made with the rest, not later on the UI thread
     // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
     // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
     auto pane_values = std::make_shared<std::vector<std::pair<std::string, ParamValues>>>();
     for (const Pane& p : panes_) {
-        object_normals |= (p.source->info().maps & renderer::kNeedsObjectNormal) != 0;
+        maps_ahead |= p.source->info().maps;
         pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
     }
     std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
@@ -219,8 +219,8 @@ void Viewer::start_scene_job() {
     const std::function<void(const std::string&)> hook = options_.job_hook;
     scene_job_.start("scene", [=](JobControl& control) {
         if (hook) hook("scene");
-        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, object_normals)
-                                                  : renderer::prepare_technique_scene(name, *params, *maps, object_normals);
+        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, maps_ahead)
+                                                  : renderer::prepare_technique_scene(name, *params, *maps, maps_ahead);
         for (const auto& [id, values] : *pane_values) {
             if (control.cancelled()) throw JobCancelled{};
             std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
@@ -246,7 +246,7 @@ void Viewer::take_scene_result() {
     }
     if (!user_maps_) show_scene_maps();
     else if (!normal_.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
-        set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
+        set_map(MapSlot::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
 }
 
 void Viewer::update_pane_meshes() {
@@ -317,33 +317,33 @@ void Viewer::show_scene_maps() {
     const int size = technique_scene_->heights().width;
     const std::string what = "scene: bricks " + std::to_string(size) + "x" + std::to_string(size) + ", " +
                              std::to_string(technique_scene_->height_bits()) + "-bit heights";
-    set_map(MapKind::Height, technique_scene_->heights(), what);
-    set_map(MapKind::Normal, maps::to_float(technique_scene_->tangent_normal_map()), what);
+    set_map(MapSlot::Height, technique_scene_->heights(), what);
+    set_map(MapSlot::Normal, maps::to_float(technique_scene_->tangent_normal_map()), what);
 }
 
-SceneMap& Viewer::map_slot(MapKind kind) {
+SceneMap& Viewer::map_slot(MapSlot kind) {
     switch (kind) {
-        case MapKind::Height: return height_;
-        case MapKind::Normal: return normal_;
-        case MapKind::Albedo: return albedo_;
+        case MapSlot::Height: return height_;
+        case MapSlot::Normal: return normal_;
+        case MapSlot::Albedo: return albedo_;
     }
     return height_;
 }
 
-void Viewer::set_map(MapKind kind, maps::ImageF image, std::string source) {
-    if (kind != MapKind::Albedo) baked_object_normals_ = maps::ImageF{};
+void Viewer::set_map(MapSlot kind, maps::ImageF image, std::string source) {
+    if (kind != MapSlot::Albedo) baked_object_normals_ = maps::ImageF{};
     SceneMap& slot = map_slot(kind);
     slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
     slot.image = std::move(image);
     slot.source = std::move(source);
 }
 
-void Viewer::load_map(MapKind kind, const std::string& path) {
+void Viewer::load_map(MapSlot kind, const std::string& path) {
     try {
-        maps::LoadedImage img = maps::load_image(path, kind == MapKind::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
+        maps::LoadedImage img = maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
         set_map(kind, std::move(img.image), path);
-        if (kind != MapKind::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
-        (kind == MapKind::Height ? settings_.height_map : kind == MapKind::Normal ? settings_.normal_map : settings_.albedo_map) = path;
+        if (kind != MapSlot::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
+        (kind == MapSlot::Height ? settings_.height_map : kind == MapSlot::Normal ? settings_.normal_map : settings_.albedo_map) = path;
         add_message(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
     } catch (const Error& e) {
         add_message(MessageLevel::Error, e.what());
@@ -416,14 +416,14 @@ void Viewer::take_generator_result() {
     };
     const maps::Map& original = generator_.output()->original;
     if (r->kind == maps::MapKind::Normal && r->image.channels >= 3) {
-        set_map(MapKind::Normal, encoded_normals(*r), "map generator");
-        if (original.kind == maps::MapKind::Height) set_map(MapKind::Height, original.image, "map generator");
+        set_map(MapSlot::Normal, encoded_normals(*r), "map generator");
+        if (original.kind == maps::MapKind::Height) set_map(MapSlot::Height, original.image, "map generator");
         user_maps_ = scene_dirty_ = true;
     } else if (r->kind == maps::MapKind::Height) {
-        set_map(MapKind::Height, r->image, "map generator");
+        set_map(MapSlot::Height, r->image, "map generator");
         user_maps_ = scene_dirty_ = true;
     } else if (r->kind == maps::MapKind::Color) {
-        set_map(MapKind::Albedo, r->image, "map generator");
+        set_map(MapSlot::Albedo, r->image, "map generator");
     }
 }
 

@@ -107,7 +107,7 @@ public:
     void add_message(MessageLevel level, std::string text);
     const std::deque<Message>& messages() const { return messages_; }
     /// Where a scene map came from ("scene: bricks ...", a path, "map generator"); empty if none.
-    const std::string& map_source(MapKind kind) { return map_slot(kind).source; }
+    const std::string& map_source(MapSlot kind) { return map_slot(kind).source; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return last_triangles_; }
     /// What the technique panes draw: null before the second frame and for a model without UVs.
@@ -177,10 +177,10 @@ private:
     void take_scene_result();
     void update_pane_meshes();
     void start_pane_mesh_job(const std::string& id, const ParamValues& values);
-    void load_map(MapKind kind, const std::string& path);
+    void load_map(MapSlot kind, const std::string& path);
     void show_scene_maps();
-    void set_map(MapKind kind, maps::ImageF image, std::string source);
-    SceneMap& map_slot(MapKind kind);
+    void set_map(MapSlot kind, maps::ImageF image, std::string source);
+    SceneMap& map_slot(MapSlot kind);
     renderer::SceneView scene_view() const;
     void fit(int which);  // 0 above, 1 front, 2 any angle
     TechniquePane* find_technique(const std::string& id);

@@ -73,11 +73,11 @@ void Viewer::take_bake_result() {
                                             report.summary());
         for (const std::string& w : report.warnings) add_message(MessageLevel::Warning, "bake: " + w);
         if (!r->normals.height.empty()) {
-            set_map(MapKind::Height, normalised_bake_height(r->normals), source);
+            set_map(MapSlot::Height, normalised_bake_height(r->normals), source);
             user_maps_ = scene_dirty_ = true;
         }
         if (r->normal_space == bake::NormalSpace::Tangent) {
-            set_map(MapKind::Normal, encoded_normals(r->normals.normal), source);
+            set_map(MapSlot::Normal, encoded_normals(r->normals.normal), source);
             user_maps_ = scene_dirty_ = true;
         } else if (technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f)) {
             // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
@@ -90,7 +90,7 @@ void Viewer::take_bake_result() {
         }
     } else {
         const int n = r->height.height.width;
-        set_map(MapKind::Height, height_with_neutral_misses(r->height), "height maker: " + file_name(r->low_name));
+        set_map(MapSlot::Height, height_with_neutral_misses(r->height), "height maker: " + file_name(r->low_name));
         normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
         user_maps_ = scene_dirty_ = true;
         add_message(MessageLevel::Info, "height from " + r->low_name + ": " + size_text(n, n) + ", " +

@@ -228,7 +228,7 @@ void Viewer::draw_maps_section() {
     const ParamEdit edit = draw_param_controls(values_.at("scene"), set_flag_hint("scene"));
     ImGui::PopItemWidth();
     if (edit.committed) scene_dirty_ = true;  // prepared in the background from this frame on
-    const MapKind kinds[] = {MapKind::Height, MapKind::Normal, MapKind::Albedo};
+    const MapSlot kinds[] = {MapSlot::Height, MapSlot::Normal, MapSlot::Albedo};
     const float preview = 72.0f;
     for (int i = 0; i < 3; ++i) {
         SceneMap& m = map_slot(kinds[i]);

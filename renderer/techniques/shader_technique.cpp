@@ -99,9 +99,11 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     uniforms_.clear();
+    scene_uniforms_.clear();
     for (const ProgramDesc& desc : config_.programs) {
         built_.push_back(shaders.build(desc));
         uniforms_.emplace_back(built_.back().id(), config_.bindings);
+        scene_uniforms_.push_back(prepare_scene_program(built_.back().id()));
     }
 }
 
@@ -134,7 +136,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     }
 
     in.scene.bind_uniforms(in.width, in.height);
-    in.scene.bind_maps(program, config_.info.maps);
+    in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
     uniforms_.at(index).apply(program, in.params);
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;

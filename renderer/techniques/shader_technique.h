@@ -86,6 +86,7 @@ private:
     size_t variant_count_ = 1;                      ///< product of their value counts
     std::vector<gl::Program> built_;
     std::vector<ParamUniforms> uniforms_;           ///< per built program
+    std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
 };

@@ -106,8 +106,9 @@ TEST_F(CustomScene, PreparedDataAndMeshesDrawLikeAOneStepScene) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
     values.at("truth").set("density", 3);
     const renderer::TechniqueScene one_step("sphere", values.at("scene"));
-    renderer::TechniqueSceneData data = renderer::prepare_technique_scene("sphere", values.at("scene"), {}, true);
-    EXPECT_FALSE(data.object_normals.empty()) << "asked for: baked with the rest";
+    renderer::TechniqueSceneData data = renderer::prepare_technique_scene("sphere", values.at("scene"), {}, renderer::kNeedsObjectNormal);
+    EXPECT_TRUE(data.made_maps.count("object_normal")) << "asked for: baked with the rest";
+    EXPECT_FALSE(renderer::prepare_technique_scene("sphere", values.at("scene")).made_maps.count("object_normal")) << "lazy";
     std::optional<renderer::Technique::PreparedMesh> truth = renderer::make_technique("truth")->prepare_mesh(data, values.at("truth"));
     ASSERT_TRUE(truth.has_value());
     EXPECT_EQ(truth->mesh.triangle_count(), renderer::make_displaced_truth_mesh(one_step, 3).triangle_count());

@@ -116,7 +116,7 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
     ASSERT_NE(viewer.last_bake(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "baked " + bake_data("quad_high.obj"), MessageLevel::Info));
-    EXPECT_EQ(viewer.map_source(MapKind::Normal).rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u) << viewer.map_source(MapKind::Normal);
+    EXPECT_EQ(viewer.map_source(MapSlot::Normal).rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u) << viewer.map_source(MapSlot::Normal);
 
     // The same bake, straight from the baker: the low-poly is the scene's model as loaded.
     bake::MapBakeSettings s = BakeRequest::default_bake_settings();
@@ -162,7 +162,7 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     OpenAtEnd open_at_end{gate};
     host.render(viewer);
     host.render(viewer);
-    const std::string before = viewer.map_source(MapKind::Normal);
+    const std::string before = viewer.map_source(MapSlot::Normal);
     const maps::Image8 normals_before = viewer.technique_scene()->tangent_normal_map();
     ASSERT_EQ(before.rfind("scene: bricks", 0), 0u) << before;
 
@@ -185,7 +185,7 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     EXPECT_FALSE(viewer.bake_in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake cancelled", MessageLevel::Info));
     EXPECT_EQ(viewer.last_bake(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapKind::Normal), before) << "no result applied";
+    EXPECT_EQ(viewer.map_source(MapSlot::Normal), before) << "no result applied";
     EXPECT_FALSE(viewer.scene_preparing());
     EXPECT_EQ(viewer.technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
     EXPECT_FALSE(host.render(viewer).empty());
@@ -199,7 +199,7 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     Viewer viewer(options_for(bake_data("quad_low.obj")), library);
     host.render(viewer);
     host.render(viewer);
-    const std::string before = viewer.map_source(MapKind::Normal);
+    const std::string before = viewer.map_source(MapSlot::Normal);
     BakeRequest request = viewer.bake_request();
     request.settings.width = request.settings.height = 32;
 
@@ -224,7 +224,7 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     EXPECT_FALSE(viewer.bake_in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake: samples: must be 1, 4 or 16, not '3'", MessageLevel::Error));
     EXPECT_EQ(viewer.last_bake(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapKind::Normal), before);
+    EXPECT_EQ(viewer.map_source(MapSlot::Normal), before);
 
     // A low-poly without UVs: a message before any work.
     Viewer no_uvs(options_for(bake_data("no_uvs.obj")), library);
@@ -261,8 +261,8 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     viewer.start_bake(request);
     pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
     ASSERT_NE(viewer.last_bake(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapKind::Height), "height maker: sphere");
-    EXPECT_EQ(viewer.map_source(MapKind::Normal), "derived from the height map");
+    EXPECT_EQ(viewer.map_source(MapSlot::Height), "height maker: sphere");
+    EXPECT_EQ(viewer.map_source(MapSlot::Normal), "derived from the height map");
 
     const mesh::Mesh sphere = mesh::make_builtin("sphere");
     const bake::HeightMap direct = bake::ray_cast_height_map(sphere, bake::fit_height_view(sphere, {0, -1, 0}, 64));

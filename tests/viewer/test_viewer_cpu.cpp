@@ -184,10 +184,10 @@ TEST(ViewerStats, FrameHistoryKeepsTheLatestFrames) {
 }
 
 TEST(ViewerFiles, KindsComeFromNamesAndExtensions) {
-    EXPECT_EQ(guess_map_kind("/x/Bricks_Normal.png"), MapKind::Normal);
-    EXPECT_EQ(guess_map_kind("rock_n.png"), MapKind::Normal);
-    EXPECT_EQ(guess_map_kind("rock_albedo.jpg"), MapKind::Albedo);
-    EXPECT_EQ(guess_map_kind("terrain.png"), MapKind::Height);
+    EXPECT_EQ(guess_map_kind("/x/Bricks_Normal.png"), MapSlot::Normal);
+    EXPECT_EQ(guess_map_kind("rock_n.png"), MapSlot::Normal);
+    EXPECT_EQ(guess_map_kind("rock_albedo.jpg"), MapSlot::Albedo);
+    EXPECT_EQ(guess_map_kind("terrain.png"), MapSlot::Height);
     EXPECT_TRUE(is_image_path("A.PNG"));
     EXPECT_TRUE(is_model_path("ship.glb"));
     EXPECT_FALSE(is_model_path("ship.png"));

@@ -228,8 +228,8 @@ TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
     viewer.generator().wait();
     viewer.edit_settings().debug_view = DebugView::NormalMap;
     const maps::Image8 img = host.render(viewer);
-    EXPECT_EQ(viewer.map_source(MapKind::Normal), "map generator");
-    EXPECT_EQ(viewer.map_source(MapKind::Height), "map generator") << "the stack's original height goes along";
+    EXPECT_EQ(viewer.map_source(MapSlot::Normal), "map generator");
+    EXPECT_EQ(viewer.map_source(MapSlot::Height), "map generator") << "the stack's original height goes along";
     ASSERT_NE(viewer.generator().result(), nullptr);
     EXPECT_EQ(viewer.generator().result()->image.width, 1024);
     EXPECT_TRUE(test::matches_golden("viewer", "generator_800x450", img, kUiTolerance));
