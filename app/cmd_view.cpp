@@ -66,8 +66,8 @@ CommandSpec view_command() {
             require_file("FILE", f);
             if (viewer::is_model_path(f)) v.mesh = f;
             else if (viewer::is_image_path(f)) {
-                const viewer::MapKind kind = viewer::guess_map_kind(f);
-                (kind == viewer::MapKind::Height ? v.height_map : kind == viewer::MapKind::Normal ? v.normal_map : v.albedo_map) = f;
+                const viewer::MapSlot kind = viewer::guess_map_kind(f);
+                (kind == viewer::MapSlot::Height ? v.height_map : kind == viewer::MapSlot::Normal ? v.normal_map : v.albedo_map) = f;
             } else {
                 throw Error(f + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
             }

@@ -24,8 +24,11 @@ ParamEdit draw_param_controls(ParamValues& values, const ParamHint& hint, const 
             case ParamType::Float: {
                 float f = float(v);
                 const bool wide = spec.min > 0.0 && spec.max / spec.min > 1000.0;
-                changed = ImGui::SliderFloat(label, &f, float(spec.min), float(spec.max), "%.3f",
-                                             wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+                // Open-ended distances (0..1e9: "0 = auto"): a slider cannot reach small values; type them.
+                const bool typed = !wide && spec.max - spec.min > 4096.0;
+                changed = typed ? ImGui::InputFloat(label, &f, 0.0f, 0.0f, "%.3f")
+                                : ImGui::SliderFloat(label, &f, float(spec.min), float(spec.max), "%.3f",
+                                                     wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
                 if (changed && spec.step > 0.0) f = float(std::round(f / spec.step) * spec.step);
                 v = std::clamp(double(f), spec.min, spec.max);
                 break;

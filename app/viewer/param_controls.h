@@ -2,8 +2,8 @@
 #pragma once
 // The viewer's one widget generator: ImGui controls made from parameter declarations (core/params.h) for
 // every panel (technique and scene parameters, map operations, bake settings): a slider per Float/Int
-// (a typed number for ranges wider than 4096, a logarithmic slider for positive ranges spanning more than
-// 1000x), a checkbox per Bool, a combo per Choice, with the declaration's help as a tooltip. Nothing is
+// (a logarithmic slider for positive ranges spanning more than 1000x, else a typed number for ranges wider
+// than 4096), a checkbox per Bool, a combo per Choice, with the declaration's help as a tooltip. Nothing is
 // written per parameter: a new declaration appears by itself.
 #include "core/params.h"
 

@@ -211,7 +211,7 @@ TEST(ViewerJobs, ProgressResultAndCancel) {
     EXPECT_EQ(*sum, 5050);
     job.start("forever", [](JobControl& c) -> int {
         while (!c.cancelled()) std::this_thread::yield();
-        throw JobCancelled{};
+        throw Cancelled{};
     });
     EXPECT_TRUE(job.running());
     job.cancel();
@@ -248,14 +248,14 @@ TEST(ViewerMapStack, CancelStopsTheEvaluation) {
     r.generator_params = {{"size", "256"}};
     r.steps = {{"blur", {}, true}};
     int calls = 0;
-    EXPECT_THROW(evaluate_recipe(r, [&calls](float) { return ++calls < 3; }), maps::OperationCancelled);
+    EXPECT_THROW(evaluate_recipe(r, [&calls](float) { return ++calls < 3; }), Cancelled);
     MapRecipe bad = r;
     bad.steps = {{"blur", {{"r", "-5"}}, true}};
     EXPECT_THROW(evaluate_recipe(bad, {}), Error) << "a bad parameter is an error naming it, not a crash";
 }
 
 // The Bake panel's cancel path: run_bake hands the job's cancel flag to bake_maps, which stops between bands
-// of rows; run_bake then ends as a cancelled job (JobCancelled), with nothing returned.
+// of rows; run_bake then ends as a cancelled job (Cancelled), with nothing returned.
 TEST(ViewerBakeJobs, CancelEndsTheBakeAsACancelledJob) {
     const std::string data = test::source_dir() + "/tests/data/bake/";
     BakeRequest request;
@@ -270,7 +270,7 @@ TEST(ViewerBakeJobs, CancelEndsTheBakeAsACancelledJob) {
     {
         JobControl control;
         control.cancel();
-        EXPECT_THROW(run_bake(request, low, control), JobCancelled) << "cancelled before the start";
+        EXPECT_THROW(run_bake(request, low, control), Cancelled) << "cancelled before the start";
     }
     // Cancelled in the middle, from another thread, once the bake has reported progress from inside bake_maps:
     // the bake stops at its next band of rows and the job ends cancelled.
@@ -283,7 +283,7 @@ TEST(ViewerBakeJobs, CancelEndsTheBakeAsACancelledJob) {
         BakeRequest big = request;
         big.settings.width = big.settings.height = 1024;  // ~16M rays: far longer than the cancel takes to land
         big.settings.samples_per_texel = 16;
-        EXPECT_THROW(run_bake(big, low, control), JobCancelled);
+        EXPECT_THROW(run_bake(big, low, control), Cancelled);
         canceller.join();
         EXPECT_LT(control.progress(), 1.0f) << "it stopped before the end";
     }
@@ -296,10 +296,10 @@ TEST(ViewerBakeJobs, RequestsThatCannotWorkAreOneLine) {
     r.high_path = "high.obj";
     EXPECT_EQ(check_bake_request(r, sphere), "");
     r.settings.width = 8;
-    EXPECT_EQ(check_bake_request(r, sphere), "bake: map size must be 16..8192");
+    EXPECT_EQ(check_bake_request(r, sphere), "bake: size: must be a whole number in 16..8192, not '8'");
     r.settings.width = 64;
     r.settings.front_distance = -1.0f;
-    EXPECT_EQ(check_bake_request(r, sphere), "bake: front and back distances must be >= 0");
+    EXPECT_EQ(check_bake_request(r, sphere), "bake: front: must be a number in 0..1000000000, not '-1'");
     mesh::Mesh no_uvs = sphere;
     no_uvs.has_uvs = false;
     no_uvs.name = "blob";
@@ -308,5 +308,5 @@ TEST(ViewerBakeJobs, RequestsThatCannotWorkAreOneLine) {
     r.kind = BakeKind::HeightFromModel;
     EXPECT_EQ(check_bake_request(r, no_uvs), "") << "the Height Maker needs no UVs";
     r.height_resolution = 8;
-    EXPECT_NE(check_bake_request(r, no_uvs).find("height resolution must be 16..8192"), std::string::npos);
+    EXPECT_EQ(check_bake_request(r, no_uvs), "bake: resolution: must be a whole number in 16..8192, not '8'");
 }
