@@ -370,32 +370,43 @@ void apply_map_bake_values(const ParamValues& v, MapBakeSettings& s) {
     s.ao_distance = v.get_float("ao-distance");
 }
 
-MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const MapBakeSettings& settings) {
-    const int W = settings.width, H = settings.height;
+namespace {
+
+// ---- bake_maps in phases: validate, tangents + UV layout, rasterise, trace a band, dilate --------------------
+
+/// Phase 1: everything that can be checked before any work.
+void validate_bake_inputs(const mesh::Mesh& low, const mesh::Mesh& high, const MapBakeSettings& settings) {
     check_map_bake_settings(settings);
-    if (low_in.indices.empty()) throw Error("low-poly: no triangles");
+    if (low.indices.empty()) throw Error("low-poly: no triangles");
     if (high.indices.empty()) throw Error("high-poly: no triangles");
-    if (!low_in.has_uvs) throw Error("low-poly: has no UVs (needed for baking onto its UV layout)");
+    if (!low.has_uvs) throw Error("low-poly: has no UVs (needed for baking onto its UV layout)");
     if (settings.cage) {
         const mesh::Mesh& cage = *settings.cage;
-        if (cage.indices.size() != low_in.indices.size() || cage.vertices.size() != low_in.vertices.size() ||
-            cage.indices != low_in.indices)
+        if (cage.indices.size() != low.indices.size() || cage.vertices.size() != low.vertices.size() || cage.indices != low.indices)
             throw Error("cage: topology differs from the low-poly (" + std::to_string(cage.vertices.size()) + " vertices, " +
-                        std::to_string(cage.triangle_count()) + " triangles vs " + std::to_string(low_in.vertices.size()) +
-                        " vertices, " + std::to_string(low_in.triangle_count()) + " triangles)");
+                        std::to_string(cage.triangle_count()) + " triangles vs " + std::to_string(low.vertices.size()) +
+                        " vertices, " + std::to_string(low.triangle_count()) + " triangles)");
     }
-    const auto start = Clock::now();
-    MapBakeResult result;
-    MapBakeReport& report = result.report;
-    report.width = W;
-    report.height = H;
+}
 
-    // The low-poly in the renderer's tangent basis. compute_tangents may split vertices but keeps the
-    // triangle order, so triangle f of the copy is triangle f of the input (and of the cage).
-    mesh::Mesh low = low_in;
-    mesh::compute_tangents(low);
+/// The low-poly in the renderer's tangent basis and its UV layout in texel space.
+struct BakeLayout {
+    mesh::Mesh low;  ///< compute_tangents keeps the triangle order: triangle f is the input's (and the cage's) f
+    std::vector<UvTriangle> uv;
+    TexelOwners owners;
+    /// Per UV triangle, the triangle across each edge (-1: an island border).
+    std::vector<std::array<std::int32_t, 3>> uv_neighbours;
+};
+
+/// Phase 2: tangents and the UV triangles (zero-area ones counted, and refused when all are).
+BakeLayout tangent_layout(const mesh::Mesh& low_in, int W, int H, MapBakeReport& report) {
+    BakeLayout layout;
+    layout.low = low_in;
+    mesh::compute_tangents(layout.low);
+    const mesh::Mesh& low = layout.low;
     const size_t tri_count = low.triangle_count();
-    std::vector<UvTriangle> uv(tri_count);
+    std::vector<UvTriangle>& uv = layout.uv;
+    uv.resize(tri_count);
     for (size_t f = 0; f < tri_count; ++f) {
         for (int k = 0; k < 3; ++k) {
             const glm::vec2 t = low.vertices[low.indices[f * 3 + size_t(k)]].uv;
@@ -412,20 +423,17 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     if (report.zero_area_uv_triangles)
         report.warnings.push_back(std::to_string(report.zero_area_uv_triangles) +
                                   " low-poly triangles have zero UV area and get no texels");
+    return layout;
+}
 
-    const float low_diag = bounds_diagonal(low_in);
-    const float front = settings.front_distance > 0.0f ? settings.front_distance : 0.05f * low_diag;
-    const float back = settings.back_distance > 0.0f ? settings.back_distance : front;
-    const float ao_distance = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * bounds_diagonal(high);
-    const float offset = 1e-5f * low_diag;  // ray start behind the surface point, against self-misses
-    report.front_distance = front;
-    report.back_distance = back;
-
-    const TexelOwners owners = rasterise_uv_layout(uv, W, H);
-    report.texels_covered = owners.covered;
-    report.overlapping_texels = owners.overlapping;
-    if (owners.overlapping)
-        report.warnings.push_back(std::to_string(owners.overlapping) +
+/// Phase 3: which triangle owns each texel, and the layout's warnings (overlaps, hard edges).
+void rasterise_layout(BakeLayout& layout, const mesh::Mesh& low_in, const MapBakeSettings& settings, int W, int H,
+                      MapBakeReport& report) {
+    layout.owners = rasterise_uv_layout(layout.uv, W, H);
+    report.texels_covered = layout.owners.covered;
+    report.overlapping_texels = layout.owners.overlapping;
+    if (layout.owners.overlapping)
+        report.warnings.push_back(std::to_string(layout.owners.overlapping) +
                                   " texels lie in two or more UV triangles: overlapping UV islands, the last triangle "
                                   "wins (the seed's dice example)");
     report.hard_edges = count_hard_edges(low_in);
@@ -433,85 +441,94 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
         report.warnings.push_back(std::to_string(report.hard_edges) +
                                   " low-poly edges have split normals (hard edges): rays diverge there and can leave "
                                   "gaps (the seed's figures 5.15-5.16); use a cage or averaged normals");
+    layout.uv_neighbours = uv_edge_neighbours(layout.uv);
+}
 
-    const auto bvh_start = Clock::now();
-    report.layout_seconds = std::chrono::duration<double>(bvh_start - start).count();
-    const RayScene scene(high);
-    report.bvh_build_seconds = scene.build_seconds();
-    const auto bvh_time = Clock::now() - bvh_start;
+/// How far rays reach (resolved from the settings and the meshes' sizes).
+struct RayReach {
+    float front = 0, back = 0, ao_distance = 0;
+    float offset = 0;    ///< ray start behind the surface point, against self-misses
+    float low_diag = 0;  ///< the low-poly's bounds' diagonal
+};
 
-    result.normal = maps::ImageF(W, H, 3, 0.0f);
-    // Only the requested maps are allocated (at 1024^2 and up, zero-filling memory is a visible cost).
-    if (settings.bake_height) result.height = maps::ImageF(W, H, 1, 0.0f);
-    if (settings.bake_ambient_occlusion) result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
-    result.coverage = maps::Image8(W, H, 1, 0);
-    result.miss_mask = maps::Image8(W, H, 1, 0);
-    maps::Image8 hit_mask(W, H, 1, 0);
+struct Sample {
+    int texel;         ///< row in the band * W + column
+    glm::vec3 N, T;    ///< unnormalised interpolated low-poly normal and tangent (the shader's decode)
+    float w;           ///< tangent handedness
+    float base, sign;  ///< signed distance from the low-poly (+ outside) = base + sign * t
+};
+struct Batch {
+    std::vector<Sample> samples;
+    std::vector<Ray> rays;
+    std::vector<float> pivots;
+    std::vector<RayHit> hits;
+    void clear() {
+        samples.clear();
+        rays.clear();
+        pivots.clear();
+    }
+};
+/// One thread's scratch for a band.
+struct BandScratch {
+    Batch first, nearest;
+    std::vector<glm::vec3> normal_sum;
+    std::vector<float> height_sum, ao_sum;
+    std::vector<int> hits, ao_count;
+};
 
-    const int grid = settings.samples_per_texel == 16 ? 4 : settings.samples_per_texel == 4 ? 2 : 1;
-    std::atomic<size_t> rays{0}, rows_done{0}, missed{0};
-    std::mutex progress_mutex;
-    int last_percent = -1;
-    const bool want_normals = settings.bake_normals, want_height = settings.bake_height,
-               want_ao = settings.bake_ambient_occlusion;
-    const int ao_per_sample = std::max(1, settings.ao_rays / (grid * grid));
+/// Phase 4: one band of texel rows at a time: first every sample's ray, then all of them traced in coherent
+/// packets (neighbouring texels' rays start close together and point alike: RayScene::intersect_first /
+/// _nearest_to_pivot), then the hits turned into normals, heights and AO. The samples are gathered in tiles
+/// of 4x4 samples (4x4 texels at 1 sample, 2x2 at 4, one texel at 16), so each packet of 16 covers a square
+/// footprint: 45% more rays per second here than a 16x1 strip. Two batches per band: first-hit rays (from
+/// the cage, or Outermost) and nearest-to-the-surface rays (Nearest: one ray through the low-poly point).
+/// Distinct bands may be traced on different threads at once (each writes only its own rows).
+class BandTracer {
+public:
+    BandTracer(const BakeLayout& layout, const RayScene& scene, const MapBakeSettings& settings, const RayReach& reach, int W, int H,
+               MapBakeResult& result, maps::Image8& hit_mask)
+        : layout_(layout), scene_(scene), settings_(settings), reach_(reach), W_(W), H_(H), result_(result), hit_mask_(hit_mask),
+          grid_(settings.samples_per_texel == 16 ? 4 : settings.samples_per_texel == 4 ? 2 : 1),
+          ao_per_sample_(std::max(1, settings.ao_rays / (grid_ * grid_))) {}
 
-    // A band of texel rows at a time: first every sample's ray, then all of them traced in coherent packets
-    // (neighbouring texels' rays start close together and point alike: RayScene::intersect_first /
-    // _nearest_to_pivot), then the hits turned into normals, heights and AO. The samples are gathered in
-    // tiles of 4x4 samples (4x4 texels at 1 sample, 2x2 at 4, one texel at 16), so each packet of 16 covers
-    // a square footprint: 45% more rays per second here than a 16x1 strip. Two batches per band: first-hit
-    // rays (from the cage, or Outermost) and nearest-to-the-surface rays (Nearest: one ray through the
-    // low-poly point).
-    const int band_rows = 4 / grid, tile_columns = 4 / grid;
-    struct Sample {
-        int texel;       ///< row in the band * W + column
-        glm::vec3 N, T;  ///< unnormalised interpolated low-poly normal and tangent (the shader's decode)
-        float w;         ///< tangent handedness
-        float base, sign;  ///< signed distance from the low-poly (+ outside) = base + sign * t
-    };
-    struct Batch {
-        std::vector<Sample> samples;
-        std::vector<Ray> rays;
-        std::vector<float> pivots;
-        std::vector<RayHit> hits;
-        void clear() {
-            samples.clear();
-            rays.clear();
-            pivots.clear();
-        }
-    };
-    struct BandScratch {
-        Batch first, nearest;
-        std::vector<glm::vec3> normal_sum;
-        std::vector<float> height_sum, ao_sum;
-        std::vector<int> hits, ao_count;
-    };
-    tbb::enumerable_thread_specific<BandScratch> scratch;
-    // A supersample near a UV edge may lie in a neighbouring triangle of the island rather than in the texel's
-    // owner: walk across UV edges (the edge facing away from the sample) to the triangle that contains it, so
-    // the surface is sampled where the sample is; where the walk leaves the island (borders, gutters), clamp
-    // the sample to the owner.
-    const std::vector<std::array<std::int32_t, 3>> uv_neighbours = uv_edge_neighbours(uv);
+    int band_rows() const { return 4 / grid_; }
+    int bands() const { return (H_ + band_rows() - 1) / band_rows(); }
+    /// Traces band `band` into the result; returns the rays traced and adds the band's missed texels to `missed`.
+    size_t trace(int band, BandScratch& s, std::atomic<size_t>& missed) const {
+        const int y0 = band * band_rows(), rows = std::min(band_rows(), H_ - y0);
+        size_t rays = gather_and_intersect(y0, rows, s);
+        rays += shade(y0, rows, s, missed);
+        return rays;
+    }
+
+private:
     struct SamplePoint {
         std::int32_t triangle;
         glm::vec3 barycentric;
     };
-    const auto locate_sample = [&](std::int32_t owner, glm::vec2 q) {
+    // A supersample near a UV edge may lie in a neighbouring triangle of the island rather than in the texel's
+    // owner: walk across UV edges (the edge facing away from the sample) to the triangle that contains it, so
+    // the surface is sampled where the sample is; where the walk leaves the island (borders, gutters), clamp
+    // the sample to the owner.
+    SamplePoint locate_sample(std::int32_t owner, glm::vec2 q) const {
         std::int32_t f = owner;
         for (int step = 0; step < 8; ++step) {
-            const glm::vec3 b = barycentric(uv[size_t(f)], q);
+            const glm::vec3 b = barycentric(layout_.uv[size_t(f)], q);
             int outside = 0;  // the corner with the most negative weight: the sample is beyond the edge facing it
             for (int k = 1; k < 3; ++k)
                 if (b[k] < b[outside]) outside = k;
             if (b[outside] >= 0.0f) return SamplePoint{f, b};
-            const std::int32_t next = uv_neighbours[size_t(f)][size_t(outside)];
+            const std::int32_t next = layout_.uv_neighbours[size_t(f)][size_t(outside)];
             if (next < 0) break;
             f = next;
         }
-        return SamplePoint{owner, clamped_barycentric(uv[size_t(owner)], q, nullptr)};
-    };
-    const auto trace_band = [&](int y0, int rows, BandScratch& s) {
+        return SamplePoint{owner, clamped_barycentric(layout_.uv[size_t(owner)], q, nullptr)};
+    }
+
+    size_t gather_and_intersect(int y0, int rows, BandScratch& s) const {
+        const mesh::Mesh& low = layout_.low;
+        const int W = W_, grid = grid_, tile_columns = 4 / grid_;
+        const float front = reach_.front, back = reach_.back, offset = reach_.offset;
         s.first.clear();
         s.nearest.clear();
         // Texels tile by tile (tile_columns x rows), so that consecutive samples fill square packets.
@@ -520,7 +537,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             const int x0 = (n / tile_texels) * tile_columns, in_tile = n % tile_texels;
             const int x = x0 + in_tile % tile_columns, y = y0 + in_tile / tile_columns;
             if (x >= W) continue;
-            const std::int32_t f = owners.triangle[size_t(y) * size_t(W) + size_t(x)];
+            const std::int32_t f = layout_.owners.triangle[size_t(y) * size_t(W) + size_t(x)];
             if (f < 0) continue;
             const int texel = (y - y0) * W + x;
             for (int sy = 0; sy < grid; ++sy)
@@ -539,13 +556,13 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                     const float nlen = glm::length(N);
                     if (!(nlen > 0.0f)) continue;
                     const glm::vec3 dir = N / nlen;
-                    if (settings.cage) {
-                        const mesh::Mesh& cage = *settings.cage;
+                    if (settings_.cage) {
+                        const mesh::Mesh& cage = *settings_.cage;
                         const std::uint32_t* ci = &cage.indices[size_t(sp.triangle) * 3];
                         const glm::vec3 C = b.x * cage.vertices[ci[0]].position + b.y * cage.vertices[ci[1]].position +
                                             b.z * cage.vertices[ci[2]].position;
                         const float len = glm::distance(C, P);
-                        if (len > 1e-7f * low_diag) {
+                        if (len > 1e-7f * reach_.low_diag) {
                             // From the cage to the low-poly and on by `back`, first hit; starting a hair behind
                             // the cage so that a surface through the cage itself is hit.
                             const glm::vec3 d = (P - C) / len;
@@ -554,7 +571,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                             continue;
                         }
                     }
-                    if (settings.ray_mode == RayMode::Outermost) {
+                    if (settings_.ray_mode == RayMode::Outermost) {
                         // One ray from P + front*N inwards, first hit (Blender's and xNormal's convention).
                         s.first.samples.push_back({texel, N, T, w, front, -1.0f});
                         s.first.rays.push_back({P + dir * front, -dir, 0.0f, front + back});
@@ -569,23 +586,18 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
         for (Batch* batch : {&s.first, &s.nearest}) {
             batch->hits.resize(batch->rays.size());
             if (batch->rays.empty()) continue;
-            if (batch->pivots.empty()) scene.intersect_first(batch->rays.data(), batch->hits.data(), batch->rays.size());
-            else scene.intersect_nearest_to_pivot(batch->rays.data(), batch->pivots.data(), batch->hits.data(), batch->rays.size());
+            if (batch->pivots.empty()) scene_.intersect_first(batch->rays.data(), batch->hits.data(), batch->rays.size());
+            else scene_.intersect_nearest_to_pivot(batch->rays.data(), batch->pivots.data(), batch->hits.data(), batch->rays.size());
         }
         return s.first.rays.size() + s.nearest.rays.size();
-    };
+    }
 
-    std::atomic<bool> stop{false};
-    const auto trace_start = Clock::now();
-    const int bands = (H + band_rows - 1) / band_rows;
-    tbb::parallel_for(0, bands, [&](int band) {
-        if (stop.load(std::memory_order_relaxed) || (settings.cancelled && settings.cancelled())) {
-            stop.store(true, std::memory_order_relaxed);
-            return;
-        }
-        const int y0 = band * band_rows, rows = std::min(band_rows, H - y0);
-        BandScratch& s = scratch.local();
-        size_t local_rays = trace_band(y0, rows, s);
+    /// The band's hits into its texels of the maps (AO rays traced here); returns the AO rays.
+    size_t shade(int y0, int rows, BandScratch& s, std::atomic<size_t>& missed) const {
+        const int W = W_;
+        const mesh::Mesh& low = layout_.low;
+        const bool want_normals = settings_.bake_normals, want_height = settings_.bake_height, want_ao = settings_.bake_ambient_occlusion;
+        size_t ao_rays = 0;
         const size_t band_texels = size_t(rows) * size_t(W);
         s.normal_sum.assign(band_texels, glm::vec3(0.0f));
         s.height_sum.assign(band_texels, 0.0f);
@@ -599,52 +611,154 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
                 const Sample& smp = batch->samples[k];
                 const size_t x = size_t(smp.texel);
                 ++s.hits[x];
-                const glm::vec3 nh = scene.normal_at(hit);
+                const glm::vec3 nh = scene_.normal_at(hit);
                 if (want_normals)
-                    s.normal_sum[x] += settings.normal_space == NormalSpace::Tangent ? to_tangent_space(nh, smp.N, smp.T, smp.w) : nh;
+                    s.normal_sum[x] += settings_.normal_space == NormalSpace::Tangent ? to_tangent_space(nh, smp.N, smp.T, smp.w) : nh;
                 s.height_sum[x] += smp.base + smp.sign * hit.t;
                 if (want_ao) {
-                    const glm::vec3 hp = scene.position_at(hit);
-                    const glm::vec3 origin = hp + nh * (1e-4f * low_diag);
+                    const glm::vec3 hp = scene_.position_at(hit);
+                    const glm::vec3 origin = hp + nh * (1e-4f * reach_.low_diag);
                     const size_t i = size_t(y0) * size_t(W) + x;
-                    for (int r = 0; r < ao_per_sample; ++r) {
+                    for (int r = 0; r < ao_per_sample_; ++r) {
                         const std::uint32_t seed = std::uint32_t(i * 977u + std::uint32_t(k * 131 + size_t(r)) * 7919u);
                         const glm::vec3 d = cosine_direction(nh, hash01(seed), hash01(seed ^ 0x9e3779b9u));
-                        s.ao_sum[x] += scene.occluded(origin, d, 0.0f, ao_distance) ? 0.0f : 1.0f;
+                        s.ao_sum[x] += scene_.occluded(origin, d, 0.0f, reach_.ao_distance) ? 0.0f : 1.0f;
                         ++s.ao_count[x];
-                        ++local_rays;
+                        ++ao_rays;
                     }
                 }
             }
         for (int t = 0; t < W * rows; ++t) {
             const int x = t % W, y = y0 + t / W;
-            const std::int32_t f = owners.triangle[size_t(y) * size_t(W) + size_t(x)];
+            const std::int32_t f = layout_.owners.triangle[size_t(y) * size_t(W) + size_t(x)];
             if (f < 0) continue;
-            result.coverage.at(x, y) = 255;
+            result_.coverage.at(x, y) = 255;
             const size_t xi = size_t(t);
             if (s.hits[xi] == 0) {
-                result.miss_mask.at(x, y) = 255;
+                result_.miss_mask.at(x, y) = 255;
                 missed.fetch_add(1, std::memory_order_relaxed);
                 // Misses keep the neutral value: flat in tangent space, the low-poly normal in object space.
                 glm::vec3 flat(0, 0, 1);
-                if (settings.normal_space == NormalSpace::Object) {
+                if (settings_.normal_space == NormalSpace::Object) {
                     const std::uint32_t* idx = &low.indices[size_t(f) * 3];
-                    const glm::vec3 b = clamped_barycentric(uv[size_t(f)], glm::vec2(float(x) + 0.5f, float(y) + 0.5f), nullptr);
+                    const glm::vec3 b = clamped_barycentric(layout_.uv[size_t(f)], glm::vec2(float(x) + 0.5f, float(y) + 0.5f), nullptr);
                     flat = glm::normalize(b.x * low.vertices[idx[0]].normal + b.y * low.vertices[idx[1]].normal +
                                           b.z * low.vertices[idx[2]].normal);
                 }
-                for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = flat[k];
+                for (int k = 0; k < 3; ++k) result_.normal.at(x, y, k) = flat[k];
                 continue;
             }
-            hit_mask.at(x, y) = 255;
+            hit_mask_.at(x, y) = 255;
             const glm::vec3 sum = s.normal_sum[xi];
             const glm::vec3 n = glm::length(sum) > 0.0f ? glm::normalize(sum) : glm::vec3(0, 0, 1);
-            for (int k = 0; k < 3; ++k) result.normal.at(x, y, k) = n[k];
-            if (want_height) result.height.at(x, y) = s.height_sum[xi] / float(s.hits[xi]);
-            if (s.ao_count[xi]) result.ambient_occlusion.at(x, y) = s.ao_sum[xi] / float(s.ao_count[xi]);
+            for (int k = 0; k < 3; ++k) result_.normal.at(x, y, k) = n[k];
+            if (want_height) result_.height.at(x, y) = s.height_sum[xi] / float(s.hits[xi]);
+            if (s.ao_count[xi]) result_.ambient_occlusion.at(x, y) = s.ao_sum[xi] / float(s.ao_count[xi]);
         }
-        rays.fetch_add(local_rays, std::memory_order_relaxed);
-        const size_t done = rows_done.fetch_add(size_t(rows)) + size_t(rows);
+        return ao_rays;
+    }
+
+    const BakeLayout& layout_;
+    const RayScene& scene_;
+    const MapBakeSettings& settings_;
+    const RayReach reach_;
+    const int W_, H_;
+    MapBakeResult& result_;
+    maps::Image8& hit_mask_;
+    const int grid_, ao_per_sample_;
+};
+
+/// Phase 5: dilate from the texels that hit into the gutters; missed texels in the layout keep their neutral
+/// value (they stay visible in the miss mask). Without dilation, texels outside the layout get the flat normal.
+void dilate_results(MapBakeResult& result, const maps::Image8& hit_mask, const MapBakeSettings& settings, size_t texels_missed) {
+    const bool want_normals = settings.bake_normals, want_height = settings.bake_height, want_ao = settings.bake_ambient_occlusion;
+    if (settings.dilation <= 0) {
+        if (want_normals)
+            for (size_t i = 0; i < result.coverage.pixels.size(); ++i)
+                if (!result.coverage.pixels[i]) result.normal.pixels[i * 3 + 2] = 1.0f;
+        return;
+    }
+    std::vector<size_t> missed_texels;
+    if (texels_missed)
+        for (size_t i = 0; i < result.miss_mask.pixels.size(); ++i)
+            if (result.miss_mask.pixels[i]) missed_texels.push_back(i);
+    const auto run = [&](maps::ImageF& img) {
+        const size_t c = size_t(img.channels);
+        std::vector<float> kept(missed_texels.size() * c);
+        for (size_t m = 0; m < missed_texels.size(); ++m)
+            for (size_t k = 0; k < c; ++k) kept[m * c + k] = img.pixels[missed_texels[m] * c + k];
+        maps::Image8 v = hit_mask;
+        dilate(img, v, settings.dilation);
+        for (size_t m = 0; m < missed_texels.size(); ++m)
+            for (size_t k = 0; k < c; ++k) img.pixels[missed_texels[m] * c + k] = kept[m * c + k];
+    };
+    if (want_normals) {
+        run(result.normal);
+        // Dilated texels hold means of unit normals: renormalise them (the others are unit already).
+        for (size_t i = 0; i < hit_mask.pixels.size(); ++i) {
+            if (hit_mask.pixels[i]) continue;
+            float* p = &result.normal.pixels[i * 3];
+            const glm::vec3 n(p[0], p[1], p[2]);
+            const float len = glm::length(n);
+            const glm::vec3 u = len > 0.0f ? n / len : glm::vec3(0, 0, 1);
+            p[0] = u.x, p[1] = u.y, p[2] = u.z;
+        }
+    }
+    if (want_height) run(result.height);
+    if (want_ao) run(result.ambient_occlusion);
+}
+
+}  // namespace
+
+MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const MapBakeSettings& settings) {
+    const int W = settings.width, H = settings.height;
+    validate_bake_inputs(low_in, high, settings);
+    const auto start = Clock::now();
+    MapBakeResult result;
+    MapBakeReport& report = result.report;
+    report.width = W;
+    report.height = H;
+
+    BakeLayout layout = tangent_layout(low_in, W, H, report);
+    RayReach reach;
+    reach.low_diag = bounds_diagonal(low_in);
+    reach.front = settings.front_distance > 0.0f ? settings.front_distance : 0.05f * reach.low_diag;
+    reach.back = settings.back_distance > 0.0f ? settings.back_distance : reach.front;
+    reach.ao_distance = settings.ao_distance > 0.0f ? settings.ao_distance : 0.1f * bounds_diagonal(high);
+    reach.offset = 1e-5f * reach.low_diag;
+    report.front_distance = reach.front;
+    report.back_distance = reach.back;
+    rasterise_layout(layout, low_in, settings, W, H, report);
+
+    const auto bvh_start = Clock::now();
+    report.layout_seconds = std::chrono::duration<double>(bvh_start - start).count();
+    const RayScene scene(high);
+    report.bvh_build_seconds = scene.build_seconds();
+    const auto bvh_time = Clock::now() - bvh_start;
+
+    result.normal = maps::ImageF(W, H, 3, 0.0f);
+    // Only the requested maps are allocated (at 1024^2 and up, zero-filling memory is a visible cost).
+    if (settings.bake_height) result.height = maps::ImageF(W, H, 1, 0.0f);
+    if (settings.bake_ambient_occlusion) result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
+    result.coverage = maps::Image8(W, H, 1, 0);
+    result.miss_mask = maps::Image8(W, H, 1, 0);
+    maps::Image8 hit_mask(W, H, 1, 0);
+
+    const BandTracer tracer(layout, scene, settings, reach, W, H, result, hit_mask);
+    tbb::enumerable_thread_specific<BandScratch> scratch;
+    std::atomic<size_t> rays{0}, rows_done{0}, missed{0};
+    std::mutex progress_mutex;
+    int last_percent = -1;
+    std::atomic<bool> stop{false};
+    const auto trace_start = Clock::now();
+    tbb::parallel_for(0, tracer.bands(), [&](int band) {
+        if (stop.load(std::memory_order_relaxed) || (settings.cancelled && settings.cancelled())) {
+            stop.store(true, std::memory_order_relaxed);
+            return;
+        }
+        rays.fetch_add(tracer.trace(band, scratch.local(), missed), std::memory_order_relaxed);
+        const size_t rows = size_t(std::min(tracer.band_rows(), H - band * tracer.band_rows()));
+        const size_t done = rows_done.fetch_add(rows) + rows;
         if (settings.progress) {
             const int percent = int(100 * done / size_t(H));
             std::lock_guard<std::mutex> lock(progress_mutex);
@@ -654,52 +768,17 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             }
         }
     });
+    if (stop.load()) throw Cancelled();
 
-    if (stop.load()) throw BakeCancelled();
     const auto dilate_start = Clock::now();
     report.trace_seconds = std::chrono::duration<double>(dilate_start - trace_start).count();
     report.texels_missed = missed.load();
     report.missed_share = report.texels_covered ? double(report.texels_missed) / double(report.texels_covered) : 0.0;
     report.rays = rays.load();
     if (report.texels_missed)
-        report.warnings.push_back(std::to_string(report.texels_missed) + " texels missed the high-poly; raise --front/--back or use a cage (see the miss mask)");
-
-    if (settings.dilation > 0) {
-        // Dilate from the texels that hit into the gutters; missed texels in the layout keep their
-        // neutral value (they stay visible in the miss mask).
-        std::vector<size_t> missed_texels;
-        if (report.texels_missed)
-            for (size_t i = 0; i < result.miss_mask.pixels.size(); ++i)
-                if (result.miss_mask.pixels[i]) missed_texels.push_back(i);
-        const auto run = [&](maps::ImageF& img) {
-            const size_t c = size_t(img.channels);
-            std::vector<float> kept(missed_texels.size() * c);
-            for (size_t m = 0; m < missed_texels.size(); ++m)
-                for (size_t k = 0; k < c; ++k) kept[m * c + k] = img.pixels[missed_texels[m] * c + k];
-            maps::Image8 v = hit_mask;
-            dilate(img, v, settings.dilation);
-            for (size_t m = 0; m < missed_texels.size(); ++m)
-                for (size_t k = 0; k < c; ++k) img.pixels[missed_texels[m] * c + k] = kept[m * c + k];
-        };
-        if (want_normals) {
-            run(result.normal);
-            // Dilated texels hold means of unit normals: renormalise them (the others are unit already).
-            for (size_t i = 0; i < hit_mask.pixels.size(); ++i) {
-                if (hit_mask.pixels[i]) continue;
-                float* p = &result.normal.pixels[i * 3];
-                const glm::vec3 n(p[0], p[1], p[2]);
-                const float len = glm::length(n);
-                const glm::vec3 u = len > 0.0f ? n / len : glm::vec3(0, 0, 1);
-                p[0] = u.x, p[1] = u.y, p[2] = u.z;
-            }
-        }
-        if (want_height) run(result.height);
-        if (want_ao) run(result.ambient_occlusion);
-    } else if (want_normals) {
-        // Texels outside the layout: flat normal.
-        for (size_t i = 0; i < result.coverage.pixels.size(); ++i)
-            if (!result.coverage.pixels[i]) result.normal.pixels[i * 3 + 2] = 1.0f;
-    }
+        report.warnings.push_back(std::to_string(report.texels_missed) +
+                                  " texels missed the high-poly; raise front/back or use a cage (see the miss mask)");
+    dilate_results(result, hit_mask, settings, report.texels_missed);
     report.dilate_seconds = std::chrono::duration<double>(Clock::now() - dilate_start).count();
     report.bake_seconds = std::chrono::duration<double>(Clock::now() - start - bvh_time).count();
     return result;

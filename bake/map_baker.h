@@ -10,6 +10,7 @@
 // N and T are the barycentric interpolations of the vertex normal and tangent.xyz WITHOUT normalising,
 // B = tangent.w * cross(N, T), and a tangent-space normal t decodes as normalize(t.x*T + t.y*B + t.z*N).
 // The baker stores t = normalize(inverse([T B N]) * n_high), which that decode inverts exactly.
+#include "core/cancel.h"
 #include "core/error.h"
 #include "core/params.h"
 #include "maps/image.h"
@@ -48,7 +49,7 @@ struct MapBakeSettings {
     /// Called with the finished fraction in [0,1], at most ~100 times, serialised (from worker threads).
     std::function<void(double)> progress;
     /// Polled between rows (from worker threads); once it returns true the bake stops and bake_maps throws
-    /// BakeCancelled, writing nothing. Lets a viewer's Cancel button stop a long bake.
+    /// Cancelled, writing nothing. Lets a viewer's Cancel button stop a long bake.
     std::function<bool()> cancelled;
 };
 
@@ -63,11 +64,6 @@ void check_map_bake_settings(const MapBakeSettings& settings);
 ParamValues map_bake_values(const MapBakeSettings& settings);
 /// Writes the values of map_bake_params() into `settings` (size sets width and height); the rest is kept.
 void apply_map_bake_values(const ParamValues& values, MapBakeSettings& settings);
-
-/// Thrown by bake_maps when MapBakeSettings::cancelled said so.
-struct BakeCancelled : Error {
-    BakeCancelled() : Error("bake cancelled") {}
-};
 
 struct MapBakeReport {
     int width = 0, height = 0;

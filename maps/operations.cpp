@@ -345,9 +345,7 @@ Map run_operation(std::string_view name, const std::vector<Map>& inputs, const s
     std::vector<std::string> local;
     try {
         return spec->run(inputs, values, progress, report ? *report : local);
-    } catch (const OperationCancelled&) {
-        throw;
-    } catch (const Error& e) {
+    } catch (const Error& e) {  // (Cancelled is not an Error: it passes unchanged)
         // Name the operation once: messages from the library usually start with it already.
         const std::string what = e.what();
         if (what.rfind(spec->name + ":", 0) == 0) throw;

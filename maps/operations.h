@@ -62,7 +62,7 @@ PipelineStep parse_step(const std::string& text);
 
 /// Runs one operation by name with parameters given as text: the entry point for the viewer and the CLI.
 /// Throws relief::Error for an unknown operation, bad parameters or the wrong number of inputs, and
-/// OperationCancelled when `progress` returns false.
+/// Cancelled when `progress` returns false.
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
                   const ProgressFn& progress = {}, std::vector<std::string>* report = nullptr);
 

@@ -16,7 +16,7 @@ ProgressFn sub_progress(const ProgressFn& outer, float begin, float end) {
 }
 
 void report(const ProgressFn& progress, float fraction) {
-    if (progress && !progress(fraction)) throw OperationCancelled();
+    if (progress && !progress(fraction)) throw Cancelled();
 }
 
 void for_rows(int height, const ProgressFn& progress, const std::function<void(int, int)>& body) {
@@ -34,7 +34,7 @@ void for_rows(int height, const ProgressFn& progress, const std::function<void(i
             if (!progress(float(done) / float(height))) cancelled.store(true, std::memory_order_relaxed);
         }
     });
-    if (cancelled.load()) throw OperationCancelled();
+    if (cancelled.load()) throw Cancelled();
     report(progress, 1.0f);
 }
 

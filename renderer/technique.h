@@ -33,7 +33,8 @@ struct TechniqueSceneData;   // renderer/technique_scene.h
 // Declarations (plain data, GL-free). Parameters are core/params.h ParamSpecs; how one reaches the shaders
 // (a uniform or a compile-time define) is the drawing side's business (ShaderTechnique::Config::bindings).
 
-/// Maps a technique samples (bit flags).
+/// Maps a technique samples (bit flags). Each bit is one row of the map-kind table, scene_map_kinds()
+/// (renderer/technique_scene.cpp): a new kind of map is a bit here plus its row there.
 enum MapNeed : unsigned {
     kNeedsNoMaps = 0,
     kNeedsHeight = 1u << 0,               ///< height map, h in [0,1] (quantised as the scene says)

@@ -4,6 +4,8 @@
 // The job reports progress in [0,1] and polls `cancelled()`; the viewer shows a progress bar and a Cancel
 // button and picks the result up with take_result() once done() is true. Starting a new job cancels and
 // joins the previous one first (the latest request wins).
+#include "core/cancel.h"
+
 #include <atomic>
 #include <functional>
 #include <memory>
@@ -25,8 +27,7 @@ private:
     std::atomic<bool> cancel_{false};
 };
 
-/// Thrown inside a job when it notices cancellation; the job then ends with no result.
-struct JobCancelled {};
+// A job that notices cancellation throws relief::Cancelled (core/cancel.h) and ends with no result.
 
 template <class Result>
 class BackgroundJob {
@@ -36,7 +37,7 @@ public:
     BackgroundJob(const BackgroundJob&) = delete;
     BackgroundJob& operator=(const BackgroundJob&) = delete;
 
-    /// Runs work(control) on a new thread. An exception other than JobCancelled becomes error().
+    /// Runs work(control) on a new thread. An exception other than relief::Cancelled becomes error().
     void start(std::string label, std::function<Result(JobControl&)> work) {
         stop();
         label_ = std::move(label);
@@ -47,7 +48,7 @@ public:
             std::string error;
             try {
                 result = std::make_unique<Result>(work(*control));
-            } catch (const JobCancelled&) {
+            } catch (const Cancelled&) {
             } catch (const std::exception& e) {
                 error = e.what();
             }

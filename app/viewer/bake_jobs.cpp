@@ -34,7 +34,7 @@ std::string check_bake_request(const BakeRequest& request, const mesh::Mesh& low
 
 BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobControl& control) {
     const auto check = [&control] {
-        if (control.cancelled()) throw JobCancelled{};
+        if (control.cancelled()) throw Cancelled{};
     };
     check();
     if (const std::string problem = check_bake_request(request, low); !problem.empty()) throw Error(problem);
@@ -59,13 +59,9 @@ BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobContro
     s.cage = nullptr;
     s.bake_normals = true;
     s.progress = [&control](double f) { control.set_progress(0.05f + 0.95f * float(f)); };
-    // Cancel: bake_maps polls this between bands of rows and then throws BakeCancelled; nothing is kept.
+    // Cancel: bake_maps polls this between bands of rows and then throws Cancelled; nothing is kept.
     s.cancelled = [&control] { return control.cancelled(); };
-    try {
-        out.normals = bake::bake_maps(low, high.mesh, s);
-    } catch (const bake::BakeCancelled&) {
-        throw JobCancelled{};
-    }
+    out.normals = bake::bake_maps(low, high.mesh, s);  // throws Cancelled once asked to stop
     check();
     return out;
 }

@@ -46,7 +46,7 @@ struct BakeOutput {
 std::string check_bake_request(const BakeRequest& request, const mesh::Mesh& low);
 
 /// Runs the request on `low` (the scene mesh; the model for HeightFromModel). Reports progress to `control`
-/// and ends with JobCancelled once it asked to stop; throws relief::Error for a missing or broken
+/// and ends with Cancelled once it asked to stop; throws relief::Error for a missing or broken
 /// high-poly, a low-poly without UVs and settings out of range.
 BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobControl& control);
 

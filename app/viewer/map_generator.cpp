@@ -37,7 +37,7 @@ MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& 
         }
         current = &out.after_step.back();
     }
-    if (progress && !progress(1.0f)) throw maps::OperationCancelled();
+    if (progress && !progress(1.0f)) throw Cancelled();
     return out;
 }
 
@@ -93,14 +93,10 @@ bool MapGeneratorPanel::update() {
         dirty_ = false;
         MapRecipe copy = recipe_;
         job_.start("map stack", [copy = std::move(copy)](JobControl& control) {
-            try {
-                return evaluate_recipe(copy, [&control](float f) {
-                    control.set_progress(f);
-                    return !control.cancelled();
-                });
-            } catch (const maps::OperationCancelled&) {
-                throw JobCancelled{};
-            }
+            return evaluate_recipe(copy, [&control](float f) {  // throws Cancelled once asked to stop
+                control.set_progress(f);
+                return !control.cancelled();
+            });
         });
     }
     return arrived;

@@ -39,7 +39,7 @@ struct MapStackOutput {
     std::vector<std::string> report;
 };
 
-/// Runs the recipe; `progress` as in maps/progress.h (return false to cancel → maps::OperationCancelled).
+/// Runs the recipe; `progress` as in maps/progress.h (return false to cancel → Cancelled).
 MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& progress);
 
 /// A map as 8-bit RGB for display: heights grey, normals with Relief's encoding, colour as stored.

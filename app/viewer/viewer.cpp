@@ -222,7 +222,7 @@ void Viewer::start_scene_job() {
         renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, maps_ahead)
                                                   : renderer::prepare_technique_scene(name, *params, *maps, maps_ahead);
         for (const auto& [id, values] : *pane_values) {
-            if (control.cancelled()) throw JobCancelled{};
+            if (control.cancelled()) throw Cancelled{};
             std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
             if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
         }

@@ -325,12 +325,12 @@ TEST(MapBaker, NearestAndOutermostRayModesPickDifferentLayers) {
     EXPECT_EQ(outer.report.rays, outer.report.texels_covered) << "one ray per sample";
 }
 
-TEST(MapBaker, CancellingStopsTheBakeWithBakeCancelled) {
+TEST(MapBaker, CancellingStopsTheBakeWithCancelled) {
     const mesh::Mesh plane = mesh::make_plane(2.0f, 4);
     MapBakeSettings s = small(64);
     std::atomic<int> polls{0};
     s.cancelled = [&] { return ++polls > 3; };  // cancel after a few rows
-    EXPECT_THROW(bake_maps(plane, plane, s), BakeCancelled);
+    EXPECT_THROW(bake_maps(plane, plane, s), Cancelled);
     EXPECT_LT(polls.load(), 64) << "rows after the cancel are skipped without polling again";
     s.cancelled = [] { return false; };
     EXPECT_NO_THROW(bake_maps(plane, plane, s));

@@ -94,12 +94,12 @@ TEST(Operations, ProgressReachesOneAndReturningFalseCancels) {
     });
     EXPECT_EQ(last, 1.0f);
     EXPECT_GT(calls, 1);
-    EXPECT_THROW(run_operation("perlin", {}, {{"size", "256"}}, [](float) { return false; }), OperationCancelled);
+    EXPECT_THROW(run_operation("perlin", {}, {{"size", "256"}}, [](float) { return false; }), Cancelled);
     Map h;
     h.image = ImageF(64, 64, 1, 0.5f);
     h.kind = MapKind::Height;
     int seen = 0;
-    EXPECT_THROW(run_operation("blur", {h}, {{"r", "3"}}, [&](float) { return ++seen < 3; }), OperationCancelled);
+    EXPECT_THROW(run_operation("blur", {h}, {{"r", "3"}}, [&](float) { return ++seen < 3; }), Cancelled);
 }
 
 TEST(FileFormats, TiffExrHgtAnd16BitPngLoad) {
