@@ -71,9 +71,11 @@ private:
     std::string label_;
 };
 
-mesh::LoadedMesh load_reported(const std::string& role, const std::string& path) {
+mesh::LoadedMesh load_reported(const std::string& role, const std::string& path, const ParsedArgs& args) {
     const auto start = std::chrono::steady_clock::now();
-    mesh::LoadedMesh m = mesh::load_mesh(path);
+    mesh::MeshLoadOptions options;
+    options.allow_files_outside_folder = args.has("allow-outside-files");
+    mesh::LoadedMesh m = mesh::load_mesh(path, options);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::printf("%s %s: %s (loaded in %.2f s)\n", role.c_str(), path.c_str(), m.report.summary().c_str(), s);
     return m;
@@ -101,7 +103,7 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
         throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " + std::to_string(bits) +
                          ", not '" + std::to_string(neutral) + "'");
     check_output("out", out, {".png"});
-    const mesh::LoadedMesh loaded = load_reported("model", model);
+    const mesh::LoadedMesh loaded = load_reported("model", model, args);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
     if (method == "depth") {
@@ -140,12 +142,12 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     for (const char* flag : {"out", "height-out", "ao-out", "mask-out"})
         if (args.has(flag)) check_output(flag, args.get(flag), {".png"});
 
-    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"));
+    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"), args);
     mesh::require_uvs(low, args.get("low"), "baking onto its UV layout");
-    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"));
+    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"), args);
     std::optional<mesh::LoadedMesh> cage;
     if (args.has("cage")) {
-        cage = load_reported("cage", args.get("cage"));
+        cage = load_reported("cage", args.get("cage"), args);
         s.cage = &cage->mesh;
     }
     ProgressBar bar("bake");
@@ -189,8 +191,9 @@ int run_terrain(const ParsedArgs& args, const ParamValues& v) {
 
 std::vector<BakeMode> bake_modes() {
     const FlagSpec out{"out", "PATH", "output file (required)"};
+    const FlagSpec allow_outside{"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"};
     return {
-        {"height", bake::height_bake_params(), {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}}, 2,
+        {"height", bake::height_bake_params(), {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside}, 2,
          "one MODEL file", run_height},
         {"normals", bake::map_bake_params(),
          {{"low", "MESH", "the low-poly (needs UVs)"},
@@ -199,7 +202,8 @@ std::vector<BakeMode> bake_modes() {
           {"out", "PATH", "the normal map"},
           {"height-out", "PATH", "also bake height (16-bit PNG)"},
           {"ao-out", "PATH", "also bake ambient occlusion"},
-          {"mask-out", "PATH", "write the miss mask (255 = missed)"}},
+          {"mask-out", "PATH", "write the miss mask (255 = missed)"},
+          allow_outside},
          1, "no positional arguments (use --low/--high)", run_normals},
         {"terrain", bake::terrain_params(), {out}, 2, "one HEIGHT image", run_terrain},
     };

@@ -126,7 +126,7 @@ TEST(BakeCli, EachModeAcceptsOnlyItsOwnFlags) {
     const CliRun wrong = run_relief("bake height " + data("quad_high.obj") + " --samples 4 --out " + out("x.png"));
     EXPECT_EQ(wrong.exit_code, 2);
     const std::string first = wrong.stderr_text.substr(0, wrong.stderr_text.find('\n'));
-    EXPECT_EQ(first, "relief bake: --samples: not a flag of 'bake height' (its flags: --out, --direction, --resolution, --method, "
+    EXPECT_EQ(first, "relief bake: --samples: not a flag of 'bake height' (its flags: --out, --direction, --allow-outside-files, --resolution, --method, "
                      "--bits, --ray-distance, --neutral)");
     EXPECT_FALSE(std::filesystem::exists(out("x.png")));
     EXPECT_EQ(run_relief("bake normals --low a --high b --resolution 32 --out " + out("x.png")).exit_code, 2);
