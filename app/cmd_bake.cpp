@@ -136,6 +136,8 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
         throw UsageError("--out (normal map), --height-out or --ao-out is required");
     bake::MapBakeSettings s;
     bake::apply_map_bake_values(v, s);
+    if (const std::string size = args.get("size"); size.find('x') != std::string::npos)
+        s.height = std::stoi(size.substr(size.find('x') + 1));  // --size WxH (both sides checked by run_mode)
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
@@ -260,7 +262,14 @@ int run_mode(const BakeMode& mode, const std::vector<BakeMode>& modes, const Par
     for (const ParamSpec& p : mode.settings) {
         if (!args.has(p.key)) continue;
         try {
-            values.set_text(p.key, args.get(p.key));
+            const std::string text = args.get(p.key);
+            const size_t x = p.key == "size" ? text.find('x') : std::string::npos;
+            if (x == std::string::npos) {
+                values.set_text(p.key, text);
+            } else {  // "WxH": each side checked as the size; the height is read back in run_normals
+                values.set_text(p.key, text.substr(x + 1));
+                values.set_text(p.key, text.substr(0, x));
+            }
         } catch (const Error& e) {
             throw UsageError(std::string("--") + e.what());  // the library names the setting; the flag is it with "--"
         }
@@ -276,7 +285,7 @@ CommandSpec bake_command() {
     c.summary = "maps from 3D models (height, high->low normals/height/AO) and terrain meshes from height maps";
     c.synopsis =
         "relief bake height MODEL --out H.png [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits 8|16]\n"
-        "       relief bake normals --low LOW --high HIGH --out N.png [--cage CAGE] [--size N] [--samples 1|4|16] ...\n"
+        "       relief bake normals --low LOW --high HIGH --out N.png [--cage CAGE] [--size N|WxH] [--samples 1|4|16] ...\n"
         "       relief bake terrain HEIGHT.png --out T.obj|T.gltf|T.glb [--max-error E]";
     c.description =
         "height: the seed's Height Maker, orthographic from --direction (default from above, 0,-1,0), auto-fitted to the "

@@ -196,7 +196,7 @@ std::vector<ParamSpec> map_bake_params() {
     const MapBakeSettings d;  // the defaults are MapBakeSettings' own
     return {
         {.key = "size", .label = "Map size", .type = ParamType::Int, .default_value = double(d.width), .min = 16, .max = 8192, .step = 16,
-         .help = "map side in texels (square)"},
+         .help = "map side in texels (the CLI also takes WxH)"},
         {.key = "samples", .label = "Samples", .type = ParamType::Choice, .default_value = sample_index(d.samples_per_texel),
          .choices = {"1", "4", "16"},
          .help = "rays per texel (a 1x1, 2x2 or 4x4 grid inside the texel)"},

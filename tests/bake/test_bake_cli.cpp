@@ -131,6 +131,7 @@ TEST(BakeCli, EachModeAcceptsOnlyItsOwnFlags) {
     EXPECT_FALSE(std::filesystem::exists(out("x.png")));
     EXPECT_EQ(run_relief("bake normals --low a --high b --resolution 32 --out " + out("x.png")).exit_code, 2);
     EXPECT_EQ(run_relief("bake terrain x.png --size 16 --out " + out("x.obj")).exit_code, 2);
+    EXPECT_EQ(run_relief("bake normals --low a --high b --size 16x9000 --out " + out("x.png")).exit_code, 2) << "each side checked";
     // The library names the setting; the CLI adds the "--".
     const CliRun samples = run_relief("bake normals --low a --high b --samples 3 --out " + out("x.png"));
     EXPECT_EQ(samples.exit_code, 2);
@@ -141,7 +142,7 @@ TEST(BakeCli, EachModeAcceptsOnlyItsOwnFlags) {
     EXPECT_NE(help.stdout_text.find("--samples 1|4|16"), std::string::npos) << help.stdout_text;
     EXPECT_NE(help.stdout_text.find("normals: rays per texel (a 1x1, 2x2 or 4x4 grid inside the texel) (default 1)"), std::string::npos)
         << help.stdout_text;
-    EXPECT_NE(help.stdout_text.find("normals: map side in texels (square) (16..8192, default 1024)"), std::string::npos);
+    EXPECT_NE(help.stdout_text.find("normals: map side in texels (the CLI also takes WxH) (16..8192, default 1024)"), std::string::npos);
     EXPECT_NE(help.stdout_text.find("height, normals, terrain: "), std::string::npos) << "--out is shared";
 }
 
