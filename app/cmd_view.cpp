@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "app/commands.h"
+#include "app/scene_flags.h"
+#include "app/technique_flags.h"
 #include "app/viewer/hosts.h"
 #include "app/viewer/map_textures.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "mesh/primitives.h"
+#include "renderer/techniques/registry.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -16,6 +20,7 @@ void require_file(const std::string& flag, const std::string& path) {
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error(path + ": file not found (" + flag + ")");
     if (std::filesystem::is_directory(path, ec)) throw Error(path + ": is a directory, not a file (" + flag + ")");
+    check_input_file(path);  // a FIFO or device would block the viewer's loader
 }
 
 }  // namespace
@@ -25,11 +30,12 @@ CommandSpec view_command() {
     CommandSpec c;
     c.name = "view";
     c.summary = "the interactive viewer: every technique and map generator live, with frame costs (needs a display)";
-    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [flags]";
+    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [--view Y,P[,D]] [--ortho] [--light AZ,EL] [flags]";
     c.description =
         "Opens a window (X11, or Xvfb). FILEs are opened as if dropped on the window: models by extension, images as "
         "height, normal or albedo maps by name. Settings (window size, panes, light, ...) are remembered in a JSON file. "
-        "With --frames N the viewer renders N frames, writes --screenshot if given, and exits.";
+        "With --frames N the viewer renders N frames, writes --screenshot if given, and exits. The Scene panel shows the "
+        "--view/--ortho/--light flags of the current camera and light; `relief render` takes the same.";
     c.flags = {{"mesh", "NAME|PATH", "built-in mesh (plane, sphere, cube, torus) or a model file"},
                {"height", "PNG", "height map"},
                {"normal", "PNG", "tangent-space normal map"},
@@ -44,6 +50,7 @@ CommandSpec view_command() {
                {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
                {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"},
                {"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"}};
+    for (const FlagSpec& f : camera_flag_specs()) c.flags.push_back(f);
     c.max_positionals = 8;
     c.run = [started](const ParsedArgs& args) {
         viewer::WindowRunOptions run;
@@ -82,6 +89,14 @@ CommandSpec view_command() {
             v.bake_high = args.get("bake-high");
         }
         v.panes = args.get_all("pane");
+        for (const std::string& id : v.panes) {
+            try {
+                renderer::technique_info(id);
+            } catch (const Error& e) {
+                throw UsageError(std::string("--pane: ") + e.what());
+            }
+        }
+        technique_values_from(args);  // every --set checked now (exit 2), not as a message in the window
         if (args.has("layout")) {
             const std::string l = args.get("layout");
             if (l == "single") v.layout = viewer::PaneLayout::Single;
@@ -90,11 +105,24 @@ CommandSpec view_command() {
             else throw UsageError("--layout: unknown layout '" + l + "' (valid: single, grid, wipe)");
         }
         v.parameter_overrides = args.get_all("set");
+        if (args.has("view")) {
+            const ViewFlag f = parse_view_flag(args.get("view"));
+            v.view = viewer::ViewerOptions::InitialView{f.yaw_degrees, f.pitch_degrees, f.distance};
+        }
+        v.orthographic = args.has("ortho");
+        if (args.has("light")) {
+            const LightFlag f = parse_light_flag(args.get("light"));
+            v.light = glm::vec2(f.azimuth_degrees, f.elevation_degrees);
+        }
         v.deterministic = args.has("deterministic");
         if (args.has("size")) run.size = args.get_size("size", {1280, 720}, 64, 8192);
         run.frames = args.get_int("frames", 0, 1, 100000);
         run.screenshot_path = args.get("screenshot");
         if (!run.screenshot_path.empty() && run.frames == 0) throw UsageError("--screenshot needs --frames N");
+        std::vector<std::string> inputs = args.positionals();
+        for (const char* flag : {"mesh", "height", "normal", "albedo", "bake-high"})
+            if (args.has(flag)) inputs.push_back(args.get(flag));
+        check_outputs(args, {{"screenshot", {".png"}}}, inputs);
         return viewer::run_viewer_window(run);
     };
     return c;

@@ -56,8 +56,16 @@ ImageF grayscale(const ImageF& src, GrayscaleMethod method, const ProgressFn& pr
     return out;
 }
 
+static ImageF blur_any_radius(const ImageF& src, float sigma, Edge edge, const ProgressFn& progress);
+
 ImageF gaussian_blur(const ImageF& src, float sigma, Edge edge, const ProgressFn& progress) {
     check_value(blur_radius_param(), sigma, "blur: ");
+    return blur_any_radius(src, sigma, edge, progress);
+}
+
+// gaussian_blur without the range check of `blur`'s radius: height-from-photo's coarsest band (bands=10,
+// a declared value) blurs with sigma 2^9, beyond what the blur operation offers.
+static ImageF blur_any_radius(const ImageF& src, float sigma, Edge edge, const ProgressFn& progress) {
     if (sigma == 0 || src.empty()) return src;
     const int r = int(std::ceil(3.0f * sigma));
     std::vector<float> k(size_t(2 * r + 1));
@@ -156,7 +164,7 @@ ImageF height_from_photo(const ImageF& src, const HeightFromPhotoOptions& o, con
     ImageF previous = gray;
     for (int i = 0; i < o.bands; ++i) {
         const ProgressFn part = sub_progress(progress, float(i) / float(o.bands), float(i + 1) / float(o.bands));
-        const ImageF blurred = gaussian_blur(gray, std::ldexp(1.0f, i), o.edge, part);
+        const ImageF blurred = blur_any_radius(gray, std::ldexp(1.0f, i), o.edge, part);
         const float t = o.bands == 1 ? 0.0f : float(i) / float(o.bands - 1);
         const float weight = o.fine_weight > 0 && o.coarse_weight > 0
                                  ? o.fine_weight * std::pow(o.coarse_weight / o.fine_weight, t)

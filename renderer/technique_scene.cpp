@@ -2,6 +2,7 @@
 #include "renderer/technique_scene.h"
 
 #include "core/error.h"
+#include "maps/extra_maps.h"
 #include "maps/normal_encoding.h"
 #include "mesh/primitives.h"
 #include "mesh/tangents.h"
@@ -9,6 +10,7 @@
 #include "shaders/common/shared_layout.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
@@ -43,13 +45,35 @@ const TechniqueInfo& scene_param_info() {
     return info;
 }
 
+namespace {
+
+/// The cone ratios of a scene's heights (seed's parallax family; Dummer 2006, Policarpo 2007), tiling.
+MadeMap make_cone_ratios(const TechniqueSceneData& d, bool relaxed) {
+    maps::ConeMapOptions o;
+    o.radius = TechniqueScene::kConeRadius;
+    o.relaxed = relaxed;
+    o.wrap = true;  // the heights repeat over the mesh
+    MadeMap m;
+    m.values = maps::cone_ratio_map(d.heights, o);
+    return m;
+}
+
+}  // namespace
+
 std::vector<SceneMapKind> scene_map_kinds() {
     return {
         {.need = kNeedsHeight, .name = "height", .texture_unit = RELIEF_TEX_HEIGHT, .sampler = "height_map"},
         {.need = kNeedsTangentNormal, .name = "tangent_normal", .texture_unit = RELIEF_TEX_NORMAL, .sampler = "normal_map"},
+        {.need = 0, .name = "albedo", .texture_unit = RELIEF_TEX_ALBEDO, .sampler = "albedo_map", .upload = MapUpload::SrgbRgba8},
         {.need = kNeedsObjectNormal, .name = "object_normal", .texture_unit = RELIEF_TEX_OBJECT_NORMAL,
          .sampler = "object_normal_map", .lazy = true,
-         .make = [](const TechniqueSceneData& d) { return bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles); }},
+         .make = [](const TechniqueSceneData& d) {
+             return MadeMap{.codes = bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles)};
+         }},
+        {.need = kNeedsConeMap, .name = "cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
+         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, false); }},
+        {.need = kNeedsRelaxedConeMap, .name = "relaxed_cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
+         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, true); }},
     };
 }
 
@@ -68,10 +92,17 @@ SceneProgramUniforms prepare_scene_program(GLuint program) {
 
 namespace {
 
+MadeMap make_timed(const SceneMapKind& k, const TechniqueSceneData& data) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MadeMap m = k.make(data);
+    m.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return m;
+}
+
 /// Makes the maps of the kinds with a maker that are not lazy, or whose bits are in `ahead` (CPU only).
 void make_kinds(TechniqueSceneData& data, unsigned ahead) {
     for (const SceneMapKind& k : scene_map_kinds())
-        if (k.make && (!k.lazy || (ahead & k.need)) && !data.made_maps.count(k.name)) data.made_maps[k.name] = k.make(data);
+        if (k.make && (!k.lazy || (ahead & k.need)) && !data.made_maps.count(k.name)) data.made_maps[k.name] = make_timed(k, data);
 }
 
 struct BuiltMesh {
@@ -122,15 +153,28 @@ float quantise(float h, int bits) {
     return float(std::round(std::clamp(double(h), 0.0, 1.0) * levels) / levels);
 }
 
-gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum filter) {
+gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum filter, GLenum internal_format = GL_RGBA8) {
     gl::Texture t = gl::create_texture(GL_TEXTURE_2D, label);
-    glTextureStorage2D(t.id(), 1, GL_RGBA8, img.width, img.height);
+    glTextureStorage2D(t.id(), 1, internal_format, img.width, img.height);
     // Image rows are top first; GL rows are bottom first: upload bottom row first so v = 1 is the top row.
     for (int y = 0; y < img.height; ++y)
         glTextureSubImage2D(t.id(), 0, 0, img.height - 1 - y, img.width, 1, img.channels == 4 ? GL_RGBA : GL_RGB,
                             GL_UNSIGNED_BYTE, &img.pixels[img.index(0, y)]);
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, int(filter));
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, int(filter));
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+}
+
+/// A one-channel float map, never blended (a cone belongs to its texel), repeating.
+gl::Texture upload_values_nearest(const maps::ImageF& r, const std::string& label) {
+    gl::Texture t = gl::create_texture(GL_TEXTURE_2D, label);
+    glTextureStorage2D(t.id(), 1, GL_R32F, r.width, r.height);
+    for (int y = 0; y < r.height; ++y)  // bottom row first: v = 1 is the image's top row, as the height map
+        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RED, GL_FLOAT, &r.pixels[r.index(0, y)]);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
     return t;
@@ -190,10 +234,11 @@ std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 146959
 }
 
 std::string maps_key(const SceneMaps& maps) {
-    if (maps.heights.empty() && maps.tangent_normals.empty() && maps.object_normals.empty()) return "";
+    if (maps.heights.empty() && maps.tangent_normals.empty() && maps.object_normals.empty() && maps.albedo.empty()) return "";
     std::uint64_t h = hash_bytes(maps.heights.pixels.data(), maps.heights.pixels.size() * sizeof(float));
     h = hash_bytes(maps.tangent_normals.pixels.data(), maps.tangent_normals.pixels.size() * sizeof(float), h);
     h = hash_bytes(maps.object_normals.pixels.data(), maps.object_normals.pixels.size() * sizeof(float), h);
+    h = hash_bytes(maps.albedo.pixels.data(), maps.albedo.pixels.size() * sizeof(float), h);
     std::string key = "|maps:";  // appended piecewise: GCC 12's -Wrestrict misfires on "literal" + std::string&&
     key += std::to_string(maps.heights.width);
     key += 'x';
@@ -318,7 +363,16 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
                 for (int c = 0; c < 3; ++c) out.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
         return out;
     };
-    if (!maps.object_normals.empty()) data.made_maps["object_normal"] = codes(maps.object_normals, "object-space");
+    if (!maps.object_normals.empty()) data.made_maps["object_normal"] = MadeMap{.codes = codes(maps.object_normals, "object-space")};
+    if (!maps.albedo.empty()) {
+        const maps::ImageF& a = maps.albedo;
+        maps::Image8 albedo(a.width, a.height, 3);
+        for (int y = 0; y < a.height; ++y)
+            for (int x = 0; x < a.width; ++x)
+                for (int ch = 0; ch < 3; ++ch)
+                    albedo.at(x, y, ch) = std::uint8_t(std::lround(std::clamp(a.at(x, y, a.channels >= 3 ? ch : 0), 0.0f, 1.0f) * 255.0f));
+        data.made_maps["albedo"] = MadeMap{.codes = std::move(albedo)};
+    }
     if (!maps.tangent_normals.empty()) {
         data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
     } else {
@@ -388,7 +442,7 @@ TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data))
     gpu_mesh_ = GpuMesh(data_.cpu_mesh);
     textures_.resize(kinds_.size());
     for (size_t i = 0; i < kinds_.size(); ++i)
-        if (!kinds_[i].make || data_.made_maps.count(kinds_[i].name)) ensure_map(i);  // what is made is uploaded now
+        if (!kinds_[i].make || data_.made_maps.count(kinds_[i].name)) ensure_map(i);  // what is there is uploaded now
 }
 
 void TechniqueScene::ensure_map(size_t i) const {
@@ -398,22 +452,35 @@ void TechniqueScene::ensure_map(size_t i) const {
         textures_[i] = upload_height(data_.heights, data_.encoding.bits);  // R8/R16, or packed bytes (seed 3.2)
         return;
     }
-    if (!k.make) {
-        textures_[i] = upload_rgba8(data_.tangent_normals, k.sampler, GL_LINEAR);
+    if (k.need == kNeedsTangentNormal) {
+        textures_[i] = upload_rgba8(data_.tangent_normals, k.name + "_map", GL_LINEAR);
         return;
     }
     auto it = data_.made_maps.find(k.name);
-    if (it == data_.made_maps.end()) it = data_.made_maps.emplace(k.name, k.make(data_)).first;
-    textures_[i] = upload_rgba8(it->second, k.sampler, GL_LINEAR);
+    if (it == data_.made_maps.end()) {
+        if (!k.make) return;  // given only (the albedo), and not given
+        it = data_.made_maps.emplace(k.name, make_timed(k, data_)).first;
+    }
+    const std::string label = k.name + "_map";
+    switch (k.upload) {
+    case MapUpload::LinearRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR); break;
+    case MapUpload::SrgbRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR, GL_SRGB8_ALPHA8); break;
+    case MapUpload::NearestR32F: textures_[i] = upload_values_nearest(it->second.values, label); break;
+    }
 }
 
-const maps::Image8& TechniqueScene::made_map(unsigned need) const {
+const MadeMap& TechniqueScene::made_map(unsigned need) const {
     for (size_t i = 0; i < kinds_.size(); ++i)
         if (kinds_[i].need == need && kinds_[i].make) {
             ensure_map(i);
             return data_.made_maps.at(kinds_[i].name);
         }
     throw Error("TechniqueScene: no made map kind for need " + std::to_string(need));
+}
+
+double TechniqueScene::cone_build_ms(bool relaxed) const {
+    const auto it = data_.made_maps.find(relaxed ? "relaxed_cone" : "cone");
+    return it == data_.made_maps.end() ? 0.0 : it->second.build_ms;
 }
 
 std::optional<mesh::Mesh> TechniqueScene::take_prepared_mesh(const std::string& key) const {
@@ -458,7 +525,7 @@ float TechniqueSceneData::sample_height(glm::vec2 uv) const {
 
 void TechniqueScene::bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& u) const {
     for (size_t i = 0; i < kinds_.size(); ++i) {
-        if (!(needs & kinds_[i].need)) continue;
+        if (kinds_[i].need ? !(needs & kinds_[i].need) : !data_.made_maps.count(kinds_[i].name)) continue;
         ensure_map(i);
         glBindTextureUnit(GLuint(kinds_[i].texture_unit), textures_[i].id());
     }
@@ -469,7 +536,7 @@ void TechniqueScene::bind_maps(GLuint program, unsigned needs, const SceneProgra
 }
 
 void TechniqueScene::bind_uniforms(int width, int height) const {
-    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, false));
+    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, data_.made_maps.count("albedo") > 0));
     uniforms_.bind();
 }
 

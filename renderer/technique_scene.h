@@ -41,22 +41,41 @@ struct SceneMaps {
     /// An object-space normal map (an object-space bake), encoded like tangent_normals, covering the mesh's
     /// UV range [0, uv_tiles] once. Empty: baked from the tangent-space map when a technique needs it.
     maps::ImageF object_normals{};
+    /// A colour map, samples as stored in the file (sRGB-encoded, [0,1]; 1 channel = grey, 3 or 4 = RGB),
+    /// repeating like the heights. Empty: the material's base colour.
+    maps::ImageF albedo{};
+};
+
+/// How a map kind is stored on the GPU.
+enum class MapUpload {
+    LinearRgba8,  ///< 8-bit codes, linear filtering (normal maps)
+    SrgbRgba8,    ///< 8-bit sRGB codes, linear filtering in linear space (colour maps)
+    NearestR32F,  ///< one float per texel, never blended (cone ratios belong to their texel)
+};
+
+/// One map a scene holds beside its heights and tangent-space normals: 8-bit codes or float values, and the
+/// CPU time it took to make (0 when given).
+struct MadeMap {
+    maps::Image8 codes{};   ///< MapUpload::LinearRgba8 / SrgbRgba8 kinds
+    maps::ImageF values{};  ///< MapUpload::NearestR32F kinds
+    double build_ms = 0.0;
 };
 
 /// One kind of map the scene gives techniques. scene_map_kinds() is THE table: a new kind (a cone map, a
 /// curvature map) is one row there plus its MapNeed bit (renderer/technique.h); a technique asks for it in
 /// TechniqueInfo::maps, its shader declares `uniform sampler2D <sampler>;`, and the scene makes the map (ahead
-/// on prepare_technique_scene's thread, or on the first bind for a lazy kind), uploads it (RGB(A)8, linear,
-/// repeating), binds it at `texture_unit` and points every technique program's `sampler` at that unit.
+/// on prepare_technique_scene's thread, or on the first bind for a lazy kind), uploads it as `upload` says
+/// (repeating), binds it at `texture_unit` and points every technique program's `sampler` at that unit.
 struct SceneMapKind {
-    unsigned need = 0;        ///< the MapNeed bit
+    unsigned need = 0;        ///< the MapNeed bit; 0: bound for every technique whenever the scene has it (the albedo)
     std::string name{};       ///< "object_normal": its key in TechniqueSceneData::made_maps
-    int texture_unit = 0;     ///< the first four are shared_layout.h's RELIEF_TEX_* (shaders may bind them by layout too)
+    int texture_unit = 0;     ///< shared_layout.h's RELIEF_TEX_* (shaders may bind them by layout too)
     std::string sampler{};    ///< the GLSL sampler uniform; also the texture's debug label
+    MapUpload upload = MapUpload::LinearRgba8;
     bool lazy = false;        ///< made on first use (costly, rarely needed) unless asked for ahead
-    /// Makes the map from the scene data: CPU only, no GL, any thread. Empty for the two maps every scene makes
-    /// from its parameters or given maps (the quantised heights and the tangent-space normals).
-    std::function<maps::Image8(const struct TechniqueSceneData&)> make{};
+    /// Makes the map from the scene data: CPU only, no GL, any thread. Empty for the maps every scene makes
+    /// from its parameters (the quantised heights, the tangent-space normals) or only takes as given (the albedo).
+    std::function<MadeMap(const struct TechniqueSceneData&)> make{};
 };
 /// The map kinds, in texture-unit order (a fresh table per call).
 std::vector<SceneMapKind> scene_map_kinds();
@@ -80,9 +99,9 @@ struct TechniqueSceneData {
     HeightEncoding encoding;
     maps::ImageF heights;
     maps::Image8 tangent_normals;
-    /// The maps of the kinds with a maker (scene_map_kinds()), by kind name: the object-space normals
-    /// ("object_normal") when given or asked for ahead; lazy kinds are added on first use, on the GL thread.
-    std::map<std::string, maps::Image8> made_maps;
+    /// The maps of the other kinds (scene_map_kinds()), by kind name: the given ones (the albedo as sRGB
+    /// codes, the object-space normals) and those made ahead; lazy kinds are added on first use, on the GL thread.
+    std::map<std::string, MadeMap> made_maps;
     std::string cache_key;
     /// Meshes techniques draw instead of cpu_mesh (Technique::prepare_mesh), by key; each is uploaded and
     /// dropped on its technique's first draw.
@@ -148,13 +167,20 @@ public:
     size_t prepared_mesh_count() const { return data_.prepared_meshes.size(); }
 
     const maps::Image8& tangent_normal_map() const { return data_.tangent_normals; }
-    /// A made map kind's image (one with a maker in scene_map_kinds()), made first if it is lazy and not yet
+    /// A made map kind's map (one with a maker in scene_map_kinds()), made first if it is lazy and not yet
     /// there (the object-space bake costs ~0.7 s at 512²: only techniques that need it pay).
-    const maps::Image8& made_map(unsigned need) const;
-    const maps::Image8& object_normal_map() const { return made_map(kNeedsObjectNormal); }
+    const MadeMap& made_map(unsigned need) const;
+    const maps::Image8& object_normal_map() const { return made_map(kNeedsObjectNormal).codes; }
 
-    /// Binds the maps `needs` asks for at their kinds' units and sets the surface uniforms on `program`
-    /// (locations from prepare_scene_program).
+    /// The cone ratios of the heights (maps::cone_ratio_map, tiling), Dummer's or the relaxed ones; made on first
+    /// use (bind_maps with kNeedsConeMap / kNeedsRelaxedConeMap, or here) and kept, with the time it took.
+    const maps::ImageF& cone_ratios(bool relaxed) const { return made_map(relaxed ? kNeedsRelaxedConeMap : kNeedsConeMap).values; }
+    /// CPU milliseconds the cone map took; 0 while it has not been made (no pane needed it).
+    double cone_build_ms(bool relaxed) const;
+    static constexpr int kConeRadius = 16;  ///< texels searched around each texel for its cone
+
+    /// Binds the maps `needs` asks for (and the albedo, if the scene has one) at their kinds' units and sets the
+    /// surface uniforms on `program` (locations from prepare_scene_program).
     void bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& uniforms) const;
     /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
     const std::string& cache_key() const { return data_.cache_key; }

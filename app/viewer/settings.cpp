@@ -6,9 +6,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
+#include <optional>
 #include <span>
+#include <type_traits>
 
 namespace relief::viewer {
 
@@ -22,11 +27,11 @@ struct EnumNames {
     const char* name;
 };
 constexpr EnumNames<PaneLayout> kLayouts[] = {{PaneLayout::Single, "single"}, {PaneLayout::Grid, "grid"}, {PaneLayout::Wipe, "wipe"}};
-constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}};
+constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}, {CameraMode::Arcball, "arcball"}};
 constexpr EnumNames<DebugView> kDebugViews[] = {
     {DebugView::Off, "off"},           {DebugView::UvChecker, "uv-checker"}, {DebugView::WorldNormal, "world-normal"},
     {DebugView::Tangent, "tangent"},   {DebugView::Bitangent, "bitangent"}, {DebugView::TbnBasis, "tbn"},
-    {DebugView::HeightMap, "height-map"}, {DebugView::NormalMap, "normal-map"}};
+    {DebugView::HeightMap, "height-map"}, {DebugView::NormalMap, "normal-map"}, {DebugView::HeightColor, "height-color"}};
 
 template <class E, size_t N>
 const char* name_of(const EnumNames<E> (&table)[N], E v) {
@@ -41,23 +46,60 @@ E parse_enum(const EnumNames<E> (&table)[N], const std::string& s, E fallback) {
     return fallback;
 }
 
+/// A JSON number as T, or nothing when it is not a number or does not fit T: converting an out-of-range
+/// double (a window width of 1e300) to int or float is undefined behaviour, so the range is checked first.
+template <class T>
+std::optional<T> number_as(const json& v) {
+    if (!v.is_number()) return std::nullopt;
+    if (v.is_number_integer()) {
+        // Integers: compare in their own type (a double cannot hold every int64).
+        if (v.is_number_unsigned()) {
+            const auto u = v.get<std::uint64_t>();
+            if (u > std::uint64_t(std::numeric_limits<std::int64_t>::max())) return std::nullopt;
+        }
+        const auto i = v.get<std::int64_t>();
+        if constexpr (std::is_integral_v<T>) {
+            if (i < std::int64_t(std::numeric_limits<T>::min()) || i > std::int64_t(std::numeric_limits<T>::max())) return std::nullopt;
+            return T(i);
+        } else {
+            return T(double(i));  // |int64| < FLT_MAX: always in range
+        }
+    }
+    const double d = v.get<double>();
+    if (!std::isfinite(d)) return std::nullopt;
+    if constexpr (std::is_integral_v<T>) {
+        if (d != std::trunc(d) || d < double(std::numeric_limits<T>::min()) || d > double(std::numeric_limits<T>::max())) return std::nullopt;
+    } else {
+        if (std::abs(d) > double(std::numeric_limits<T>::max())) return std::nullopt;
+    }
+    return T(d);
+}
+
 template <class T>
 void read(const json& j, const char* key, T& out) {
     auto it = j.find(key);
     if (it == j.end()) return;
-    try {
-        out = it->get<T>();
-    } catch (const json::exception&) {
-        // A value of the wrong type keeps the default, like a missing key.
+    if constexpr (std::is_arithmetic_v<T> && !std::is_same_v<T, bool>) {
+        if (const std::optional<T> v = number_as<T>(*it)) out = *v;  // out of range: the default, like a missing key
+    } else {
+        try {
+            out = it->get<T>();
+        } catch (const json::exception&) {
+            // A value of the wrong type keeps the default, like a missing key.
+        }
     }
 }
 
 glm::vec3 read_vec3(const json& j, const char* key, glm::vec3 fallback) {
     auto it = j.find(key);
     if (it == j.end() || !it->is_array() || it->size() != 3) return fallback;
-    for (int i = 0; i < 3; ++i)
-        if (!(*it)[size_t(i)].is_number()) return fallback;
-    return {(*it)[0].get<float>(), (*it)[1].get<float>(), (*it)[2].get<float>()};
+    glm::vec3 v;
+    for (int i = 0; i < 3; ++i) {
+        const std::optional<float> c = number_as<float>((*it)[size_t(i)]);
+        if (!c) return fallback;
+        v[i] = *c;
+    }
+    return v;
 }
 
 }  // namespace
@@ -75,6 +117,7 @@ const char* label(DebugView v) {
         case DebugView::TbnBasis: return "TBN basis (T=red, B=green, N=blue)";
         case DebugView::HeightMap: return "Height map on the mesh";
         case DebugView::NormalMap: return "Normal map on the mesh";
+        case DebugView::HeightColor: return "Colour by height (RecolorFromY)";
     }
     return "?";
 }
@@ -108,6 +151,7 @@ std::string settings_to_json(const ViewerSettings& s) {
     j["light"] = l;
     j["debug_view"] = to_string(s.debug_view);
     j["wireframe"] = s.wireframe;
+    j["orthographic"] = s.orthographic;
     j["show_normals"] = s.show_normals;
     j["show_tangents"] = s.show_tangents;
     j["show_bitangents"] = s.show_bitangents;
@@ -158,6 +202,7 @@ ViewerSettings settings_from_json(const std::string& text) {
     text_value.clear();
     if (read(j, "debug_view", text_value), !text_value.empty()) s.debug_view = parse_enum(kDebugViews, text_value, s.debug_view);
     read(j, "wireframe", s.wireframe);
+    read(j, "orthographic", s.orthographic);
     read(j, "show_normals", s.show_normals);
     read(j, "show_tangents", s.show_tangents);
     read(j, "show_bitangents", s.show_bitangents);
