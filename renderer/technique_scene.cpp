@@ -47,6 +47,64 @@ const TechniqueInfo& scene_param_info() {
 
 namespace {
 
+/// The cone ratios of a scene's heights (seed's parallax family; Dummer 2006, Policarpo 2007), tiling.
+MadeMap make_cone_ratios(const TechniqueSceneData& d, bool relaxed) {
+    maps::ConeMapOptions o;
+    o.radius = TechniqueScene::kConeRadius;
+    o.relaxed = relaxed;
+    o.wrap = true;  // the heights repeat over the mesh
+    MadeMap m;
+    m.values = maps::cone_ratio_map(d.heights, o);
+    return m;
+}
+
+}  // namespace
+
+std::vector<SceneMapKind> scene_map_kinds() {
+    return {
+        {.need = kNeedsHeight, .name = "height", .texture_unit = RELIEF_TEX_HEIGHT, .sampler = "height_map"},
+        {.need = kNeedsTangentNormal, .name = "tangent_normal", .texture_unit = RELIEF_TEX_NORMAL, .sampler = "normal_map"},
+        {.need = 0, .name = "albedo", .texture_unit = RELIEF_TEX_ALBEDO, .sampler = "albedo_map", .upload = MapUpload::SrgbRgba8},
+        {.need = kNeedsObjectNormal, .name = "object_normal", .texture_unit = RELIEF_TEX_OBJECT_NORMAL,
+         .sampler = "object_normal_map", .lazy = true,
+         .make = [](const TechniqueSceneData& d) {
+             return MadeMap{.codes = bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles)};
+         }},
+        {.need = kNeedsConeMap, .name = "cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
+         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, false); }},
+        {.need = kNeedsRelaxedConeMap, .name = "relaxed_cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
+         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, true); }},
+    };
+}
+
+SceneProgramUniforms prepare_scene_program(GLuint program) {
+    for (const SceneMapKind& k : scene_map_kinds()) {
+        const GLint loc = glGetUniformLocation(program, k.sampler.c_str());
+        if (loc >= 0) glProgramUniform1i(program, loc, k.texture_unit);
+    }
+    SceneProgramUniforms u;
+    u.height_bits = glGetUniformLocation(program, "u_height_bits");
+    u.height_size = glGetUniformLocation(program, "u_height_size");
+    u.uv_tiles = glGetUniformLocation(program, "u_uv_tiles");
+    u.height_scale = glGetUniformLocation(program, "u_height_scale");
+    return u;
+}
+
+namespace {
+
+MadeMap make_timed(const SceneMapKind& k, const TechniqueSceneData& data) {
+    const auto t0 = std::chrono::steady_clock::now();
+    MadeMap m = k.make(data);
+    m.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return m;
+}
+
+/// Makes the maps of the kinds with a maker that are not lazy, or whose bits are in `ahead` (CPU only).
+void make_kinds(TechniqueSceneData& data, unsigned ahead) {
+    for (const SceneMapKind& k : scene_map_kinds())
+        if (k.make && (!k.lazy || (ahead & k.need)) && !data.made_maps.count(k.name)) data.made_maps[k.name] = make_timed(k, data);
+}
+
 struct BuiltMesh {
     SceneMeshInfo info;
     mesh::Mesh mesh;
@@ -104,6 +162,19 @@ gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum
                             GL_UNSIGNED_BYTE, &img.pixels[img.index(0, y)]);
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, int(filter));
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, int(filter));
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    return t;
+}
+
+/// A one-channel float map, never blended (a cone belongs to its texel), repeating.
+gl::Texture upload_values_nearest(const maps::ImageF& r, const std::string& label) {
+    gl::Texture t = gl::create_texture(GL_TEXTURE_2D, label);
+    glTextureStorage2D(t.id(), 1, GL_R32F, r.width, r.height);
+    for (int y = 0; y < r.height; ++y)  // bottom row first: v = 1 is the image's top row, as the height map
+        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RED, GL_FLOAT, &r.pixels[r.index(0, y)]);
+    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
     return t;
@@ -292,14 +363,15 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
                 for (int c = 0; c < 3; ++c) out.at(x, y, c) = std::uint8_t(std::lround(std::clamp(n.at(x, y, c), 0.0f, 1.0f) * 255.0f));
         return out;
     };
-    if (!maps.object_normals.empty()) data.object_normals = codes(maps.object_normals, "object-space");
+    if (!maps.object_normals.empty()) data.made_maps["object_normal"] = MadeMap{.codes = codes(maps.object_normals, "object-space")};
     if (!maps.albedo.empty()) {
         const maps::ImageF& a = maps.albedo;
-        data.albedo = maps::Image8(a.width, a.height, 3);
+        maps::Image8 albedo(a.width, a.height, 3);
         for (int y = 0; y < a.height; ++y)
             for (int x = 0; x < a.width; ++x)
                 for (int ch = 0; ch < 3; ++ch)
-                    data.albedo.at(x, y, ch) = std::uint8_t(std::lround(std::clamp(a.at(x, y, a.channels >= 3 ? ch : 0), 0.0f, 1.0f) * 255.0f));
+                    albedo.at(x, y, ch) = std::uint8_t(std::lround(std::clamp(a.at(x, y, a.channels >= 3 ? ch : 0), 0.0f, 1.0f) * 255.0f));
+        data.made_maps["albedo"] = MadeMap{.codes = std::move(albedo)};
     }
     if (!maps.tangent_normals.empty()) {
         data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
@@ -311,7 +383,7 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
 }  // namespace
 
 TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params, const SceneMaps& maps,
-                                           bool object_normals) {
+                                           unsigned maps_ahead) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     TechniqueSceneData data;
     BuiltMesh built = build_mesh(mesh_name, 1);
@@ -320,12 +392,11 @@ TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const P
     data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
     data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
     make_maps(data, scene_params, maps, built.uv_world_scale);
-    if (object_normals && data.object_normals.empty())
-        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    make_kinds(data, maps_ahead);
     return data;
 }
 
-TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps, bool object_normals) {
+TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps, unsigned maps_ahead) {
     if (scene_params.owner_id() != "scene") throw Error("TechniqueScene: parameters must be the scene's");
     const std::string name = mesh.name.empty() ? std::string("mesh") : mesh.name;
     if (!mesh.has_uvs) throw Error(name + ": the techniques need UVs and this mesh has none");
@@ -363,17 +434,53 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += scene_params.to_string();
     key += maps_key(maps);
     make_maps(data, scene_params, maps, uv_world_scale_of(m), radius);
-    if (object_normals && data.object_normals.empty())
-        data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
+    make_kinds(data, maps_ahead);
     return data;
 }
 
-TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data)) {
+TechniqueScene::TechniqueScene(TechniqueSceneData data) : data_(std::move(data)), kinds_(scene_map_kinds()) {
     gpu_mesh_ = GpuMesh(data_.cpu_mesh);
-    height_texture_ = upload_height(data_.heights, data_.encoding.bits);
-    tangent_normal_texture_ = upload_rgba8(data_.tangent_normals, "tangent_normal_map", GL_LINEAR);
-    if (!data_.object_normals.empty()) object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
-    if (!data_.albedo.empty()) albedo_texture_ = upload_rgba8(data_.albedo, "albedo_map", GL_LINEAR, GL_SRGB8_ALPHA8);
+    textures_.resize(kinds_.size());
+    for (size_t i = 0; i < kinds_.size(); ++i)
+        if (!kinds_[i].make || data_.made_maps.count(kinds_[i].name)) ensure_map(i);  // what is there is uploaded now
+}
+
+void TechniqueScene::ensure_map(size_t i) const {
+    if (textures_[i]) return;
+    const SceneMapKind& k = kinds_[i];
+    if (k.need == kNeedsHeight) {
+        textures_[i] = upload_height(data_.heights, data_.encoding.bits);  // R8/R16, or packed bytes (seed 3.2)
+        return;
+    }
+    if (k.need == kNeedsTangentNormal) {
+        textures_[i] = upload_rgba8(data_.tangent_normals, k.name + "_map", GL_LINEAR);
+        return;
+    }
+    auto it = data_.made_maps.find(k.name);
+    if (it == data_.made_maps.end()) {
+        if (!k.make) return;  // given only (the albedo), and not given
+        it = data_.made_maps.emplace(k.name, make_timed(k, data_)).first;
+    }
+    const std::string label = k.name + "_map";
+    switch (k.upload) {
+    case MapUpload::LinearRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR); break;
+    case MapUpload::SrgbRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR, GL_SRGB8_ALPHA8); break;
+    case MapUpload::NearestR32F: textures_[i] = upload_values_nearest(it->second.values, label); break;
+    }
+}
+
+const MadeMap& TechniqueScene::made_map(unsigned need) const {
+    for (size_t i = 0; i < kinds_.size(); ++i)
+        if (kinds_[i].need == need && kinds_[i].make) {
+            ensure_map(i);
+            return data_.made_maps.at(kinds_[i].name);
+        }
+    throw Error("TechniqueScene: no made map kind for need " + std::to_string(need));
+}
+
+double TechniqueScene::cone_build_ms(bool relaxed) const {
+    const auto it = data_.made_maps.find(relaxed ? "relaxed_cone" : "cone");
+    return it == data_.made_maps.end() ? 0.0 : it->second.build_ms;
 }
 
 std::optional<mesh::Mesh> TechniqueScene::take_prepared_mesh(const std::string& key) const {
@@ -390,43 +497,6 @@ TechniqueScene::TechniqueScene(const std::string& mesh_name, const ParamValues& 
 TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps)
     : TechniqueScene(prepare_technique_scene(std::move(mesh), scene_params, maps)) {}
 
-void TechniqueScene::ensure_object_normals() const {
-    if (object_normal_texture_) return;
-    data_.object_normals = bake_object_normals(data_.cpu_mesh, data_.tangent_normals, data_.mesh_info.uv_tiles);
-    object_normal_texture_ = upload_rgba8(data_.object_normals, "object_normal_map", GL_LINEAR);
-}
-
-void TechniqueScene::ensure_cone_map(bool relaxed) const {
-    const int k = relaxed ? 1 : 0;
-    if (cone_texture_[k]) return;
-    const auto t0 = std::chrono::steady_clock::now();
-    maps::ConeMapOptions o;
-    o.radius = kConeRadius;
-    o.relaxed = relaxed;
-    o.wrap = true;  // the heights repeat over the mesh
-    cone_ratios_[k] = maps::cone_ratio_map(data_.heights, o);
-    cone_ms_[k] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const maps::ImageF& r = cone_ratios_[k];
-    gl::Texture t = gl::create_texture(GL_TEXTURE_2D, relaxed ? "relaxed_cone_map" : "cone_map");
-    glTextureStorage2D(t.id(), 1, GL_R32F, r.width, r.height);
-    for (int y = 0; y < r.height; ++y)  // bottom row first: v = 1 is the image's top row, as the height map
-        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RED, GL_FLOAT, &r.pixels[r.index(0, y)]);
-    glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);  // a cone belongs to its texel: never blended
-    glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
-    cone_texture_[k] = std::move(t);
-}
-
-const maps::ImageF& TechniqueScene::cone_ratios(bool relaxed) const {
-    ensure_cone_map(relaxed);
-    return cone_ratios_[relaxed ? 1 : 0];
-}
-
-const maps::Image8& TechniqueScene::object_normal_map() const {
-    ensure_object_normals();
-    return data_.object_normals;
-}
 
 mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
     if (builtin) return build_mesh(mesh_info.name, density).mesh;
@@ -453,34 +523,20 @@ float TechniqueSceneData::sample_height(glm::vec2 uv) const {
     return a * (1 - fy) + b * fy;
 }
 
-void TechniqueScene::bind_maps(GLuint program, unsigned needs) const {
-    if (needs & kNeedsHeight) glBindTextureUnit(RELIEF_TEX_HEIGHT, height_texture_.id());
-    if (albedo_texture_) glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_texture_.id());
-    if (needs & kNeedsTangentNormal) glBindTextureUnit(RELIEF_TEX_NORMAL, tangent_normal_texture_.id());
-    if (needs & kNeedsObjectNormal) ensure_object_normals();
-    if (needs & kNeedsObjectNormal) glBindTextureUnit(RELIEF_TEX_OBJECT_NORMAL, object_normal_texture_.id());
-    for (const bool relaxed : {false, true}) {
-        if (!(needs & (relaxed ? kNeedsRelaxedConeMap : kNeedsConeMap))) continue;
-        ensure_cone_map(relaxed);
-        glBindTextureUnit(RELIEF_TEX_CONE, cone_texture_[relaxed ? 1 : 0].id());
+void TechniqueScene::bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& u) const {
+    for (size_t i = 0; i < kinds_.size(); ++i) {
+        if (kinds_[i].need ? !(needs & kinds_[i].need) : !data_.made_maps.count(kinds_[i].name)) continue;
+        ensure_map(i);
+        glBindTextureUnit(GLuint(kinds_[i].texture_unit), textures_[i].id());
     }
-    auto set_int = [program](const char* name, int v) {
-        const GLint loc = glGetUniformLocation(program, name);
-        if (loc >= 0) glProgramUniform1i(program, loc, v);
-    };
-    auto set_vec2 = [program](const char* name, glm::vec2 v) {
-        const GLint loc = glGetUniformLocation(program, name);
-        if (loc >= 0) glProgramUniform2f(program, loc, v.x, v.y);
-    };
-    set_int("u_height_bits", data_.encoding.bits);
-    set_vec2("u_height_size", glm::vec2(float(data_.heights.width), float(data_.heights.height)));
-    set_vec2("u_uv_tiles", data_.mesh_info.uv_tiles);
-    const GLint loc = glGetUniformLocation(program, "u_height_scale");
-    if (loc >= 0) glProgramUniform1f(program, loc, data_.view.height_scale);
+    if (u.height_bits >= 0) glProgramUniform1i(program, u.height_bits, data_.encoding.bits);
+    if (u.height_size >= 0) glProgramUniform2f(program, u.height_size, float(data_.heights.width), float(data_.heights.height));
+    if (u.uv_tiles >= 0) glProgramUniform2f(program, u.uv_tiles, data_.mesh_info.uv_tiles.x, data_.mesh_info.uv_tiles.y);
+    if (u.height_scale >= 0) glProgramUniform1f(program, u.height_scale, data_.view.height_scale);
 }
 
 void TechniqueScene::bind_uniforms(int width, int height) const {
-    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, !data_.albedo.empty()));
+    uniforms_.upload(make_frame_uniforms(data_.view, width, height), make_object_uniforms(data_.view, data_.made_maps.count("albedo") > 0));
     uniforms_.bind();
 }
 
