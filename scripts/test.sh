@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds Relief with warnings as errors and runs every test (the README's test command; .ci/run calls it),
-# then each fuzz target for 30 s (scripts/fuzz.sh) and, with RELIEF_CI_SANITIZE=1, the sanitizer run
-# (scripts/sanitize.sh). Extra arguments go to the main ctest run. RELIEF_CI_QUICK=1 stops after the main tests.
+# then the sanitizer run (scripts/sanitize.sh: the sanitize preset, its cpu, cli and gl tests less
+# tests/sanitizers/skip.txt) and each fuzz target for 30 s (scripts/fuzz.sh, built in the same sanitize
+# tree: one clang build serves both). Extra arguments go to the main ctest run. RELIEF_CI_QUICK=1 stops
+# after the main tests; RELIEF_CI_NO_SANITIZE=1 leaves out the sanitizer tests (the fuzz run stays).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phase_start=$SECONDS
@@ -23,15 +25,12 @@ trap 'report; [[ -n "${XVFB_PID:-}" ]] && kill "$XVFB_PID" 2> /dev/null || true'
 ctest --preset ci "$@"
 phase "tests (ci preset)"
 if [[ -n "${RELIEF_CI_QUICK:-}" ]]; then exit 0; fi
-# Fuzzing: the fuzz preset (clang, ASan + UBSan, libFuzzer targets only), each target for 30 s.
-cmake --preset fuzz > /dev/null
-cmake --build --preset fuzz
-phase "build (fuzz preset)"
-bash scripts/fuzz.sh 30 build-fuzz
-phase "fuzz (30 s per target)"
-# The sanitizer run of the cpu, cli and gl tests (scripts/sanitize.sh) is opt-in until its full pass is
-# measured: RELIEF_CI_SANITIZE=1.
-if [[ -n "${RELIEF_CI_SANITIZE:-}" ]]; then
+# The sanitize preset (clang, ASan + UBSan, every report fatal) builds the libraries, the tests and the
+# libFuzzer targets (RELIEF_BUILD_FUZZERS); its cpu, cli and gl tests run less the written skip list.
+if [[ -z "${RELIEF_CI_NO_SANITIZE:-}" ]]; then
   bash scripts/sanitize.sh
   phase "sanitize build + tests"
 fi
+# Fuzzing: each target of the default list for 30 s in the sanitize tree (fuzz.sh builds what is missing).
+bash scripts/fuzz.sh 30 build-sanitize
+phase "fuzz (30 s per target)"
