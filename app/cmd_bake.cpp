@@ -11,7 +11,6 @@
 #include "core/error.h"
 #include "core/params.h"
 #include "maps/image_io.h"
-#include "maps/normal_encoding.h"
 #include "mesh/mesh_io.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/gl_context.h"
@@ -79,18 +78,49 @@ struct BakeMode {
     int (*run)(const ParsedArgs&, const ParamValues&);
 };
 
+/// The extensions a baked map may end in; the extension picks the format (PNG, TIFF, EXR).
+const std::vector<std::string> kMapExtensions = {".png", ".tif", ".tiff", ".exr"};
+
+/// The name whose extension picks an output's format: the path itself, or the path with ".png" for a device
+/// or FIFO (written in place, no extension of its own).
+std::string format_name(const std::string& path) {
+    const std::string ext = extension_of(path);
+    return std::find(kMapExtensions.begin(), kMapExtensions.end(), ext) != kMapExtensions.end() ? path : path + ".png";
+}
+
+/// --bits must suit every map output's format (PNG 8|16, TIFF 8|16|32, EXR 16|32): a usage error otherwise.
+void check_bits(const ParsedArgs& args, const std::vector<std::string>& flags, int bits) {
+    for (const std::string& flag : flags) {
+        if (!args.has(flag)) continue;
+        try {
+            maps::check_save_format(format_name(args.get(flag)), bits);
+        } catch (const Error& e) {
+            throw UsageError("--bits: " + std::string(e.what()));
+        }
+    }
+}
+
+bool is_float_output(const std::string& path, int bits) { return bits == 32 || extension_of(format_name(path)) == ".exr"; }
+
 int run_height(const ParsedArgs& args, const ParamValues& v) {
     const std::string model = args.positionals()[1], out = args.get("out");
     const std::string method = v.get_choice("method");
-    const int bits = std::stoi(v.get_choice("bits"));
     const int resolution = v.get_int("resolution");
     const glm::vec3 direction = parse_direction(args.get("direction", "0,-1,0"));
     const float ray_distance = v.get_float("ray-distance");
     const int neutral = v.get_int("neutral");
-    if (neutral > (1 << bits) - 1)
+    check_outputs(args, {{"out", kMapExtensions}}, {model});
+    const int chosen_bits = bake::bake_bits(v);
+    check_bits(args, {"out"}, chosen_bits);
+    // Heights are computed in float: auto keeps 16 bits in PNG/TIFF (8-bit heights make grainy normals), float in EXR.
+    const bool float_out = is_float_output(out, chosen_bits);
+    const int bits = chosen_bits ? chosen_bits : float_out ? 32 : 16;
+    if (float_out && neutral >= 0)
+        throw UsageError("--neutral: a level of 8/16-bit files; float files (" + out +
+                         ") hold 0.5 where nothing is hit (the depth method 0)");
+    if (!float_out && neutral > (1 << bits) - 1)
         throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " + std::to_string(bits) +
                          ", not '" + std::to_string(neutral) + "'");
-    check_outputs(args, {{"out", {".png"}}}, {model});
     const mesh::LoadedMesh loaded = load_reported("model", model, args);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
@@ -102,21 +132,43 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
         map = bake::ray_cast_height_map(loaded.mesh, view, ray_distance);
     }
     // The seed's depth method writes 0 (black) where nothing was drawn; ray casting writes the neutral level.
-    const std::uint32_t miss_level = neutral >= 0 ? std::uint32_t(neutral) : method == "depth" ? 0u : bake::neutral_level(bits);
-    if (bits == 8) maps::save_png(out, bake::quantise_height8(map, miss_level));
-    else maps::save_png16(out, bake::quantise_height16(map, miss_level));
-    std::printf("wrote %s (%dx%d, %d-bit, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution,
-                resolution, bits, method.c_str(), map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
+    float miss_value = method == "depth" ? 0.0f : 0.5f;
+    if (!float_out) {
+        const std::uint32_t miss_level = neutral >= 0 ? std::uint32_t(neutral) : method == "depth" ? 0u : bake::neutral_level(bits);
+        miss_value = float(double(miss_level) / double((1u << bits) - 1u));  // save_map's rounding gives the level back
+    }
+    maps::Map height;
+    height.kind = maps::MapKind::Height;
+    height.bits_per_sample = 32;
+    height.image = map.height;
+    for (size_t i = 0; i < height.image.pixels.size(); ++i)
+        if (!map.hit.pixels[i]) height.image.pixels[i] = miss_value;
+    maps::save_map(out, height, bits, format_name(out));
+    std::printf("wrote %s (%dx%d, %s, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution, resolution,
+                float_out ? (bits == 16 ? "half float" : "float") : (std::to_string(bits) + "-bit").c_str(), method.c_str(),
+                map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
     return 0;
 }
 
-maps::Image8 encode_normals(const maps::ImageF& n) {
-    maps::Image8 img(n.width, n.height, 3);
-    for (size_t i = 0; i < n.pixels.size(); ++i) img.pixels[i] = maps::encode_normal_component(n.pixels[i]);
-    return img;
+/// A one-channel [0,1] map to save: heights (kind Height: auto is 16-bit) or AO and masks (Data: auto is 8-bit).
+maps::Map gray_map(maps::ImageF image, maps::MapKind kind) {
+    maps::Map m;
+    m.image = std::move(image);
+    m.kind = kind;
+    m.bits_per_sample = kind == maps::MapKind::Height ? 32 : 8;
+    return m;
 }
 
-maps::Image8 to_gray8(const maps::ImageF& f) { return maps::to_8bit(f); }
+/// Adds the map to `outputs`, in the format its flag's extension names.
+void add_map_output(AtomicFileSet& outputs, const std::string& path, maps::Map map, int bits) {
+    outputs.add(path, [path, map = std::move(map), bits](const std::string& t) { maps::save_map(t, map, bits, format_name(path)); });
+}
+
+std::string percent_text(double share) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2f%%", 100.0 * share);
+    return buf;
+}
 
 int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (!args.has("low") || !args.has("high")) throw UsageError("--low and --high are required");
@@ -124,13 +176,19 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
         throw UsageError("--out (normal map), --height-out or --ao-out is required");
     bake::MapBakeSettings s;
     bake::apply_map_bake_values(v, s);
+    bake::MapOutputSettings o;
+    bake::apply_map_output_values(v, o);
     if (const std::string size = args.get("size"); size.find('x') != std::string::npos)
         s.height = std::stoi(size.substr(size.find('x') + 1));  // --size WxH (both sides checked by run_mode)
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
-    check_outputs(args, {{"out", {".png"}}, {"height-out", {".png"}}, {"ao-out", {".png"}}, {"mask-out", {".png"}}},
-                  {args.get("low"), args.get("high"), args.get("cage")});
+    const std::vector<std::string> map_flags = {"out", "height-out", "ao-out", "mask-out"};
+    std::vector<OutputFlag> output_flags;
+    for (const std::string& f : map_flags) output_flags.push_back({f, kMapExtensions});
+    check_outputs(args, output_flags, {args.get("low"), args.get("high"), args.get("cage")});
+    check_bits(args, map_flags, o.bits);
+    if (args.has("green") && !args.has("out")) throw UsageError("--green: only with --out (the normal map)");
 
     const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"), args);
     mesh::require_uvs(low, args.get("low"), "baking onto its UV layout");
@@ -144,23 +202,36 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     s.progress = [&bar](double f) { bar(f); };
     bake::MapBakeResult r = bake::bake_maps(low.mesh, high.mesh, s);
     std::printf("%s\n", r.report.summary().c_str());
+    // A bake that missed more of the UV area than --max-miss fails: only the mask (where it missed) is written.
+    const bool failed = bake::missed_too_much(r.report, o.max_miss_percent);
+    const std::string missed = percent_text(r.report.missed_share) + " of the UV area (" + std::to_string(r.report.texels_missed) +
+                               " texels) missed the high-poly, more than --max-miss " + format_value(*find_param(v.specs(), "max-miss"), o.max_miss_percent) + "%";
+    if (failed && !o.keep_partial) {
+        if (args.has("mask-out")) {
+            AtomicFileSet mask;
+            add_map_output(mask, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data), o.bits);
+            mask.commit();
+            std::printf("wrote %s\n", args.get("mask-out").c_str());
+        }
+        throw Error(missed + ": no map written" + (args.has("mask-out") ? "; the mask " + args.get("mask-out") + " shows where" : "") +
+                    " (--keep-partial writes the maps anyway)");
+    }
+    if (failed) std::fprintf(stderr, "warning: %s; writing the maps anyway (--keep-partial)\n", missed.c_str());
     // Several outputs, one decision: all are written to temporaries and renamed only when every one is complete.
     AtomicFileSet outputs;
-    if (args.has("out")) outputs.add(args.get("out"), [&](const std::string& t) { maps::save_png(t, encode_normals(r.normal)); });
+    if (args.has("out")) add_map_output(outputs, args.get("out"), bake::baked_normal_map(r, o.green), o.bits);
     if (args.has("height-out")) {
         // h = (d + back)/(front + back): 0 at the back distance, 1 at the front distance.
         const float front = r.report.front_distance, back = r.report.back_distance;
-        outputs.add(args.get("height-out"), [&r, front, back](const std::string& t) {
-            maps::ImageF hn = r.height;
-            for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
-            maps::save_png16(t, maps::to_16bit(hn));
-        });
+        maps::ImageF hn = r.height;
+        for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
+        add_map_output(outputs, args.get("height-out"), gray_map(std::move(hn), maps::MapKind::Height), o.bits);
         std::printf("height: h = (d + %.4g)/%.4g, d = signed distance from the low-poly along the ray\n", double(back), double(front + back));
     }
-    if (args.has("ao-out")) outputs.add(args.get("ao-out"), [&](const std::string& t) { maps::save_png(t, to_gray8(r.ambient_occlusion)); });
-    if (args.has("mask-out")) outputs.add(args.get("mask-out"), [&](const std::string& t) { maps::save_png(t, r.miss_mask); });
+    if (args.has("ao-out")) add_map_output(outputs, args.get("ao-out"), gray_map(r.ambient_occlusion, maps::MapKind::Data), o.bits);
+    if (args.has("mask-out")) add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data), o.bits);
     outputs.commit();
-    for (const char* flag : {"out", "height-out", "ao-out", "mask-out"})
+    for (const std::string& flag : map_flags)
         if (args.has(flag)) std::printf("wrote %s\n", args.get(flag).c_str());
     return 0;
 }
@@ -184,20 +255,28 @@ int run_terrain(const ParsedArgs& args, const ParamValues& v) {
     return 0;
 }
 
+/// `bake normals`' settings: the bake's own (bake::map_bake_params, the viewer's Bake panel too) and what
+/// is done with its maps (bake::map_output_params: bits, green, max-miss, keep-partial).
+std::vector<ParamSpec> normals_settings() {
+    std::vector<ParamSpec> p = bake::map_bake_params();
+    for (ParamSpec& q : bake::map_output_params()) p.push_back(std::move(q));
+    return p;
+}
+
 std::vector<BakeMode> bake_modes() {
     const FlagSpec out{"out", "PATH", "output file (required)"};
     const FlagSpec allow_outside{"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"};
     return {
         {"height", bake::height_bake_params(), {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside}, 2,
          "one MODEL file", run_height},
-        {"normals", bake::map_bake_params(),
+        {"normals", normals_settings(),
          {{"low", "MESH", "the low-poly (needs UVs)"},
           {"high", "MESH", "the high-poly"},
           {"cage", "MESH", "cage with the low-poly's topology"},
           {"out", "PATH", "the normal map"},
-          {"height-out", "PATH", "also bake height (16-bit PNG)"},
+          {"height-out", "PATH", "also bake height (auto: 16-bit PNG/TIFF, float EXR)"},
           {"ao-out", "PATH", "also bake ambient occlusion"},
-          {"mask-out", "PATH", "write the miss mask (255 = missed)"},
+          {"mask-out", "PATH", "write the miss mask (white = missed; written even when the bake fails --max-miss)"},
           allow_outside},
          1, "no positional arguments (use --low/--high)", run_normals},
         {"terrain", bake::terrain_params(), {out}, 2, "one HEIGHT image", run_terrain},
@@ -213,6 +292,7 @@ std::vector<std::string> flag_names(const BakeMode& m) {
 
 /// A setting as a flag: value name and help from its declaration.
 FlagSpec setting_flag(const ParamSpec& p) {
+    if (p.type == ParamType::Bool) return {p.key, "", p.help};  // a switch: given = on
     std::string value_name = p.type == ParamType::Choice ? "" : p.type == ParamType::Int ? "N" : "X";
     if (p.type == ParamType::Choice)
         for (const std::string& c : p.choices) value_name += (value_name.empty() ? "" : "|") + c;
@@ -255,7 +335,7 @@ int run_mode(const BakeMode& mode, const std::vector<BakeMode>& modes, const Par
     for (const ParamSpec& p : mode.settings) {
         if (!args.has(p.key)) continue;
         try {
-            const std::string text = args.get(p.key);
+            const std::string text = p.type == ParamType::Bool ? "on" : args.get(p.key);
             const size_t x = p.key == "size" ? text.find('x') : std::string::npos;
             if (x == std::string::npos) {
                 values.set_text(p.key, text);
@@ -277,8 +357,9 @@ CommandSpec bake_command() {
     c.name = "bake";
     c.summary = "maps from 3D models (height, high->low normals/height/AO) and terrain meshes from height maps";
     c.synopsis =
-        "relief bake height MODEL --out H.png [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits 8|16]\n"
-        "       relief bake normals --low LOW --high HIGH --out N.png [--cage CAGE] [--size N|WxH] [--samples 1|4|16] ...\n"
+        "relief bake height MODEL --out H.png|H.tif|H.exr [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits auto|8|16|32]\n"
+        "       relief bake normals --low LOW --high HIGH --out N.png|N.tif|N.exr [--cage CAGE] [--size N|WxH] [--samples 1|4|16]\n"
+        "           [--green opengl|directx] [--max-miss PERCENT] [--keep-partial] ...\n"
         "       relief bake terrain HEIGHT.png --out T.obj|T.gltf|T.glb [--max-error E]";
     c.description =
         "height: the seed's Height Maker, orthographic from --direction (default from above, 0,-1,0), auto-fitted to the "
@@ -286,7 +367,10 @@ CommandSpec bake_command() {
         "at the neutral level). normals: bakes the high-poly onto the low-poly's UV layout in the renderer's tangent "
         "basis (or --space object), rays along the low-poly normal within --front/--back (or from --cage); also "
         "--height-out, --ao-out, --mask-out (missed texels). terrain: a height map as a grid mesh, simplified to "
-        "--max-error (world units) when given. Each mode takes only its own flags (listed below with their modes). "
+        "--max-error (world units) when given. Maps are PNG, TIFF or EXR by the output's extension, at --bits (a depth the "
+        "format cannot hold is a usage error); normal maps carry their green convention (--green) as a tag that relief gen "
+        "and the viewer read. A bake whose rays miss more than --max-miss percent of the UV area fails (exit 1) and writes "
+        "only --mask-out, unless --keep-partial. Each mode takes only its own flags (listed below with their modes). "
         "Meshes: OBJ, FBX, PLY, DAE, glTF/GLB. Outputs are written atomically, and only after the whole job succeeded.";
     const std::vector<BakeMode> modes = bake_modes();
     c.flags = all_flags(modes);

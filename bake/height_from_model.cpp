@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "bake/height_from_model.h"
 
+#include "bake/map_baker.h"
 #include "bake/ray_scene.h"
 #include "core/error.h"
 
@@ -43,12 +44,12 @@ std::vector<ParamSpec> height_bake_params() {
          .min = double(kMinHeightResolution), .max = double(kMaxHeightResolution), .step = 16, .help = "image side in pixels"},
         {.key = "method", .label = "Method", .type = ParamType::Choice, .default_value = 0, .choices = {"depth", "rays"},
          .help = "depth: the GPU depth buffer (misses black); rays: ray casting from a mid-height plane (misses neutral)"},
-        {.key = "bits", .label = "Bits", .type = ParamType::Choice, .default_value = 0, .choices = {"8", "16"},
-         .help = "bits per sample"},
+        bake_bits_param(),
         {.key = "ray-distance", .label = "Ray distance", .type = ParamType::Float, .default_value = 0, .min = 0, .max = 1e9,
          .help = "rays: half the segment length around the mid plane (0: half the model's depth)"},
         {.key = "neutral", .label = "Neutral level", .type = ParamType::Int, .default_value = -1, .min = -1, .max = 65535,
-         .step = 1, .help = "level written where nothing is hit (-1: 127 / 32767 by bits; the depth method writes 0)"},
+         .step = 1, .help = "level written where nothing is hit in 8/16-bit files (-1: 127 / 32767 by bits; the depth method "
+                            "writes 0; float files: 0.5, the depth method 0)"},
     };
 }
 

@@ -18,8 +18,9 @@ inline constexpr int kMaxHeightResolution = 8192;
 
 /// `relief bake height`'s settings, declared once (its flags and --help; the viewer's Height Maker shows
 /// `resolution`): resolution (kMinHeightResolution..kMaxHeightResolution, default 512), method (depth: the
-/// renderer's depth buffer, rays: ray_cast_height_map), bits (8 or 16), ray-distance (0: half the model's
-/// depth), neutral (the level written where nothing is hit; -1: neutral_level(bits), the depth method 0).
+/// renderer's depth buffer, rays: ray_cast_height_map), bits (bake_bits_param: auto is 16-bit in PNG/TIFF,
+/// float in EXR), ray-distance (0: half the model's depth), neutral (the level written where nothing is hit
+/// in 8/16-bit files; -1: neutral_level(bits), the depth method 0).
 std::vector<ParamSpec> height_bake_params();
 
 /// An orthographic view: square image of `resolution` pixels covering `extent` world units, centred on

@@ -217,6 +217,54 @@ std::vector<ParamSpec> map_bake_params() {
     };
 }
 
+ParamSpec bake_bits_param() {
+    return {.key = "bits", .label = "Bits", .type = ParamType::Choice, .default_value = 0, .choices = {"auto", "8", "16", "32"},
+            .help = "bits per sample of the map files: 8 or 16 (PNG, TIFF), 16 = half (EXR), 32 = float (TIFF, EXR); "
+                    "auto: 16-bit heights and 8-bit normals, AO and masks in PNG/TIFF, float in EXR"};
+}
+
+int bake_bits(const ParamValues& values) {
+    const std::string& b = values.get_choice("bits");
+    return b == "auto" ? 0 : std::stoi(b);
+}
+
+std::vector<ParamSpec> map_output_params() {
+    const MapOutputSettings d;
+    return {
+        bake_bits_param(),
+        {.key = "green", .label = "Green", .type = ParamType::Choice, .default_value = d.green == maps::GreenAxis::OpenGL ? 0.0 : 1.0,
+         .choices = {"opengl", "directx"},
+         .help = "normal map green: +Y up (OpenGL, Blender) or -Y (DirectX, Unreal); written into the file as its tag"},
+        {.key = "max-miss", .label = "Max miss %", .type = ParamType::Float, .default_value = d.max_miss_percent, .min = 0, .max = 100,
+         .help = "share of the UV area (percent) whose rays may miss the high-poly; above it the bake fails (exit 1) "
+                 "and writes only --mask-out"},
+        {.key = "keep-partial", .label = "Keep partial", .type = ParamType::Bool, .default_value = d.keep_partial ? 1.0 : 0.0,
+         .help = "write the maps of a bake that missed more than --max-miss anyway (a warning, exit 0)"},
+    };
+}
+
+void apply_map_output_values(const ParamValues& v, MapOutputSettings& s) {
+    s.bits = bake_bits(v);
+    s.green = v.get_choice("green") == "directx" ? maps::GreenAxis::DirectX : maps::GreenAxis::OpenGL;
+    s.max_miss_percent = v.get("max-miss");
+    s.keep_partial = v.get_bool("keep-partial");
+}
+
+maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green) {
+    maps::Map m;
+    m.image = result.normal;
+    m.kind = maps::MapKind::Normal;
+    m.bits_per_sample = 32;
+    m.green = green;
+    if (green == maps::GreenAxis::DirectX)
+        for (size_t i = 1; i < m.image.pixels.size(); i += size_t(m.image.channels)) m.image.pixels[i] = -m.image.pixels[i];
+    return m;
+}
+
+bool missed_too_much(const MapBakeReport& report, double max_miss_percent) {
+    return 100.0 * report.missed_share > max_miss_percent;
+}
+
 void check_map_bake_settings(const MapBakeSettings& s) {
     const std::vector<ParamSpec> p = map_bake_params();
     const auto spec = [&p](const char* key) -> const ParamSpec& { return *find_param(p, key); };

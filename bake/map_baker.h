@@ -14,6 +14,7 @@
 #include "core/error.h"
 #include "core/params.h"
 #include "maps/image.h"
+#include "maps/operations.h"
 #include "mesh/mesh.h"
 
 #include <functional>
@@ -65,6 +66,26 @@ ParamValues map_bake_values(const MapBakeSettings& settings);
 /// Writes the values of map_bake_params() into `settings` (size sets width and height); the rest is kept.
 void apply_map_bake_values(const ParamValues& values, MapBakeSettings& settings);
 
+/// `--bits` of every baked map file, declared once for all bake modes: auto (the format's default for the
+/// map: 16-bit heights and 8-bit normals, AO and masks in PNG/TIFF, float in EXR), 8 or 16 (PNG, TIFF),
+/// 16 = half (EXR) or 32 = float (TIFF, EXR). A depth a format cannot hold is refused, never ignored.
+ParamSpec bake_bits_param();
+/// The chosen bits: 0 for auto, else 8, 16 or 32.
+int bake_bits(const ParamValues& values);
+
+/// What `relief bake normals` does with the maps it baked, declared like the bake settings (flags, --help):
+/// bits (bake_bits_param), green (the normal map's green convention, written into the file as its tag),
+/// max-miss (the share of the UV area, in percent, that may miss the high-poly before the bake fails),
+/// keep-partial (write the maps of a bake over max-miss anyway).
+struct MapOutputSettings {
+    int bits = 0;  ///< 0: auto
+    maps::GreenAxis green = maps::GreenAxis::OpenGL;
+    double max_miss_percent = 1.0;
+    bool keep_partial = false;
+};
+std::vector<ParamSpec> map_output_params();
+void apply_map_output_values(const ParamValues& values, MapOutputSettings& settings);
+
 struct MapBakeReport {
     int width = 0, height = 0;
     size_t texels_covered = 0;      ///< texels of the UV layout (conservative coverage)
@@ -93,6 +114,12 @@ struct MapBakeResult {
     maps::Image8 miss_mask;  ///< 255 where a covered texel missed the high-poly
     MapBakeReport report;
 };
+
+/// The baked normals as a map to save (maps::save_map): [-1,1] with green flipped for DirectX, tagged with
+/// its convention, so the file says how to read it.
+maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green);
+/// True when the bake missed more of the UV area than `max_miss_percent` allows.
+bool missed_too_much(const MapBakeReport& report, double max_miss_percent);
 
 /// Bakes `high` onto `low`'s UV layout. `low` needs UVs (and gets tangents from mesh::compute_tangents on
 /// a copy, so its own tangents are ignored). Throws relief::Error for a low-poly without UVs or with no

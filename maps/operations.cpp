@@ -473,8 +473,9 @@ int default_save_bits(const std::string& path, const Map& map) {
     return 8;
 }
 
-void save_map(const std::string& path, const Map& original, int bits) {
-    check_save_format(path, bits);
+void save_map(const std::string& path, const Map& original, int bits, const std::string& format_path) {
+    const std::string& format = format_path.empty() ? path : format_path;
+    check_save_format(format, bits);
     if (original.image.empty()) throw file_error(path, "nothing to save (empty image)");
     // Two-channel data (the cone map: height, ratio; pack:bits=16: high, low byte) is an R/G image: PNG and
     // TIFF would otherwise read it as grey + alpha. Blue is 0.
@@ -489,8 +490,8 @@ void save_map(const std::string& path, const Map& original, int bits) {
         }
     }
     const Map& map = rg ? widened : original;
-    if (bits == 0) bits = default_save_bits(path, map);
-    const std::string ext = lower_ext(path);
+    if (bits == 0) bits = default_save_bits(format, map);
+    const std::string ext = lower_ext(format);
     const bool is_float = ext == ".exr" || bits == 32;
     // The green convention goes into the file (PNG tEXt, EXR attribute, TIFF description), so readers need not
     // guess from the name.

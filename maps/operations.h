@@ -86,6 +86,8 @@ int default_save_bits(const std::string& path, const Map& map);
 /// in integer files and as c = (n + 1)/2 in float files (the convention Blender and Substance read), and carry
 /// their green convention and encoding as text (PNG tEXt, EXR attributes, TIFF ImageDescription). Two-channel
 /// data maps (cone map, pack:bits=16) are written as R/G images (blue 0), never as grey + alpha.
-void save_map(const std::string& path, const Map& map, int bits = 0);
+/// `format_path` names the file whose extension picks the format when `path` does not say it (a temporary
+/// of an AtomicFileSet, a device); empty: `path` itself.
+void save_map(const std::string& path, const Map& map, int bits = 0, const std::string& format_path = {});
 
 }  // namespace relief::maps

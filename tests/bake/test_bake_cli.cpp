@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: MIT
 // `relief bake`: end to end through the binary; bad input gives one clear line, exit 1, and no output file.
 #include "maps/image_io.h"
+#include "maps/normal_maps.h"
+#include "maps/operations.h"
 #include "mesh/mesh_io.h"
 #include "tests/support/test_paths.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sys/wait.h>
@@ -151,4 +155,213 @@ TEST(BakeCli, CageBakeWorks) {
                          data("quad_cage.obj") + " --size 16 --back 0.5 --out " + out("cage.png"));
     EXPECT_EQ(r.exit_code, 0) << r.stderr_text;
     EXPECT_NE(r.stdout_text.find("0 missed"), std::string::npos) << r.stdout_text;
+}
+
+// ---- Maps that survive a pipeline (issue 13 items 2-4): every map in every format and depth, the green tag,
+// and a bake that misses says so.
+
+namespace {
+
+using relief::maps::ImageF;
+using relief::maps::LoadedImage;
+
+/// A map file's samples as values: normals decoded to [-1,1] (integer codes by normal_encoding.h, float
+/// files as c = (n + 1)/2, the convention their tag names), anything else as stored in [0,1].
+ImageF values_of(const LoadedImage& f, bool normal) {
+    if (!normal) return f.image;
+    if (!f.float_samples) return relief::maps::decode_normals(f.image, f.bits_per_sample);
+    ImageF n = f.image;
+    for (float& c : n.pixels) c = 2.0f * c - 1.0f;
+    return n;
+}
+
+/// The largest difference between two images of one size.
+float max_difference(const ImageF& a, const ImageF& b) {
+    EXPECT_EQ(a.width, b.width);
+    EXPECT_EQ(a.height, b.height);
+    EXPECT_EQ(a.channels, b.channels);
+    if (a.pixels.size() != b.pixels.size()) return 1e9f;
+    float d = 0.0f;
+    for (size_t i = 0; i < a.pixels.size(); ++i) d = std::max(d, std::abs(a.pixels[i] - b.pixels[i]));
+    return d;
+}
+
+/// One stored depth: its file format and bits, what a loader reports, and the error bound of a [0,1]
+/// value (for normals in [-1,1]: codes are 1/127 or 1/32767 apart, so half a step of that).
+struct Depth {
+    std::string ext, bits;
+    int loaded_bits;
+    bool float_samples;
+    float value_bound, normal_bound;
+};
+
+const std::vector<Depth>& every_depth() {
+    static const std::vector<Depth> d = {
+        {".png", "8", 8, false, 0.5f / 255 + 1e-6f, 0.5f / 127 + 1e-6f},
+        {".png", "16", 16, false, 0.5f / 65535 + 1e-7f, 0.5f / 32767 + 1e-6f},
+        {".tif", "8", 8, false, 0.5f / 255 + 1e-6f, 0.5f / 127 + 1e-6f},
+        {".tif", "16", 16, false, 0.5f / 65535 + 1e-7f, 0.5f / 32767 + 1e-6f},
+        {".tif", "32", 32, true, 1e-6f, 2e-6f},
+        {".exr", "16", 32, true, 1.0f / 2048, 1.0f / 1024},  // half: 11 significant bits, values up to 1
+        {".exr", "32", 32, true, 1e-6f, 2e-6f},
+    };
+    return d;
+}
+
+std::string quad_bake(const std::string& extra) {
+    return "bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") + " --size 32 --samples 4 --front 0.5 --back 0.5 " + extra;
+}
+
+}  // namespace
+
+// Normals, height, AO and mask from one bake, in each format and depth, read back and compared with the
+// same bake in 32-bit float EXR: every value within the depth's quantisation bound, the depth the loader
+// reports, and the normal map's tags.
+TEST(BakeCli, EveryMapRoundTripsInEveryFormatAndDepth) {
+    const std::vector<std::pair<std::string, bool>> maps = {{"out", true}, {"height-out", false}, {"ao-out", false}, {"mask-out", false}};
+    const auto outputs = [&](const std::string& stem, const std::string& ext) {
+        std::string s;
+        for (const auto& [flag, normal] : maps) s += " --" + flag + " " + out(stem + "_" + flag + ext);
+        return s;
+    };
+    const CliRun ref = run_relief(quad_bake("--bits 32" + outputs("ref", ".exr")));
+    ASSERT_EQ(ref.exit_code, 0) << ref.stderr_text;
+    for (const Depth& d : every_depth()) {
+        const std::string stem = "depth" + d.bits + d.ext.substr(1);
+        const CliRun r = run_relief(quad_bake("--bits " + d.bits + outputs(stem, d.ext)));
+        ASSERT_EQ(r.exit_code, 0) << d.ext << " " << d.bits << ": " << r.stderr_text;
+        for (const auto& [flag, normal] : maps) {
+            SCOPED_TRACE(stem + " " + flag);
+            const LoadedImage expected = relief::maps::load_image(out("ref_" + flag + ".exr"));
+            const LoadedImage got = relief::maps::load_image(out(stem + "_" + flag + d.ext));
+            EXPECT_EQ(got.bits_per_sample, d.loaded_bits);
+            EXPECT_EQ(got.float_samples, d.float_samples);
+            EXPECT_EQ(got.image.channels, normal ? 3 : 1);
+            EXPECT_LE(max_difference(values_of(got, normal), values_of(expected, normal)), normal ? d.normal_bound : d.value_bound);
+            if (normal) {
+                EXPECT_EQ(relief::maps::find_text(got.text, "Relief.NormalConvention").rfind("opengl", 0), 0u);
+                EXPECT_NE(relief::maps::find_text(got.text, "Relief.NormalEncoding"), "");
+            }
+        }
+    }
+    // The reference is not trivially flat: the ridge tilts the normals and raises the height.
+    const ImageF n = values_of(relief::maps::load_image(out("ref_out.exr")), true);
+    EXPECT_GT(n.at(16, 8, 1), 0.02f);
+    const ImageF h = relief::maps::load_image(out("ref_height-out.exr")).image;
+    EXPECT_GT(h.at(16, 16), h.at(16, 2) + 0.02f);
+}
+
+// --bits auto: heights (computed in float) are 16-bit in PNG/TIFF, normals, AO and masks 8-bit, EXR float.
+TEST(BakeCli, AutoDepthIsSixteenBitForHeights) {
+    const CliRun r = run_relief(quad_bake("--out " + out("auto_n.png") + " --height-out " + out("auto_h.tif") + " --ao-out " +
+                                          out("auto_ao.png") + " --mask-out " + out("auto_m.exr")));
+    ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+    EXPECT_EQ(relief::maps::load_image(out("auto_n.png")).bits_per_sample, 8);
+    EXPECT_EQ(relief::maps::load_image(out("auto_h.tif")).bits_per_sample, 16);
+    EXPECT_EQ(relief::maps::load_image(out("auto_ao.png")).bits_per_sample, 8);
+    EXPECT_TRUE(relief::maps::load_image(out("auto_m.exr")).float_samples);
+    const CliRun h = run_relief("bake height " + data("quad_high.obj") + " --method rays --resolution 32 --out " + out("auto_height.png"));
+    ASSERT_EQ(h.exit_code, 0) << h.stderr_text;
+    EXPECT_EQ(relief::maps::load_image(out("auto_height.png")).bits_per_sample, 16);
+}
+
+// `bake height` in each format and depth against its own float EXR.
+TEST(BakeCli, HeightRoundTripsInEveryFormatAndDepth) {
+    const std::string bake = "bake height " + data("quad_high.obj") + " --method rays --resolution 32";
+    ASSERT_EQ(run_relief(bake + " --bits 32 --out " + out("height_ref.exr")).exit_code, 0);
+    const ImageF expected = relief::maps::load_image(out("height_ref.exr")).image;
+    EXPECT_GT(expected.at(16, 16), expected.at(16, 2) + 0.5f) << "the ridge is the top of the map's range";
+    for (const Depth& d : every_depth()) {
+        const std::string path = out("height_" + d.bits + d.ext.substr(1) + d.ext);
+        const CliRun r = run_relief(bake + " --bits " + d.bits + " --out " + path);
+        ASSERT_EQ(r.exit_code, 0) << path << ": " << r.stderr_text;
+        const LoadedImage got = relief::maps::load_image(path);
+        EXPECT_EQ(got.bits_per_sample, d.loaded_bits) << path;
+        EXPECT_LE(max_difference(got.image, expected), d.value_bound) << path;
+    }
+}
+
+// A depth the format cannot hold, or a flag that cannot apply, is a usage error before any work: exit 2,
+// the flag and the file named, nothing written.
+TEST(BakeCli, BitsAreHonouredOrRefused) {
+    const struct {
+        std::string args, target, message;
+    } cases[] = {
+        {quad_bake("--bits 32 --out " + out("refused.png")), out("refused.png"), "--bits: " + out("refused.png") + ": PNG holds 8 or 16 bits per sample, not 32"},
+        {quad_bake("--bits 8 --out " + out("refused.exr")), out("refused.exr"), "EXR is written as 16-bit half or 32-bit float, not 8"},
+        {quad_bake("--out " + out("refused.png") + " --bits 32 --height-out " + out("refused_h.tif")), out("refused.png"), "PNG holds 8 or 16"},
+        {quad_bake("--bits 12 --out " + out("refused.png")), out("refused.png"), "--bits: must be auto, 8, 16 or 32, not '12'"},
+        {quad_bake("--green directx --height-out " + out("refused.png")), out("refused.png"), "--green: only with --out"},
+        {quad_bake("--out " + out("refused.jpg")), out("refused.jpg"), "must end in .png, .tif, .tiff, .exr"},
+        {"bake height " + data("quad_high.obj") + " --bits 8 --out " + out("refused.exr"), out("refused.exr"), "not 8"},
+        {"bake height " + data("quad_high.obj") + " --neutral 3 --out " + out("refused.exr"), out("refused.exr"), "--neutral: a level of 8/16-bit files"},
+    };
+    for (const auto& c : cases) {
+        std::filesystem::remove(c.target);
+        const CliRun r = run_relief(c.args);
+        EXPECT_EQ(r.exit_code, 2) << c.args << "\n" << r.stderr_text;
+        EXPECT_NE(r.stderr_text.find(c.message), std::string::npos) << c.args << "\n" << r.stderr_text;
+        EXPECT_FALSE(std::filesystem::exists(c.target)) << c.args;
+    }
+}
+
+// --green directx flips green and writes the convention into the file; relief gen reads the tag, so the
+// height integrated from the DirectX map equals the OpenGL map's without a flag.
+TEST(BakeCli, GreenConventionIsWrittenAndReadBack) {
+    for (const std::string ext : {".png", ".exr"}) {
+        SCOPED_TRACE(ext);
+        ASSERT_EQ(run_relief(quad_bake("--out " + out("green_gl" + ext))).exit_code, 0);
+        ASSERT_EQ(run_relief(quad_bake("--green directx --out " + out("green_dx" + ext))).exit_code, 0);
+        const LoadedImage gl = relief::maps::load_image(out("green_gl" + ext)), dx = relief::maps::load_image(out("green_dx" + ext));
+        EXPECT_EQ(relief::maps::find_text(dx.text, "Relief.NormalConvention"), "directx (-Y green)");
+        EXPECT_EQ(relief::maps::find_text(gl.text, "Relief.NormalConvention"), "opengl (+Y green)");
+        EXPECT_EQ(relief::maps::load_map(out("green_dx" + ext)).green, relief::maps::GreenAxis::DirectX);
+        const ImageF ngl = values_of(gl, true), ndx = values_of(dx, true);
+        float worst = 0.0f;
+        for (int y = 0; y < 32; ++y)
+            for (int x = 0; x < 32; ++x) {
+                EXPECT_EQ(ngl.at(x, y, 0), ndx.at(x, y, 0));
+                EXPECT_EQ(ngl.at(x, y, 2), ndx.at(x, y, 2));
+                worst = std::max(worst, std::abs(ngl.at(x, y, 1) + ndx.at(x, y, 1)));
+            }
+        EXPECT_LE(worst, 1.0f / 127 + 1e-6f) << "green flipped (within one code)";
+        EXPECT_GT(std::abs(ngl.at(16, 8, 1)), 0.02f) << "green is not flat, so the flip is visible";
+        for (const std::string conv : {"gl", "dx"})
+            ASSERT_EQ(run_relief("gen --in " + out("green_" + conv + ext) + " height --out " + out("green_h" + conv + ".exr")).exit_code, 0);
+        EXPECT_LE(max_difference(relief::maps::load_image(out("green_hgl.exr")).image, relief::maps::load_image(out("green_hdx.exr")).image), 0.02f)
+            << "the tag makes the DirectX map integrate like the OpenGL one";
+    }
+}
+
+// A high-poly the rays cannot reach (10 units above the low-poly): 100% of the UV area misses. The bake
+// fails (exit 1, one line naming the share and --max-miss) after writing the mask, and writes no map;
+// --keep-partial writes the maps with a warning; --max-miss 100 accepts it.
+TEST(BakeCli, BakeThatMissesFailsAfterWritingTheMask) {
+    const std::string far_high = out("far_high.obj");
+    {
+        std::FILE* f = std::fopen(far_high.c_str(), "w");
+        ASSERT_NE(f, nullptr);
+        std::fputs("v -1 10 1\nv 1 10 1\nv 1 10 -1\nv -1 10 -1\nf 1 2 3\nf 1 3 4\n", f);
+        std::fclose(f);
+    }
+    const std::string bake = "bake normals --low " + data("quad_low.obj") + " --high " + far_high + " --size 16 --out " + out("far_n.png") +
+                             " --mask-out " + out("far_mask.png");
+    std::filesystem::remove(out("far_n.png"));
+    std::filesystem::remove(out("far_mask.png"));
+    const CliRun failed = run_relief(bake);
+    EXPECT_EQ(failed.exit_code, 1) << failed.stderr_text;
+    EXPECT_NE(failed.stderr_text.find("100.00% of the UV area (256 texels) missed the high-poly, more than --max-miss 1%: no map written"),
+              std::string::npos) << failed.stderr_text;
+    EXPECT_FALSE(std::filesystem::exists(out("far_n.png"))) << "no flat map passed off as a bake";
+    ASSERT_TRUE(std::filesystem::exists(out("far_mask.png")));
+    const ImageF mask = relief::maps::load_image(out("far_mask.png")).image;
+    for (float m : mask.pixels) EXPECT_EQ(m, 1.0f) << "every texel missed";
+
+    const CliRun partial = run_relief(bake + " --keep-partial");
+    EXPECT_EQ(partial.exit_code, 0) << partial.stderr_text;
+    EXPECT_NE(partial.stderr_text.find("warning: 100.00% of the UV area"), std::string::npos) << partial.stderr_text;
+    EXPECT_TRUE(std::filesystem::exists(out("far_n.png")));
+    std::filesystem::remove(out("far_n.png"));
+    EXPECT_EQ(run_relief(bake + " --max-miss 100").exit_code, 0);
+    EXPECT_TRUE(std::filesystem::exists(out("far_n.png")));
 }

@@ -359,3 +359,41 @@ TEST(MapBaker, EveryTexelIsBakedAtSizesThatDoNotFillThePacketTiles) {
             }
     }
 }
+
+// What is done with the maps (bake::map_output_params): the declared defaults are MapOutputSettings', a
+// DirectX normal map has green negated and says so, and max-miss is a bound on the missed share in percent.
+TEST(MapBaker, OutputSettingsGreenAndMissBound) {
+    const MapOutputSettings defaults;
+    ParamValues v("bake", map_output_params(), "");
+    MapOutputSettings s;
+    s.bits = 16;
+    apply_map_output_values(v, s);
+    EXPECT_EQ(s.bits, defaults.bits) << "auto";
+    EXPECT_EQ(s.green, defaults.green);
+    EXPECT_EQ(s.max_miss_percent, 1.0);
+    EXPECT_FALSE(s.keep_partial);
+    v.set_text("bits", "32");
+    v.set_text("green", "directx");
+    v.set_text("keep-partial", "on");
+    apply_map_output_values(v, s);
+    EXPECT_EQ(s.bits, 32);
+    EXPECT_EQ(s.green, maps::GreenAxis::DirectX);
+    EXPECT_TRUE(s.keep_partial);
+    EXPECT_EQ(test_error([&] { v.set_text("bits", "12"); }), "bits: must be auto, 8, 16 or 32, not '12'");
+
+    MapBakeResult r;
+    r.normal = maps::ImageF(2, 1, 3, 0.0f);
+    r.normal.pixels = {0.1f, 0.2f, 0.97f, -0.3f, -0.4f, 0.86f};
+    const maps::Map gl = baked_normal_map(r, maps::GreenAxis::OpenGL), dx = baked_normal_map(r, maps::GreenAxis::DirectX);
+    EXPECT_EQ(gl.kind, maps::MapKind::Normal);
+    EXPECT_EQ(gl.image.pixels, r.normal.pixels);
+    EXPECT_EQ(dx.green, maps::GreenAxis::DirectX);
+    EXPECT_EQ(dx.image.pixels, (std::vector<float>{0.1f, -0.2f, 0.97f, -0.3f, 0.4f, 0.86f}));
+
+    MapBakeReport rep;
+    rep.missed_share = 0.01;
+    EXPECT_FALSE(missed_too_much(rep, 1.0)) << "exactly at the bound passes";
+    rep.missed_share = 0.0101;
+    EXPECT_TRUE(missed_too_much(rep, 1.0));
+    EXPECT_FALSE(missed_too_much(rep, 100.0));
+}
