@@ -36,6 +36,8 @@ std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
     return p;
 }
 
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
 bool is_builtin_mesh(const std::string& name) {
     const std::vector<std::string> builtins = mesh::builtin_mesh_names();
     return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
@@ -46,10 +48,17 @@ bool is_builtin_mesh(const std::string& name) {
 std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal", "pom"}; }
 
 Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
-    : options_(std::move(options)), library_(library) {
+    : options_(std::move(options)),
+      library_(library),
+      bake_(BakePanel::Context{.low_poly = mesh_,
+                               .low_poly_name = settings_.mesh,
+                               .messages = messages_,
+                               .mesh_loader = options_.mesh_loader,
+                               .allow_files_outside_folder = options_.allow_files_outside_folder,
+                               .job_hook = options_.job_hook}) {
     std::string warning;
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
-    if (!warning.empty()) add_message(MessageLevel::Warning, warning);
+    if (!warning.empty()) messages_.add(MessageLevel::Warning, warning);
     if (options_.layout) settings_.layout = *options_.layout;
 
     for (const renderer::TechniqueInfo& info : renderer::all_technique_infos())
@@ -75,7 +84,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         try {
             renderer::apply_set_arguments({key + "=" + value}, values_);
         } catch (const Error& e) {
-            add_message(MessageLevel::Warning, std::string("settings: ") + e.what());
+            messages_.add(MessageLevel::Warning, std::string("settings: ") + e.what());
         }
     }
     renderer::apply_set_arguments(options_.parameter_overrides, values_);
@@ -112,9 +121,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapSlot::Albedo, p);
 
     if (options_.bake_high) {
-        bake_request_.high_path = *options_.bake_high;
-        std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", options_.bake_high->c_str());
-        open_bake_section_ = true;
+        bake_.set_high_poly(*options_.bake_high);
+        bake_.open_section();
     }
 
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
@@ -149,7 +157,7 @@ void Viewer::load_mesh(const std::string& name_or_path) {
             start_model_job(name_or_path);
         }
     } else {
-        add_message(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        messages_.add(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
         if (!gpu_mesh_ && !model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
 }
@@ -176,11 +184,11 @@ void Viewer::take_model_result() {
     std::string error;
     std::unique_ptr<mesh::LoadedMesh> loaded = model_job_.take_result(&error);
     if (loaded) {
-        add_message(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
+        messages_.add(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
                                             (loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
         set_mesh(std::move(loaded->mesh), model_job_path_);
     } else {
-        add_message(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
+        messages_.add(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
         if (!gpu_mesh_ && !queued_model_) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
     if (queued_model_) {
@@ -262,7 +270,7 @@ void Viewer::take_scene_result() {
         technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
         drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
         return;
     }
     if (!user_maps_) show_scene_maps();
@@ -275,7 +283,7 @@ void Viewer::update_pane_meshes() {
     if (pane_mesh_job_.done()) {
         std::string error;
         std::unique_ptr<PaneMesh> made = pane_mesh_job_.take_result(&error);
-        if (!error.empty()) add_message(MessageLevel::Error, error);
+        if (!error.empty()) messages_.add(MessageLevel::Error, error);
         // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
         // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
         std::string prefix = technique_scene_->cache_key();
@@ -366,16 +374,16 @@ void Viewer::load_map(MapSlot kind, const std::string& path) {
         set_map(kind, std::move(img.image), path);
         if (kind != MapSlot::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
         (kind == MapSlot::Height ? settings_.height_map : kind == MapSlot::Normal ? settings_.normal_map : settings_.albedo_map) = path;
-        add_message(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+        messages_.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
     }
 }
 
 void Viewer::open_file(const std::string& path) {
     if (is_model_path(path)) load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
-    else add_message(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+    else messages_.add(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
 }
 
 renderer::SceneView Viewer::scene_view() const {
@@ -453,7 +461,7 @@ std::vector<std::string> Viewer::pane_ids() const {
 }
 
 bool Viewer::busy() const {
-    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running() || pane_mesh_job_.running();
+    return generator_.running() || bake_.running() || scene_job_.running() || model_job_.running() || pane_mesh_job_.running();
 }
 
 void Viewer::take_generator_result() {
@@ -479,10 +487,30 @@ void Viewer::take_generator_result() {
     }
 }
 
-void Viewer::add_message(MessageLevel level, std::string text) {
-    if (level != MessageLevel::Info) std::fprintf(stderr, "relief view: %s\n", text.c_str());
-    messages_.push_back({level, std::move(text), clock_seconds_});
-    while (messages_.size() > 50) messages_.pop_front();
+void Viewer::apply_bake(const BakeOutput& r) {
+    if (r.kind == BakeKind::HeightFromModel) {
+        set_map(MapSlot::Height, height_with_neutral_misses(r.height), "height maker: " + file_name(r.low_name));
+        normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
+        user_maps_ = scene_dirty_ = true;
+        return;
+    }
+    const std::string source = "bake: " + file_name(r.high_path) + " onto " + file_name(r.low_name);
+    if (!r.normals.height.empty()) {
+        set_map(MapSlot::Height, normalised_bake_height(r.normals), source);
+        user_maps_ = scene_dirty_ = true;
+    }
+    if (r.normal_space == bake::NormalSpace::Tangent) {
+        set_map(MapSlot::Normal, encoded_normals(r.normals.normal), source);
+        user_maps_ = scene_dirty_ = true;
+    } else if (technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f)) {
+        // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
+        baked_object_normals_ = encoded_normals(r.normals.normal);
+        user_maps_ = scene_dirty_ = true;
+        messages_.add(MessageLevel::Info, "bake: the object-space normals go to the object-space normal pane (objnormal)");
+    } else {
+        messages_.add(MessageLevel::Info, "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
+                                          "object-space map must cover its UV range once; Save writes them");
+    }
 }
 
 std::optional<std::string> Viewer::take_screenshot_request() {
@@ -492,8 +520,8 @@ std::optional<std::string> Viewer::take_screenshot_request() {
 }
 
 void Viewer::report_screenshot(const std::string& path, const std::string& error) {
-    if (error.empty()) add_message(MessageLevel::Info, "saved screenshot " + path);
-    else add_message(MessageLevel::Error, error);
+    if (error.empty()) messages_.add(MessageLevel::Info, "saved screenshot " + path);
+    else messages_.add(MessageLevel::Error, error);
 }
 
 void Viewer::save_settings_now() {
@@ -509,7 +537,7 @@ void Viewer::save_settings_now() {
     try {
         save_settings(options_.settings_path, settings_);
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
     }
 }
 
@@ -523,6 +551,7 @@ void Viewer::frame(const FrameInput& in) {
     }
     last_frame_start_ = cpu_start;
     clock_seconds_ += options_.deterministic ? 1.0 / 60.0 : in.dt_seconds;
+    messages_.set_clock(clock_seconds_);
     if (in.framebuffer_width <= 0 || in.framebuffer_height <= 0) return;  // minimised: draw nothing
 
     settings_.window_width = in.framebuffer_width;
@@ -530,23 +559,15 @@ void Viewer::frame(const FrameInput& in) {
     const int panel = settings_.ui_visible ? int(std::min(kPanelWidth, 0.5f * float(in.framebuffer_width))) : 0;
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
-    for (const std::string& f : in.dropped_files) {
-        if (drop_sets_high_poly_ && is_model_path(f)) {
-            bake_request_.high_path = f;  // the Bake panel's drop target is armed: this model is the high-poly
-            std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", f.c_str());
-            drop_sets_high_poly_ = false;
-            add_message(MessageLevel::Info, "bake: high-poly set to " + f);
-        } else {
-            open_file(f);
-        }
-    }
+    for (const std::string& f : in.dropped_files)
+        if (!bake_.take_dropped_file(f)) open_file(f);  // the Bake panel's armed drop target takes a model first
     if (pane_ids() != settings_.panes) rebuild_panes();
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
-    if (bake_job_.done()) take_bake_result();    // may mark the scene dirty too
+    if (const BakeOutput* baked = bake_.collect()) apply_bake(*baked);  // may mark the scene dirty too
     if (model_job_.done()) take_model_result();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
@@ -641,7 +662,7 @@ void Viewer::reload_all_shaders() {
     for (HotProgram* p : own) {
         if (!p->built()) continue;
         p->rebuild();
-        if (!p->error().empty()) add_message(MessageLevel::Error, p->error());
+        if (!p->error().empty()) messages_.add(MessageLevel::Error, p->error());
     }
 }
 
@@ -652,9 +673,9 @@ void Viewer::poll_hot_reload(double now) {
         const std::string before = t->error();
         if (!t->reload_if_changed()) continue;
         if (!t->error().empty()) {
-            if (t->error() != before) add_message(MessageLevel::Error, t->error());
+            if (t->error() != before) messages_.add(MessageLevel::Error, t->error());
         } else {
-            add_message(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
+            messages_.add(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
         }
     }
     std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
@@ -663,9 +684,9 @@ void Viewer::poll_hot_reload(double now) {
         const std::string before = p->error();
         if (!p->reload_if_changed()) continue;
         if (!p->error().empty()) {
-            if (p->error() != before) add_message(MessageLevel::Error, p->error());
+            if (p->error() != before) messages_.add(MessageLevel::Error, p->error());
         } else {
-            add_message(MessageLevel::Info, p->desc().label + ": shaders reloaded");
+            messages_.add(MessageLevel::Info, p->desc().label + ": shaders reloaded");
         }
     }
 }
@@ -725,7 +746,7 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
     const auto drawn = drawn_values_.find(pane.source->id());
     if (technique && drawn != drawn_values_.end()) {
         pane.triangles = pane.source->draw(*technique_scene_, drawn->second, rect.width, rect.height).triangles_drawn;
-        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) add_message(MessageLevel::Error, *refused);
+        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) messages_.add(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -5,13 +5,14 @@
 // FBO) owns the GL context and the ImGui backends, and calls frame() between ImGui::NewFrame() and
 // ImGui::Render().
 #include "app/viewer/background_job.h"
-#include "app/viewer/bake_jobs.h"
+#include "app/viewer/bake_panel.h"
 #include "app/viewer/cameras.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
 #include "app/viewer/layout.h"
 #include "app/viewer/map_generator.h"
 #include "app/viewer/map_textures.h"
+#include "app/viewer/messages.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
 #include "mesh/mesh_io.h"
@@ -84,13 +85,6 @@ struct ViewerOptions {
     std::function<void(const std::string& job)> job_hook;
 };
 
-enum class MessageLevel { Info, Warning, Error };
-struct Message {
-    MessageLevel level;
-    std::string text;
-    double time_seconds;
-};
-
 class Viewer {
 public:
     /// Needs a current GL context and a current ImGui context. Throws relief::Error for bad options
@@ -117,8 +111,7 @@ public:
     void save_settings_now();
     /// Loads a file as it would be if dropped on the window.
     void open_file(const std::string& path);
-    void add_message(MessageLevel level, std::string text);
-    const std::deque<Message>& messages() const { return messages_; }
+    const MessageLog& messages() const { return messages_; }
     /// Where a scene map came from ("scene: bricks ...", a path, "map generator"); empty if none.
     const std::string& map_source(MapSlot kind) { return map_slot(kind).source; }
     /// Triangles drawn in the last frame, over all panes.
@@ -140,26 +133,8 @@ public:
     /// True while a background job (map stack, bake, scene preparation, a pane's mesh) runs.
     bool busy() const;
 
-    /// The Bake panel's settings (the panel edits them; tests may too).
-    BakeRequest& bake_request() { return bake_request_; }
-    /// What the panel's Bake buttons do: starts `request` on the current scene mesh in the background.
-    /// A request that cannot work (no high-poly path, a mesh without UVs, a bake already running) only
-    /// gives an error message; so do a missing or broken file and a failing bake, when the job ends.
-    void start_bake(const BakeRequest& request);
-    void cancel_bake();
-    /// From start_bake until the frame that collects the result (or the cancellation / error).
-    bool bake_in_progress() const { return bake_job_.running() || bake_job_.done(); }
-    float bake_progress() const { return bake_job_.progress(); }
-    /// Opens the side panel's Bake section and scrolls the panel to it (--bake-high does it at start).
-    void open_bake_section() { open_bake_section_ = true; }
-    /// The panel's "drop sets the high-poly" box: while armed, the next model dropped on the window becomes
-    /// the bake's high-poly (and the box clears) instead of replacing the scene mesh.
-    void arm_high_poly_drop(bool armed) { drop_sets_high_poly_ = armed; }
-    /// The last bake that finished (null before); its maps went to the panes when they fit (tangent space).
-    const BakeOutput* last_bake() const { return last_bake_.get(); }
-    /// Writes the last bake's map to PNG (normals 8-bit; heights 16-bit; a normal bake's height goes to
-    /// PATH_height.png). Errors become a message; returns false then.
-    bool save_bake(const std::string& path);
+    /// The Bake panel: its request, job and last result (tests drive it as the panel's buttons do).
+    BakePanel& bake() { return bake_; }
     /// The map generator panel (open it with open_generator()).
     MapGeneratorPanel& generator() { return generator_; }
     void open_generator(bool open) { settings_.generator_open = open; }
@@ -230,7 +205,6 @@ private:
     void draw_debug_section();
     void draw_profiler_section(const FrameInput& in);
     void draw_messages_section();
-    void draw_bake_section();
     void draw_pane_labels(Rect scene_area);
     void draw_toasts(Rect scene_area);
     bool draw_light_gizmo();
@@ -238,6 +212,7 @@ private:
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
     ViewerSettings settings_;
+    MessageLog messages_;  ///< before the panels that report to it
     std::map<std::string, ParamValues> values_;  ///< per technique id, and "scene"
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     std::vector<Pane> panes_;
@@ -297,16 +272,10 @@ private:
     int applied_generator_serial_ = 0;
     void take_generator_result();
 
-    BakeRequest bake_request_;
-    BackgroundJob<BakeOutput> bake_job_;
-    std::unique_ptr<BakeOutput> last_bake_;
-    bool drop_sets_high_poly_ = false;
-    bool open_bake_section_ = false;  ///< the Bake panel's drop target: a dropped model becomes the high-poly
-    char bake_high_input_[512] = {};
-    char bake_save_input_[512] = "relief-bake.png";
-    void take_bake_result();
+    BakePanel bake_;
+    /// A finished bake's maps into the slots (tangent-space normals and heights; object-space normals to their pane).
+    void apply_bake(const BakeOutput& bake);
 
-    std::deque<Message> messages_;
     std::optional<std::string> screenshot_request_;
     bool quit_requested_ = false;
     char path_input_[4][512] = {};

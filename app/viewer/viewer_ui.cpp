@@ -57,7 +57,7 @@ void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
         draw_light_section();
         draw_panes_section();
         draw_maps_section();
-        draw_bake_section();
+        bake_.draw();
         draw_debug_section();
         draw_profiler_section(in);
         draw_messages_section();

@@ -14,6 +14,7 @@
 #include "tests/support/golden.h"
 #include "tests/support/test_paths.h"
 
+#include <algorithm>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
@@ -106,15 +107,15 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     viewer.edit_settings().ui_visible = false;
     host.render(viewer);
     host.render(viewer);
-    BakeRequest request = viewer.bake_request();
+    BakeRequest request = viewer.bake().request();
     request.kind = BakeKind::Normals;
     request.high_path = bake_data("quad_high.obj");
     request.settings.width = request.settings.height = 64;
     request.settings.bake_height = true;
-    viewer.start_bake(request);
-    EXPECT_TRUE(viewer.bake_in_progress());
-    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
-    ASSERT_NE(viewer.last_bake(), nullptr);
+    viewer.bake().start(request);
+    EXPECT_TRUE(viewer.bake().in_progress());
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "baked " + bake_data("quad_high.obj"), MessageLevel::Info));
     EXPECT_EQ(viewer.map_source(MapSlot::Normal).rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u) << viewer.map_source(MapSlot::Normal);
 
@@ -145,12 +146,50 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     // Save writes what the panes show (and the height next to it).
     const std::string out = test::output_dir("viewer") + "/baked_normals.png";
     std::filesystem::remove(out);
-    ASSERT_TRUE(viewer.save_bake(out));
+    ASSERT_TRUE(viewer.bake().save(out));
     const maps::LoadedImage saved = maps::load_image(out);
     EXPECT_EQ(maps::to_8bit(saved.image).pixels, expected.pixels);
     EXPECT_TRUE(std::filesystem::exists(test::output_dir("viewer") + "/baked_normals_height.png"));
-    EXPECT_FALSE(viewer.save_bake(test::output_dir("viewer") + "/baked.jpg"));
+    EXPECT_FALSE(viewer.bake().save(test::output_dir("viewer") + "/baked.jpg"));
     EXPECT_TRUE(any_message_contains(viewer, "baked.jpg: the bake saves PNG files", MessageLevel::Error));
+}
+
+// Save writes a normal bake's normals and its height as one result: when the height cannot be written (its
+// name is taken by a folder), neither file appears and an earlier normal map stays as it was.
+TEST_F(ViewerBake, SaveWritesTheNormalsAndTheHeightTogetherOrNeither) {
+    HeadlessHost host(160, 90);
+    Viewer viewer(options_for(bake_data("quad_low.obj")), library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    host.render(viewer);
+    BakeRequest request = viewer.bake().request();
+    request.high_path = bake_data("quad_high.obj");
+    request.settings.width = request.settings.height = 32;
+    request.settings.bake_height = true;
+    viewer.bake().start(request);
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.bake().last(), nullptr);
+
+    const std::string dir = test::output_dir("viewer") + "/bake_save_pair";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir + "/pair_height.png");  // the height's name is a folder
+    EXPECT_FALSE(viewer.bake().save(dir + "/pair.png"));
+    EXPECT_TRUE(any_message_contains(viewer, dir + "/pair_height.png", MessageLevel::Error));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/pair.png")) << "no normal map without its height";
+    std::ofstream(dir + "/old.png") << "earlier";
+    std::filesystem::create_directories(dir + "/old_height.png");
+    EXPECT_FALSE(viewer.bake().save(dir + "/old.png"));
+    std::ifstream old(dir + "/old.png");
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(old), {}), "earlier") << "the earlier file is not replaced";
+    std::vector<std::string> names;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    EXPECT_EQ(names, (std::vector<std::string>{"old.png", "old_height.png", "pair_height.png"})) << "no temporaries left";
+
+    std::filesystem::remove_all(dir + "/pair_height.png");
+    EXPECT_TRUE(viewer.bake().save(dir + "/pair.png"));
+    EXPECT_TRUE(std::filesystem::is_regular_file(dir + "/pair.png"));
+    EXPECT_EQ(maps::load_image(dir + "/pair_height.png").image.width, 32);
 }
 
 TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
@@ -167,29 +206,29 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     ASSERT_EQ(before.rfind("scene: bricks", 0), 0u) << before;
 
     gate.close();
-    BakeRequest request = viewer.bake_request();
+    BakeRequest request = viewer.bake().request();
     request.high_path = bake_data("quad_high.obj");
     request.settings.width = request.settings.height = 64;
-    viewer.start_bake(request);
+    viewer.bake().start(request);
     // The job is held before its work: frames go on (the UI shows the progress bar and Cancel).
     const maps::Image8 during = host.render(viewer);
     EXPECT_FALSE(during.empty());
-    EXPECT_TRUE(viewer.bake_in_progress());
+    EXPECT_TRUE(viewer.bake().in_progress());
     EXPECT_TRUE(viewer.busy());
-    viewer.start_bake(request);
+    viewer.bake().start(request);
     EXPECT_TRUE(any_message_contains(viewer, "bake: one is already running", MessageLevel::Error));
-    viewer.cancel_bake();
+    viewer.bake().cancel();
     gate.open();
-    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress(); });
     EXPECT_EQ(gate.held(), 1);
-    EXPECT_FALSE(viewer.bake_in_progress());
+    EXPECT_FALSE(viewer.bake().in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake cancelled", MessageLevel::Info));
-    EXPECT_EQ(viewer.last_bake(), nullptr);
+    EXPECT_EQ(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.map_source(MapSlot::Normal), before) << "no result applied";
     EXPECT_FALSE(viewer.scene_preparing());
     EXPECT_EQ(viewer.technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
     EXPECT_FALSE(host.render(viewer).empty());
-    EXPECT_FALSE(viewer.save_bake(test::output_dir("viewer") + "/nothing.png"));
+    EXPECT_FALSE(viewer.bake().save(test::output_dir("viewer") + "/nothing.png"));
     EXPECT_TRUE(any_message_contains(viewer, "bake: nothing baked yet", MessageLevel::Error));
 }
 
@@ -200,38 +239,38 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     host.render(viewer);
     host.render(viewer);
     const std::string before = viewer.map_source(MapSlot::Normal);
-    BakeRequest request = viewer.bake_request();
+    BakeRequest request = viewer.bake().request();
     request.settings.width = request.settings.height = 32;
 
     request.high_path = dir + "/missing_high.obj";
-    viewer.start_bake(request);
-    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    viewer.bake().start(request);
+    pump(host, viewer, [&] { return viewer.bake().in_progress(); });
     EXPECT_TRUE(any_message_contains(viewer, dir + "/missing_high.obj: ", MessageLevel::Error));
 
     request.high_path = bake_data("garbage.obj");
-    viewer.start_bake(request);
-    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    viewer.bake().start(request);
+    pump(host, viewer, [&] { return viewer.bake().in_progress(); });
     EXPECT_TRUE(any_message_contains(viewer, "garbage.obj", MessageLevel::Error));
 
     request.high_path.clear();
-    viewer.start_bake(request);
-    EXPECT_FALSE(viewer.bake_in_progress());
+    viewer.bake().start(request);
+    EXPECT_FALSE(viewer.bake().in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake: no high-poly model", MessageLevel::Error));
 
     request.high_path = bake_data("quad_high.obj");
     request.settings.samples_per_texel = 3;
-    viewer.start_bake(request);
-    EXPECT_FALSE(viewer.bake_in_progress());
+    viewer.bake().start(request);
+    EXPECT_FALSE(viewer.bake().in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake: samples: must be 1, 4 or 16, not '3'", MessageLevel::Error));
-    EXPECT_EQ(viewer.last_bake(), nullptr);
+    EXPECT_EQ(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.map_source(MapSlot::Normal), before);
 
     // A low-poly without UVs: a message before any work.
     Viewer no_uvs(options_for(bake_data("no_uvs.obj")), library);
     host.render(no_uvs);
     request.settings.samples_per_texel = 1;
-    no_uvs.start_bake(request);
-    EXPECT_FALSE(no_uvs.bake_in_progress());
+    no_uvs.bake().start(request);
+    EXPECT_FALSE(no_uvs.bake().in_progress());
     EXPECT_TRUE(any_message_contains(no_uvs, "has no UVs: load a low-poly with a UV layout", MessageLevel::Error));
     EXPECT_FALSE(host.render(no_uvs).empty());
 }
@@ -240,11 +279,11 @@ TEST_F(ViewerBake, DroppedModelBecomesTheHighPolyWhenArmed) {
     HeadlessHost host(320, 180);
     Viewer viewer(options_for(bake_data("quad_low.obj")), library);
     host.render(viewer);
-    viewer.arm_high_poly_drop(true);
+    viewer.bake().arm_high_poly_drop(true);
     FrameInput in;
     in.dropped_files = {bake_data("quad_high.obj")};
     host.render(viewer, in);
-    EXPECT_EQ(viewer.bake_request().high_path, bake_data("quad_high.obj"));
+    EXPECT_EQ(viewer.bake().request().high_path, bake_data("quad_high.obj"));
     EXPECT_EQ(viewer.settings().mesh, bake_data("quad_low.obj")) << "the scene mesh stays";
     host.render(viewer, in);  // disarmed after one drop: now it is opened as the scene mesh
     EXPECT_EQ(viewer.settings().mesh, bake_data("quad_high.obj"));
@@ -255,12 +294,12 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     Viewer viewer(options_for("sphere", {"pom"}), library);
     host.render(viewer);
     host.render(viewer);
-    BakeRequest request = viewer.bake_request();
+    BakeRequest request = viewer.bake().request();
     request.kind = BakeKind::HeightFromModel;
     request.height_resolution = 64;
-    viewer.start_bake(request);
-    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
-    ASSERT_NE(viewer.last_bake(), nullptr);
+    viewer.bake().start(request);
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.map_source(MapSlot::Height), "height maker: sphere");
     EXPECT_EQ(viewer.map_source(MapSlot::Normal), "derived from the height map");
 
@@ -369,17 +408,17 @@ TEST_F(ViewerBake, BakePanelWhileABakeRunsMatchesGolden) {
     host.render(viewer);
     host.render(viewer);
     gate.close();
-    BakeRequest& request = viewer.bake_request();
+    BakeRequest& request = viewer.bake().request();
     EXPECT_EQ(request.high_path, "quad_high.obj");
     request.settings.width = request.settings.height = 64;
     request.settings.samples_per_texel = 4;
     request.settings.bake_height = true;
-    viewer.start_bake(request);
+    viewer.bake().start(request);
     const maps::Image8 img = host.render(viewer);
     EXPECT_TRUE(test::matches_golden("viewer", "bake_panel_740x520", img, kUiTolerance));
-    viewer.cancel_bake();
+    viewer.bake().cancel();
     gate.open();
-    pump(host, viewer, [&] { return viewer.bake_in_progress(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress(); });
 }
 
 // The shown panes' own meshes (here the ground truth's displaced mesh) are made with the scene, off the UI
@@ -445,14 +484,14 @@ TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
     host.render(viewer);
     ASSERT_NE(viewer.technique_scene(), nullptr);
     ASSERT_EQ(viewer.technique_scene()->mesh_info().uv_tiles, glm::vec2(1.0f));
-    BakeRequest request = viewer.bake_request();
+    BakeRequest request = viewer.bake().request();
     request.kind = BakeKind::Normals;
     request.high_path = bake_data("quad_high.obj");
     request.settings.width = request.settings.height = 64;
     request.settings.normal_space = bake::NormalSpace::Object;
-    viewer.start_bake(request);
-    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
-    ASSERT_NE(viewer.last_bake(), nullptr);
+    viewer.bake().start(request);
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "object-space normals go to the object-space normal pane", MessageLevel::Info));
 
     bake::MapBakeSettings s = BakeRequest::default_bake_settings();
@@ -467,10 +506,10 @@ TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
     EXPECT_EQ(viewer.last_frame_triangles(), viewer.technique_scene()->cpu_mesh().triangle_count()) << "and the pane drew";
 
     // The Height Maker's new heights: the object-space map is made from the scene's maps again, not the bake's.
-    BakeRequest height = viewer.bake_request();
+    BakeRequest height = viewer.bake().request();
     height.kind = BakeKind::HeightFromModel;
     height.height_resolution = 64;
-    viewer.start_bake(height);
-    pump(host, viewer, [&] { return viewer.bake_in_progress() || viewer.scene_preparing(); });
+    viewer.bake().start(height);
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
     EXPECT_NE(viewer.technique_scene()->object_normal_map().pixels, expected.pixels);
 }
