@@ -6,10 +6,8 @@
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
-#include "mesh/isolated_load.h"
 #include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
-#include "mesh/tangents.h"
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/pipeline_state.h"
@@ -50,6 +48,10 @@ std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal",
 Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     : options_(std::move(options)),
       library_(library),
+      jobs_(SceneJobs::Context{.mesh_loader = options_.mesh_loader,
+                               .allow_files_outside_folder = options_.allow_files_outside_folder,
+                               .job_hook = options_.job_hook,
+                               .wait = options_.deterministic || options_.wait_for_scene}),
       bake_(BakePanel::Context{.low_poly = mesh_,
                                .low_poly_name = settings_.mesh,
                                .messages = messages_,
@@ -150,50 +152,26 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         set_mesh(mesh::make_builtin(name_or_path), name_or_path);
     } else if (is_model_path(name_or_path)) {
         // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
-        // One load at a time: a request while one runs waits for it (the latest request wins).
-        if (model_job_.running() || model_job_.done()) {
-            queued_model_ = std::make_unique<std::string>(name_or_path);
-        } else {
-            start_model_job(name_or_path);
-        }
+        jobs_.load_model(name_or_path);
+        if (jobs_.waits()) take_model_result();  // scripted runs: the frame that asks shows it
     } else {
         messages_.add(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
-        if (!gpu_mesh_ && !model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
-    }
-}
-
-void Viewer::start_model_job(const std::string& path) {
-    model_job_path_ = path;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    mesh::MeshLoadOptions load_options;
-    load_options.allow_files_outside_folder = options_.allow_files_outside_folder;
-    model_job_.start("model", [path, hook, load_options, loader = options_.mesh_loader](JobControl&) {
-        if (hook) hook("model");
-        // throws "path: problem"; in a child process when the viewer has a loader (a crash there is an error here)
-        mesh::LoadedMesh loaded = mesh::load_mesh_isolated(path, load_options, loader);
-        if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
-        return loaded;
-    });
-    if (options_.deterministic || options_.wait_for_scene) {  // scripted runs: the frame that asks shows it
-        model_job_.wait();
-        take_model_result();
+        if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
 }
 
 void Viewer::take_model_result() {
-    std::string error;
-    std::unique_ptr<mesh::LoadedMesh> loaded = model_job_.take_result(&error);
-    if (loaded) {
-        messages_.add(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
-                                            (loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
-        set_mesh(std::move(loaded->mesh), model_job_path_);
-    } else {
-        messages_.add(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
-        if (!gpu_mesh_ && !queued_model_) set_mesh(mesh::make_builtin("sphere"), "sphere");
-    }
-    if (queued_model_) {
-        const std::unique_ptr<std::string> next = std::move(queued_model_);
-        load_mesh(*next);
+    // A queued request starts as one is taken: in waiting runs it is done at once, so take it too.
+    while (std::optional<SceneJobs::ModelLoad> load = jobs_.take_model()) {
+        if (load->loaded) {
+            messages_.add(MessageLevel::Info, load->path + ": " + load->loaded->report.summary() +
+                                                  (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+            set_mesh(std::move(load->loaded->mesh), load->path);
+        } else {
+            messages_.add(MessageLevel::Error, load->error);
+            if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
+        }
+        if (!jobs_.waits()) break;
     }
 }
 
@@ -216,52 +194,32 @@ void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
 void Viewer::update_technique_scene() {
     // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
     // dropped), so no request ever blocks the UI thread on a join.
-    if (scene_job_.done()) take_scene_result();
-    if (!scene_dirty_ || scene_job_.running()) return;
+    if (jobs_.scene_done()) take_scene_result();
+    if (!scene_dirty_ || jobs_.scene_running()) return;
     scene_dirty_ = false;
-    start_scene_job();
-    if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: the frame that asks draws it
-        scene_job_.wait();
-        take_scene_result();
-    }
-}
-
-void Viewer::start_scene_job() {
     // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
-    // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
-    auto maps = std::make_shared<renderer::SceneMaps>();
-    if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
-    maps->albedo = albedo_.image;
-    auto params = std::make_shared<const ParamValues>(values_.at("scene"));
-    unsigned maps_ahead = renderer::kNeedsNoMaps;  // lazy maps a shown pane needs: made with the rest, not later on the UI thread
-    // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
-    // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
-    auto pane_values = std::make_shared<std::vector<std::pair<std::string, ParamValues>>>();
+    SceneJobs::SceneInputs inputs;
+    if (user_maps_) inputs.maps = {height_.image, normal_.image, baked_object_normals_};
+    inputs.maps.albedo = albedo_.image;
+    inputs.scene_params = values_.at("scene");
+    // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
+    // own meshes (the ground truth's displaced mesh, dense meshes).
+    inputs.maps_ahead = renderer::kNeedsNoMaps;
     for (const Pane& p : panes_) {
-        maps_ahead |= p.source->info().maps;
-        pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
+        inputs.maps_ahead |= p.source->info().maps;
+        inputs.pane_values.emplace_back(p.source->id(), values_.at(p.source->id()));
     }
-    std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
-    const std::string name = settings_.mesh;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    scene_job_.start("scene", [=](JobControl& control) {
-        if (hook) hook("scene");
-        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, maps_ahead)
-                                                  : renderer::prepare_technique_scene(name, *params, *maps, maps_ahead);
-        for (const auto& [id, values] : *pane_values) {
-            if (control.cancelled()) throw Cancelled{};
-            std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
-            if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
-        }
-        return data;
-    });
+    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
+    inputs.builtin_name = settings_.mesh;
+    jobs_.start_scene(std::move(inputs));
+    if (jobs_.waits()) take_scene_result();  // screenshots, goldens: the frame that asks draws it
 }
 
 void Viewer::take_scene_result() {
     std::string error;
-    std::unique_ptr<renderer::TechniqueSceneData> data = scene_job_.take_result(&error);
+    std::unique_ptr<renderer::TechniqueSceneData> data = jobs_.take_scene(&error);
     if (scene_dirty_) return;  // something changed meanwhile: the next preparation replaces this one
     scene_ready_ = true;
     technique_scene_.reset();
@@ -280,9 +238,9 @@ void Viewer::take_scene_result() {
 
 void Viewer::update_pane_meshes() {
     if (!technique_scene_) return;
-    if (pane_mesh_job_.done()) {
+    if (jobs_.pane_mesh_done()) {
         std::string error;
-        std::unique_ptr<PaneMesh> made = pane_mesh_job_.take_result(&error);
+        std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
         if (!error.empty()) messages_.add(MessageLevel::Error, error);
         // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
         // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
@@ -311,34 +269,13 @@ void Viewer::update_pane_meshes() {
             drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
             continue;
         }
-        if (pane_mesh_job_.running()) continue;  // one at a time; this one's turn comes when it ends
-        start_pane_mesh_job(id, wanted);
-        if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: shown in this frame
-            pane_mesh_job_.wait();
+        if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends
+        jobs_.start_pane_mesh(technique_scene_->data(), id, wanted);
+        if (jobs_.waits()) {  // screenshots, goldens: shown in this frame
             update_pane_meshes();
             return;
         }
     }
-}
-
-void Viewer::start_pane_mesh_job(const std::string& id, const ParamValues& values) {
-    // A copy of the scene's CPU data without what the mesh hooks never read (prepared meshes, object normals).
-    auto data = std::make_shared<renderer::TechniqueSceneData>();
-    const renderer::TechniqueSceneData& scene = technique_scene_->data();
-    data->mesh_info = scene.mesh_info;
-    data->builtin = scene.builtin;
-    data->cpu_mesh = scene.cpu_mesh;
-    data->view = scene.view;
-    data->encoding = scene.encoding;
-    data->heights = scene.heights;
-    data->cache_key = scene.cache_key;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    pane_mesh_job_.start("mesh for " + id, [data, id, values, hook](JobControl&) {
-        if (hook) hook("pane mesh");
-        std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(*data, values);
-        if (!m) throw Error(id + ": has no mesh of its own to prepare");
-        return PaneMesh{id, std::move(m->key), values, std::move(m->mesh)};
-    });
 }
 
 void Viewer::show_scene_maps() {
@@ -461,7 +398,7 @@ std::vector<std::string> Viewer::pane_ids() const {
 }
 
 bool Viewer::busy() const {
-    return generator_.running() || bake_.running() || scene_job_.running() || model_job_.running() || pane_mesh_job_.running();
+    return generator_.running() || bake_.running() || jobs_.busy();
 }
 
 void Viewer::take_generator_result() {
@@ -568,7 +505,7 @@ void Viewer::frame(const FrameInput& in) {
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
     if (const BakeOutput* baked = bake_.collect()) apply_bake(*baked);  // may mark the scene dirty too
-    if (model_job_.done()) take_model_result();  // so may a model that finished loading
+    take_model_result();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
     const bool first_frame = frames_seen_ == 0;

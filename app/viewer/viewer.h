@@ -14,6 +14,7 @@
 #include "app/viewer/map_textures.h"
 #include "app/viewer/messages.h"
 #include "app/viewer/pane_source.h"
+#include "app/viewer/scene_jobs.h"
 #include "app/viewer/settings.h"
 #include "mesh/mesh_io.h"
 #include "renderer/comparison.h"
@@ -121,15 +122,14 @@ public:
     /// True from a change that needs a new technique scene (a model, maps, scene parameters) until the
     /// frame that puts it in place. Meanwhile the panes draw the previous scene and say "preparing".
     /// The CPU part runs in the background; in deterministic mode the frame waits for it.
-    bool scene_preparing() const { return scene_dirty_ || scene_job_.running() || scene_job_.done(); }
-    /// True while a model file loads (Assimp and tangents, in the background; deterministic and scripted
-    /// runs wait for it). The current mesh stays meanwhile; settings().mesh names it until the new one is in.
-    bool model_loading() const { return model_job_.running() || model_job_.done() || queued_model_ != nullptr; }
+    bool scene_preparing() const { return scene_dirty_ || jobs_.scene_running() || jobs_.scene_done(); }
+    /// The background jobs on what the panes show. jobs().model_loading(): a model file loads (Assimp and
+    /// tangents; deterministic and scripted runs wait for it), the current mesh stays meanwhile and
+    /// settings().mesh names it until the new one is in. jobs().pane_mesh_preparing(): a pane's own mesh (ground
+    /// truth, dense mesh) for changed parameters is made, the pane draws its previous values meanwhile.
+    const SceneJobs& jobs() const { return jobs_; }
     /// A technique's (or "scene"'s) parameter values: the UI edits them; tests may too (from the next frame).
     ParamValues& edit_values(const std::string& id) { return values_.at(id); }
-    /// True while a pane's own mesh (ground truth, dense mesh) for changed parameters is made in the
-    /// background; the pane draws its previous values meanwhile (deterministic and scripted runs wait).
-    bool pane_mesh_preparing() const { return pane_mesh_job_.running() || pane_mesh_job_.done(); }
     /// True while a background job (map stack, bake, scene preparation, a pane's mesh) runs.
     bool busy() const;
 
@@ -165,13 +165,10 @@ private:
     // scene
     void load_mesh(const std::string& name_or_path);
     void set_mesh(mesh::Mesh m, const std::string& name_or_path);
-    void start_model_job(const std::string& path);
     void take_model_result();
     void update_technique_scene();
-    void start_scene_job();
     void take_scene_result();
     void update_pane_meshes();
-    void start_pane_mesh_job(const std::string& id, const ParamValues& values);
     void load_map(MapSlot kind, const std::string& path);
     void show_scene_maps();
     void set_map(MapSlot kind, maps::ImageF image, std::string source);
@@ -227,20 +224,11 @@ private:
     float scene_radius_ = 1.0f;
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
     bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
-    BackgroundJob<renderer::TechniqueSceneData> scene_job_;
+    SceneJobs jobs_;
     /// Per technique id, the parameter values its pane draws with. They follow values_ at once, except when
     /// the change needs a new mesh of the technique's own (ground truth density, dense meshes): that mesh is
-    /// made on pane_mesh_job_ while the pane keeps drawing the values it has (the UI never waits for it).
+    /// made on a SceneJobs pane-mesh job while the pane keeps drawing the values it has (the UI never waits for it).
     std::map<std::string, ParamValues> drawn_values_;
-    struct PaneMesh {
-        std::string id, key;
-        ParamValues values;
-        mesh::Mesh mesh;
-    };
-    BackgroundJob<PaneMesh> pane_mesh_job_;
-    BackgroundJob<mesh::LoadedMesh> model_job_;
-    std::string model_job_path_;
-    std::unique_ptr<std::string> queued_model_;  ///< asked for while another loaded: loaded next
     SceneMap height_, normal_, albedo_;
     /// An object-space bake for the object-space normal pane (encoded like the normal slot); any new height or
     /// normal map clears it (set_map), since it would no longer match them.

@@ -381,7 +381,7 @@ void Viewer::draw_pane_labels(Rect scene_area) {
             std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%", p.error.mean_abs_linear, 100.0 * p.error.silhouette_mismatch);
             text += line;
         }
-        if (model_loading()) text += "\nloading " + model_job_path_ + "...";
+        if (jobs_.model_loading()) text += "\nloading " + jobs_.model_path() + "...";
         else if (!scene_ready_ || scene_preparing()) text += "\npreparing the scene (maps, programs)...";
         else if (!technique_scene_) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);

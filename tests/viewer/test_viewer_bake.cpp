@@ -354,13 +354,13 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
     };
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the load is held
-        EXPECT_TRUE(viewer.model_loading());
+        EXPECT_TRUE(viewer.jobs().model_loading());
         EXPECT_EQ(viewer.settings().mesh, "sphere");
         old_scene_is_drawn("loading");
     }
     EXPECT_EQ(model_gate.held(), 1);
     model_gate.open();
-    pump(host, viewer, [&] { return viewer.model_loading(); });
+    pump(host, viewer, [&] { return viewer.jobs().model_loading(); });
     EXPECT_EQ(viewer.settings().mesh, model);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the preparation is held
@@ -382,7 +382,7 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
     viewer.open_file(bake_data("garbage.obj"));
     host.render(viewer);
     model_gate.open();
-    pump(host, viewer, [&] { return viewer.model_loading() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.jobs().model_loading() || viewer.scene_preparing(); });
     EXPECT_EQ(model_gate.held(), 3);
     EXPECT_TRUE(any_message_contains(viewer, "garbage.obj", MessageLevel::Error));
     EXPECT_EQ(viewer.settings().mesh, bake_data("quad_high.obj"));
@@ -462,13 +462,13 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     viewer.edit_values("truth").set("density", 3);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the mesh job is held
-        EXPECT_TRUE(viewer.pane_mesh_preparing());
+        EXPECT_TRUE(viewer.jobs().pane_mesh_preparing());
         EXPECT_TRUE(viewer.busy());
         EXPECT_EQ(viewer.last_frame_triangles(), at_2) << "the previous mesh is drawn meanwhile";
     }
     EXPECT_EQ(gate.held(), 1) << "one job, however many frames ask";
     gate.open();
-    pump(host, viewer, [&] { return viewer.pane_mesh_preparing(); });
+    pump(host, viewer, [&] { return viewer.jobs().pane_mesh_preparing(); });
     EXPECT_EQ(viewer.last_frame_triangles(), at_3) << "the new mesh is drawn once made";
     EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u) << "and was taken by the pane";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
