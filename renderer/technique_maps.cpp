@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "renderer/technique_maps.h"
 
+#include "bake/uv_layout.h"
 #include "maps/height_generators.h"
 #include "maps/normal_encoding.h"
 #include "maps/normal_maps.h"
@@ -8,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 namespace relief::renderer {
 
@@ -48,40 +50,43 @@ maps::Image8 bake_object_normals(const mesh::Mesh& mesh, const maps::Image8& tan
     maps::Image8 out(w, h, 4, 255);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) out.at(x, y, 0) = out.at(x, y, 1) = 128;  // uncovered: +Z, still valid
-    const int tw = tangent_normals.width, th = tangent_normals.height;
+    // The UV layout as texels through the bakers' one rasteriser (bake/uv_layout.h): the same texel ownership,
+    // overlap rule and conservative edges as `relief bake normals`, so the two object-space maps agree.
+    std::vector<bake::UvTriangle> tris;
+    tris.reserve(mesh.indices.size() / 3);
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const mesh::Vertex* v[3] = {&mesh.vertices[mesh.indices[t]], &mesh.vertices[mesh.indices[t + 1]],
-                                    &mesh.vertices[mesh.indices[t + 2]]};
-        glm::vec2 p[3];  // texel coordinates, y down (row 0 = top = v at its maximum)
-        for (int i = 0; i < 3; ++i)
-            p[i] = {v[i]->uv.x / uv_tiles.x * float(w), (1.0f - v[i]->uv.y / uv_tiles.y) * float(h)};
-        const float area = (p[1].x - p[0].x) * (p[2].y - p[0].y) - (p[2].x - p[0].x) * (p[1].y - p[0].y);
-        if (std::abs(area) < 1e-12f) continue;
-        const int x0 = std::max(0, int(std::floor(std::min({p[0].x, p[1].x, p[2].x}))));
-        const int x1 = std::min(w - 1, int(std::ceil(std::max({p[0].x, p[1].x, p[2].x}))));
-        const int y0 = std::max(0, int(std::floor(std::min({p[0].y, p[1].y, p[2].y}))));
-        const int y1 = std::min(h - 1, int(std::ceil(std::max({p[0].y, p[1].y, p[2].y}))));
-        for (int y = y0; y <= y1; ++y) {
-            for (int x = x0; x <= x1; ++x) {
-                const glm::vec2 c(float(x) + 0.5f, float(y) + 0.5f);
-                auto edge = [&](glm::vec2 a, glm::vec2 b) { return (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y); };
-                const float b0 = edge(p[1], p[2]) / area, b1 = edge(p[2], p[0]) / area, b2 = edge(p[0], p[1]) / area;
-                const float eps = -1e-4f;
-                if (b0 < eps || b1 < eps || b2 < eps) continue;
-                const glm::vec3 n = glm::normalize(b0 * v[0]->normal + b1 * v[1]->normal + b2 * v[2]->normal);
-                glm::vec3 tan = b0 * glm::vec3(v[0]->tangent) + b1 * glm::vec3(v[1]->tangent) + b2 * glm::vec3(v[2]->tangent);
-                tan = glm::normalize(tan - n * glm::dot(n, tan));
-                const float sign = v[0]->tangent.w < 0.0f ? -1.0f : 1.0f;
-                const glm::vec3 bit = sign * glm::cross(n, tan);
-                // The tangent-space texel under this uv (nearest; the tile repeats).
-                const glm::vec2 uv = b0 * v[0]->uv + b1 * v[1]->uv + b2 * v[2]->uv;
-                const float fu = uv.x - std::floor(uv.x), fv = uv.y - std::floor(uv.y);
-                const int tx = std::clamp(int(fu * float(tw)), 0, tw - 1);
-                const int ty = std::clamp(int((1.0f - fv) * float(th)), 0, th - 1);
-                const glm::vec3 nt = decode(tangent_normals, tx, ty);
-                const glm::vec3 no = glm::normalize(nt.x * tan + nt.y * bit + nt.z * n);
-                for (int k = 0; k < 3; ++k) out.at(x, y, k) = maps::encode_normal_component(no[k]);
-            }
+        bake::UvTriangle tri{};
+        for (int i = 0; i < 3; ++i) {
+            const glm::vec2 uv = mesh.vertices[mesh.indices[t + size_t(i)]].uv;
+            tri.p[i] = {uv.x / uv_tiles.x * float(w), (1.0f - uv.y / uv_tiles.y) * float(h)};  // y down: row 0 = top
+        }
+        tri.area2 = (tri.p[1].x - tri.p[0].x) * (tri.p[2].y - tri.p[0].y) - (tri.p[2].x - tri.p[0].x) * (tri.p[1].y - tri.p[0].y);
+        if (std::abs(tri.area2) < 1e-12f) tri.area2 = 0.0f;
+        tris.push_back(tri);
+    }
+    const bake::TexelOwners owners = bake::rasterise_uv_layout(tris, w, h);
+    const int tw = tangent_normals.width, th = tangent_normals.height;
+    for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+            const std::int32_t owner = owners.triangle[size_t(y) * size_t(w) + size_t(x)];
+            if (owner < 0) continue;
+            const size_t t = size_t(owner) * 3;
+            const mesh::Vertex* v[3] = {&mesh.vertices[mesh.indices[t]], &mesh.vertices[mesh.indices[t + 1]],
+                                        &mesh.vertices[mesh.indices[t + 2]]};
+            const glm::vec3 b = bake::clamped_barycentric(tris[size_t(owner)], {float(x) + 0.5f, float(y) + 0.5f}, nullptr);
+            const glm::vec3 n = glm::normalize(b[0] * v[0]->normal + b[1] * v[1]->normal + b[2] * v[2]->normal);
+            glm::vec3 tan = b[0] * glm::vec3(v[0]->tangent) + b[1] * glm::vec3(v[1]->tangent) + b[2] * glm::vec3(v[2]->tangent);
+            tan = glm::normalize(tan - n * glm::dot(n, tan));
+            const float sign = v[0]->tangent.w < 0.0f ? -1.0f : 1.0f;
+            const glm::vec3 bit = sign * glm::cross(n, tan);
+            // The tangent-space texel under this uv (nearest; the tile repeats).
+            const glm::vec2 uv = b[0] * v[0]->uv + b[1] * v[1]->uv + b[2] * v[2]->uv;
+            const float fu = uv.x - std::floor(uv.x), fv = uv.y - std::floor(uv.y);
+            const int tx = std::clamp(int(fu * float(tw)), 0, tw - 1);
+            const int ty = std::clamp(int((1.0f - fv) * float(th)), 0, th - 1);
+            const glm::vec3 nt = decode(tangent_normals, tx, ty);
+            const glm::vec3 no = glm::normalize(nt.x * tan + nt.y * bit + nt.z * n);
+            for (int k = 0; k < 3; ++k) out.at(x, y, k) = maps::encode_normal_component(no[k]);
         }
     }
     return out;
