@@ -6,10 +6,8 @@
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
-#include "mesh/isolated_load.h"
 #include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
-#include "mesh/tangents.h"
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/pipeline_state.h"
@@ -36,6 +34,8 @@ std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
     return p;
 }
 
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
 bool is_builtin_mesh(const std::string& name) {
     const std::vector<std::string> builtins = mesh::builtin_mesh_names();
     return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
@@ -46,10 +46,21 @@ bool is_builtin_mesh(const std::string& name) {
 std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal", "pom"}; }
 
 Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
-    : options_(std::move(options)), library_(library) {
+    : options_(std::move(options)),
+      library_(library),
+      jobs_(SceneJobs::Context{.mesh_loader = options_.mesh_loader,
+                               .allow_files_outside_folder = options_.allow_files_outside_folder,
+                               .job_hook = options_.job_hook,
+                               .wait = options_.deterministic || options_.wait_for_scene}),
+      bake_(BakePanel::Context{.low_poly = mesh_,
+                               .low_poly_name = settings_.mesh,
+                               .messages = messages_,
+                               .mesh_loader = options_.mesh_loader,
+                               .allow_files_outside_folder = options_.allow_files_outside_folder,
+                               .job_hook = options_.job_hook}) {
     std::string warning;
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
-    if (!warning.empty()) add_message(MessageLevel::Warning, warning);
+    if (!warning.empty()) messages_.add(MessageLevel::Warning, warning);
     if (options_.layout) settings_.layout = *options_.layout;
 
     for (const renderer::TechniqueInfo& info : renderer::all_technique_infos())
@@ -75,7 +86,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         try {
             renderer::apply_set_arguments({key + "=" + value}, values_);
         } catch (const Error& e) {
-            add_message(MessageLevel::Warning, std::string("settings: ") + e.what());
+            messages_.add(MessageLevel::Warning, std::string("settings: ") + e.what());
         }
     }
     renderer::apply_set_arguments(options_.parameter_overrides, values_);
@@ -112,9 +123,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (const std::string p = map_path(options_.albedo_map, settings_.albedo_map); !p.empty()) load_map(MapSlot::Albedo, p);
 
     if (options_.bake_high) {
-        bake_request_.high_path = *options_.bake_high;
-        std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", options_.bake_high->c_str());
-        open_bake_section_ = true;
+        bake_.set_high_poly(*options_.bake_high);
+        bake_.open_section();
     }
 
     timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
@@ -142,50 +152,26 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         set_mesh(mesh::make_builtin(name_or_path), name_or_path);
     } else if (is_model_path(name_or_path)) {
         // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
-        // One load at a time: a request while one runs waits for it (the latest request wins).
-        if (model_job_.running() || model_job_.done()) {
-            queued_model_ = std::make_unique<std::string>(name_or_path);
-        } else {
-            start_model_job(name_or_path);
-        }
+        jobs_.load_model(name_or_path);
+        if (jobs_.waits()) take_model_result();  // scripted runs: the frame that asks shows it
     } else {
-        add_message(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
-        if (!gpu_mesh_ && !model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
-    }
-}
-
-void Viewer::start_model_job(const std::string& path) {
-    model_job_path_ = path;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    mesh::MeshLoadOptions load_options;
-    load_options.allow_files_outside_folder = options_.allow_files_outside_folder;
-    model_job_.start("model", [path, hook, load_options, loader = options_.mesh_loader](JobControl&) {
-        if (hook) hook("model");
-        // throws "path: problem"; in a child process when the viewer has a loader (a crash there is an error here)
-        mesh::LoadedMesh loaded = mesh::load_mesh_isolated(path, load_options, loader);
-        if (loaded.mesh.has_uvs && !loaded.mesh.has_tangents) mesh::compute_tangents(loaded.mesh);
-        return loaded;
-    });
-    if (options_.deterministic || options_.wait_for_scene) {  // scripted runs: the frame that asks shows it
-        model_job_.wait();
-        take_model_result();
+        messages_.add(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
 }
 
 void Viewer::take_model_result() {
-    std::string error;
-    std::unique_ptr<mesh::LoadedMesh> loaded = model_job_.take_result(&error);
-    if (loaded) {
-        add_message(MessageLevel::Info, model_job_path_ + ": " + loaded->report.summary() +
-                                            (loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
-        set_mesh(std::move(loaded->mesh), model_job_path_);
-    } else {
-        add_message(MessageLevel::Error, error.empty() ? model_job_path_ + ": loading stopped" : error);
-        if (!gpu_mesh_ && !queued_model_) set_mesh(mesh::make_builtin("sphere"), "sphere");
-    }
-    if (queued_model_) {
-        const std::unique_ptr<std::string> next = std::move(queued_model_);
-        load_mesh(*next);
+    // A queued request starts as one is taken: in waiting runs it is done at once, so take it too.
+    while (std::optional<SceneJobs::ModelLoad> load = jobs_.take_model()) {
+        if (load->loaded) {
+            messages_.add(MessageLevel::Info, load->path + ": " + load->loaded->report.summary() +
+                                                  (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+            set_mesh(std::move(load->loaded->mesh), load->path);
+        } else {
+            messages_.add(MessageLevel::Error, load->error);
+            if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
+        }
+        if (!jobs_.waits()) break;
     }
 }
 
@@ -208,52 +194,32 @@ void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
 void Viewer::update_technique_scene() {
     // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
     // dropped), so no request ever blocks the UI thread on a join.
-    if (scene_job_.done()) take_scene_result();
-    if (!scene_dirty_ || scene_job_.running()) return;
+    if (jobs_.scene_done()) take_scene_result();
+    if (!scene_dirty_ || jobs_.scene_running()) return;
     scene_dirty_ = false;
-    start_scene_job();
-    if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: the frame that asks draws it
-        scene_job_.wait();
-        take_scene_result();
-    }
-}
-
-void Viewer::start_scene_job() {
     // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
-    // Everything here is copied: the job (tangents, maps, the object-space bake) runs on its own thread.
-    auto maps = std::make_shared<renderer::SceneMaps>();
-    if (user_maps_) *maps = {height_.image, normal_.image, baked_object_normals_};
-    maps->albedo = albedo_.image;
-    auto params = std::make_shared<const ParamValues>(values_.at("scene"));
-    unsigned maps_ahead = renderer::kNeedsNoMaps;  // lazy maps a shown pane needs: made with the rest, not later on the UI thread
-    // The shown panes' own meshes (the ground truth's displaced mesh, dense meshes) are made there too, by a
-    // fresh instance of each technique (the viewer's own may be rebuilt by hot reload meanwhile).
-    auto pane_values = std::make_shared<std::vector<std::pair<std::string, ParamValues>>>();
+    SceneJobs::SceneInputs inputs;
+    if (user_maps_) inputs.maps = {height_.image, normal_.image, baked_object_normals_};
+    inputs.maps.albedo = albedo_.image;
+    inputs.scene_params = values_.at("scene");
+    // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
+    // own meshes (the ground truth's displaced mesh, dense meshes).
+    inputs.maps_ahead = renderer::kNeedsNoMaps;
     for (const Pane& p : panes_) {
-        maps_ahead |= p.source->info().maps;
-        pane_values->emplace_back(p.source->id(), values_.at(p.source->id()));
+        inputs.maps_ahead |= p.source->info().maps;
+        inputs.pane_values.emplace_back(p.source->id(), values_.at(p.source->id()));
     }
-    std::shared_ptr<const mesh::Mesh> model = mesh_is_builtin_ ? nullptr : std::make_shared<const mesh::Mesh>(mesh_);
-    const std::string name = settings_.mesh;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    scene_job_.start("scene", [=](JobControl& control) {
-        if (hook) hook("scene");
-        renderer::TechniqueSceneData data = model ? renderer::prepare_technique_scene(*model, *params, *maps, maps_ahead)
-                                                  : renderer::prepare_technique_scene(name, *params, *maps, maps_ahead);
-        for (const auto& [id, values] : *pane_values) {
-            if (control.cancelled()) throw Cancelled{};
-            std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
-            if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
-        }
-        return data;
-    });
+    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
+    inputs.builtin_name = settings_.mesh;
+    jobs_.start_scene(std::move(inputs));
+    if (jobs_.waits()) take_scene_result();  // screenshots, goldens: the frame that asks draws it
 }
 
 void Viewer::take_scene_result() {
     std::string error;
-    std::unique_ptr<renderer::TechniqueSceneData> data = scene_job_.take_result(&error);
+    std::unique_ptr<renderer::TechniqueSceneData> data = jobs_.take_scene(&error);
     if (scene_dirty_) return;  // something changed meanwhile: the next preparation replaces this one
     scene_ready_ = true;
     technique_scene_.reset();
@@ -262,7 +228,7 @@ void Viewer::take_scene_result() {
         technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
         drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
         return;
     }
     if (!user_maps_) show_scene_maps();
@@ -272,10 +238,10 @@ void Viewer::take_scene_result() {
 
 void Viewer::update_pane_meshes() {
     if (!technique_scene_) return;
-    if (pane_mesh_job_.done()) {
+    if (jobs_.pane_mesh_done()) {
         std::string error;
-        std::unique_ptr<PaneMesh> made = pane_mesh_job_.take_result(&error);
-        if (!error.empty()) add_message(MessageLevel::Error, error);
+        std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
+        if (!error.empty()) messages_.add(MessageLevel::Error, error);
         // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
         // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
         std::string prefix = technique_scene_->cache_key();
@@ -303,34 +269,13 @@ void Viewer::update_pane_meshes() {
             drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
             continue;
         }
-        if (pane_mesh_job_.running()) continue;  // one at a time; this one's turn comes when it ends
-        start_pane_mesh_job(id, wanted);
-        if (options_.deterministic || options_.wait_for_scene) {  // screenshots, goldens: shown in this frame
-            pane_mesh_job_.wait();
+        if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends
+        jobs_.start_pane_mesh(technique_scene_->data(), id, wanted);
+        if (jobs_.waits()) {  // screenshots, goldens: shown in this frame
             update_pane_meshes();
             return;
         }
     }
-}
-
-void Viewer::start_pane_mesh_job(const std::string& id, const ParamValues& values) {
-    // A copy of the scene's CPU data without what the mesh hooks never read (prepared meshes, object normals).
-    auto data = std::make_shared<renderer::TechniqueSceneData>();
-    const renderer::TechniqueSceneData& scene = technique_scene_->data();
-    data->mesh_info = scene.mesh_info;
-    data->builtin = scene.builtin;
-    data->cpu_mesh = scene.cpu_mesh;
-    data->view = scene.view;
-    data->encoding = scene.encoding;
-    data->heights = scene.heights;
-    data->cache_key = scene.cache_key;
-    const std::function<void(const std::string&)> hook = options_.job_hook;
-    pane_mesh_job_.start("mesh for " + id, [data, id, values, hook](JobControl&) {
-        if (hook) hook("pane mesh");
-        std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(*data, values);
-        if (!m) throw Error(id + ": has no mesh of its own to prepare");
-        return PaneMesh{id, std::move(m->key), values, std::move(m->mesh)};
-    });
 }
 
 void Viewer::show_scene_maps() {
@@ -366,16 +311,16 @@ void Viewer::load_map(MapSlot kind, const std::string& path) {
         set_map(kind, std::move(img.image), path);
         if (kind != MapSlot::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
         (kind == MapSlot::Height ? settings_.height_map : kind == MapSlot::Normal ? settings_.normal_map : settings_.albedo_map) = path;
-        add_message(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+        messages_.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
     }
 }
 
 void Viewer::open_file(const std::string& path) {
     if (is_model_path(path)) load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
-    else add_message(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+    else messages_.add(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
 }
 
 renderer::SceneView Viewer::scene_view() const {
@@ -453,7 +398,7 @@ std::vector<std::string> Viewer::pane_ids() const {
 }
 
 bool Viewer::busy() const {
-    return generator_.running() || bake_job_.running() || scene_job_.running() || model_job_.running() || pane_mesh_job_.running();
+    return generator_.running() || bake_.running() || jobs_.busy();
 }
 
 void Viewer::take_generator_result() {
@@ -479,10 +424,30 @@ void Viewer::take_generator_result() {
     }
 }
 
-void Viewer::add_message(MessageLevel level, std::string text) {
-    if (level != MessageLevel::Info) std::fprintf(stderr, "relief view: %s\n", text.c_str());
-    messages_.push_back({level, std::move(text), clock_seconds_});
-    while (messages_.size() > 50) messages_.pop_front();
+void Viewer::apply_bake(const BakeOutput& r) {
+    if (r.kind == BakeKind::HeightFromModel) {
+        set_map(MapSlot::Height, height_with_neutral_misses(r.height), "height maker: " + file_name(r.low_name));
+        normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
+        user_maps_ = scene_dirty_ = true;
+        return;
+    }
+    const std::string source = "bake: " + file_name(r.high_path) + " onto " + file_name(r.low_name);
+    if (!r.normals.height.empty()) {
+        set_map(MapSlot::Height, normalised_bake_height(r.normals), source);
+        user_maps_ = scene_dirty_ = true;
+    }
+    if (r.normal_space == bake::NormalSpace::Tangent) {
+        set_map(MapSlot::Normal, encoded_normals(r.normals.normal), source);
+        user_maps_ = scene_dirty_ = true;
+    } else if (technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f)) {
+        // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
+        baked_object_normals_ = encoded_normals(r.normals.normal);
+        user_maps_ = scene_dirty_ = true;
+        messages_.add(MessageLevel::Info, "bake: the object-space normals go to the object-space normal pane (objnormal)");
+    } else {
+        messages_.add(MessageLevel::Info, "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
+                                          "object-space map must cover its UV range once; Save writes them");
+    }
 }
 
 std::optional<std::string> Viewer::take_screenshot_request() {
@@ -492,8 +457,8 @@ std::optional<std::string> Viewer::take_screenshot_request() {
 }
 
 void Viewer::report_screenshot(const std::string& path, const std::string& error) {
-    if (error.empty()) add_message(MessageLevel::Info, "saved screenshot " + path);
-    else add_message(MessageLevel::Error, error);
+    if (error.empty()) messages_.add(MessageLevel::Info, "saved screenshot " + path);
+    else messages_.add(MessageLevel::Error, error);
 }
 
 void Viewer::save_settings_now() {
@@ -509,7 +474,7 @@ void Viewer::save_settings_now() {
     try {
         save_settings(options_.settings_path, settings_);
     } catch (const Error& e) {
-        add_message(MessageLevel::Error, e.what());
+        messages_.add(MessageLevel::Error, e.what());
     }
 }
 
@@ -523,6 +488,7 @@ void Viewer::frame(const FrameInput& in) {
     }
     last_frame_start_ = cpu_start;
     clock_seconds_ += options_.deterministic ? 1.0 / 60.0 : in.dt_seconds;
+    messages_.set_clock(clock_seconds_);
     if (in.framebuffer_width <= 0 || in.framebuffer_height <= 0) return;  // minimised: draw nothing
 
     settings_.window_width = in.framebuffer_width;
@@ -530,24 +496,16 @@ void Viewer::frame(const FrameInput& in) {
     const int panel = settings_.ui_visible ? int(std::min(kPanelWidth, 0.5f * float(in.framebuffer_width))) : 0;
     const Rect scene_area{panel, 0, in.framebuffer_width - panel, in.framebuffer_height};
 
-    for (const std::string& f : in.dropped_files) {
-        if (drop_sets_high_poly_ && is_model_path(f)) {
-            bake_request_.high_path = f;  // the Bake panel's drop target is armed: this model is the high-poly
-            std::snprintf(bake_high_input_, sizeof bake_high_input_, "%s", f.c_str());
-            drop_sets_high_poly_ = false;
-            add_message(MessageLevel::Info, "bake: high-poly set to " + f);
-        } else {
-            open_file(f);
-        }
-    }
+    for (const std::string& f : in.dropped_files)
+        if (!bake_.take_dropped_file(f)) open_file(f);  // the Bake panel's armed drop target takes a model first
     if (pane_ids() != settings_.panes) rebuild_panes();
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
-    if (bake_job_.done()) take_bake_result();    // may mark the scene dirty too
-    if (model_job_.done()) take_model_result();  // so may a model that finished loading
+    if (const BakeOutput* baked = bake_.collect()) apply_bake(*baked);  // may mark the scene dirty too
+    take_model_result();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
     const bool first_frame = frames_seen_ == 0;
@@ -641,7 +599,7 @@ void Viewer::reload_all_shaders() {
     for (HotProgram* p : own) {
         if (!p->built()) continue;
         p->rebuild();
-        if (!p->error().empty()) add_message(MessageLevel::Error, p->error());
+        if (!p->error().empty()) messages_.add(MessageLevel::Error, p->error());
     }
 }
 
@@ -652,9 +610,9 @@ void Viewer::poll_hot_reload(double now) {
         const std::string before = t->error();
         if (!t->reload_if_changed()) continue;
         if (!t->error().empty()) {
-            if (t->error() != before) add_message(MessageLevel::Error, t->error());
+            if (t->error() != before) messages_.add(MessageLevel::Error, t->error());
         } else {
-            add_message(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
+            messages_.add(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
         }
     }
     std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
@@ -663,9 +621,9 @@ void Viewer::poll_hot_reload(double now) {
         const std::string before = p->error();
         if (!p->reload_if_changed()) continue;
         if (!p->error().empty()) {
-            if (p->error() != before) add_message(MessageLevel::Error, p->error());
+            if (p->error() != before) messages_.add(MessageLevel::Error, p->error());
         } else {
-            add_message(MessageLevel::Info, p->desc().label + ": shaders reloaded");
+            messages_.add(MessageLevel::Info, p->desc().label + ": shaders reloaded");
         }
     }
 }
@@ -725,7 +683,7 @@ void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView
     const auto drawn = drawn_values_.find(pane.source->id());
     if (technique && drawn != drawn_values_.end()) {
         pane.triangles = pane.source->draw(*technique_scene_, drawn->second, rect.width, rect.height).triangles_drawn;
-        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) add_message(MessageLevel::Error, *refused);
+        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) messages_.add(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
