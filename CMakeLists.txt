@@ -22,6 +22,13 @@ if(RELIEF_ENABLE_ASAN)
   set(relief_sanitizers address,undefined,float-cast-overflow)
   add_compile_options(-fsanitize=${relief_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${relief_sanitizers})
+  # Keeps Mesa's driver mapped until exit so LeakSanitizer can name it (cmake/asan_pin_gl_driver.c); the
+  # sanitize test preset preloads it.
+  add_library(relief_asan_pin_gl_driver SHARED cmake/asan_pin_gl_driver.c)
+  target_compile_options(relief_asan_pin_gl_driver PRIVATE -fno-sanitize=all)
+  target_link_options(relief_asan_pin_gl_driver PRIVATE -fno-sanitize=all)
+  target_link_libraries(relief_asan_pin_gl_driver PRIVATE ${CMAKE_DL_LIBS})
+  set_target_properties(relief_asan_pin_gl_driver PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 endif()
 if(RELIEF_BUILD_FUZZERS)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library the targets link

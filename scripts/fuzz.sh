@@ -37,7 +37,8 @@ if [[ ! -f "$build/CMakeCache.txt" ]]; then
     *) echo "fuzz.sh: $build is not configured (cmake --preset fuzz, or --preset sanitize)" >&2; exit 2 ;;
   esac
 fi
-cmake --build "$build" --target fuzzers
+# RELIEF_FUZZ_NO_BUILD=1: use the targets as built (another build may be running in BUILD_DIR).
+if [[ -z "${RELIEF_FUZZ_NO_BUILD:-}" ]]; then cmake --build "$build" --target fuzzers; fi
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}
@@ -57,7 +58,7 @@ run_one() {  # target -> writes $scratch/<target>.result: "target executions cor
   cpu=$(times | sed -n 2p | awk -v w="$wall" '{
     n = split($1 " " $2, f, " "); s = 0
     for (i = 1; i <= n; i++) { split(f[i], p, "m"); s += p[1] * 60 + p[2] }
-    printf "%d%%", (w > 0 ? 100 * s / w : 0) }')
+    printf "%.1f%%", (w > 0 ? 100 * s / w : 0) }')
   local execs corpus found
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o '[0-9]*$' || echo "?")
   corpus=$(find "$work/corpus" -type f | wc -l)
