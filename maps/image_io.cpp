@@ -215,7 +215,46 @@ LoadedImage load_tiff(const std::string& path) {
     return out;
 }
 
+/// Walks the EXR header(s) and refuses an attribute that declares more bytes than the file holds, before
+/// OpenEXR allocates that much for it (a 514-byte file asked for ~2 GiB; issue 15: check sizes against the
+/// file before allocating). Anything else odd is left to OpenEXR.
+void check_exr_attribute_sizes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::error_code ec;
+    const auto file_size = std::uintmax_t(std::filesystem::file_size(path, ec));
+    unsigned char head[8];
+    if (ec || !in.read(reinterpret_cast<char*>(head), 8) || head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 || head[3] != 0x01)
+        return;
+    const bool multipart = (head[5] & 0x10) != 0;  // version field bit 12
+    auto read_text = [&](std::string& out) {       // a NUL-terminated name, at most 255 characters
+        out.clear();
+        for (char ch; in.get(ch);) {
+            if (ch == '\0') return true;
+            if (out.size() == 255) return false;
+            out.push_back(ch);
+        }
+        return false;
+    };
+    for (std::string name, type;;) {
+        if (!read_text(name)) return;
+        if (name.empty()) {                     // end of one header
+            if (!multipart || in.peek() == 0) return;
+            continue;
+        }
+        unsigned char size_bytes[4];
+        if (!read_text(type) || !in.read(reinterpret_cast<char*>(size_bytes), 4)) return;
+        const std::int32_t size = std::int32_t(std::uint32_t(size_bytes[0]) | std::uint32_t(size_bytes[1]) << 8 |
+                                               std::uint32_t(size_bytes[2]) << 16 | std::uint32_t(size_bytes[3]) << 24);
+        const auto at = std::uintmax_t(std::streamoff(in.tellg()));
+        if (size < 0 || std::uintmax_t(size) > file_size - std::min(at, file_size))
+            throw file_error(path, "EXR attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the " +
+                                       std::to_string(file_size) + "-byte file holds");
+        in.seekg(size, std::ios::cur);
+    }
+}
+
 LoadedImage load_exr(const std::string& path) {
+    check_exr_attribute_sizes(path);
     try {
         Imf::InputFile file(path.c_str());
         const Imath::Box2i dw = file.header().dataWindow();

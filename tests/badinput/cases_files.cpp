@@ -46,6 +46,10 @@ CaseList image_cases() {
         image("tif_without_signature", "plain text", "bad signature", "in.tif"),
         image("exr_signature_only", std::string("\x76\x2f\x31\x01", 4), "in.exr:", "in.exr"),
         image("exr_without_signature", "plain text", "bad signature", "in.exr"),
+        // An attribute that declares ~2 GiB in a 33-byte file: refused before OpenEXR allocates it (fuzz_exr).
+        image("exr_attribute_larger_than_file",
+              std::string("\x76\x2f\x31\x01\x02\0\0\0comment\0string\0\xf0\xff\xff\x7fx", 28),
+              "attribute 'comment' declares 2147483632 bytes", "in.exr"),
         image("hgt_wrong_size", std::string(1000, '\x01'), "in.hgt:", "in.hgt"),
         image("jpeg_signature_only", std::string("\xff\xd8\xff\xe0", 4), "in.jpg:", "in.jpg"),
         image("bmp_truncated", std::string("BM\x46\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18), "in.bmp:", "in.bmp"),
