@@ -17,6 +17,7 @@ relief_add_library(relief_app_lib
     cmd_compare.cpp
     cmd_gen.cpp
     cmd_bake.cpp
+    cmd_mesh.cpp
     cmd_bench.cpp
     cmd_view.cpp
     scene_flags.cpp

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/params.h"
 #include "maps/image_io.h"
+#include "mesh/gltf_write.h"
 #include "mesh/mesh_io.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/gl_context.h"
@@ -249,7 +250,7 @@ int run_terrain(const ParsedArgs& args, const ParamValues& v) {
     bake::TerrainReport rep;
     const mesh::Mesh m = bake::terrain_from_height(height, s, &rep);
     if (extension_of(out) == ".obj") mesh::save_obj(out, m);
-    else mesh::save_gltf(out, m);
+    else mesh::write_gltf(out, m);  // with TANGENT: the MikkTSpace frames terrain_from_height computed
     std::printf("wrote %s (%zu triangles, dense grid %zu, max error %.4g)\n", out.c_str(), rep.triangles, rep.dense_triangles,
                 double(rep.max_error));
     return 0;

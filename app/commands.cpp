@@ -10,6 +10,7 @@ std::vector<CommandSpec> all_commands() {
         compare_command(),
         gen_command(),
         bake_command(),
+        mesh_command(),
         bench_command(),
         info_command(),
     };

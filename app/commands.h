@@ -12,6 +12,7 @@ CommandSpec render_command();
 CommandSpec compare_command();
 CommandSpec gen_command();
 CommandSpec bake_command();
+CommandSpec mesh_command();
 CommandSpec bench_command();
 CommandSpec view_command();
 
