@@ -23,8 +23,9 @@ CommandSpec mesh_command() {
         "vertices), and writes glTF 2.0: .glb binary, .gltf JSON with the buffer embedded. IN needs UVs (tangents follow "
         "them). Exit codes: 0 written; 1 IN missing, unreadable, broken or without UVs, or OUT not writable (nothing is "
         "written); 2 usage (no --out, OUT not .glb/.gltf, OUT is IN).";
-    c.flags = {{"out", "PATH", "the glTF file: .glb (binary) or .gltf (JSON, buffer embedded) (required)"},
-               {"allow-outside-files", "", "glTF input: read buffers whose uri is absolute or leaves the model's folder"}};
+    c.flags = {
+        {"out", "PATH", "the glTF file: .glb (binary) or .gltf (JSON, buffer embedded) (required)"},
+        {"allow-outside-files", "", "glTF input: read buffers whose uri is absolute or leaves the model's folder"}};
     c.min_positionals = 1;
     c.max_positionals = 1;
     c.run = [](const ParsedArgs& args) {
@@ -40,8 +41,9 @@ CommandSpec mesh_command() {
         mesh::compute_tangents(loaded.mesh);
         mesh::write_gltf(out, loaded.mesh);
         std::printf("%s: %s\n", in.c_str(), loaded.report.summary().c_str());
-        std::printf("wrote %s (%zu triangles, %zu vertices, %zu split at mirrored-UV seams; MikkTSpace tangents)\n", out.c_str(),
-                    loaded.mesh.triangle_count(), loaded.mesh.vertices.size(), loaded.mesh.vertices.size() - before);
+        std::printf("wrote %s (%zu triangles, %zu vertices, %zu split at mirrored-UV seams; MikkTSpace tangents)\n",
+                    out.c_str(), loaded.mesh.triangle_count(), loaded.mesh.vertices.size(),
+                    loaded.mesh.vertices.size() - before);
         return 0;
     };
     return c;

@@ -4,6 +4,7 @@
 namespace relief::app {
 
 std::vector<CommandSpec> all_commands() {
+    // clang-format off: one command per line (merge-friendly)
     return {
         view_command(),
         render_command(),
@@ -14,6 +15,7 @@ std::vector<CommandSpec> all_commands() {
         bench_command(),
         info_command(),
     };
+    // clang-format on
 }
 
 }  // namespace relief::app

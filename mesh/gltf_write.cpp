@@ -88,15 +88,19 @@ std::vector<std::uint8_t> encode_gltf(const Mesh& mesh, bool binary) {
     prim.mode = TINYGLTF_MODE_TRIANGLES;
     prim.indices = b.add(mesh.indices.data(), mesh.indices.size() * 4, mesh.indices.size(), TINYGLTF_TYPE_SCALAR,
                          TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
-    const int pos = b.add(positions.data(), positions.size() * 4, n, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+    const int pos = b.add(positions.data(), positions.size() * 4, n, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT,
+                          TINYGLTF_TARGET_ARRAY_BUFFER);
     b.model.accessors[size_t(pos)].minValues = {lo.x, lo.y, lo.z};
     b.model.accessors[size_t(pos)].maxValues = {hi.x, hi.y, hi.z};
     prim.attributes["POSITION"] = pos;
-    prim.attributes["NORMAL"] = b.add(normals.data(), normals.size() * 4, n, TINYGLTF_TYPE_VEC3, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+    prim.attributes["NORMAL"] = b.add(normals.data(), normals.size() * 4, n, TINYGLTF_TYPE_VEC3,
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
     if (mesh.has_uvs)
-        prim.attributes["TEXCOORD_0"] = b.add(uvs.data(), uvs.size() * 4, n, TINYGLTF_TYPE_VEC2, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        prim.attributes["TEXCOORD_0"] = b.add(uvs.data(), uvs.size() * 4, n, TINYGLTF_TYPE_VEC2,
+                                              TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
     if (mesh.has_tangents)
-        prim.attributes["TANGENT"] = b.add(tangents.data(), tangents.size() * 4, n, TINYGLTF_TYPE_VEC4, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
+        prim.attributes["TANGENT"] = b.add(tangents.data(), tangents.size() * 4, n, TINYGLTF_TYPE_VEC4,
+                                           TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TARGET_ARRAY_BUFFER);
     while (b.buffer.data.size() % 4) b.buffer.data.push_back(0);
     tinygltf::Model& model = b.model;
     model.buffers.push_back(std::move(b.buffer));

@@ -19,7 +19,8 @@ inline tinygltf::Model parse_gltf(const std::string& path) {
     tinygltf::TinyGLTF loader;
     std::string err, warn;
     const bool glb = path.size() > 4 && path.substr(path.size() - 4) == ".glb";
-    const bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    const bool ok = glb ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
+                        : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     EXPECT_TRUE(ok) << path << ": " << err;
     EXPECT_EQ(warn, "") << path;
     return model;
@@ -103,7 +104,8 @@ inline void expect_valid_relief_gltf(const std::string& path, size_t vertices, s
         const float* t = &tan[4 * i];
         EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0f, 1e-5f) << "normal " << i;
         EXPECT_NEAR(std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]), 1.0f, 1e-5f) << "tangent " << i;
-        EXPECT_NEAR(n[0] * t[0] + n[1] * t[1] + n[2] * t[2], 0.0f, 1e-4f) << "tangent " << i << " in the normal's plane";
+        EXPECT_NEAR(n[0] * t[0] + n[1] * t[1] + n[2] * t[2], 0.0f, 1e-4f)
+            << "tangent " << i << " in the normal's plane";
         EXPECT_TRUE(t[3] == 1.0f || t[3] == -1.0f) << "tangent " << i << " w = " << t[3];
         EXPECT_TRUE(std::isfinite(uv[2 * i]) && std::isfinite(uv[2 * i + 1]));
     }

@@ -66,7 +66,9 @@ void expect_reads_back_with_relief_tangents(Mesh m, const std::string& file) {
     mesh::compute_tangents(recomputed);
     ASSERT_EQ(recomputed.vertices.size(), back.mesh.vertices.size()) << "no further splits";
     for (size_t i = 0; i < recomputed.vertices.size(); ++i) {
-        EXPECT_LE(glm::length(glm::vec3(recomputed.vertices[i].tangent) - glm::vec3(back.mesh.vertices[i].tangent)), 1e-5f) << i;
+        EXPECT_LE(glm::length(glm::vec3(recomputed.vertices[i].tangent) - glm::vec3(back.mesh.vertices[i].tangent)),
+                  1e-5f)
+            << i;
         EXPECT_EQ(recomputed.vertices[i].tangent.w, back.mesh.vertices[i].tangent.w) << i;
     }
     if (file.find("strip") != std::string::npos) {
@@ -96,7 +98,8 @@ TEST(GltfWrite, RefusesMeshesItCannotWrite) {
         mesh::write_gltf(test::output_dir("gltf_write") + "/bad.glb", bad);
         ADD_FAILURE() << "an index past the vertices was written";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("bad.glb: glTF: index 1000 is past the 14 vertices"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("bad.glb: glTF: index 1000 is past the 14 vertices"), std::string::npos)
+            << e.what();
     }
     EXPECT_FALSE(std::filesystem::exists(test::output_dir("gltf_write") + "/bad.glb"));
 }

@@ -22,7 +22,9 @@ namespace fs = std::filesystem;
 
 std::string dir() { return test::output_dir("mesh_cli"); }
 
-test::CommandResult relief_run(const std::string& args) { return test::run_command(test::relief_binary() + " " + args); }
+test::CommandResult relief_run(const std::string& args) {
+    return test::run_command(test::relief_binary() + " " + args);
+}
 
 /// An OBJ strip whose right half mirrors the left one's UVs, with a bend (so normals vary).
 std::string mirrored_obj() {
@@ -47,7 +49,8 @@ void expect_same_tangents(const mesh::Mesh& expected, const mesh::Mesh& got) {
     ASSERT_EQ(got.indices, expected.indices);
     for (size_t i = 0; i < got.vertices.size(); ++i) {
         EXPECT_EQ(got.vertices[i].position, expected.vertices[i].position) << i;
-        EXPECT_LE(glm::length(glm::vec3(got.vertices[i].tangent) - glm::vec3(expected.vertices[i].tangent)), 1e-6f) << i;
+        EXPECT_LE(glm::length(glm::vec3(got.vertices[i].tangent) - glm::vec3(expected.vertices[i].tangent)), 1e-6f)
+            << i;
         EXPECT_EQ(got.vertices[i].tangent.w, expected.vertices[i].tangent.w) << i;
     }
 }
@@ -98,7 +101,9 @@ TEST(MeshCli, BadInputIsOneLineWithTheDocumentedExitAndNoOutput) {
         EXPECT_EQ(r.exit_code, c.exit_code) << c.args << "\n" << r.err;
         EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
         EXPECT_EQ(r.err.rfind("relief mesh: ", 0), 0u) << r.err;
-        EXPECT_EQ(test::line_count(r.err), c.exit_code == 2 ? 2 : 1) << "one line (usage errors: + 'see relief mesh --help')\n" << r.err;
+        EXPECT_EQ(test::line_count(r.err), c.exit_code == 2 ? 2 : 1)
+            << "one line (usage errors: + 'see relief mesh --help')\n"
+            << r.err;
         EXPECT_FALSE(fs::exists(out)) << c.args;
         EXPECT_FALSE(fs::exists(dir() + "/never.obj"));
     }
