@@ -4,7 +4,8 @@
 namespace relief::app {
 
 std::vector<CommandSpec> all_commands() {
-    // clang-format off: one command per line (merge-friendly)
+    // One command per line (merge-friendly).
+    // clang-format off
     return {
         view_command(),
         render_command(),
