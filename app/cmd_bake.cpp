@@ -101,7 +101,9 @@ void check_bits(const ParsedArgs& args, const std::vector<std::string>& flags, i
     }
 }
 
-bool is_float_output(const std::string& path, int bits) { return bits == 32 || extension_of(format_name(path)) == ".exr"; }
+bool is_float_output(const std::string& path, int bits) {
+    return bits == 32 || extension_of(format_name(path)) == ".exr";
+}
 
 int run_height(const ParsedArgs& args, const ParamValues& v) {
     const std::string model = args.positionals()[1], out = args.get("out");
@@ -120,8 +122,8 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
         throw UsageError("--neutral: a level of 8/16-bit files; float files (" + out +
                          ") hold 0.5 where nothing is hit (the depth method 0)");
     if (!float_out && neutral > (1 << bits) - 1)
-        throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " + std::to_string(bits) +
-                         ", not '" + std::to_string(neutral) + "'");
+        throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " +
+                         std::to_string(bits) + ", not '" + std::to_string(neutral) + "'");
     const mesh::LoadedMesh loaded = load_reported("model", model, args);
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
@@ -135,7 +137,9 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
     // The seed's depth method writes 0 (black) where nothing was drawn; ray casting writes the neutral level.
     float miss_value = method == "depth" ? 0.0f : 0.5f;
     if (!float_out) {
-        const std::uint32_t miss_level = neutral >= 0 ? std::uint32_t(neutral) : method == "depth" ? 0u : bake::neutral_level(bits);
+        const std::uint32_t miss_level = neutral >= 0        ? std::uint32_t(neutral)
+                                         : method == "depth" ? 0u
+                                                             : bake::neutral_level(bits);
         miss_value = float(double(miss_level) / double((1u << bits) - 1u));  // save_map's rounding gives the level back
     }
     maps::Map height;
@@ -145,9 +149,9 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
     for (size_t i = 0; i < height.image.pixels.size(); ++i)
         if (!map.hit.pixels[i]) height.image.pixels[i] = miss_value;
     maps::save_map(out, height, bits, format_name(out));
-    std::printf("wrote %s (%dx%d, %s, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution, resolution,
-                float_out ? (bits == 16 ? "half float" : "float") : (std::to_string(bits) + "-bit").c_str(), method.c_str(),
-                map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
+    std::printf("wrote %s (%dx%d, %s, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution,
+                resolution, float_out ? (bits == 16 ? "half float" : "float") : (std::to_string(bits) + "-bit").c_str(),
+                method.c_str(), map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
     return 0;
 }
 
@@ -162,7 +166,9 @@ maps::Map gray_map(maps::ImageF image, maps::MapKind kind) {
 
 /// Adds the map to `outputs`, in the format its flag's extension names.
 void add_map_output(AtomicFileSet& outputs, const std::string& path, maps::Map map, int bits) {
-    outputs.add(path, [path, map = std::move(map), bits](const std::string& t) { maps::save_map(t, map, bits, format_name(path)); });
+    outputs.add(path, [path, map = std::move(map), bits](const std::string& t) {
+        maps::save_map(t, map, bits, format_name(path));
+    });
 }
 
 std::string percent_text(double share) {
@@ -205,16 +211,20 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     std::printf("%s\n", r.report.summary().c_str());
     // A bake that missed more of the UV area than --max-miss fails: only the mask (where it missed) is written.
     const bool failed = bake::missed_too_much(r.report, o.max_miss_percent);
-    const std::string missed = percent_text(r.report.missed_share) + " of the UV area (" + std::to_string(r.report.texels_missed) +
-                               " texels) missed the high-poly, more than --max-miss " + format_value(*find_param(v.specs(), "max-miss"), o.max_miss_percent) + "%";
+    const std::string missed = percent_text(r.report.missed_share) + " of the UV area (" +
+                               std::to_string(r.report.texels_missed) +
+                               " texels) missed the high-poly, more than --max-miss " +
+                               format_value(*find_param(v.specs(), "max-miss"), o.max_miss_percent) + "%";
     if (failed && !o.keep_partial) {
         if (args.has("mask-out")) {
             AtomicFileSet mask;
-            add_map_output(mask, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data), o.bits);
+            add_map_output(mask, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
+                           o.bits);
             mask.commit();
             std::printf("wrote %s\n", args.get("mask-out").c_str());
         }
-        throw Error(missed + ": no map written" + (args.has("mask-out") ? "; the mask " + args.get("mask-out") + " shows where" : "") +
+        throw Error(missed + ": no map written" +
+                    (args.has("mask-out") ? "; the mask " + args.get("mask-out") + " shows where" : "") +
                     " (--keep-partial writes the maps anyway)");
     }
     if (failed) std::fprintf(stderr, "warning: %s; writing the maps anyway (--keep-partial)\n", missed.c_str());
@@ -229,8 +239,11 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
         add_map_output(outputs, args.get("height-out"), gray_map(std::move(hn), maps::MapKind::Height), o.bits);
         std::printf("height: h = (d + %.4g)/%.4g, d = signed distance from the low-poly along the ray\n", double(back), double(front + back));
     }
-    if (args.has("ao-out")) add_map_output(outputs, args.get("ao-out"), gray_map(r.ambient_occlusion, maps::MapKind::Data), o.bits);
-    if (args.has("mask-out")) add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data), o.bits);
+    if (args.has("ao-out"))
+        add_map_output(outputs, args.get("ao-out"), gray_map(r.ambient_occlusion, maps::MapKind::Data), o.bits);
+    if (args.has("mask-out"))
+        add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
+                       o.bits);
     outputs.commit();
     for (const std::string& flag : map_flags)
         if (args.has(flag)) std::printf("wrote %s\n", args.get(flag).c_str());
@@ -268,9 +281,14 @@ std::vector<BakeMode> bake_modes() {
     const FlagSpec out{"out", "PATH", "output file (required)"};
     const FlagSpec allow_outside{"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"};
     return {
-        {"height", bake::height_bake_params(), {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside}, 2,
-         "one MODEL file", run_height},
-        {"normals", normals_settings(),
+        {"height",
+         bake::height_bake_params(),
+         {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside},
+         2,
+         "one MODEL file",
+         run_height},
+        {"normals",
+         normals_settings(),
          {{"low", "MESH", "the low-poly (needs UVs)"},
           {"high", "MESH", "the high-poly"},
           {"cage", "MESH", "cage with the low-poly's topology"},
@@ -279,7 +297,9 @@ std::vector<BakeMode> bake_modes() {
           {"ao-out", "PATH", "also bake ambient occlusion"},
           {"mask-out", "PATH", "write the miss mask (white = missed; written even when the bake fails --max-miss)"},
           allow_outside},
-         1, "no positional arguments (use --low/--high)", run_normals},
+         1,
+         "no positional arguments (use --low/--high)",
+         run_normals},
         {"terrain", bake::terrain_params(), {out}, 2, "one HEIGHT image", run_terrain},
     };
 }

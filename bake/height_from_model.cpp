@@ -40,16 +40,38 @@ glm::mat4 HeightView::projection_matrix(float margin) const {
 
 std::vector<ParamSpec> height_bake_params() {
     return {
-        {.key = "resolution", .label = "Resolution", .type = ParamType::Int, .default_value = 512,
-         .min = double(kMinHeightResolution), .max = double(kMaxHeightResolution), .step = 16, .help = "image side in pixels"},
-        {.key = "method", .label = "Method", .type = ParamType::Choice, .default_value = 0, .choices = {"depth", "rays"},
-         .help = "depth: the GPU depth buffer (misses black); rays: ray casting from a mid-height plane (misses neutral)"},
+        {.key = "resolution",
+         .label = "Resolution",
+         .type = ParamType::Int,
+         .default_value = 512,
+         .min = double(kMinHeightResolution),
+         .max = double(kMaxHeightResolution),
+         .step = 16,
+         .help = "image side in pixels"},
+        {.key = "method",
+         .label = "Method",
+         .type = ParamType::Choice,
+         .default_value = 0,
+         .choices = {"depth", "rays"},
+         .help =
+             "depth: the GPU depth buffer (misses black); rays: ray casting from a mid-height plane (misses neutral)"},
         bake_bits_param(),
-        {.key = "ray-distance", .label = "Ray distance", .type = ParamType::Float, .default_value = 0, .min = 0, .max = 1e9,
+        {.key = "ray-distance",
+         .label = "Ray distance",
+         .type = ParamType::Float,
+         .default_value = 0,
+         .min = 0,
+         .max = 1e9,
          .help = "rays: half the segment length around the mid plane (0: half the model's depth)"},
-        {.key = "neutral", .label = "Neutral level", .type = ParamType::Int, .default_value = -1, .min = -1, .max = 65535,
-         .step = 1, .help = "level written where nothing is hit in 8/16-bit files (-1: 127 / 32767 by bits; the depth method "
-                            "writes 0; float files: 0.5, the depth method 0)"},
+        {.key = "neutral",
+         .label = "Neutral level",
+         .type = ParamType::Int,
+         .default_value = -1,
+         .min = -1,
+         .max = 65535,
+         .step = 1,
+         .help = "level written where nothing is hit in 8/16-bit files (-1: 127 / 32767 by bits; the depth method "
+                 "writes 0; float files: 0.5, the depth method 0)"},
     };
 }
 

@@ -218,9 +218,14 @@ std::vector<ParamSpec> map_bake_params() {
 }
 
 ParamSpec bake_bits_param() {
-    return {.key = "bits", .label = "Bits", .type = ParamType::Choice, .default_value = 0, .choices = {"auto", "8", "16", "32"},
-            .help = "bits per sample of the map files: 8 or 16 (PNG, TIFF), 16 = half (EXR), 32 = float (TIFF, EXR); "
-                    "auto: 16-bit heights and 8-bit normals, AO and masks in PNG/TIFF, float in EXR"};
+    return {.key = "bits",
+            .label = "Bits",
+            .type = ParamType::Choice,
+            .default_value = 0,
+            .choices = {"auto", "8", "16", "32"},
+            .help =
+                "bits per sample of the map files: 8 or 16 (PNG, TIFF), 16 = half (EXR), 32 = float (TIFF, EXR); "
+                "auto: 16-bit heights and 8-bit normals, AO and masks in PNG/TIFF, float in EXR"};
 }
 
 int bake_bits(const ParamValues& values) {
@@ -232,13 +237,24 @@ std::vector<ParamSpec> map_output_params() {
     const MapOutputSettings d;
     return {
         bake_bits_param(),
-        {.key = "green", .label = "Green", .type = ParamType::Choice, .default_value = d.green == maps::GreenAxis::OpenGL ? 0.0 : 1.0,
+        {.key = "green",
+         .label = "Green",
+         .type = ParamType::Choice,
+         .default_value = d.green == maps::GreenAxis::OpenGL ? 0.0 : 1.0,
          .choices = {"opengl", "directx"},
          .help = "normal map green: +Y up (OpenGL, Blender) or -Y (DirectX, Unreal); written into the file as its tag"},
-        {.key = "max-miss", .label = "Max miss %", .type = ParamType::Float, .default_value = d.max_miss_percent, .min = 0, .max = 100,
+        {.key = "max-miss",
+         .label = "Max miss %",
+         .type = ParamType::Float,
+         .default_value = d.max_miss_percent,
+         .min = 0,
+         .max = 100,
          .help = "share of the UV area (percent) whose rays may miss the high-poly; above it the bake fails (exit 1) "
                  "and writes only --mask-out"},
-        {.key = "keep-partial", .label = "Keep partial", .type = ParamType::Bool, .default_value = d.keep_partial ? 1.0 : 0.0,
+        {.key = "keep-partial",
+         .label = "Keep partial",
+         .type = ParamType::Bool,
+         .default_value = d.keep_partial ? 1.0 : 0.0,
          .help = "write the maps of a bake that missed more than --max-miss anyway (a warning, exit 0)"},
     };
 }
@@ -257,7 +273,8 @@ maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green) {
     m.bits_per_sample = 32;
     m.green = green;
     if (green == maps::GreenAxis::DirectX)
-        for (size_t i = 1; i < m.image.pixels.size(); i += size_t(m.image.channels)) m.image.pixels[i] = -m.image.pixels[i];
+        for (size_t i = 1; i < m.image.pixels.size(); i += size_t(m.image.channels))
+            m.image.pixels[i] = -m.image.pixels[i];
     return m;
 }
 

@@ -209,7 +209,8 @@ const std::vector<Depth>& every_depth() {
 }
 
 std::string quad_bake(const std::string& extra) {
-    return "bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") + " --size 32 --samples 4 --front 0.5 --back 0.5 " + extra;
+    return "bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") +
+           " --size 32 --samples 4 --front 0.5 --back 0.5 " + extra;
 }
 
 }  // namespace
@@ -218,7 +219,8 @@ std::string quad_bake(const std::string& extra) {
 // same bake in 32-bit float EXR: every value within the depth's quantisation bound, the depth the loader
 // reports, and the normal map's tags.
 TEST(BakeCli, EveryMapRoundTripsInEveryFormatAndDepth) {
-    const std::vector<std::pair<std::string, bool>> maps = {{"out", true}, {"height-out", false}, {"ao-out", false}, {"mask-out", false}};
+    const std::vector<std::pair<std::string, bool>> maps = {
+        {"out", true}, {"height-out", false}, {"ao-out", false}, {"mask-out", false}};
     const auto outputs = [&](const std::string& stem, const std::string& ext) {
         std::string s;
         for (const auto& [flag, normal] : maps) s += " --" + flag + " " + out(stem + "_" + flag + ext);
@@ -237,7 +239,8 @@ TEST(BakeCli, EveryMapRoundTripsInEveryFormatAndDepth) {
             EXPECT_EQ(got.bits_per_sample, d.loaded_bits);
             EXPECT_EQ(got.float_samples, d.float_samples);
             EXPECT_EQ(got.image.channels, normal ? 3 : 1);
-            EXPECT_LE(max_difference(values_of(got, normal), values_of(expected, normal)), normal ? d.normal_bound : d.value_bound);
+            EXPECT_LE(max_difference(values_of(got, normal), values_of(expected, normal)),
+                      normal ? d.normal_bound : d.value_bound);
             if (normal) {
                 EXPECT_EQ(relief::maps::find_text(got.text, "Relief.NormalConvention").rfind("opengl", 0), 0u);
                 EXPECT_NE(relief::maps::find_text(got.text, "Relief.NormalEncoding"), "");
@@ -253,14 +256,15 @@ TEST(BakeCli, EveryMapRoundTripsInEveryFormatAndDepth) {
 
 // --bits auto: heights (computed in float) are 16-bit in PNG/TIFF, normals, AO and masks 8-bit, EXR float.
 TEST(BakeCli, AutoDepthIsSixteenBitForHeights) {
-    const CliRun r = run_relief(quad_bake("--out " + out("auto_n.png") + " --height-out " + out("auto_h.tif") + " --ao-out " +
-                                          out("auto_ao.png") + " --mask-out " + out("auto_m.exr")));
+    const CliRun r = run_relief(quad_bake("--out " + out("auto_n.png") + " --height-out " + out("auto_h.tif") +
+                                          " --ao-out " + out("auto_ao.png") + " --mask-out " + out("auto_m.exr")));
     ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
     EXPECT_EQ(relief::maps::load_image(out("auto_n.png")).bits_per_sample, 8);
     EXPECT_EQ(relief::maps::load_image(out("auto_h.tif")).bits_per_sample, 16);
     EXPECT_EQ(relief::maps::load_image(out("auto_ao.png")).bits_per_sample, 8);
     EXPECT_TRUE(relief::maps::load_image(out("auto_m.exr")).float_samples);
-    const CliRun h = run_relief("bake height " + data("quad_high.obj") + " --method rays --resolution 32 --out " + out("auto_height.png"));
+    const CliRun h = run_relief("bake height " + data("quad_high.obj") + " --method rays --resolution 32 --out " +
+                                out("auto_height.png"));
     ASSERT_EQ(h.exit_code, 0) << h.stderr_text;
     EXPECT_EQ(relief::maps::load_image(out("auto_height.png")).bits_per_sample, 16);
 }
@@ -287,14 +291,20 @@ TEST(BakeCli, BitsAreHonouredOrRefused) {
     const struct {
         std::string args, target, message;
     } cases[] = {
-        {quad_bake("--bits 32 --out " + out("refused.png")), out("refused.png"), "--bits: " + out("refused.png") + ": PNG holds 8 or 16 bits per sample, not 32"},
-        {quad_bake("--bits 8 --out " + out("refused.exr")), out("refused.exr"), "EXR is written as 16-bit half or 32-bit float, not 8"},
-        {quad_bake("--out " + out("refused.png") + " --bits 32 --height-out " + out("refused_h.tif")), out("refused.png"), "PNG holds 8 or 16"},
-        {quad_bake("--bits 12 --out " + out("refused.png")), out("refused.png"), "--bits: must be auto, 8, 16 or 32, not '12'"},
-        {quad_bake("--green directx --height-out " + out("refused.png")), out("refused.png"), "--green: only with --out"},
+        {quad_bake("--bits 32 --out " + out("refused.png")), out("refused.png"),
+         "--bits: " + out("refused.png") + ": PNG holds 8 or 16 bits per sample, not 32"},
+        {quad_bake("--bits 8 --out " + out("refused.exr")), out("refused.exr"),
+         "EXR is written as 16-bit half or 32-bit float, not 8"},
+        {quad_bake("--out " + out("refused.png") + " --bits 32 --height-out " + out("refused_h.tif")),
+         out("refused.png"), "PNG holds 8 or 16"},
+        {quad_bake("--bits 12 --out " + out("refused.png")), out("refused.png"),
+         "--bits: must be auto, 8, 16 or 32, not '12'"},
+        {quad_bake("--green directx --height-out " + out("refused.png")), out("refused.png"),
+         "--green: only with --out"},
         {quad_bake("--out " + out("refused.jpg")), out("refused.jpg"), "must end in .png, .tif, .tiff, .exr"},
         {"bake height " + data("quad_high.obj") + " --bits 8 --out " + out("refused.exr"), out("refused.exr"), "not 8"},
-        {"bake height " + data("quad_high.obj") + " --neutral 3 --out " + out("refused.exr"), out("refused.exr"), "--neutral: a level of 8/16-bit files"},
+        {"bake height " + data("quad_high.obj") + " --neutral 3 --out " + out("refused.exr"), out("refused.exr"),
+         "--neutral: a level of 8/16-bit files"},
     };
     for (const auto& c : cases) {
         std::filesystem::remove(c.target);
@@ -312,7 +322,8 @@ TEST(BakeCli, GreenConventionIsWrittenAndReadBack) {
         SCOPED_TRACE(ext);
         ASSERT_EQ(run_relief(quad_bake("--out " + out("green_gl" + ext))).exit_code, 0);
         ASSERT_EQ(run_relief(quad_bake("--green directx --out " + out("green_dx" + ext))).exit_code, 0);
-        const LoadedImage gl = relief::maps::load_image(out("green_gl" + ext)), dx = relief::maps::load_image(out("green_dx" + ext));
+        const LoadedImage gl = relief::maps::load_image(out("green_gl" + ext)),
+                          dx = relief::maps::load_image(out("green_dx" + ext));
         EXPECT_EQ(relief::maps::find_text(dx.text, "Relief.NormalConvention"), "directx (-Y green)");
         EXPECT_EQ(relief::maps::find_text(gl.text, "Relief.NormalConvention"), "opengl (+Y green)");
         EXPECT_EQ(relief::maps::load_map(out("green_dx" + ext)).green, relief::maps::GreenAxis::DirectX);
@@ -327,8 +338,13 @@ TEST(BakeCli, GreenConventionIsWrittenAndReadBack) {
         EXPECT_LE(worst, 1.0f / 127 + 1e-6f) << "green flipped (within one code)";
         EXPECT_GT(std::abs(ngl.at(16, 8, 1)), 0.02f) << "green is not flat, so the flip is visible";
         for (const std::string conv : {"gl", "dx"})
-            ASSERT_EQ(run_relief("gen --in " + out("green_" + conv + ext) + " height --out " + out("green_h" + conv + ".exr")).exit_code, 0);
-        EXPECT_LE(max_difference(relief::maps::load_image(out("green_hgl.exr")).image, relief::maps::load_image(out("green_hdx.exr")).image), 0.02f)
+            ASSERT_EQ(
+                run_relief("gen --in " + out("green_" + conv + ext) + " height --out " + out("green_h" + conv + ".exr"))
+                    .exit_code,
+                0);
+        EXPECT_LE(max_difference(relief::maps::load_image(out("green_hgl.exr")).image,
+                                 relief::maps::load_image(out("green_hdx.exr")).image),
+                  0.02f)
             << "the tag makes the DirectX map integrate like the OpenGL one";
     }
 }
@@ -344,14 +360,16 @@ TEST(BakeCli, BakeThatMissesFailsAfterWritingTheMask) {
         std::fputs("v -1 10 1\nv 1 10 1\nv 1 10 -1\nv -1 10 -1\nf 1 2 3\nf 1 3 4\n", f);
         std::fclose(f);
     }
-    const std::string bake = "bake normals --low " + data("quad_low.obj") + " --high " + far_high + " --size 16 --out " + out("far_n.png") +
-                             " --mask-out " + out("far_mask.png");
+    const std::string bake = "bake normals --low " + data("quad_low.obj") + " --high " + far_high +
+                             " --size 16 --out " + out("far_n.png") + " --mask-out " + out("far_mask.png");
     std::filesystem::remove(out("far_n.png"));
     std::filesystem::remove(out("far_mask.png"));
     const CliRun failed = run_relief(bake);
     EXPECT_EQ(failed.exit_code, 1) << failed.stderr_text;
-    EXPECT_NE(failed.stderr_text.find("100.00% of the UV area (256 texels) missed the high-poly, more than --max-miss 1%: no map written"),
-              std::string::npos) << failed.stderr_text;
+    EXPECT_NE(failed.stderr_text.find(
+                  "100.00% of the UV area (256 texels) missed the high-poly, more than --max-miss 1%: no map written"),
+              std::string::npos)
+        << failed.stderr_text;
     EXPECT_FALSE(std::filesystem::exists(out("far_n.png"))) << "no flat map passed off as a bake";
     ASSERT_TRUE(std::filesystem::exists(out("far_mask.png")));
     const ImageF mask = relief::maps::load_image(out("far_mask.png")).image;

@@ -384,7 +384,8 @@ TEST(MapBaker, OutputSettingsGreenAndMissBound) {
     MapBakeResult r;
     r.normal = maps::ImageF(2, 1, 3, 0.0f);
     r.normal.pixels = {0.1f, 0.2f, 0.97f, -0.3f, -0.4f, 0.86f};
-    const maps::Map gl = baked_normal_map(r, maps::GreenAxis::OpenGL), dx = baked_normal_map(r, maps::GreenAxis::DirectX);
+    const maps::Map gl = baked_normal_map(r, maps::GreenAxis::OpenGL),
+                    dx = baked_normal_map(r, maps::GreenAxis::DirectX);
     EXPECT_EQ(gl.kind, maps::MapKind::Normal);
     EXPECT_EQ(gl.image.pixels, r.normal.pixels);
     EXPECT_EQ(dx.green, maps::GreenAxis::DirectX);
