@@ -2,15 +2,12 @@
 #include "app/viewer/viewer.h"
 
 #include "app/viewer/param_controls.h"
-#include "app/viewer/viewer_programs.h"
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "maps/normal_encoding.h"
 #include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
-#include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
-#include "renderer/pipeline_state.h"
 #include "renderer/techniques/registry.h"
 
 #include <imgui.h>
@@ -48,6 +45,7 @@ std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal",
 Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     : options_(std::move(options)),
       library_(library),
+      pane_renderer_(library_, renderer::query_gl_info().timer_queries_trustworthy),
       jobs_(SceneJobs::Context{.mesh_loader = options_.mesh_loader,
                                .allow_files_outside_folder = options_.allow_files_outside_folder,
                                .job_hook = options_.job_hook,
@@ -66,12 +64,6 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     for (const renderer::TechniqueInfo& info : renderer::all_technique_infos())
         techniques_.push_back(std::make_unique<TechniquePane>(library_, info));
     values_ = renderer::default_param_values();
-
-    // Built on first use: most sessions never open most debug views.
-    for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library_, d, true);
-    lines_program_ = HotProgram(library_, debug_lines_program(), true);
-    solid_program_ = HotProgram(library_, wireframe_program(), true);
-    fallback_program_ = HotProgram(library_, renderer::basic_scene_programs()[1], true);
 
     // Command-line pane ids and --set values are checked strictly (a typo is a one-line error); the ones
     // remembered in the settings file only produce a message.
@@ -105,14 +97,14 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     if (!options_.panes.empty()) settings_.panes = options_.panes;
     if (settings_.panes.empty()) settings_.panes = default_pane_ids();
     rebuild_panes();
-    if (panes_.empty()) {
+    if (pane_renderer_.panes().empty()) {
         settings_.panes = default_pane_ids();
         rebuild_panes();
     }
 
     // The panel explains the most advanced technique on screen first.
     for (size_t i = 0; i < techniques_.size(); ++i)
-        if (!panes_.empty() && techniques_[i].get() == panes_.back().source) selected_technique_ = int(i);
+        if (!pane_renderer_.panes().empty() && techniques_[i].get() == pane_renderer_.panes().back().source) selected_technique_ = int(i);
 
     load_mesh(options_.mesh.value_or(settings_.mesh));
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
@@ -126,8 +118,6 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         bake_.set_high_poly(*options_.bake_high);
         bake_.open_section();
     }
-
-    timer_queries_trustworthy_ = renderer::query_gl_info().timer_queries_trustworthy;
 }
 
 Viewer::~Viewer() = default;
@@ -207,7 +197,7 @@ void Viewer::update_technique_scene() {
     // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
     // own meshes (the ground truth's displaced mesh, dense meshes).
     inputs.maps_ahead = renderer::kNeedsNoMaps;
-    for (const Pane& p : panes_) {
+    for (const Pane& p : pane_renderer_.panes()) {
         inputs.maps_ahead |= p.source->info().maps;
         inputs.pane_values.emplace_back(p.source->id(), values_.at(p.source->id()));
     }
@@ -254,7 +244,7 @@ void Viewer::update_pane_meshes() {
         }
     }
     std::vector<TechniquePane*> shown;
-    for (const Pane& p : panes_) shown.push_back(p.source);
+    for (const Pane& p : pane_renderer_.panes()) shown.push_back(p.source);
     if (settings_.error_heat_map)
         if (TechniquePane* truth = truth_technique()) shown.push_back(truth);
     for (TechniquePane* t : shown) {
@@ -377,23 +367,21 @@ std::string Viewer::view_flags() const {
 }
 
 void Viewer::rebuild_panes() {
-    panes_.clear();
     std::vector<std::string> known;
+    std::vector<TechniquePane*> sources;
     for (const std::string& id : settings_.panes) {
         TechniquePane* t = find_technique(id);
         if (!t || std::find(known.begin(), known.end(), id) != known.end()) continue;
-        Pane p;
-        p.source = t;
-        p.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
-        panes_.push_back(std::move(p));
+        sources.push_back(t);
         known.push_back(id);
     }
+    pane_renderer_.set_panes(sources);
     settings_.panes = known;
 }
 
 std::vector<std::string> Viewer::pane_ids() const {
     std::vector<std::string> ids;
-    for (const Pane& p : panes_) ids.push_back(p.source->id());
+    for (const Pane& p : pane_renderer_.panes()) ids.push_back(p.source->id());
     return ids;
 }
 
@@ -511,7 +499,7 @@ void Viewer::frame(const FrameInput& in) {
     const bool first_frame = frames_seen_ == 0;
     if (!first_frame) update_technique_scene();
     ++frames_seen_;
-    if (const auto placed = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position); !placed.empty()) {
+    if (const auto placed = place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position); !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }
     if (pending_fit_ >= 0) {
@@ -525,11 +513,26 @@ void Viewer::frame(const FrameInput& in) {
     if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
     update_pane_meshes();
 
-    render_scene(in, scene_area);
+    const PaneFrame shown{.settings = settings_,
+                          .scene = technique_scene_.get(),
+                          .drawn_values = drawn_values_,
+                          .scene_ready = scene_ready_,
+                          .scene_preparing = scene_preparing(),
+                          .mesh = gpu_mesh_,
+                          .mesh_triangles = mesh_.triangle_count(),
+                          .mesh_y_range = mesh_y_range_,
+                          .scene_radius = scene_radius_,
+                          .height = height_,
+                          .normal = normal_,
+                          .albedo = albedo_,
+                          .truth = truth_technique(),
+                          .messages = messages_};
+    complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height, scene_area,
+                                                   scene_view(), shown);
     draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
     // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
     double gpu_wait_ms = 0.0;
-    for (const Pane& p : panes_)
+    for (const Pane& p : pane_renderer_.panes())
         if (p.timing_source == renderer::TimingSource::CpuGlFinish && p.cost.valid) gpu_wait_ms += p.cost.milliseconds;
     const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
     last_cpu_ms_ = float(std::max(0.0, total - gpu_wait_ms));
@@ -557,7 +560,7 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
     if (io.WantCaptureMouse && !dragging_wipe_) return;
     const bool inside = scene_area.contains(in.mouse.x, in.mouse.y);
     // The wipe divider: grab it within 6 pixels.
-    if (settings_.layout == PaneLayout::Wipe && panes_.size() >= 2) {
+    if (settings_.layout == PaneLayout::Wipe && pane_renderer_.panes().size() >= 2) {
         const float divider = float(scene_area.x) + settings_.wipe_position * float(scene_area.width);
         if (!in.mouse_left) dragging_wipe_ = false;
         else if (inside && std::abs(in.mouse.x - divider) < 6.0f && in.mouse_delta == glm::vec2(0.0f)) dragging_wipe_ = true;
@@ -594,9 +597,7 @@ void Viewer::update_light(double dt) {
 void Viewer::reload_all_shaders() {
     for (auto& t : techniques_)
         if (t->ready() || !t->error().empty()) t->rebuild();
-    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
-    for (HotProgram& p : debug_programs_) own.push_back(&p);
-    for (HotProgram* p : own) {
+    for (HotProgram* p : pane_renderer_.own_programs()) {
         if (!p->built()) continue;
         p->rebuild();
         if (!p->error().empty()) messages_.add(MessageLevel::Error, p->error());
@@ -615,9 +616,7 @@ void Viewer::poll_hot_reload(double now) {
             messages_.add(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
         }
     }
-    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
-    for (HotProgram& p : debug_programs_) own.push_back(&p);
-    for (HotProgram* p : own) {
+    for (HotProgram* p : pane_renderer_.own_programs()) {
         const std::string before = p->error();
         if (!p->reload_if_changed()) continue;
         if (!p->error().empty()) {
@@ -626,157 +625,6 @@ void Viewer::poll_hot_reload(double now) {
             messages_.add(MessageLevel::Info, p->desc().label + ": shaders reloaded");
         }
     }
-}
-
-void Viewer::render_scene(const FrameInput& in, Rect scene_area) {
-    glBindFramebuffer(GL_FRAMEBUFFER, in.output_framebuffer);
-    glViewport(0, 0, in.framebuffer_width, in.framebuffer_height);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.11f, 0.11f, 0.12f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
-    const renderer::SceneView view = scene_view();
-    if (technique_scene_) technique_scene_->view() = view;  // every technique reads the camera and light from here
-    last_triangles_ = 0;
-    bool complete = scene_ready_ && !scene_preparing() && !placements.empty();
-    for (size_t i = 0; i < placements.size(); ++i) {
-        Pane& pane = panes_[i];
-        const Rect& r = placements[i].render;
-        if (r.empty()) continue;
-        if (!scene_ready_) {
-            pane.target = renderer::RenderTarget{};
-            continue;  // before the first scene: labels say "preparing"
-        }
-        render_pane(pane, r, view);
-        complete &= !technique_scene_ || (pane.source->ready() && drawn_values_.count(pane.source->id()));
-        if (settings_.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r);
-        last_triangles_ += size_t(pane.triangles);
-        const Rect& vis = placements[i].visible;
-        if (vis.empty()) continue;
-        const int sx = vis.x - r.x, sy = r.height - (vis.y - r.y) - vis.height;
-        const int dy = in.framebuffer_height - (vis.y + vis.height);
-        glBlitNamedFramebuffer(pane.target.framebuffer(), in.output_framebuffer, sx, sy, sx + vis.width, sy + vis.height, vis.x, dy,
-                               vis.x + vis.width, dy + vis.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, in.output_framebuffer);
-    glViewport(0, 0, in.framebuffer_width, in.framebuffer_height);
-    renderer::apply(renderer::PipelineState{.depth_test = false, .cull_back_faces = false});
-    complete_frame_drawn_ |= complete;
-}
-
-void Viewer::bind_own_uniforms(const renderer::SceneView& view, int width, int height) {
-    uniforms_.upload(renderer::make_frame_uniforms(view, width, height), renderer::make_object_uniforms(view, albedo_.present()));
-    uniforms_.bind();
-    glBindTextureUnit(RELIEF_TEX_HEIGHT, height_.texture.id());
-    glBindTextureUnit(RELIEF_TEX_NORMAL, normal_.texture.id());
-    glBindTextureUnit(RELIEF_TEX_ALBEDO, albedo_.texture.id());
-}
-
-void Viewer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view) {
-    if (pane.target.width() != rect.width || pane.target.height() != rect.height) {
-        pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id());
-    }
-    pane.target.bind();
-    const bool technique = settings_.debug_view == DebugView::Off && technique_scene_ && pane.source->ensure_built();
-    // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
-    pane.timer->begin();
-    const auto drawn = drawn_values_.find(pane.source->id());
-    if (technique && drawn != drawn_values_.end()) {
-        pane.triangles = pane.source->draw(*technique_scene_, drawn->second, rect.width, rect.height).triangles_drawn;
-        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) messages_.add(MessageLevel::Error, *refused);
-    } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
-        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        pane.triangles = 0;
-    } else {
-        glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
-        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-        bind_own_uniforms(view, rect.width, rect.height);
-        if (settings_.debug_view != DebugView::Off) draw_debug_view();
-        else draw_fallback(view, rect.width, rect.height);
-        pane.triangles = mesh_.triangle_count();
-    }
-    if (settings_.wireframe || settings_.show_normals || settings_.show_tangents || settings_.show_bitangents ||
-        settings_.debug_view == DebugView::TbnBasis) {
-        pane.target.bind();
-        bind_own_uniforms(view, rect.width, rect.height);
-        draw_overlays();
-    }
-    pane.timer->end();
-    pane.timing_source = pane.timer->source();
-    const std::vector<double> times = pane.timer->frame_times(false);
-    if (!times.empty()) pane.cost.add(float(times.back()));
-    if (times.size() > 1000) pane.timer = std::make_unique<renderer::PaneTimer>(timer_queries_trustworthy_);
-}
-
-void Viewer::apply_heat_map(Pane& pane, const Rect& rect) {
-    // The ground truth drawn at this pane's size, then renderer::error_heat_map (the same measure as
-    // `relief render --heat-map`) written over the pane's picture.
-    TechniquePane* truth = truth_technique();
-    if (!truth || !technique_scene_ || !truth->ensure_built() || settings_.debug_view != DebugView::Off) return;
-    if (truth_target_.width() != rect.width || truth_target_.height() != rect.height) {
-        truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth");
-    }
-    truth_target_.bind();
-    const auto drawn = drawn_values_.find(truth->id());
-    if (drawn == drawn_values_.end()) return;  // its mesh is still being made
-    truth->draw(*technique_scene_, drawn->second, rect.width, rect.height);
-    const maps::Image8 truth_image = truth_target_.read_rgba8();
-    const maps::Image8 pane_image = pane.target.read_rgba8();
-    pane.error = renderer::measure_error(pane_image, truth_image, 0.05);
-    const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    for (int y = 0; y < heat.height; ++y) {
-        glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                            &heat.pixels[heat.index(0, y)]);
-    }
-}
-
-void Viewer::draw_fallback(const renderer::SceneView& view, int width, int height) {
-    (void)view;
-    (void)width;
-    (void)height;
-    if (!fallback_program_.ensure_built()) return;
-    renderer::apply(renderer::PipelineState{});
-    glUseProgram(fallback_program_.id());
-    gpu_mesh_.draw();
-    glUseProgram(0);
-}
-
-void Viewer::draw_debug_view() {
-    HotProgram& program = debug_programs_[size_t(int(settings_.debug_view) - 1)];
-    if (!program.ensure_built()) return;
-    renderer::apply(renderer::PipelineState{});
-    glUseProgram(program.id());
-    if (const GLint loc = glGetUniformLocation(program.id(), "u_y_range"); loc >= 0)
-        glProgramUniform2f(program.id(), loc, mesh_y_range_.x, mesh_y_range_.y);
-    gpu_mesh_.draw();
-    glUseProgram(0);
-}
-
-void Viewer::draw_overlays() {
-    if (settings_.wireframe && solid_program_.ensure_built()) {
-        renderer::apply(renderer::PipelineState{.depth_write = false, .wireframe = true});
-        glDepthFunc(GL_LEQUAL);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);
-        glUseProgram(solid_program_.id());
-        glProgramUniform4f(solid_program_.id(), 0, 0.95f, 0.85f, 0.25f, 1.0f);
-        gpu_mesh_.draw();
-        glDisable(GL_POLYGON_OFFSET_LINE);
-        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
-    }
-    const bool tbn = settings_.debug_view == DebugView::TbnBasis;
-    const int mask = (settings_.show_normals || tbn ? 1 : 0) | (settings_.show_tangents || tbn ? 2 : 0) |
-                     (settings_.show_bitangents || tbn ? 4 : 0);
-    if (mask && lines_program_.ensure_built()) {
-        renderer::apply(renderer::PipelineState{.cull_back_faces = false});
-        glUseProgram(lines_program_.id());
-        glProgramUniform1i(lines_program_.id(), 0, mask);
-        glProgramUniform1f(lines_program_.id(), 1, settings_.debug_line_length * scene_radius_);
-        gpu_mesh_.draw(GL_POINTS);
-    }
-    glUseProgram(0);
 }
 
 }  // namespace relief::viewer

@@ -13,6 +13,7 @@
 #include "app/viewer/map_generator.h"
 #include "app/viewer/map_textures.h"
 #include "app/viewer/messages.h"
+#include "app/viewer/pane_renderer.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/scene_jobs.h"
 #include "app/viewer/settings.h"
@@ -116,7 +117,7 @@ public:
     /// Where a scene map came from ("scene: bricks ...", a path, "map generator"); empty if none.
     const std::string& map_source(MapSlot kind) { return map_slot(kind).source; }
     /// Triangles drawn in the last frame, over all panes.
-    size_t last_frame_triangles() const { return last_triangles_; }
+    size_t last_frame_triangles() const { return pane_renderer_.last_triangles(); }
     /// What the technique panes draw: null before the second frame and for a model without UVs.
     const renderer::TechniqueScene* technique_scene() const { return technique_scene_.get(); }
     /// True from a change that needs a new technique scene (a model, maps, scene parameters) until the
@@ -152,16 +153,6 @@ public:
     std::vector<std::string> pane_ids() const;
 
 private:
-    struct Pane {
-        TechniquePane* source = nullptr;
-        renderer::RenderTarget target;
-        std::unique_ptr<renderer::PaneTimer> timer;
-        SmoothedCost cost;
-        renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
-        std::uint64_t triangles = 0;
-        renderer::PaneError error;
-    };
-
     // scene
     void load_mesh(const std::string& name_or_path);
     void set_mesh(mesh::Mesh m, const std::string& name_or_path);
@@ -181,13 +172,6 @@ private:
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
     void update_light(double dt);
-    void render_scene(const FrameInput& in, Rect scene_area);
-    void render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view);
-    void apply_heat_map(Pane& pane, const Rect& rect);
-    void draw_fallback(const renderer::SceneView& view, int width, int height);
-    void draw_debug_view();
-    void draw_overlays();
-    void bind_own_uniforms(const renderer::SceneView& view, int width, int height);
     void rebuild_panes();
     void poll_hot_reload(double now);
     void reload_all_shaders();
@@ -212,7 +196,7 @@ private:
     MessageLog messages_;  ///< before the panels that report to it
     std::map<std::string, ParamValues> values_;  ///< per technique id, and "scene"
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
-    std::vector<Pane> panes_;
+    PaneRenderer pane_renderer_;  ///< the shown panes, their targets and costs, the viewer's own programs
 
     mesh::Mesh mesh_;
     renderer::GpuMesh gpu_mesh_;
@@ -233,7 +217,6 @@ private:
     /// An object-space bake for the object-space normal pane (encoded like the normal slot); any new height or
     /// normal map clears it (set_map), since it would no longer match them.
     maps::ImageF baked_object_normals_;
-    renderer::SceneUniforms uniforms_;
 
     OrbitCamera orbit_;
     FlyCamera fly_;
@@ -244,15 +227,10 @@ private:
     int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
     float pane_aspect_ = 16.0f / 9.0f;
 
-    std::vector<HotProgram> debug_programs_;  // indexed by DebugView - 1
-    HotProgram lines_program_, solid_program_, fallback_program_;
-    renderer::RenderTarget truth_target_;
     double next_reload_check_ = 0.0;
 
     FrameHistory frame_history_;
     float last_cpu_ms_ = 0.0f;
-    size_t last_triangles_ = 0;
-    bool timer_queries_trustworthy_ = false;
     double clock_seconds_ = 0.0;
     std::chrono::steady_clock::time_point last_frame_start_{};
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <utility>
 
 namespace relief::viewer {
 
@@ -313,7 +314,7 @@ void Viewer::draw_profiler_section(const FrameInput& in) {
     if (!ImGui::CollapsingHeader("Profiler", settings_.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
     if (options_.deterministic) {
         ImGui::TextDisabled("timings hidden (--deterministic)");
-        ImGui::Text("triangles: %zu   panes: %zu", last_triangles_, panes_.size());
+        ImGui::Text("triangles: %zu   panes: %zu", pane_renderer_.last_triangles(), pane_renderer_.panes().size());
         return;
     }
     std::array<float, FrameHistory::kCapacity> values{};
@@ -323,14 +324,14 @@ void Viewer::draw_profiler_section(const FrameInput& in) {
                   frame_history_.average() > 0 ? 1000.0f / frame_history_.average() : 0.0f, frame_history_.max());
     ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(frame_history_.max() * 1.1f, 1.0f),
                      ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
-    ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", last_cpu_ms_, last_triangles_);
+    ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", last_cpu_ms_, pane_renderer_.last_triangles());
     if (ImGui::BeginTable("panes", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
         ImGui::TableSetupColumn("pane");
         ImGui::TableSetupColumn("ms");
         ImGui::TableSetupColumn("source");
         ImGui::TableSetupColumn("triangles");
         ImGui::TableHeadersRow();
-        for (const Pane& p : panes_) {
+        for (const Pane& p : pane_renderer_.panes()) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(p.source->info().short_name.c_str());
@@ -343,7 +344,7 @@ void Viewer::draw_profiler_section(const FrameInput& in) {
         }
         ImGui::EndTable();
     }
-    help_marker(timer_queries_trustworthy_
+    help_marker(pane_renderer_.timer_queries_trustworthy()
                     ? "Pane costs come from GL_TIME_ELAPSED timer queries (gpu-timer-query), read a few frames later."
                     : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so each pane "
                       "is timed with the CPU clock between glFinish calls (cpu-glfinish): the pane's own rendering time.");
@@ -362,9 +363,9 @@ void Viewer::draw_messages_section() {
 
 void Viewer::draw_pane_labels(Rect scene_area) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(panes_.size()), scene_area, settings_.wipe_position);
+    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
     for (size_t i = 0; i < placements.size(); ++i) {
-        const Pane& p = panes_[i];
+        const Pane& p = pane_renderer_.panes()[i];
         const Rect& v = placements[i].visible;
         if (v.width < 40) continue;
         std::string text = p.source->info().short_name;
@@ -414,9 +415,7 @@ void Viewer::draw_toasts(Rect scene_area) {
             if (l.second == error) return;
         lines.emplace_back(message_colour(MessageLevel::Error), error);
     };
-    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
-    for (const HotProgram& p : debug_programs_) own.push_back(&p);
-    for (const HotProgram* p : own) add_lasting(p->error());
+    for (const HotProgram* p : std::as_const(pane_renderer_).own_programs()) add_lasting(p->error());
     for (const auto& t : techniques_) add_lasting(t->error());
     if (lines.empty()) return;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
