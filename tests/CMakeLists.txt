@@ -21,6 +21,7 @@ relief_add_test(test_cli SOURCES unit/test_cli.cpp DEPS relief_app_lib LABELS "a
 relief_add_test(test_params SOURCES unit/test_params.cpp DEPS relief_core LABELS "core;cpu")
 relief_add_test(test_shader_root SOURCES renderer/test_shader_root.cpp DEPS relief_renderer LABELS "renderer;cpu")
 relief_add_test(test_technique_params SOURCES techniques/test_technique_params.cpp DEPS relief_renderer LABELS "renderer;cpu")
+relief_add_test(test_object_normal_bake SOURCES techniques/test_object_normal_bake.cpp DEPS relief_renderer relief_bake LABELS "renderer;cpu")
 
 add_library(relief_golden_support STATIC support/golden.cpp)
 target_link_libraries(relief_golden_support PUBLIC relief_maps relief_test_support PRIVATE relief_warnings)
@@ -68,6 +69,7 @@ relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps LABEL
 add_dependencies(test_lab_cli relief)
 relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")
+relief_add_test(test_plot SOURCES lab/test_plot.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;cpu;golden")
 relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
 
 # Relief as an installed package (issue 10): install, find_package consumer, relocated binary finds its shaders.
