@@ -55,7 +55,34 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                                .messages = messages_,
                                .mesh_loader = options_.mesh_loader,
                                .allow_files_outside_folder = options_.allow_files_outside_folder,
-                               .job_hook = options_.job_hook}) {
+                               .job_hook = options_.job_hook}),
+      side_panel_(SidePanel::State{.settings = settings_,
+                                   .values = values_,
+                                   .techniques = techniques_,
+                                   .mesh = mesh_,
+                                   .height = height_,
+                                   .normal = normal_,
+                                   .albedo = albedo_,
+                                   .orbit = orbit_,
+                                   .fly = fly_,
+                                   .arcball = arcball_,
+                                   .panes = pane_renderer_,
+                                   .frame_history = frame_history_,
+                                   .last_cpu_ms = last_cpu_ms_,
+                                   .messages = messages_,
+                                   .generator = generator_,
+                                   .bake = bake_,
+                                   .deterministic = options_.deterministic},
+                  SidePanel::Actions{.load_mesh = [this](const std::string& name) { load_mesh(name); },
+                                     .fit = [this](int which) { fit(which); },
+                                     .view_flags = [this] { return view_flags(); },
+                                     .panes_changed = [this] { rebuild_panes(); },
+                                     .scene_params_committed = [this] { scene_dirty_ = true; },
+                                     .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
+                                     .restore_scene_maps = [this] { restore_scene_maps(); },
+                                     .screenshot = [this] { screenshot_request_ = ""; },
+                                     .save_settings = [this] { save_settings_now(); },
+                                     .reload_shaders = [this] { reload_all_shaders(); }}) {
     std::string warning;
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
     if (!warning.empty()) messages_.add(MessageLevel::Warning, warning);
@@ -104,7 +131,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
 
     // The panel explains the most advanced technique on screen first.
     for (size_t i = 0; i < techniques_.size(); ++i)
-        if (!pane_renderer_.panes().empty() && techniques_[i].get() == pane_renderer_.panes().back().source) selected_technique_ = int(i);
+        if (!pane_renderer_.panes().empty() && techniques_[i].get() == pane_renderer_.panes().back().source)
+            side_panel_.select_technique(int(i));
 
     load_mesh(options_.mesh.value_or(settings_.mesh));
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
@@ -293,6 +321,16 @@ void Viewer::set_map(MapSlot kind, maps::ImageF image, std::string source) {
     slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
     slot.image = std::move(image);
     slot.source = std::move(source);
+}
+
+void Viewer::restore_scene_maps() {
+    show_scene_maps();
+    if (user_maps_) user_maps_ = false, scene_dirty_ = true;
+    if (albedo_.present()) scene_dirty_ = true;
+    albedo_ = SceneMap{};
+    settings_.height_map.clear();
+    settings_.normal_map.clear();
+    settings_.albedo_map.clear();
 }
 
 void Viewer::load_map(MapSlot kind, const std::string& path) {
@@ -509,7 +547,8 @@ void Viewer::frame(const FrameInput& in) {
     handle_input(in, scene_area);
     update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
     poll_hot_reload(clock_seconds_);
-    draw_ui(in, scene_area);
+    if (settings_.ui_visible) side_panel_.draw(float(scene_area.x), float(in.framebuffer_height));
+    generator_.draw(&settings_.generator_open);
     if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
     update_pane_meshes();
 
@@ -529,7 +568,8 @@ void Viewer::frame(const FrameInput& in) {
                           .messages = messages_};
     complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height, scene_area,
                                                    scene_view(), shown);
-    draw_overlay_ui(scene_area);  // after rendering, so labels show this frame's costs
+    draw_pane_labels(scene_area);  // after rendering, so labels show this frame's costs
+    draw_toasts(scene_area);
     // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
     double gpu_wait_ms = 0.0;
     for (const Pane& p : pane_renderer_.panes())

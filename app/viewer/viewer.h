@@ -17,6 +17,7 @@
 #include "app/viewer/pane_source.h"
 #include "app/viewer/scene_jobs.h"
 #include "app/viewer/settings.h"
+#include "app/viewer/side_panel.h"
 #include "mesh/mesh_io.h"
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
@@ -176,19 +177,11 @@ private:
     void poll_hot_reload(double now);
     void reload_all_shaders();
 
-    // UI (viewer_ui.cpp)
-    void draw_ui(const FrameInput& in, Rect scene_area);
-    void draw_overlay_ui(Rect scene_area);
-    void draw_scene_section();
-    void draw_light_section();
-    void draw_panes_section();
-    void draw_maps_section();
-    void draw_debug_section();
-    void draw_profiler_section(const FrameInput& in);
-    void draw_messages_section();
+    void restore_scene_maps();  ///< the Maps section's "Restore scene maps"
+
+    // over the panes (viewer_ui.cpp)
     void draw_pane_labels(Rect scene_area);
     void draw_toasts(Rect scene_area);
-    bool draw_light_gizmo();
 
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
@@ -242,10 +235,10 @@ private:
     /// A finished bake's maps into the slots (tangent-space normals and heights; object-space normals to their pane).
     void apply_bake(const BakeOutput& bake);
 
+    SidePanel side_panel_;  ///< after everything it edits
+
     std::optional<std::string> screenshot_request_;
     bool quit_requested_ = false;
-    char path_input_[4][512] = {};
-    int selected_technique_ = 0;
 };
 
 /// The panes shown when neither the command line nor the settings name any: the baseline and three

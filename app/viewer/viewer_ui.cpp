@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The viewer's ImGui panels: one side panel of collapsing sections (scene, light, panes and their
 // parameters, maps, debug views, profiler, messages), labels over each pane, and message toasts.
+#include "app/viewer/side_panel.h"
 #include "app/viewer/viewer.h"
 
 #include "app/viewer/param_controls.h"
@@ -42,58 +43,50 @@ void help_marker(const char* text) {
     }
 }
 
-void Viewer::draw_ui(const FrameInput& in, Rect scene_area) {
-    if (settings_.ui_visible) {
-        ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
-        ImGui::SetNextWindowSize(ImVec2(float(scene_area.x), float(in.framebuffer_height)));
-        ImGui::Begin("Relief", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                            ImGuiWindowFlags_NoBringToFrontOnFocus);
-        ImGui::TextWrapped("Drag: turn  Shift/middle drag: pan  Wheel: zoom  Tab: hide panel  F12: screenshot  F: fit");
-        if (ImGui::Button("Screenshot")) screenshot_request_ = "";
-        ImGui::SameLine();
-        if (ImGui::Button("Save settings")) save_settings_now();
-        ImGui::SameLine();
-        if (ImGui::Button("Reload shaders")) reload_all_shaders();
-        draw_scene_section();
-        draw_light_section();
-        draw_panes_section();
-        draw_maps_section();
-        bake_.draw();
-        draw_debug_section();
-        draw_profiler_section(in);
-        draw_messages_section();
-        ImGui::End();
-    }
-    generator_.draw(&settings_.generator_open);
+void SidePanel::draw(float width, float height) {
+    ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+    ImGui::SetNextWindowSize(ImVec2(width, height));
+    ImGui::Begin("Relief", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
+    ImGui::TextWrapped("Drag: turn  Shift/middle drag: pan  Wheel: zoom  Tab: hide panel  F12: screenshot  F: fit");
+    if (ImGui::Button("Screenshot")) actions_.screenshot();
+    ImGui::SameLine();
+    if (ImGui::Button("Save settings")) actions_.save_settings();
+    ImGui::SameLine();
+    if (ImGui::Button("Reload shaders")) actions_.reload_shaders();
+    draw_scene_section();
+    draw_light_section();
+    draw_panes_section();
+    draw_maps_section();
+    state_.bake.draw();
+    draw_debug_section();
+    draw_profiler_section();
+    draw_messages_section();
+    ImGui::End();
 }
 
-void Viewer::draw_overlay_ui(Rect scene_area) {
-    draw_pane_labels(scene_area);
-    draw_toasts(scene_area);
-}
-
-void Viewer::draw_scene_section() {
+void SidePanel::draw_scene_section() {
     if (!ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) return;
     const std::vector<std::string> names = mesh::builtin_mesh_names();
-    if (ImGui::BeginCombo("Mesh", settings_.mesh.c_str())) {
+    if (ImGui::BeginCombo("Mesh", state_.settings.mesh.c_str())) {
         for (const std::string& n : names) {
-            if (ImGui::Selectable(n.c_str(), n == settings_.mesh)) load_mesh(n);
+            if (ImGui::Selectable(n.c_str(), n == state_.settings.mesh)) actions_.load_mesh(n);
         }
         ImGui::EndCombo();
     }
     ImGui::InputTextWithHint("##model", "model path (obj, fbx, gltf, glb)", path_input_[3], sizeof path_input_[3]);
     ImGui::SameLine();
-    if (ImGui::Button("Load##model") && path_input_[3][0]) load_mesh(path_input_[3]);
-    ImGui::Text("%zu vertices, %zu triangles", mesh_.vertices.size(), mesh_.triangle_count());
+    if (ImGui::Button("Load##model") && path_input_[3][0]) actions_.load_mesh(path_input_[3]);
+    ImGui::Text("%zu vertices, %zu triangles", state_.mesh.vertices.size(), state_.mesh.triangle_count());
     ImGui::TextDisabled("or drop a model or an image on the window");
     ImGui::TextUnformatted("Fit view:");
     ImGui::SameLine();
-    if (ImGui::Button("Above")) fit(0);
+    if (ImGui::Button("Above")) actions_.fit(0);
     ImGui::SameLine();
-    if (ImGui::Button("Front")) fit(1);
+    if (ImGui::Button("Front")) actions_.fit(1);
     ImGui::SameLine();
-    if (ImGui::Button("This angle")) fit(2);
-    int mode = int(settings_.camera_mode);
+    if (ImGui::Button("This angle")) actions_.fit(2);
+    int mode = int(state_.settings.camera_mode);
     ImGui::TextUnformatted("Camera:");
     ImGui::SameLine();
     bool changed = ImGui::RadioButton("Orbit", &mode, int(CameraMode::Orbit));
@@ -101,25 +94,25 @@ void Viewer::draw_scene_section() {
     changed |= ImGui::RadioButton("Arcball", &mode, int(CameraMode::Arcball));
     ImGui::SameLine();
     changed |= ImGui::RadioButton("Free fly", &mode, int(CameraMode::Fly));
-    if (changed && CameraMode(mode) != settings_.camera_mode) {
+    if (changed && CameraMode(mode) != state_.settings.camera_mode) {
         // The new camera starts where the old one was.
-        if (settings_.camera_mode == CameraMode::Arcball) orbit_ = orbit_from_arcball(arcball_);
-        if (CameraMode(mode) == CameraMode::Fly) fly_ = fly_from_orbit(orbit_);
-        if (CameraMode(mode) == CameraMode::Arcball) arcball_ = arcball_from_orbit(orbit_);
-        settings_.camera_mode = CameraMode(mode);
+        if (state_.settings.camera_mode == CameraMode::Arcball) state_.orbit = orbit_from_arcball(state_.arcball);
+        if (CameraMode(mode) == CameraMode::Fly) state_.fly = fly_from_orbit(state_.orbit);
+        if (CameraMode(mode) == CameraMode::Arcball) state_.arcball = arcball_from_orbit(state_.orbit);
+        state_.settings.camera_mode = CameraMode(mode);
     }
-    if (settings_.camera_mode == CameraMode::Fly) ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
-    if (settings_.camera_mode == CameraMode::Arcball) ImGui::TextDisabled("drag turns on a virtual sphere (Shoemake), rolls near its rim");
-    ImGui::Checkbox("Orthographic", &settings_.orthographic);
+    if (state_.settings.camera_mode == CameraMode::Fly) ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
+    if (state_.settings.camera_mode == CameraMode::Arcball) ImGui::TextDisabled("drag turns on a virtual sphere (Shoemake), rolls near its rim");
+    ImGui::Checkbox("Orthographic", &state_.settings.orthographic);
     // The flags that give this view in `relief render` / `relief view` (rounded to 0.01 degree).
-    if (const std::string flags = view_flags(); !flags.empty()) {
+    if (const std::string flags = actions_.view_flags(); !flags.empty()) {
         ImGui::SameLine();
         if (ImGui::SmallButton("Copy flags")) ImGui::SetClipboardText(flags.c_str());
         ImGui::TextWrapped("%s", flags.c_str());
     }
 }
 
-bool Viewer::draw_light_gizmo() {
+bool SidePanel::draw_light_gizmo() {
     // The light's direction seen from above: the centre is straight up, the rim the horizon. Drag the dot.
     const float radius = 48.0f;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
@@ -135,24 +128,24 @@ bool Viewer::draw_light_gizmo() {
             dy /= r;
         }
         // Screen right = +X, screen down = +Z (looking down from +Y with -Z away from the viewer).
-        settings_.light.azimuth_degrees = glm::degrees(std::atan2(dx, dy));
-        settings_.light.elevation_degrees = glm::degrees(std::acos(std::min(1.0f, std::sqrt(dx * dx + dy * dy))));
+        state_.settings.light.azimuth_degrees = glm::degrees(std::atan2(dx, dy));
+        state_.settings.light.elevation_degrees = glm::degrees(std::acos(std::min(1.0f, std::sqrt(dx * dx + dy * dy))));
         changed = true;
     }
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddCircleFilled(centre, radius, IM_COL32(40, 44, 52, 255), 48);
     dl->AddCircle(centre, radius, IM_COL32(120, 120, 130, 255), 48);
     dl->AddCircle(centre, radius * std::cos(glm::radians(45.0f)), IM_COL32(80, 80, 90, 255), 48);
-    const float az = glm::radians(settings_.light.azimuth_degrees), el = glm::radians(settings_.light.elevation_degrees);
+    const float az = glm::radians(state_.settings.light.azimuth_degrees), el = glm::radians(state_.settings.light.elevation_degrees);
     const ImVec2 dot(centre.x + radius * std::cos(el) * std::sin(az), centre.y + radius * std::cos(el) * std::cos(az));
-    const glm::vec3 c = glm::clamp(settings_.light.color, 0.0f, 1.0f);
+    const glm::vec3 c = glm::clamp(state_.settings.light.color, 0.0f, 1.0f);
     dl->AddLine(centre, dot, IM_COL32(200, 200, 120, 255), 1.5f);
     dl->AddCircleFilled(dot, 6.0f, IM_COL32(int(255 * c.r), int(255 * c.g), int(255 * c.b), 255));
     dl->AddText(ImVec2(centre.x - 4.0f, centre.y - radius - 2.0f), IM_COL32(150, 150, 160, 255), "-Z");
     return changed;
 }
 
-void Viewer::draw_light_section() {
+void SidePanel::draw_light_section() {
     if (!ImGui::CollapsingHeader("Light", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::BeginGroup();
     draw_light_gizmo();
@@ -160,25 +153,25 @@ void Viewer::draw_light_section() {
     ImGui::SameLine();
     ImGui::BeginGroup();
     ImGui::PushItemWidth(130.0f);
-    ImGui::SliderFloat("Azimuth", &settings_.light.azimuth_degrees, -180.0f, 180.0f, "%.0f deg");
-    ImGui::SliderFloat("Elevation", &settings_.light.elevation_degrees, -10.0f, 90.0f, "%.0f deg");
-    ImGui::SliderFloat("Intensity", &settings_.light.intensity, 0.0f, 4.0f, "%.2f");
+    ImGui::SliderFloat("Azimuth", &state_.settings.light.azimuth_degrees, -180.0f, 180.0f, "%.0f deg");
+    ImGui::SliderFloat("Elevation", &state_.settings.light.elevation_degrees, -10.0f, 90.0f, "%.0f deg");
+    ImGui::SliderFloat("Intensity", &state_.settings.light.intensity, 0.0f, 4.0f, "%.2f");
     ImGui::PopItemWidth();
-    ImGui::Checkbox("Animate", &settings_.light.animate);
+    ImGui::Checkbox("Animate", &state_.settings.light.animate);
     ImGui::EndGroup();
-    if (settings_.light.animate) ImGui::SliderFloat("Speed", &settings_.light.animation_degrees_per_second, -180.0f, 180.0f, "%.0f deg/s");
-    int kind = settings_.light.point_light ? 1 : 0;
+    if (state_.settings.light.animate) ImGui::SliderFloat("Speed", &state_.settings.light.animation_degrees_per_second, -180.0f, 180.0f, "%.0f deg/s");
+    int kind = state_.settings.light.point_light ? 1 : 0;
     ImGui::RadioButton("Directional", &kind, 0);
     ImGui::SameLine();
     ImGui::RadioButton("Point", &kind, 1);
-    settings_.light.point_light = kind == 1;
-    if (settings_.light.point_light) ImGui::SliderFloat("Distance", &settings_.light.point_distance, 0.5f, 10.0f, "%.1f x radius");
-    ImGui::ColorEdit3("Colour", &settings_.light.color.x);
+    state_.settings.light.point_light = kind == 1;
+    if (state_.settings.light.point_light) ImGui::SliderFloat("Distance", &state_.settings.light.point_distance, 0.5f, 10.0f, "%.1f x radius");
+    ImGui::ColorEdit3("Colour", &state_.settings.light.color.x);
 }
 
-void Viewer::draw_panes_section() {
+void SidePanel::draw_panes_section() {
     if (!ImGui::CollapsingHeader("Techniques", ImGuiTreeNodeFlags_DefaultOpen)) return;
-    int layout = int(settings_.layout);
+    int layout = int(state_.settings.layout);
     ImGui::TextUnformatted("Layout:");
     ImGui::SameLine();
     ImGui::RadioButton("Single", &layout, int(PaneLayout::Single));
@@ -186,18 +179,18 @@ void Viewer::draw_panes_section() {
     ImGui::RadioButton("Grid", &layout, int(PaneLayout::Grid));
     ImGui::SameLine();
     ImGui::RadioButton("Wipe", &layout, int(PaneLayout::Wipe));
-    settings_.layout = PaneLayout(layout);
-    ImGui::TextDisabled(settings_.layout == PaneLayout::Wipe ? "Drag the divider to compare the first two panes"
+    state_.settings.layout = PaneLayout(layout);
+    ImGui::TextDisabled(state_.settings.layout == PaneLayout::Wipe ? "Drag the divider to compare the first two panes"
                                                              : "Tick the techniques to show; click a name for its settings");
     bool changed = false;
     if (ImGui::BeginChild("technique_list", ImVec2(0.0f, 150.0f), true)) {
-        for (size_t i = 0; i < techniques_.size(); ++i) {
-            TechniquePane& t = *techniques_[i];
-            bool shown = std::find(settings_.panes.begin(), settings_.panes.end(), t.id()) != settings_.panes.end();
+        for (size_t i = 0; i < state_.techniques.size(); ++i) {
+            TechniquePane& t = *state_.techniques[i];
+            bool shown = std::find(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()) != state_.settings.panes.end();
             ImGui::PushID(int(i));
             if (ImGui::Checkbox("##shown", &shown)) {
-                if (shown) settings_.panes.push_back(t.id());
-                else settings_.panes.erase(std::remove(settings_.panes.begin(), settings_.panes.end(), t.id()), settings_.panes.end());
+                if (shown) state_.settings.panes.push_back(t.id());
+                else state_.settings.panes.erase(std::remove(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()), state_.settings.panes.end());
                 changed = true;
             }
             ImGui::SameLine();
@@ -210,16 +203,16 @@ void Viewer::draw_panes_section() {
         }
     }
     ImGui::EndChild();
-    if (changed) rebuild_panes();
-    if (selected_technique_ >= 0 && selected_technique_ < int(techniques_.size())) {
-        TechniquePane& t = *techniques_[size_t(selected_technique_)];
+    if (changed) actions_.panes_changed();
+    if (selected_technique_ >= 0 && selected_technique_ < int(state_.techniques.size())) {
+        TechniquePane& t = *state_.techniques[size_t(selected_technique_)];
         ImGui::Text("%s  (%s)", t.info().display_name.c_str(), t.id().c_str());
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextUnformatted(t.info().explanation.c_str());
         ImGui::PopTextWrapPos();
         if (t.info().params.empty()) ImGui::TextDisabled("no parameters");
         ImGui::PushItemWidth(170.0f);
-        draw_param_controls(values_.at(t.id()), set_flag_hint(t.id()));
+        draw_param_controls(state_.values.at(t.id()), set_flag_hint(t.id()));
         ImGui::PopItemWidth();
         if (!t.error().empty()) {
             ImGui::PushTextWrapPos(0.0f);
@@ -228,24 +221,25 @@ void Viewer::draw_panes_section() {
         }
     }
     ImGui::Separator();
-    const bool has_truth = truth_technique() != nullptr;
+    const bool has_truth = std::any_of(state_.techniques.begin(), state_.techniques.end(),
+                                       [](const std::unique_ptr<TechniquePane>& t) { return t->info().is_ground_truth; });
     if (!has_truth) ImGui::BeginDisabled();
-    ImGui::Checkbox("Error heat map against ground truth", &settings_.error_heat_map);
+    ImGui::Checkbox("Error heat map against ground truth", &state_.settings.error_heat_map);
     if (!has_truth) ImGui::EndDisabled();
     help_marker("Each pane shows its per-pixel difference from the ground truth (the really displaced mesh): black = "
                 "equal, then red, yellow, white at 0.25 linear error. Labels give the mean error and silhouette mismatch.");
 }
 
-void Viewer::draw_maps_section() {
+void SidePanel::draw_maps_section() {
     if (!ImGui::CollapsingHeader("Maps and relief", ImGuiTreeNodeFlags_DefaultOpen)) return;
     ImGui::PushItemWidth(170.0f);
-    const ParamEdit edit = draw_param_controls(values_.at("scene"), set_flag_hint("scene"));
+    const ParamEdit edit = draw_param_controls(state_.values.at("scene"), set_flag_hint("scene"));
     ImGui::PopItemWidth();
-    if (edit.committed) scene_dirty_ = true;  // prepared in the background from this frame on
+    if (edit.committed) actions_.scene_params_committed();  // prepared in the background from this frame on
     const MapSlot kinds[] = {MapSlot::Height, MapSlot::Normal, MapSlot::Albedo};
     const float preview = 72.0f;
     for (int i = 0; i < 3; ++i) {
-        SceneMap& m = map_slot(kinds[i]);
+        const SceneMap& m = kinds[i] == MapSlot::Height ? state_.height : kinds[i] == MapSlot::Normal ? state_.normal : state_.albedo;
         ImGui::PushID(i);
         if (m.present()) {
             // Textures are stored bottom row first; flip v so the preview shows the image upright.
@@ -269,69 +263,60 @@ void Viewer::draw_maps_section() {
         ImGui::SetNextItemWidth(170.0f);
         ImGui::InputTextWithHint("##path", "path to PNG/JPG/TGA", path_input_[i], sizeof path_input_[i]);
         ImGui::SameLine();
-        if (ImGui::Button("Load") && path_input_[i][0]) load_map(kinds[i], path_input_[i]);
+        if (ImGui::Button("Load") && path_input_[i][0]) actions_.load_map(kinds[i], path_input_[i]);
         ImGui::EndGroup();
         ImGui::PopID();
     }
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Loaded or generated height and normal maps replace the scene's in the technique panes; an albedo map colours them.");
     ImGui::PopTextWrapPos();
-    if (ImGui::Button(settings_.generator_open ? "Close map generator" : "Open map generator")) settings_.generator_open = !settings_.generator_open;
-    if (generator_.running()) {
+    if (ImGui::Button(state_.settings.generator_open ? "Close map generator" : "Open map generator")) state_.settings.generator_open = !state_.settings.generator_open;
+    if (state_.generator.running()) {
         ImGui::SameLine();
-        ImGui::ProgressBar(generator_.progress(), ImVec2(120.0f, 0.0f));
+        ImGui::ProgressBar(state_.generator.progress(), ImVec2(120.0f, 0.0f));
     }
     ImGui::SameLine();
-    if (ImGui::Button("Restore scene maps")) {
-        show_scene_maps();
-        if (user_maps_) user_maps_ = false, scene_dirty_ = true;
-        if (albedo_.present()) scene_dirty_ = true;
-        albedo_ = SceneMap{};
-        settings_.height_map.clear();
-        settings_.normal_map.clear();
-        settings_.albedo_map.clear();
-    }
+    if (ImGui::Button("Restore scene maps")) actions_.restore_scene_maps();
 }
 
-void Viewer::draw_debug_section() {
+void SidePanel::draw_debug_section() {
     if (!ImGui::CollapsingHeader("Debug views")) return;
-    if (ImGui::BeginCombo("Surface", label(settings_.debug_view))) {
+    if (ImGui::BeginCombo("Surface", label(state_.settings.debug_view))) {
         for (int v = 0; v <= int(DebugView::HeightColor); ++v) {
-            if (ImGui::Selectable(label(DebugView(v)), int(settings_.debug_view) == v)) settings_.debug_view = DebugView(v);
+            if (ImGui::Selectable(label(DebugView(v)), int(state_.settings.debug_view) == v)) state_.settings.debug_view = DebugView(v);
         }
         ImGui::EndCombo();
     }
-    ImGui::Checkbox("Wireframe", &settings_.wireframe);
-    ImGui::Checkbox("Normals (blue)", &settings_.show_normals);
+    ImGui::Checkbox("Wireframe", &state_.settings.wireframe);
+    ImGui::Checkbox("Normals (blue)", &state_.settings.show_normals);
     ImGui::SameLine();
-    ImGui::Checkbox("Tangents (red)", &settings_.show_tangents);
-    ImGui::Checkbox("Bitangents (green)", &settings_.show_bitangents);
-    ImGui::SliderFloat("Line length", &settings_.debug_line_length, 0.005f, 0.3f, "%.3f x radius", ImGuiSliderFlags_Logarithmic);
+    ImGui::Checkbox("Tangents (red)", &state_.settings.show_tangents);
+    ImGui::Checkbox("Bitangents (green)", &state_.settings.show_bitangents);
+    ImGui::SliderFloat("Line length", &state_.settings.debug_line_length, 0.005f, 0.3f, "%.3f x radius", ImGuiSliderFlags_Logarithmic);
 }
 
-void Viewer::draw_profiler_section(const FrameInput& in) {
-    (void)in;
-    if (!ImGui::CollapsingHeader("Profiler", settings_.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
-    if (options_.deterministic) {
+void SidePanel::draw_profiler_section() {
+    if (!ImGui::CollapsingHeader("Profiler", state_.settings.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+    if (state_.deterministic) {
         ImGui::TextDisabled("timings hidden (--deterministic)");
-        ImGui::Text("triangles: %zu   panes: %zu", pane_renderer_.last_triangles(), pane_renderer_.panes().size());
+        ImGui::Text("triangles: %zu   panes: %zu", state_.panes.last_triangles(), state_.panes.panes().size());
         return;
     }
     std::array<float, FrameHistory::kCapacity> values{};
-    const size_t n = frame_history_.copy_to(values);
+    const size_t n = state_.frame_history.copy_to(values);
     char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "frame %.1f ms (%.0f fps), max %.1f", frame_history_.average(),
-                  frame_history_.average() > 0 ? 1000.0f / frame_history_.average() : 0.0f, frame_history_.max());
-    ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(frame_history_.max() * 1.1f, 1.0f),
+    std::snprintf(overlay, sizeof overlay, "frame %.1f ms (%.0f fps), max %.1f", state_.frame_history.average(),
+                  state_.frame_history.average() > 0 ? 1000.0f / state_.frame_history.average() : 0.0f, state_.frame_history.max());
+    ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(state_.frame_history.max() * 1.1f, 1.0f),
                      ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
-    ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", last_cpu_ms_, pane_renderer_.last_triangles());
+    ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", state_.last_cpu_ms, state_.panes.last_triangles());
     if (ImGui::BeginTable("panes", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
         ImGui::TableSetupColumn("pane");
         ImGui::TableSetupColumn("ms");
         ImGui::TableSetupColumn("source");
         ImGui::TableSetupColumn("triangles");
         ImGui::TableHeadersRow();
-        for (const Pane& p : pane_renderer_.panes()) {
+        for (const Pane& p : state_.panes.panes()) {
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(p.source->info().short_name.c_str());
@@ -344,15 +329,15 @@ void Viewer::draw_profiler_section(const FrameInput& in) {
         }
         ImGui::EndTable();
     }
-    help_marker(pane_renderer_.timer_queries_trustworthy()
+    help_marker(state_.panes.timer_queries_trustworthy()
                     ? "Pane costs come from GL_TIME_ELAPSED timer queries (gpu-timer-query), read a few frames later."
                     : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so each pane "
                       "is timed with the CPU clock between glFinish calls (cpu-glfinish): the pane's own rendering time.");
 }
 
-void Viewer::draw_messages_section() {
+void SidePanel::draw_messages_section() {
     if (!ImGui::CollapsingHeader("Messages")) return;
-    for (auto it = messages_.rbegin(); it != messages_.rend(); ++it) {
+    for (auto it = state_.messages.rbegin(); it != state_.messages.rend(); ++it) {
         ImGui::PushStyleColor(ImGuiCol_Text, message_colour(it->level));
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextUnformatted(it->text.c_str());
