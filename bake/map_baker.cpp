@@ -400,6 +400,10 @@ struct RayReach {
     float low_diag = 0;  ///< the low-poly's bounds' diagonal
 };
 
+/// cos(kCageDivergenceDegrees): a cage ray (from the cage point towards the low-poly point, reversed) further
+/// than that from the interpolated low-poly normal is counted as divergent.
+const float kCageDivergenceCos = float(std::cos(double(kCageDivergenceDegrees) * 3.14159265358979323846 / 180.0));
+
 struct Sample {
     int texel;         ///< row in the band * W + column
     glm::vec3 N, T;    ///< unnormalised interpolated low-poly normal and tangent (the shader's decode)
@@ -423,6 +427,7 @@ struct BandScratch {
     std::vector<glm::vec3> normal_sum;
     std::vector<float> height_sum, ao_sum;
     std::vector<int> hits, ao_count;
+    std::vector<std::uint8_t> cage_diverged;  ///< per band texel: a cage ray left the low-poly normal's cone
 };
 
 /// Phase 4: one band of texel rows at a time: first every sample's ray, then all of them traced in coherent
@@ -443,9 +448,15 @@ public:
     int band_rows() const { return 4 / grid_; }
     int bands() const { return (H_ + band_rows() - 1) / band_rows(); }
     /// Traces band `band` into the result; returns the rays traced and adds the band's missed texels to `missed`.
-    size_t trace(int band, BandScratch& s, std::atomic<size_t>& missed) const {
+    size_t trace(int band, BandScratch& s, std::atomic<size_t>& missed, std::atomic<size_t>& cage_diverged) const {
         const int y0 = band * band_rows(), rows = std::min(band_rows(), H_ - y0);
+        s.cage_diverged.assign(size_t(rows) * size_t(W_), 0);
         size_t rays = gather_and_intersect(y0, rows, s);
+        if (settings_.cage) {
+            size_t n = 0;
+            for (std::uint8_t d : s.cage_diverged) n += d;
+            cage_diverged.fetch_add(n, std::memory_order_relaxed);
+        }
         rays += shade(y0, rows, s, missed);
         return rays;
     }
@@ -515,6 +526,7 @@ private:
                             // From the cage to the low-poly and on by `back`, first hit; starting a hair behind
                             // the cage so that a surface through the cage itself is hit.
                             const glm::vec3 d = (P - C) / len;
+                            if (glm::dot(-d, dir) < kCageDivergenceCos) s.cage_diverged[size_t(texel)] = 1;
                             s.first.samples.push_back({texel, N, T, w, len + offset, -1.0f});
                             s.first.rays.push_back({C - d * offset, d, 0.0f, len + back + offset});
                             continue;
@@ -695,7 +707,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
 
     const BandTracer tracer(layout, scene, settings, reach, W, H, result, hit_mask);
     tbb::enumerable_thread_specific<BandScratch> scratch;
-    std::atomic<size_t> rays{0}, rows_done{0}, missed{0};
+    std::atomic<size_t> rays{0}, rows_done{0}, missed{0}, cage_diverged{0};
     std::mutex progress_mutex;
     int last_percent = -1;
     std::atomic<bool> stop{false};
@@ -705,7 +717,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             stop.store(true, std::memory_order_relaxed);
             return;
         }
-        rays.fetch_add(tracer.trace(band, scratch.local(), missed), std::memory_order_relaxed);
+        rays.fetch_add(tracer.trace(band, scratch.local(), missed, cage_diverged), std::memory_order_relaxed);
         const size_t rows = size_t(std::min(tracer.band_rows(), H - band * tracer.band_rows()));
         const size_t done = rows_done.fetch_add(rows) + rows;
         if (settings.progress) {
@@ -724,6 +736,17 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     report.texels_missed = missed.load();
     report.missed_share = report.texels_covered ? double(report.texels_missed) / double(report.texels_covered) : 0.0;
     report.rays = rays.load();
+    report.cage_divergent_texels = cage_diverged.load();
+    if (report.cage_divergent_texels) {
+        std::ostringstream w;
+        w.setf(std::ios::fixed);
+        w.precision(2);
+        w << report.cage_divergent_texels << " texels ("
+          << 100.0 * double(report.cage_divergent_texels) / double(std::max<size_t>(1, report.texels_covered))
+          << "% of the UV area) have cage rays more than " << std::defaultfloat << kCageDivergenceDegrees
+          << " degrees from the low-poly normal (or from inside the low-poly): the cage is skewed there";
+        report.warnings.push_back(w.str());
+    }
     if (report.texels_missed)
         report.warnings.push_back(std::to_string(report.texels_missed) +
                                   " texels missed the high-poly; raise front/back or use a cage (see the miss mask)");

@@ -86,6 +86,10 @@ struct MapOutputSettings {
 std::vector<ParamSpec> map_output_params();
 void apply_map_output_values(const ParamValues& values, MapOutputSettings& settings);
 
+/// A cage ray further than this from the low-poly normal at its texel (a skewed cage, or one that dips inside
+/// the low-poly) is reported: MapBakeReport::cage_divergent_texels and a warning with the share of the UV area.
+inline constexpr float kCageDivergenceDegrees = 60.0f;
+
 struct MapBakeReport {
     int width = 0, height = 0;
     size_t texels_covered = 0;      ///< texels of the UV layout (conservative coverage)
@@ -94,6 +98,8 @@ struct MapBakeReport {
     size_t overlapping_texels = 0;  ///< texel centres inside two or more UV triangles
     size_t zero_area_uv_triangles = 0;
     size_t hard_edges = 0;          ///< low-poly edges whose two sides have different normals
+    /// Texels where a cage ray runs more than kCageDivergenceDegrees from the low-poly normal (warned about).
+    size_t cage_divergent_texels = 0;
     size_t rays = 0;
     float front_distance = 0.0f, back_distance = 0.0f;
     double bvh_build_seconds = 0.0;

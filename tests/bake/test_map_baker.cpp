@@ -398,3 +398,36 @@ TEST(MapBaker, OutputSettingsGreenAndMissBound) {
     EXPECT_TRUE(missed_too_much(rep, 1.0));
     EXPECT_FALSE(missed_too_much(rep, 100.0));
 }
+
+// A cage whose rays run far from the low-poly normal is reported with the share of the UV area: a cage lifted
+// straight up (rays along the normal) has none; one lifted and pushed sideways (rays 80 degrees off the normal,
+// beyond kCageDivergenceDegrees) is skewed at every texel; one under the low-poly (rays from inside) too.
+TEST(MapBaker, SkewedCageIsWarnedWithTheShareOfTexels) {
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2), high = [] {
+        mesh::Mesh h = mesh::make_plane(4.0f, 2);
+        for (mesh::Vertex& v : h.vertices) v.position.y += 0.1f;
+        return h;
+    }();
+    MapBakeSettings s = small();
+    s.back_distance = 0.5f;
+    const auto bake_with = [&](glm::vec3 offset) {
+        mesh::Mesh cage = low;
+        for (mesh::Vertex& v : cage.vertices) v.position += offset;
+        s.cage = &cage;
+        return bake_maps(low, high, s).report;
+    };
+    const MapBakeReport straight = bake_with({0.0f, 0.3f, 0.0f});
+    EXPECT_EQ(straight.cage_divergent_texels, 0u);
+    for (const std::string& w : straight.warnings) EXPECT_EQ(w.find("cage rays"), std::string::npos) << w;
+    const float sideways = 0.3f * std::tan(glm::radians(80.0f));
+    const MapBakeReport skewed = bake_with({sideways, 0.3f, 0.0f});
+    EXPECT_EQ(skewed.cage_divergent_texels, skewed.texels_covered);
+    bool warned = false;
+    for (const std::string& w : skewed.warnings)
+        warned |= w.find(std::to_string(skewed.texels_covered) + " texels (100.00% of the UV area) have cage rays more than 60 degrees") !=
+                  std::string::npos;
+    EXPECT_TRUE(warned) << skewed.summary();
+    // Just inside the bound (50 degrees) is not skewed.
+    EXPECT_EQ(bake_with({0.3f * std::tan(glm::radians(50.0f)), 0.3f, 0.0f}).cage_divergent_texels, 0u);
+    EXPECT_EQ(bake_with({0.0f, -0.3f, 0.0f}).cage_divergent_texels, skewed.texels_covered) << "a cage inside the low-poly";
+}
