@@ -424,10 +424,11 @@ TEST(MapBaker, SkewedCageIsWarnedWithTheShareOfTexels) {
     EXPECT_EQ(skewed.cage_divergent_texels, skewed.texels_covered);
     bool warned = false;
     for (const std::string& w : skewed.warnings)
-        warned |= w.find(std::to_string(skewed.texels_covered) + " texels (100.00% of the UV area) have cage rays more than 60 degrees") !=
-                  std::string::npos;
+        warned |= w.find(std::to_string(skewed.texels_covered) +
+                         " texels (100.00% of the UV area) have cage rays more than 60 degrees") != std::string::npos;
     EXPECT_TRUE(warned) << skewed.summary();
     // Just inside the bound (50 degrees) is not skewed.
     EXPECT_EQ(bake_with({0.3f * std::tan(glm::radians(50.0f)), 0.3f, 0.0f}).cage_divergent_texels, 0u);
-    EXPECT_EQ(bake_with({0.0f, -0.3f, 0.0f}).cage_divergent_texels, skewed.texels_covered) << "a cage inside the low-poly";
+    EXPECT_EQ(bake_with({0.0f, -0.3f, 0.0f}).cage_divergent_texels, skewed.texels_covered)
+        << "a cage inside the low-poly";
 }
