@@ -156,7 +156,7 @@ void BakePanel::draw() {
         try {
             values = bake::map_bake_values(r.settings);
         } catch (const Error&) {
-            // Settings set outside the panel and out of range: shown at the defaults (start_bake reports them).
+            // Settings set outside the panel and out of range: shown at the defaults (start() reports them).
         }
         if (draw_param_controls(values, bake_flag_hint("normals"), {"ao-rays", "ao-distance"}).changed)
             bake::apply_map_bake_values(values, r.settings);

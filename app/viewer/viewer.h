@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// The viewer itself, independent of any window: state, input handling, the ImGui panels and the scene
-// render for one frame. The host (window_loop.cpp for GLFW under X, headless_host.cpp for tests into an
+// The viewer itself, independent of any window: the state the panes show (mesh, map slots, technique scene,
+// parameter values, cameras), input handling, and one frame, wiring its parts: SidePanel and BakePanel (the
+// ImGui panels), SceneJobs (model, scene and pane-mesh background jobs), PaneRenderer (the panes), MessageLog.
+// The host (window_loop.cpp for GLFW under X, headless_host.cpp for tests into an
 // FBO) owns the GL context and the ImGui backends, and calls frame() between ImGui::NewFrame() and
 // ImGui::Render().
 #include "app/viewer/background_job.h"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// The viewer's ImGui panels: one side panel of collapsing sections (scene, light, panes and their
-// parameters, maps, debug views, profiler, messages), labels over each pane, and message toasts.
+// The viewer's ImGui drawing: the side panel's sections (SidePanel: scene, light, panes and their parameters,
+// maps, debug views, profiler, messages; the Bake section is BakePanel's), and the Viewer's labels over each
+// pane and message toasts.
 #include "app/viewer/side_panel.h"
 #include "app/viewer/viewer.h"
 
