@@ -3,7 +3,7 @@ find_package(Threads REQUIRED)
 # The viewer (app/viewer/): window loop, ImGui panels, cameras; `relief view` is its command.
 relief_add_library(relief_viewer
   SOURCES viewer/cameras.cpp viewer/settings.cpp viewer/layout.cpp viewer/frame_stats.cpp viewer/hot_program.cpp
-          viewer/map_textures.cpp viewer/map_generator.cpp viewer/param_controls.cpp viewer/pane_source.cpp viewer/viewer.cpp viewer/viewer_ui.cpp viewer/scene_jobs.cpp
+          viewer/map_textures.cpp viewer/map_generator.cpp viewer/param_controls.cpp viewer/pane_source.cpp viewer/viewer.cpp viewer/viewer_ui.cpp viewer/scene_jobs.cpp viewer/pane_renderer.cpp
           viewer/bake_jobs.cpp viewer/bake_panel.cpp
           viewer/headless_host.cpp viewer/window_loop.cpp
   DEPS relief_renderer relief_maps relief_mesh relief_bake PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
@@ -17,6 +17,7 @@ relief_add_library(relief_app_lib
     cmd_compare.cpp
     cmd_gen.cpp
     cmd_bake.cpp
+    cmd_mesh.cpp
     cmd_bench.cpp
     cmd_view.cpp
     scene_flags.cpp
