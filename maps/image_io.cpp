@@ -223,7 +223,8 @@ void check_exr_attribute_sizes(const std::string& path) {
     std::error_code ec;
     const auto file_size = std::uintmax_t(std::filesystem::file_size(path, ec));
     unsigned char head[8];
-    if (ec || !in.read(reinterpret_cast<char*>(head), 8) || head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 || head[3] != 0x01)
+    if (ec || !in.read(reinterpret_cast<char*>(head), 8) || head[0] != 0x76 || head[1] != 0x2f || head[2] != 0x31 ||
+        head[3] != 0x01)
         return;
     const bool multipart = (head[5] & 0x10) != 0;  // version field bit 12
     auto read_text = [&](std::string& out) {       // a NUL-terminated name, at most 255 characters
@@ -237,7 +238,7 @@ void check_exr_attribute_sizes(const std::string& path) {
     };
     for (std::string name, type;;) {
         if (!read_text(name)) return;
-        if (name.empty()) {                     // end of one header
+        if (name.empty()) {  // end of one header
             if (!multipart || in.peek() == 0) return;
             continue;
         }
@@ -247,8 +248,8 @@ void check_exr_attribute_sizes(const std::string& path) {
                                                std::uint32_t(size_bytes[2]) << 16 | std::uint32_t(size_bytes[3]) << 24);
         const auto at = std::uintmax_t(std::streamoff(in.tellg()));
         if (size < 0 || std::uintmax_t(size) > file_size - std::min(at, file_size))
-            throw file_error(path, "EXR attribute '" + name + "' declares " + std::to_string(size) + " bytes, more than the " +
-                                       std::to_string(file_size) + "-byte file holds");
+            throw file_error(path, "EXR attribute '" + name + "' declares " + std::to_string(size) +
+                                       " bytes, more than the " + std::to_string(file_size) + "-byte file holds");
         in.seekg(size, std::ios::cur);
     }
 }

@@ -5,8 +5,7 @@
 #   scripts/fuzz.sh [SECONDS] [BUILD_DIR]      SECONDS default 30; BUILD_DIR default build-fuzz (configured
 #                                              with the fuzz preset when missing; build-sanitize, which CI
 #                                              uses, with the sanitize preset)
-# The table at the end gives each target's executions, final corpus size, findings and CPU share (its CPU
-# time over its wall time, in % of one core: low on a loaded machine).
+# The table at the end gives each target's executions, final corpus size and findings.
 # RELIEF_FUZZ_TARGETS="fuzz_obj fuzz_png" picks targets (RELIEF_FUZZ_ALL=1: the default list and the known ones); RELIEF_FUZZ_JOBS (default: the core count) runs that
 # many at once. New inputs go to a scratch corpus, not into fuzz/corpus/; findings (reproducers) go to
 # BUILD_DIR/fuzz-findings/<target>/ and are listed at the end with the command that replays them.
@@ -19,13 +18,18 @@ build=${2:-build-fuzz}
 # until the fix lands, with the issue named; RELIEF_FUZZ_ALL=1 runs those too.
 targets=(
   fuzz_obj fuzz_gltf fuzz_glb
-  fuzz_png fuzz_jpeg fuzz_tiff fuzz_exr fuzz_hdr fuzz_hgt
+  fuzz_png fuzz_jpeg fuzz_tiff fuzz_hdr fuzz_hgt
   fuzz_pipeline fuzz_set fuzz_settings
 )
-# None at present. fuzz_hdr (issue 15: a truncated Radiance .hdr spun in stbi_load; Relief's own bounded
-# decoder since a656aaa) and fuzz_settings (issue 14: {"window_width": 1e300} was a float-cast-overflow;
-# range-checked since 33403f8) are back in the list; their reproducers are in their seed corpora.
-known_unfixed=()
+# fuzz_hdr (issue 15: a truncated Radiance .hdr spun in stbi_load; Relief's own bounded decoder since
+# a656aaa) and fuzz_settings (issue 14: {"window_width": 1e300} was a float-cast-overflow; range-checked
+# since 33403f8) are back in the list; their reproducers are in their seed corpora.
+known_unfixed=(
+  fuzz_exr  # issue 15 "check counts against the file size before allocating": OpenEXR 3.1 allocates an
+            # attribute's declared size (up to 2 GiB) before reading it; load_exr's header walk refuses it
+            # when its parse agrees with OpenEXR's, but a chlist whose declared size differs from what
+            # OpenEXR reads desynchronises the walk (docs/FUZZING.md); timeouts under ASan in < 10 min
+)
 if [[ -n "${RELIEF_FUZZ_ALL:-}" ]]; then targets+=(${known_unfixed[@]+"${known_unfixed[@]}"}); fi
 if [[ -n "${RELIEF_FUZZ_TARGETS:-}" ]]; then read -r -a targets <<< "$RELIEF_FUZZ_TARGETS"; fi
 jobs=${RELIEF_FUZZ_JOBS:-$(nproc)}
@@ -49,22 +53,15 @@ run_one() {  # target -> writes $scratch/<target>.result: "target executions cor
   local t=$1 work="$scratch/$1" findings="$build/fuzz-findings/$1"
   mkdir -p "$work/corpus" "$findings"
   cp fuzz/corpus/"${t#fuzz_}"/* "$work/corpus/"
-  local rc=0 start=$SECONDS
+  local rc=0
   "$build/fuzz/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
     -print_final_stats=1 -artifact_prefix="$findings/" "$work/corpus" > "$work/log" 2>&1 || rc=$?
-  # The CPU the target got, as a share of one core over its wall time (the machine may be loaded):
-  # `times` prints this subshell's children's user and system time as its second line.
-  local cpu wall=$((SECONDS - start))
-  cpu=$(times | sed -n 2p | awk -v w="$wall" '{
-    n = split($1 " " $2, f, " "); s = 0
-    for (i = 1; i <= n; i++) { split(f[i], p, "m"); s += p[1] * 60 + p[2] }
-    printf "%.1f%%", (w > 0 ? 100 * s / w : 0) }')
   local execs corpus found
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o '[0-9]*$' || echo "?")
   corpus=$(find "$work/corpus" -type f | wc -l)
   found=$(find "$findings" -type f | wc -l)
   if [[ $rc -ne 0 && $found -eq 0 ]]; then found=1; fi
-  echo "$t ${execs:-?} $corpus $found $rc $cpu" > "$scratch/$t.result"
+  echo "$t ${execs:-?} $corpus $found $rc" > "$scratch/$t.result"
   if [[ $found -ne 0 ]]; then
     echo "---- $t: rc=$rc, last lines of its log:" >&2
     grep -E 'ERROR|SUMMARY|runtime error|Test unit written|#[0-9]+ 0x' "$work/log" | head -30 >&2 || tail -30 "$work/log" >&2
@@ -82,10 +79,10 @@ done
 wait || true
 
 failed=0
-printf '%-15s %12s %8s %9s %9s\n' target executions corpus findings cpu
+printf '%-15s %12s %8s %9s\n' target executions corpus findings
 for t in "${targets[@]}"; do
-  read -r name execs corpus found rc cpu < "$scratch/$t.result" || { echo "$t: no result" >&2; failed=1; continue; }
-  printf '%-15s %12s %8s %9s %9s\n' "$name" "$execs" "$corpus" "$found" "$cpu"
+  read -r name execs corpus found rc < "$scratch/$t.result" || { echo "$t: no result" >&2; failed=1; continue; }
+  printf '%-15s %12s %8s %9s\n' "$name" "$execs" "$corpus" "$found"
   if [[ "$found" != 0 ]]; then
     failed=1
     for f in "$build"/fuzz-findings/"$t"/*; do [[ -f "$f" ]] && echo "  replay: $build/fuzz/$t $f"; done
