@@ -43,7 +43,7 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
     double max_ratio = 2.0, max_err = 0.01;
     for (const renderer::Pane& p : panes) {
         max_ratio = std::max(max_ratio, p.frame_ms / phong_ms);
-        max_err = std::max(max_err, p.error.mean_abs_linear);
+        if (p.error.measured) max_err = std::max(max_err, p.error.mean_abs_linear);
     }
     const double log_min = std::log10(0.5), log_max = std::log10(max_ratio * 1.5);
     const double err_max = max_err * 1.15;
@@ -77,6 +77,7 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
     };
     std::vector<Box> placed;  // label boxes so far: a label that would overlap one moves down a line
     for (const renderer::Pane& p : panes) {
+        if (!p.error.measured && !p.invalid_reason.empty()) continue;  // no error to plot
         const int x = px(p.frame_ms / phong_ms), y = py(p.error.mean_abs_linear);
         const renderer::Rgba8 dot = p.error.measured ? renderer::Rgba8{255, 120, 60, 255} : renderer::Rgba8{90, 200, 255, 255};
         renderer::fill_rect(img, x - 3, y - 3, 7, 7, dot);
@@ -136,21 +137,31 @@ int run_bench(const ParsedArgs& args) {
     j["total_seconds"] = total_s;
     std::ostringstream csv;
     csv << "technique,median_ms,p95_ms,ratio_to_phong,cpu_submit_ms,timing_source,triangles_submitted,triangles_drawn,"
-           "error_mean_abs_linear,error_share_over,silhouette_mismatch,params,gl_renderer\n";
+           "error_mean_abs_linear,error_share_over,silhouette_mismatch,shading_error,uv_error_texels,primitives_generated,"
+           "invalid_reason,params,gl_renderer\n";
     for (const renderer::Pane& p : set.panes) {
         const double ratio = p.frame_ms / phong_ms;
+        // Errors of the truth itself and of panes whose inputs are invalid are not applicable: null / "n/a".
+        const auto metric = [&](double v) { return p.error.measured ? nlohmann::json(v) : nlohmann::json(nullptr); };
         j["techniques"].push_back({{"id", p.technique_id}, {"median_ms", p.frame_ms}, {"p95_ms", p.frame_p95_ms},
                                    {"ratio_to_phong", ratio}, {"cpu_submit_ms", p.cpu_submit_ms},
                                    {"timing_source", renderer::timing_source_name(p.timing_source)},
                                    {"triangles_submitted", p.stats.triangles_submitted},
                                    {"triangles_drawn", p.stats.triangles_drawn}, {"samples_ms", p.frame_samples_ms},
-                                   {"error_measured", p.error.measured}, {"error_mean_abs_linear", p.error.mean_abs_linear},
-                                   {"error_share_over", p.error.share_over},
-                                   {"silhouette_mismatch", p.error.silhouette_mismatch}, {"params", p.params}});
+                                   {"error_measured", p.error.measured}, {"error_mean_abs_linear", metric(p.error.mean_abs_linear)},
+                                   {"error_share_over", metric(p.error.share_over)},
+                                   {"silhouette_mismatch", metric(p.error.silhouette_mismatch)},
+                                   {"shading_error", metric(p.error.shading_error)},
+                                   {"uv_error_texels", p.error.uv_measured ? metric(p.error.uv_error_texels) : nullptr},
+                                   {"primitives_generated", p.primitives_generated},
+                                   {"invalid_reason", p.invalid_reason}, {"params", p.params}});
+        const auto cell = [&](double v) { return p.error.measured ? std::to_string(v) : std::string("n/a"); };
         csv << p.technique_id << ',' << p.frame_ms << ',' << p.frame_p95_ms << ',' << ratio << ',' << p.cpu_submit_ms << ','
             << renderer::timing_source_name(p.timing_source) << ',' << p.stats.triangles_submitted << ','
-            << p.stats.triangles_drawn << ',' << p.error.mean_abs_linear << ',' << p.error.share_over << ','
-            << p.error.silhouette_mismatch << ",\"" << p.params << "\",\"" << gl.renderer << "\"\n";
+            << p.stats.triangles_drawn << ',' << cell(p.error.mean_abs_linear) << ',' << cell(p.error.share_over) << ','
+            << cell(p.error.silhouette_mismatch) << ',' << cell(p.error.shading_error) << ','
+            << (p.error.uv_measured ? cell(p.error.uv_error_texels) : std::string("n/a")) << ',' << p.primitives_generated
+            << ",\"" << p.invalid_reason << "\",\"" << p.params << "\",\"" << gl.renderer << "\"\n";
     }
     write_text(out_dir + "/bench.json", j.dump(2) + "\n");
     write_text(out_dir + "/bench.csv", csv.str());
@@ -162,9 +173,10 @@ int run_bench(const ParsedArgs& args) {
                 opts.warmup_frames, opts.timed_frames);
     std::printf("%-10s %9s %9s %8s %-16s %9s %10s\n", "technique", "median", "p95", "x phong", "source", "err", "tris");
     for (const renderer::Pane& p : set.panes)
-        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9.5f %10llu\n", p.technique_id.c_str(), p.frame_ms, p.frame_p95_ms,
-                    p.frame_ms / phong_ms, renderer::timing_source_name(p.timing_source), p.error.mean_abs_linear,
-                    static_cast<unsigned long long>(p.stats.triangles_drawn));
+        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9s %10llu %s\n", p.technique_id.c_str(), p.frame_ms, p.frame_p95_ms,
+                    p.frame_ms / phong_ms, renderer::timing_source_name(p.timing_source),
+                    p.error.measured ? std::to_string(p.error.mean_abs_linear).c_str() : "n/a",
+                    static_cast<unsigned long long>(p.stats.triangles_drawn), p.invalid_reason.c_str());
     std::printf("wrote %s/bench.json, bench.csv, bench_chart.png\n", out_dir.c_str());
     return 0;
 }

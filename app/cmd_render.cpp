@@ -43,11 +43,23 @@ int render_techniques(const ParsedArgs& args) {
     maps::save_png(args.get("out"), img);
     std::printf("wrote %s (%dx%d, mesh %s, %s)\n", args.get("out").c_str(), w, h, mesh_name.c_str(),
                 values.at("scene").to_string().c_str());
-    std::printf("%-8s %10s %-16s %10s %9s %8s %10s\n", "pane", "ms", "source", "err", ">thr", "sil", "tris");
-    for (const renderer::Pane& p : set.panes)
-        std::printf("%-8s %10.2f %-16s %10.5f %8.2f%% %7.2f%% %10llu\n", p.technique_id.c_str(), p.frame_ms,
+    // err: image error (either covers), sil: silhouette mismatch, shade: shading error (both cover), uv: position
+    // error in height-map texels; prims: GL_PRIMITIVES_GENERATED of the pane's draw.
+    std::printf("%-8s %10s %-16s %10s %9s %8s %9s %9s %10s\n", "pane", "ms", "source", "err", ">thr", "sil", "shade",
+                "uv(tx)", "prims");
+    for (const renderer::Pane& p : set.panes) {
+        if (!p.error.measured) {  // the truth itself, or a pane whose inputs are invalid for its method
+            std::printf("%-8s %10.2f %-16s %10s %9s %8s %9s %9s %10llu  %s\n", p.technique_id.c_str(), p.frame_ms,
+                        renderer::timing_source_name(p.timing_source), "n/a", "n/a", "n/a", "n/a", "n/a",
+                        static_cast<unsigned long long>(p.primitives_generated),
+                        p.invalid_reason.empty() ? "(reference)" : p.invalid_reason.c_str());
+            continue;
+        }
+        std::printf("%-8s %10.2f %-16s %10.5f %8.2f%% %7.2f%% %9.5f %9.2f %10llu\n", p.technique_id.c_str(), p.frame_ms,
                     renderer::timing_source_name(p.timing_source), p.error.mean_abs_linear, 100.0 * p.error.share_over,
-                    100.0 * p.error.silhouette_mismatch, static_cast<unsigned long long>(p.stats.triangles_drawn));
+                    100.0 * p.error.silhouette_mismatch, p.error.shading_error, p.error.uv_error_texels,
+                    static_cast<unsigned long long>(p.primitives_generated));
+    }
     return 0;
 }
 

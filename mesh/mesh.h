@@ -20,10 +20,22 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 48, "Vertex is uploaded as-is; renderer/gpu_mesh.cpp relies on this layout");
 
+/// What displacement moves a vertex by (mesh/displacement.h makes it): one normal per position, and at UV
+/// seams one agreed height. Zero-initialised means "the vertex's own normal and the height map".
+struct DisplacementVertex {
+    glm::vec3 normal{0.0f};    ///< unit displacement normal shared by every vertex at the position; 0: use Vertex::normal
+    float seam_weight = 0.0f;  ///< 1 at a UV-seam position: displace by seam_height instead of the height map
+    float seam_height = 0.0f;  ///< the height every vertex at that seam position agrees on
+};
+static_assert(sizeof(DisplacementVertex) == 20, "uploaded as-is by renderer/gpu_mesh.cpp");
+
 struct Mesh {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  ///< triangle list
+    /// Empty, or one per vertex (displacement techniques; mesh::displacement_frames). Meshes made from this
+    /// one drop it: it depends on the positions and on the height map.
+    std::vector<DisplacementVertex> displacement;
     bool has_normals = false;
     bool has_uvs = false;
     bool has_tangents = false;

@@ -2,6 +2,7 @@
 #include "renderer/comparison.h"
 
 #include "core/error.h"
+#include "mesh/uv_coverage.h"
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/techniques/registry.h"
@@ -141,7 +142,7 @@ PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, dou
     PaneError e;
     e.measured = true;
     size_t over = 0, mismatch = 0;
-    double sum = 0;
+    double sum = 0, sum_both = 0;
     for (int y = 0; y < pane.height; ++y) {
         for (int x = 0; x < pane.width; ++x) {
             const bool a = pane.at(x, y, 3) > 0, b = truth.at(x, y, 3) > 0;
@@ -155,6 +156,7 @@ PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, dou
                 worst = std::max(worst, d);
             }
             sum += total / 3.0;
+            if (a && b) sum_both += total / 3.0, ++e.pixels_both;
             if (worst > threshold) ++over;
         }
     }
@@ -164,7 +166,27 @@ PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, dou
         e.share_over = double(over) / n;
         e.silhouette_mismatch = double(mismatch) / n;
     }
+    if (e.pixels_both) e.shading_error = sum_both / double(e.pixels_both);
     return e;
+}
+
+void measure_uv_error(PaneError& e, const maps::Image8& pane, const maps::Image8& truth, const maps::ImageF& pane_uv,
+                      const maps::ImageF& truth_uv, glm::vec2 texels_per_uv) {
+    if (pane_uv.empty() || truth_uv.empty() || pane_uv.width != pane.width || truth_uv.width != truth.width ||
+        pane_uv.height != pane.height || truth_uv.height != truth.height || pane.width != truth.width || pane.height != truth.height)
+        return;
+    double sum = 0;
+    size_t n = 0;
+    for (int y = 0; y < pane.height; ++y)
+        for (int x = 0; x < pane.width; ++x) {
+            if (pane.at(x, y, 3) == 0 || truth.at(x, y, 3) == 0) continue;
+            glm::vec2 d(pane_uv.at(x, y, 0) - truth_uv.at(x, y, 0), pane_uv.at(x, y, 1) - truth_uv.at(x, y, 1));
+            d -= glm::round(d);  // the maps repeat every uv unit
+            sum += double(glm::length(d * texels_per_uv));
+            ++n;
+        }
+    e.uv_measured = true;
+    e.uv_error_texels = n ? sum / double(n) : 0.0;
 }
 
 maps::Image8 error_heat_map(const maps::Image8& pane, const maps::Image8& truth, double full_scale) {
@@ -194,18 +216,35 @@ maps::Image8 error_heat_map(const maps::Image8& pane, const maps::Image8& truth,
 // ---------------------------------------------------------------------------------------------------------
 // Panes
 
-DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const ParamValues& values, int width, int height) {
+std::optional<std::string> pane_input_problem(const TechniqueInfo& info, const TechniqueSceneData& scene) {
+    if (info.maps & kNeedsObjectNormal) {
+        if (auto problem = mesh::object_space_uv_problem(scene.cpu_mesh, scene.mesh_info.uv_tiles))
+            return "object space needs unique UVs: " + *problem;
+    }
+    return std::nullopt;
+}
+
+DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const ParamValues& values, int width, int height,
+                    std::uint64_t* primitives_generated) {
     glClearColor(kBackgroundSrgb, kBackgroundSrgb, kBackgroundSrgb, 0.0f);  // alpha 0 = not covered
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    return technique.draw(DrawInputs{scene, values, width, height});
+    if (!primitives_generated) return technique.draw(DrawInputs{scene, values, width, height});
+    const gl::Query query = gl::create_query(GL_PRIMITIVES_GENERATED);
+    glBeginQuery(GL_PRIMITIVES_GENERATED, query.id());
+    const DrawStats stats = technique.draw(DrawInputs{scene, values, width, height});
+    glEndQuery(GL_PRIMITIVES_GENERATED);
+    GLuint64 count = 0;
+    glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &count);
+    *primitives_generated = count;
+    return stats;
 }
 
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options) {
     const bool trustworthy = query_gl_info().timer_queries_trustworthy;
-    RenderTarget target(options.width, options.height, "comparison.pane");
+    RenderTarget target(options.width, options.height, "comparison.pane", true);
     // Round-robin: frame f of every technique before frame f + 1 of any, so a load spike on a shared machine
     // lands on all techniques alike instead of on whichever was being timed (ratios stay comparable).
     const size_t n = ids.size();
@@ -216,6 +255,7 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
         panes[i].technique_id = ids[i];
         panes[i].label = t.info().short_name;
         panes[i].params = values.at(ids[i]).to_string();
+        panes[i].invalid_reason = pane_input_problem(t.info(), scene.data()).value_or("");
         timers.emplace_back(trustworthy);
     }
     target.bind();
@@ -236,19 +276,26 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
         pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
         pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
         pane.cpu_submit_ms = percentile(timers[i].cpu_times(), 0.5);
-        draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);  // untimed, for the image
+        // Untimed, for the image and the GPU's own primitive count.
+        draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height, &pane.primitives_generated);
         pane.image = target.read_rgba8();
+        pane.surface_uv = target.read_surface_uv();
         target.bind();
-        if (ids[i] == truth_id) set.truth = pane.image;
+        if (ids[i] == truth_id) set.truth = pane.image, set.truth_uv = pane.surface_uv;
         set.panes.push_back(std::move(pane));
     }
     if (set.truth.empty() && !truth_id.empty()) {
         draw_pane(techniques.get(truth_id), scene, values.at(truth_id), options.width, options.height);
         set.truth = target.read_rgba8();
+        set.truth_uv = target.read_surface_uv();
     }
+    const glm::vec2 texels_per_uv(float(scene.heights().width), float(scene.heights().height));
     if (!set.truth.empty())
         for (Pane& p : set.panes)
-            if (p.technique_id != truth_id) p.error = measure_error(p.image, set.truth, options.error_threshold);
+            if (p.technique_id != truth_id && p.invalid_reason.empty()) {
+                p.error = measure_error(p.image, set.truth, options.error_threshold);
+                measure_uv_error(p.error, p.image, set.truth, p.surface_uv, set.truth_uv, texels_per_uv);
+            }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return set;
 }
@@ -317,12 +364,23 @@ std::vector<std::string> pane_label_lines(const Pane& p) {
     std::vector<std::string> lines;
     lines.push_back(p.label);
     lines.push_back(format("%.2f ms ", p.frame_ms) + timing_source_name(p.timing_source));
-    if (p.error.measured)
+    if (!p.invalid_reason.empty()) {
+        lines.push_back("err n/a: invalid input");
+        lines.push_back(p.invalid_reason);
+    } else if (p.error.measured) {
         lines.push_back(format("err %.4f", p.error.mean_abs_linear) + format(" >%.1f%%", 100.0 * p.error.share_over) +
                         format(" sil %.1f%%", 100.0 * p.error.silhouette_mismatch));
-    else
+        std::string kinds = format("shade %.4f", p.error.shading_error);
+        if (p.error.uv_measured) kinds += format(" uv %.2f tx", p.error.uv_error_texels);
+        lines.push_back(kinds);
+    } else {
         lines.push_back("reference (ground truth)");
-    lines.push_back(count_text(p.stats.triangles_drawn) + " tris" + format("  cpu %.2f ms", p.cpu_submit_ms));
+    }
+    // The GPU's count where there is one (labelled as such), else the technique's estimate.
+    if (p.primitives_generated > 0)
+        lines.push_back(count_text(p.primitives_generated) + " prims generated" + format("  cpu %.2f ms", p.cpu_submit_ms));
+    else
+        lines.push_back(count_text(p.stats.triangles_drawn) + " tris (est.)" + format("  cpu %.2f ms", p.cpu_submit_ms));
     return lines;
 }
 

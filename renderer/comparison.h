@@ -82,17 +82,35 @@ private:
 // ---------------------------------------------------------------------------------------------------------
 // Error
 
+/// A pane against the truth, by kind of error (docs/ARCHITECTURE.md, "What each error measures"):
+/// - image: mean_abs_linear / share_over, every pixel either covers (what the eye sees; punishes detail in the
+///   wrong place twice, so bump and normal mapping barely beat Phong on it);
+/// - silhouette: silhouette_mismatch, the share of those pixels covered by exactly one (favours methods that
+///   change the outline: displacement, POM with silhouettes; bump, normal mapping and Phong keep the base
+///   mesh's outline);
+/// - position: uv_error_texels, where both cover, how far (in height-map texels) the surface point the pane
+///   shows is from the one the truth shows (parallax, POM, displacement move it; bump/normal/Phong do not);
+/// - shading: shading_error, mean |a - b| where both cover (lighting and normals alone, no coverage).
 struct PaneError {
-    bool measured = false;         ///< false for the truth pane itself
+    bool measured = false;         ///< false for the truth pane itself and for panes whose inputs are invalid
     double mean_abs_linear = 0;    ///< mean |a - b| over RGB in linear [0,1], over pixels covered by either
     double share_over = 0;         ///< share (0..1) of those pixels whose largest channel error exceeds the threshold
     double silhouette_mismatch = 0;///< share (0..1) of those pixels covered by exactly one of the two
+    double shading_error = 0;      ///< mean |a - b| (linear RGB) over pixels covered by both
+    bool uv_measured = false;      ///< both panes had a surface-uv target
+    double uv_error_texels = 0;    ///< mean distance in texels between the uv shown and the truth's, where both cover
     size_t pixels_compared = 0;
+    size_t pixels_both = 0;        ///< covered by both
 };
 
 /// Coverage comes from alpha (panes clear to alpha 0 and every technique writes alpha 1). `threshold` in
 /// linear units.
 PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, double threshold);
+/// Adds the position error: `pane_uv` / `truth_uv` are the surface uvs each pixel shows (2 channels, from
+/// RenderTarget::read_surface_uv), `texels_per_uv` the height map's texels per uv unit. Differences are taken
+/// modulo whole tiles (the maps repeat), so a seam between u = 0 and u = 4 is no error.
+void measure_uv_error(PaneError& error, const maps::Image8& pane, const maps::Image8& truth, const maps::ImageF& pane_uv,
+                      const maps::ImageF& truth_uv, glm::vec2 texels_per_uv);
 /// Per-pixel error as a heat map (black 0, red, yellow, white at `full_scale` linear error); uncovered-by-both
 /// pixels stay background. Alpha 255 where either image covers.
 maps::Image8 error_heat_map(const maps::Image8& pane, const maps::Image8& truth, double full_scale = 0.25);
@@ -105,14 +123,26 @@ struct Pane {
     std::string label;        ///< the technique's short name
     std::string params;       ///< ParamValues::to_string()
     maps::Image8 image;       ///< RGBA8, sRGB codes, alpha = coverage
+    maps::ImageF surface_uv;  ///< the uv each pixel shows (2 channels), for the position error
     DrawStats stats;
+    /// Triangles the GPU really assembled for the image (a GL_PRIMITIVES_GENERATED query around its draw:
+    /// after GS amplification and tessellation, before clipping and culling); stats.triangles_drawn is the
+    /// declared estimate.
+    std::uint64_t primitives_generated = 0;
     TimingSource timing_source = TimingSource::CpuGlFinish;
     double frame_ms = 0;      ///< median over the timed frames
     double frame_p95_ms = 0;
     double cpu_submit_ms = 0; ///< median CPU time to submit the draw
     std::vector<double> frame_samples_ms;
     PaneError error;
+    /// Why this pane cannot be right for this scene (its method's inputs are invalid: "UVs overlap (100%
+    /// shared)" for an object-space map on the cube); empty when it can. Such a pane's error is "n/a".
+    std::string invalid_reason;
 };
+
+/// Why `info`'s method cannot be right on `scene` (see Pane::invalid_reason), or nothing. Object-space normal
+/// maps need UVs that cover the mesh once (mesh/uv_coverage.h).
+std::optional<std::string> pane_input_problem(const TechniqueInfo& info, const TechniqueSceneData& scene);
 
 struct PaneRenderOptions {
     int width = 256, height = 256;  ///< each pane's size
@@ -124,6 +154,7 @@ struct PaneRenderOptions {
 struct PaneSet {
     std::vector<Pane> panes;  ///< in the order of `ids`
     maps::Image8 truth;       ///< the ground-truth pane's image (empty when no technique is the ground truth)
+    maps::ImageF truth_uv;    ///< its surface uvs
 };
 
 /// Renders each of `ids` (and the ground truth, for the errors) into its own pane. Warm-up and timed frames go
@@ -134,8 +165,11 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options);
 
-/// Draws one technique into the bound framebuffer region after clearing it (background, alpha 0).
-DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const ParamValues& values, int width, int height);
+/// Draws one technique into the bound framebuffer region after clearing it (background, alpha 0). With
+/// `primitives_generated`, counts what the GPU assembled (GL_PRIMITIVES_GENERATED; waits for the result, so
+/// not for timed frames).
+DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const ParamValues& values, int width, int height,
+                    std::uint64_t* primitives_generated = nullptr);
 
 enum class Layout { Grid, Wipe, Single };
 Layout parse_layout(const std::string& name);  ///< "grid", "wipe", "single"; throws listing them

@@ -85,6 +85,9 @@ GlInfo query_gl_info() {
                           info.renderer.find("SWR") != std::string::npos ||
                           info.renderer.find("swrast") != std::string::npos;
     info.timer_queries_trustworthy = info.timer_query_bits > 0 && !software;
+    const bool mesa_draw_module = info.renderer.find("llvmpipe") != std::string::npos ||
+                                  info.renderer.find("softpipe") != std::string::npos;
+    if (mesa_draw_module) info.max_tess_vertices_per_draw = 65535;
     if (software) {
         info.timer_query_note = "software rasteriser: GL_TIME_ELAPSED measures only command submission; "
                                 "Relief times with glFinish + CPU clock here";

@@ -85,6 +85,11 @@ struct GlInfo {
     /// command submission; true otherwise.
     bool timer_queries_trustworthy = false;
     std::string timer_query_note;
+    /// Most vertices the tessellator may generate in one draw call, 0 = no limit. Mesa's draw module
+    /// (llvmpipe, softpipe) indexes every vertex the tessellation evaluation stage emits for one draw in 16 bits
+    /// (draw_tess.c), so past 65,536 the indices wrap and later patches are drawn with earlier patches'
+    /// vertices: whole patches vanish. Techniques split their patch draws to stay under it.
+    std::uint64_t max_tess_vertices_per_draw = 0;
 };
 GlInfo query_gl_info();
 

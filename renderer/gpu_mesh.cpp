@@ -4,6 +4,7 @@
 #include "shaders/common/shared_layout.h"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace relief::renderer {
 
@@ -30,11 +31,29 @@ GpuMesh::GpuMesh(const mesh::Mesh& mesh)
         glVertexArrayAttribFormat(vao_.id(), a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);
         glVertexArrayAttribBinding(vao_.id(), a.location, 0);
     }
+    if (!mesh.displacement.empty() && mesh.displacement.size() == mesh.vertices.size()) {
+        displacement_ = gl::create_buffer(mesh.name + ".displacement");
+        glNamedBufferStorage(displacement_.id(), GLsizeiptr(mesh.displacement.size() * sizeof(mesh::DisplacementVertex)),
+                             mesh.displacement.data(), 0);
+        glVertexArrayVertexBuffer(vao_.id(), 1, displacement_.id(), 0, sizeof(mesh::DisplacementVertex));
+        const Attr extra[] = {{RELIEF_ATTR_DISPLACEMENT_NORMAL, 3, offsetof(mesh::DisplacementVertex, normal)},
+                              {RELIEF_ATTR_SEAM_HEIGHT, 2, offsetof(mesh::DisplacementVertex, seam_weight)}};
+        for (const Attr& a : extra) {
+            glEnableVertexArrayAttrib(vao_.id(), a.location);
+            glVertexArrayAttribFormat(vao_.id(), a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);
+            glVertexArrayAttribBinding(vao_.id(), a.location, 1);
+        }
+    }
 }
 
 void GpuMesh::draw(GLenum mode) const {
     glBindVertexArray(vao_.id());
     glDrawElements(mode, index_count_, GL_UNSIGNED_INT, nullptr);
+}
+
+void GpuMesh::draw_range(GLenum mode, GLsizei first, GLsizei count) const {
+    glBindVertexArray(vao_.id());
+    glDrawElements(mode, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
 }
 
 }  // namespace relief::renderer

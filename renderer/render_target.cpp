@@ -8,7 +8,9 @@
 
 namespace relief::renderer {
 
-RenderTarget::RenderTarget(int width, int height, std::string_view label)
+RenderTarget::RenderTarget(int width, int height, std::string_view label) : RenderTarget(width, height, label, false) {}
+
+RenderTarget::RenderTarget(int width, int height, std::string_view label, bool surface_uv)
     : width_(width),
       height_(height),
       fbo_(gl::create_framebuffer(label)),
@@ -21,6 +23,13 @@ RenderTarget::RenderTarget(int width, int height, std::string_view label)
     glTextureStorage2D(depth_.id(), 1, GL_DEPTH_COMPONENT24, width, height);
     glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT0, color_.id(), 0);
     glNamedFramebufferTexture(fbo_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+    if (surface_uv) {
+        uv_ = gl::create_texture(GL_TEXTURE_2D, std::string(label) + ".surface_uv");
+        glTextureStorage2D(uv_.id(), 1, GL_RG32F, width, height);
+        glNamedFramebufferTexture(fbo_.id(), GL_COLOR_ATTACHMENT1, uv_.id(), 0);
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glNamedFramebufferDrawBuffers(fbo_.id(), 2, buffers);
+    }
     if (glCheckNamedFramebufferStatus(fbo_.id(), GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
         throw Error("render target: framebuffer incomplete");
     }
@@ -35,6 +44,18 @@ maps::Image8 RenderTarget::read_rgba8() const {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.id());
     maps::Image8 img = read_pixels_rgba8(0, 0, width_, height_);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+    return img;
+}
+
+maps::ImageF RenderTarget::read_surface_uv() const {
+    if (!uv_) return {};
+    maps::ImageF img(width_, height_, 2);
+    std::vector<float> gl_rows(size_t(width_) * size_t(height_) * 2);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(uv_.id(), 0, GL_RG, GL_FLOAT, GLsizei(gl_rows.size() * sizeof(float)), gl_rows.data());
+    const size_t row = size_t(width_) * 2;
+    for (int y = 0; y < height_; ++y)
+        std::memcpy(&img.pixels[size_t(y) * row], &gl_rows[size_t(height_ - 1 - y) * row], row * sizeof(float));
     return img;
 }
 

@@ -11,6 +11,9 @@ class RenderTarget {
 public:
     RenderTarget() = default;
     RenderTarget(int width, int height, std::string_view label);
+    /// With `surface_uv`, a second colour target (RG32F, draw buffer 1) receives the uv each pixel shows
+    /// (shaders/techniques/common/output.glsl).
+    RenderTarget(int width, int height, std::string_view label, bool surface_uv);
 
     void bind() const;  ///< binds the FBO and sets the viewport to the whole target
     int width() const { return width_; }
@@ -19,11 +22,13 @@ public:
     GLuint framebuffer() const { return fbo_.id(); }
     /// Reads the colour buffer back as RGBA8, top row first (GL's rows are bottom first).
     maps::Image8 read_rgba8() const;
+    /// Reads the surface-uv target (2 channels, top row first); empty without one.
+    maps::ImageF read_surface_uv() const;
 
 private:
     int width_ = 0, height_ = 0;
     gl::Framebuffer fbo_;
-    gl::Texture color_, depth_;
+    gl::Texture color_, depth_, uv_;
 };
 
 /// Reads a rectangle of the currently bound read framebuffer as RGBA8, top row first.

@@ -3,6 +3,7 @@
 
 #include "core/error.h"
 #include "maps/normal_encoding.h"
+#include "mesh/displacement.h"
 #include "mesh/primitives.h"
 #include "mesh/tangents.h"
 #include "renderer/technique_maps.h"
@@ -306,6 +307,7 @@ TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const P
     data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
     data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
     make_maps(data, scene_params, maps, built.uv_world_scale);
+    data.cpu_mesh.displacement = data.displacement_frames(data.cpu_mesh);
     if (object_normals && data.object_normals.empty())
         data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
     return data;
@@ -349,6 +351,7 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += scene_params.to_string();
     key += maps_key(maps);
     make_maps(data, scene_params, maps, uv_world_scale_of(m), radius);
+    data.cpu_mesh.displacement = data.displacement_frames(data.cpu_mesh);
     if (object_normals && data.object_normals.empty())
         data.object_normals = bake_object_normals(data.cpu_mesh, data.tangent_normals, data.mesh_info.uv_tiles);
     return data;
@@ -387,10 +390,25 @@ const maps::Image8& TechniqueScene::object_normal_map() const {
 }
 
 mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
-    if (builtin) return build_mesh(mesh_info.name, density).mesh;
-    const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
-    const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
-    return subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));
+    mesh::Mesh m;
+    if (builtin) {
+        m = build_mesh(mesh_info.name, density).mesh;
+    } else {
+        const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
+        const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
+        m = subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));
+    }
+    m.displacement = displacement_frames(m);
+    return m;
+}
+
+std::vector<mesh::DisplacementVertex> TechniqueSceneData::displacement_frames(const mesh::Mesh& m) const {
+    return mesh::displacement_frames(m, [this](glm::vec2 uv) { return sample_height(uv); });
+}
+
+float TechniqueSceneData::displacement_height(const mesh::Vertex& v, const mesh::DisplacementVertex& d) const {
+    const float h = sample_height(v.uv);
+    return d.seam_weight > 0.0f ? h + (d.seam_height - h) * d.seam_weight : h;
 }
 
 float TechniqueSceneData::sample_height(glm::vec2 uv) const {

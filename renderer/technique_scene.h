@@ -60,8 +60,13 @@ struct TechniqueSceneData {
     /// dropped on its technique's first draw.
     std::map<std::string, mesh::Mesh> prepared_meshes;
 
-    /// The mesh at `density` times the subdivision (same UV layout); density 1 = cpu_mesh. See TechniqueScene.
+    /// The mesh at `density` times the subdivision (same UV layout), with its displacement data
+    /// (mesh/displacement.h); density 1 = cpu_mesh. See TechniqueScene.
     mesh::Mesh make_mesh(int density) const;
+    /// One displacement normal per position and agreed heights on UV seams, for these heights.
+    std::vector<mesh::DisplacementVertex> displacement_frames(const mesh::Mesh& m) const;
+    /// The height a vertex is displaced by: the map's, or on a seam the agreed one (as the shaders do).
+    float displacement_height(const mesh::Vertex& v, const mesh::DisplacementVertex& d) const;
     /// Bilinear sample of `heights` with GL_REPEAT/GL_LINEAR semantics (the GPU's sampling of the height map).
     float sample_height(glm::vec2 uv) const;
     float height_scale() const { return view.height_scale; }

@@ -34,6 +34,7 @@ relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib L
 add_subdirectory(mesh)
 add_subdirectory(bake)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS gl)
+relief_add_test(test_comparison_trust SOURCES techniques/test_comparison_trust.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS gl)
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_techniques SOURCES techniques/test_cli_techniques.cpp DEPS relief_maps LABELS cli)

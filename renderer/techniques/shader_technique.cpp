@@ -2,6 +2,10 @@
 #include "renderer/techniques/shader_technique.h"
 
 #include "core/error.h"
+#include "renderer/gl_context.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace relief::renderer {
 
@@ -65,6 +69,22 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     for (const ProgramDesc& desc : config_.programs) built_.push_back(shaders.build(desc));
+    tess_vertex_limit_ = query_gl_info().max_tess_vertices_per_draw;
+}
+
+std::uint64_t triangle_patch_vertex_bound(double level) {
+    const std::uint64_t n = std::uint64_t(std::clamp(std::ceil(level), 1.0, 64.0));
+    return n % 2 == 0 ? 3 * n * n / 4 + 3 * n / 2 + 1 : 3 * (n + 1) * (n + 1) / 4;
+}
+
+std::uint64_t triangle_patch_triangle_count(double level) {
+    const std::uint64_t n = std::uint64_t(std::clamp(std::ceil(level), 1.0, 64.0));
+    return n % 2 == 0 ? 3 * n * n / 2 : (3 * n * n - 1) / 2;
+}
+
+std::uint64_t patches_per_draw(double max_level, std::uint64_t vertex_limit, std::uint64_t patch_count) {
+    if (vertex_limit == 0) return std::max<std::uint64_t>(patch_count, 1);
+    return std::max<std::uint64_t>(1, vertex_limit / triangle_patch_vertex_bound(max_level));
 }
 
 DrawStats ShaderTechnique::draw(const DrawInputs& in) {
@@ -91,7 +111,16 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (patches) state.patch_vertices = 3;
     apply(state);
     glUseProgram(program);
-    mesh->draw(patches ? GL_PATCHES : GL_TRIANGLES);
+    if (patches && tess_vertex_limit_ > 0) {
+        // Split so no draw generates more vertices than the driver indexes (see GlInfo).
+        const double level = config_.max_patch_level ? config_.max_patch_level(in.params) : 64.0;
+        const std::uint64_t count = mesh->triangle_count();
+        const std::uint64_t step = patches_per_draw(level, tess_vertex_limit_, count);
+        for (std::uint64_t first = 0; first < count; first += step)
+            mesh->draw_range(GL_PATCHES, GLsizei(first * 3), GLsizei(std::min(step, count - first) * 3));
+    } else {
+        mesh->draw(patches ? GL_PATCHES : GL_TRIANGLES);
+    }
     glUseProgram(0);
     glBindVertexArray(0);
 

@@ -26,6 +26,9 @@ public:
         std::function<std::string(const ParamValues&)> mesh_key;
         /// Triangles rasterised per submitted triangle (GS/tessellation amplification); default 1.
         std::function<double(const ParamValues&)> amplification;
+        /// For MeshForm::Patches: the largest tessellation level any edge may get with these values (so
+        /// draws can be split under the driver's per-draw vertex limit, GlInfo::max_tess_vertices_per_draw).
+        std::function<double(const ParamValues&)> max_patch_level;
     };
 
     /// Expands config.programs by every combination of the info's `define` parameters.
@@ -47,7 +50,18 @@ private:
     std::vector<gl::Program> built_;
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
+    std::uint64_t tess_vertex_limit_ = 0;  ///< GlInfo::max_tess_vertices_per_draw at build()
 };
+
+/// Most vertices the tessellator generates for one triangle patch whose levels are at most `level`
+/// (equal spacing rounds up): inner level n gives rings of 3n, 3(n-2), ... points, 3n^2/4 + 3n/2 + 1 in all
+/// for even n, 3(n+1)^2/4 for odd n; outer levels <= n only lower the outer ring.
+std::uint64_t triangle_patch_vertex_bound(double level);
+/// Triangles the tessellator makes of one triangle patch with every level `level` (rounded up): 3n^2/2 for
+/// even n, (3n^2 - 1)/2 for odd n (ring by ring: 3(2n - 2) + ... between rings, 1 or 6 in the middle).
+std::uint64_t triangle_patch_triangle_count(double level);
+/// Patches per draw call that keep a draw under `vertex_limit` generated vertices (0 = no limit: all).
+std::uint64_t patches_per_draw(double max_level, std::uint64_t vertex_limit, std::uint64_t patch_count);
 
 /// The vertex stage most techniques share (scene/mesh.vert: world position, normal, uv, tangent).
 inline constexpr const char* kMeshVertexShader = "scene/mesh.vert";

@@ -12,6 +12,7 @@ in VertexData {
 } fs_in;
 
 layout(location = 0) out vec4 out_color;
+layout(location = 1) out vec4 out_surface_uv;  // as techniques/common/output.glsl: the uv this pixel shows
 
 void main() {
 #ifdef SHADING_FLAT
@@ -23,4 +24,5 @@ void main() {
 #endif
     vec3 color = shade(n, fs_in.world_position, object.base_color.rgb, 1.0);
     out_color = vec4(linear_to_srgb(color), 1.0);
+    out_surface_uv = vec4(fs_in.uv, 0.0, 1.0);
 }

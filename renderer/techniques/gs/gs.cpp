@@ -24,7 +24,7 @@ TechniqueInfo gs_info() {
 std::unique_ptr<Technique> make_gs() {
     ShaderTechnique::Config c;
     c.info = gs_info();
-    c.programs = {{"technique.gs", kMeshVertexShader, "", "", "techniques/gs/subdivide.geom",
+    c.programs = {{"technique.gs", "techniques/common/patch.vert", "", "", "techniques/gs/subdivide.geom",
                    "techniques/common/height_normal.frag", {}}};
     c.amplification = [](const ParamValues& v) { return double(v.get_int("level") * v.get_int("level")); };
     return std::make_unique<ShaderTechnique>(std::move(c));

@@ -32,12 +32,16 @@ TechniqueInfo tess_info() {
 std::unique_ptr<Technique> make_tess() {
     ShaderTechnique::Config c;
     c.info = tess_info();
-    c.programs = {{"technique.tess", kMeshVertexShader, "techniques/tess/tess.tesc", "techniques/tess/tess.tese", "",
+    c.programs = {{"technique.tess", "techniques/common/patch.vert", "techniques/tess/tess.tesc", "techniques/tess/tess.tese", "",
                    "techniques/common/height_normal.frag", {}}};
-    // Uniform: level^2 triangles per patch. Adaptive: an upper bound (max_level^2).
+    // Uniform: what the tessellator makes of a patch at that level. Adaptive: an upper bound (every edge at
+    // max_level); the pane's GL_PRIMITIVES_GENERATED count says what was really drawn.
     c.amplification = [](const ParamValues& v) {
         const double level = v.get_choice("mode") == "uniform" ? v.get("level") : v.get("max_level");
-        return level * level;
+        return double(triangle_patch_triangle_count(level));
+    };
+    c.max_patch_level = [](const ParamValues& v) {
+        return v.get_choice("mode") == "uniform" ? v.get("level") : v.get("max_level");
     };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }

@@ -11,8 +11,15 @@ namespace relief::renderer {
 mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, int density) {
     mesh::Mesh m = scene.make_mesh(density);
     const float s = scene.height_scale();
-    for (mesh::Vertex& v : m.vertices)
-        v.position = shader::displace_point(v.position, glm::normalize(v.normal), scene.sample_height(v.uv), s);
+    // Along the shared displacement normal by the seam-consistent height (mesh/displacement.h), as the
+    // displacement techniques do: the copies of a split vertex stay together.
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+        mesh::Vertex& v = m.vertices[i];
+        const mesh::DisplacementVertex& d = m.displacement[i];
+        const glm::vec3 n = glm::length(d.normal) > 0.0f ? d.normal : glm::normalize(v.normal);
+        v.position = shader::displace_point(v.position, n, scene.displacement_height(v, d), s);
+    }
+    m.displacement.clear();  // displaced already
     mesh::compute_vertex_normals(m);
     m.name = scene.mesh_info.name + ".truth";
     return m;

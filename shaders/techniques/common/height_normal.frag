@@ -20,5 +20,5 @@ void main() {
     uv_frame(fs_in.base_position, fs_in.uv, dpdu, dpdv);
     vec3 m = displaced_normal(n, dpdu, dpdv, height_gradient(fs_in.uv));
     if (!gl_FrontFacing) m = -m;
-    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0));
+    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0), fs_in.uv);
 }

@@ -1,4 +1,10 @@
-// Every technique's fragment output: sRGB-encoded colour, alpha 1 = covered (the comparison's coverage).
+// Every technique's fragment output: sRGB-encoded colour, alpha 1 = covered (the comparison's coverage), and
+// the uv of the surface point the pixel shows (after any parallax shift) in a second target, where the
+// comparison measures position error in texels against the truth's uv (renderer/comparison.h).
 #include "common/color.glsl"
 layout(location = 0) out vec4 out_color;
-void write_color(vec3 linear_color) { out_color = vec4(linear_to_srgb(linear_color), 1.0); }
+layout(location = 1) out vec4 out_surface_uv;
+void write_color(vec3 linear_color, vec2 surface_uv) {
+    out_color = vec4(linear_to_srgb(linear_color), 1.0);
+    out_surface_uv = vec4(surface_uv, 0.0, 1.0);
+}

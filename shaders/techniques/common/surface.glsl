@@ -36,6 +36,16 @@ float height_at(vec2 uv) {
     return mix(a, b, f.y);
 }
 
+// Displacement without cracks (mesh/displacement.h): the normal every vertex at a position shares (zero
+// when the mesh has none: the vertex's own), and the height: the map's, blended towards the interpolated
+// agreed heights by the seam weight (1 on UV seams), so both sides of a seam edge displace alike.
+vec3 displacement_direction(vec3 own_normal, vec3 shared_normal) {
+    return normalize(dot(shared_normal, shared_normal) > 0.0 ? shared_normal : own_normal);
+}
+float displacement_height(vec2 uv, vec2 seam) {
+    return seam.x > 0.0 ? mix(height_at(uv), seam.y, seam.x) : height_at(uv);
+}
+
 // (dh/du, dh/dv) per uv unit, central differences one texel apart (as the CPU normal map generator).
 vec2 height_gradient(vec2 uv) {
     vec2 d = 1.0 / u_height_size;

@@ -9,11 +9,12 @@
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 63) out;
 
-in VertexData {
+in PatchData {
     vec3 world_position;
     vec3 normal;
+    vec3 displacement_normal;
     vec2 uv;
-    vec4 tangent;
+    vec2 seam;
 } gs_in[];
 
 out DisplacedData {
@@ -26,10 +27,17 @@ out DisplacedData {
 uniform int u_gs_level;
 
 void emit_point(vec3 bary) {
-    vec3 base = bary.x * gs_in[0].world_position + bary.y * gs_in[1].world_position + bary.z * gs_in[2].world_position;
-    vec3 n = normalize(bary.x * gs_in[0].normal + bary.y * gs_in[1].normal + bary.z * gs_in[2].normal);
-    vec2 uv = bary.x * gs_in[0].uv + bary.y * gs_in[1].uv + bary.z * gs_in[2].uv;
-    vec3 displaced = displace_point(base, n, height_at(uv), u_height_scale);
+    // precise: no fused multiply-adds, whose rounding depends on the corner order and so differs between the
+    // two triangles that share an edge (a sub-pixel crack along it).
+    precise vec3 base = bary.x * gs_in[0].world_position + bary.y * gs_in[1].world_position + bary.z * gs_in[2].world_position;
+    precise vec3 own_normal = bary.x * gs_in[0].normal + bary.y * gs_in[1].normal + bary.z * gs_in[2].normal;
+    vec3 n = normalize(own_normal);
+    precise vec2 uv = bary.x * gs_in[0].uv + bary.y * gs_in[1].uv + bary.z * gs_in[2].uv;
+    precise vec3 shared_normal = bary.x * gs_in[0].displacement_normal + bary.y * gs_in[1].displacement_normal +
+                                 bary.z * gs_in[2].displacement_normal;
+    vec3 d = displacement_direction(n, shared_normal);
+    precise vec2 seam = bary.x * gs_in[0].seam + bary.y * gs_in[1].seam + bary.z * gs_in[2].seam;
+    precise vec3 displaced = displace_point(base, d, displacement_height(uv, seam), u_height_scale);
     gs_out.world_position = displaced;
     gs_out.base_position = base;
     gs_out.normal = n;

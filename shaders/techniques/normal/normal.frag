@@ -37,5 +37,5 @@ void main() {
     }
 #endif
     vec3 m = normalize(nts.x * t + nts.y * b + nts.z * n);
-    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0));
+    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0), fs_in.uv);
 }

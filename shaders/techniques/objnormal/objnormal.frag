@@ -9,5 +9,5 @@
 void main() {
     vec3 no = decode_normal(texture(object_normal_map, fs_in.uv / u_uv_tiles).rgb);
     vec3 m = normalize(mat3(object.normal_matrix) * no);
-    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0));
+    write_color(shade(m, fs_in.world_position, object.base_color.rgb, 1.0), fs_in.uv);
 }

@@ -124,5 +124,5 @@ void main() {
         }
     }
 #endif
-    write_color(shade(m, p_hit, object.base_color.rgb, shadow));
+    write_color(shade(m, p_hit, object.base_color.rgb, shadow), uv);
 }

@@ -20,5 +20,5 @@ void main() {
     float dhdx = dot(g, dFdx(fs_in.uv)), dhdy = dot(g, dFdy(fs_in.uv));
     vec3 surf_grad = abs(det) > 1e-20 ? sign(det) * (dhdx * r1 + dhdy * r2) / abs(det) : vec3(0.0);
     vec3 m = normalize(n - u_bump_strength * u_height_scale * surf_grad);
-    write_color(shade(m, p, object.base_color.rgb, 1.0));
+    write_color(shade(m, p, object.base_color.rgb, 1.0), fs_in.uv);
 }

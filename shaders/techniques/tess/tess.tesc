@@ -5,17 +5,20 @@
 
 layout(vertices = 3) out;
 
-in VertexData {
+in PatchData {
     vec3 world_position;
     vec3 normal;
+    vec3 displacement_normal;
     vec2 uv;
-    vec4 tangent;
+    vec2 seam;
 } tc_in[];
 
 out PatchVertex {
     vec3 world_position;
     vec3 normal;
+    vec3 displacement_normal;
     vec2 uv;
+    vec2 seam;
 } tc_out[];
 
 #ifndef TESS_ADAPTIVE
@@ -43,6 +46,8 @@ void main() {
     tc_out[gl_InvocationID].world_position = tc_in[gl_InvocationID].world_position;
     tc_out[gl_InvocationID].normal = tc_in[gl_InvocationID].normal;
     tc_out[gl_InvocationID].uv = tc_in[gl_InvocationID].uv;
+    tc_out[gl_InvocationID].displacement_normal = tc_in[gl_InvocationID].displacement_normal;
+    tc_out[gl_InvocationID].seam = tc_in[gl_InvocationID].seam;
     if (gl_InvocationID == 0) {
         // Outer level i is the edge opposite vertex i.
         float e0 = edge_level(tc_in[1].world_position, tc_in[2].world_position);

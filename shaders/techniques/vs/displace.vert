@@ -6,6 +6,8 @@
 layout(location = RELIEF_ATTR_POSITION) in vec3 in_position;
 layout(location = RELIEF_ATTR_NORMAL) in vec3 in_normal;
 layout(location = RELIEF_ATTR_UV) in vec2 in_uv;
+layout(location = RELIEF_ATTR_DISPLACEMENT_NORMAL) in vec3 in_displacement_normal;
+layout(location = RELIEF_ATTR_SEAM_HEIGHT) in vec2 in_seam;
 
 out DisplacedData {
     vec3 world_position;
@@ -17,7 +19,8 @@ out DisplacedData {
 void main() {
     vec3 base = (object.model * vec4(in_position, 1.0)).xyz;
     vec3 n = normalize(mat3(object.normal_matrix) * in_normal);
-    vec3 displaced = displace_point(base, n, height_at(in_uv), u_height_scale);
+    vec3 d = displacement_direction(n, mat3(object.normal_matrix) * in_displacement_normal);
+    vec3 displaced = displace_point(base, d, displacement_height(in_uv, in_seam), u_height_scale);
     vs_out.world_position = displaced;
     vs_out.base_position = base;
     vs_out.normal = n;

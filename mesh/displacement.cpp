@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: MIT
+#include "mesh/displacement.h"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+namespace relief::mesh {
+
+namespace {
+
+struct CellHash {
+    size_t operator()(const glm::ivec3& c) const {
+        return (size_t(std::uint32_t(c.x)) * 73856093u) ^ (size_t(std::uint32_t(c.y)) * 19349663u) ^
+               (size_t(std::uint32_t(c.z)) * 83492791u);
+    }
+};
+
+float corner_angle(glm::vec3 p, glm::vec3 a, glm::vec3 b) {
+    const glm::vec3 u = a - p, v = b - p;
+    const float lu = glm::length(u), lv = glm::length(v);
+    if (lu <= 0.0f || lv <= 0.0f) return 0.0f;
+    return std::acos(std::clamp(glm::dot(u, v) / (lu * lv), -1.0f, 1.0f));
+}
+
+/// True when two uvs differ by other than whole tiles.
+bool different_uv(glm::vec2 a, glm::vec2 b) {
+    const glm::vec2 d = a - b;
+    return std::abs(d.x - std::round(d.x)) > 1e-5f || std::abs(d.y - std::round(d.y)) > 1e-5f;
+}
+
+}  // namespace
+
+std::vector<std::uint32_t> position_groups(const Mesh& mesh, float tolerance, std::uint32_t* count) {
+    // Cells of the tolerance's size; a vertex joins the first representative within tolerance in the 27
+    // cells around it, so float noise across a cell border does not split a position.
+    const float cell = std::max(tolerance, 1e-30f);
+    std::unordered_map<glm::ivec3, std::vector<std::uint32_t>, CellHash> reps;
+    std::vector<std::uint32_t> group(mesh.vertices.size());
+    std::vector<glm::vec3> rep_pos;
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const glm::vec3 p = mesh.vertices[i].position;
+        const glm::ivec3 c(glm::floor(p / cell));
+        std::int64_t found = -1;
+        for (int dz = -1; dz <= 1 && found < 0; ++dz)
+            for (int dy = -1; dy <= 1 && found < 0; ++dy)
+                for (int dx = -1; dx <= 1 && found < 0; ++dx) {
+                    const auto it = reps.find(c + glm::ivec3(dx, dy, dz));
+                    if (it == reps.end()) continue;
+                    for (std::uint32_t r : it->second)
+                        if (glm::length(rep_pos[r] - p) <= tolerance) {
+                            found = r;
+                            break;
+                        }
+                }
+        if (found < 0) {
+            found = std::int64_t(rep_pos.size());
+            rep_pos.push_back(p);
+            reps[c].push_back(std::uint32_t(found));
+        }
+        group[i] = std::uint32_t(found);
+    }
+    if (count) *count = std::uint32_t(rep_pos.size());
+    return group;
+}
+
+std::vector<DisplacementVertex> displacement_frames(const Mesh& mesh, const std::function<float(glm::vec2)>& height) {
+    std::vector<DisplacementVertex> out(mesh.vertices.size());
+    if (mesh.vertices.empty()) return out;
+    const Bounds b = compute_bounds(mesh);
+    std::uint32_t groups = 0;
+    const std::vector<std::uint32_t> group = position_groups(mesh, 1e-5f * std::max(glm::length(b.extent()), 1e-20f), &groups);
+
+    // Normals: sum over corners of angle * the corner's vertex normal, per position.
+    std::vector<glm::vec3> sum(groups, glm::vec3(0.0f));
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        for (int k = 0; k < 3; ++k) {
+            const std::uint32_t i = mesh.indices[t + size_t(k)];
+            const glm::vec3 p = mesh.vertices[i].position;
+            const float angle = corner_angle(p, mesh.vertices[mesh.indices[t + size_t((k + 1) % 3)]].position,
+                                             mesh.vertices[mesh.indices[t + size_t((k + 2) % 3)]].position);
+            const glm::vec3 n = mesh.vertices[i].normal;
+            const float len = glm::length(n);
+            if (len > 0.0f) sum[group[i]] += angle * (n / len);
+        }
+    }
+    // Seams: a position whose vertices disagree on the uv (other than by whole tiles).
+    std::vector<std::uint32_t> first(groups, std::uint32_t(-1));
+    std::vector<char> seam(groups, 0);
+    std::vector<double> height_sum(groups, 0.0);
+    std::vector<std::uint32_t> members(groups, 0);
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const std::uint32_t g = group[i];
+        if (first[g] == std::uint32_t(-1)) first[g] = std::uint32_t(i);
+        else if (different_uv(mesh.vertices[first[g]].uv, mesh.vertices[i].uv)) seam[g] = 1;
+    }
+    // Seam edges: an edge whose two triangles map it differently (other than by one common whole-tile shift,
+    // like a sphere's u = 0 / u = 4 seam) has different heights along it, so both end points are seam
+    // positions, even one whose uvs differ only by whole tiles (a cube's corner).
+    std::unordered_map<std::uint64_t, std::pair<glm::vec2, glm::vec2>> edge_uvs;
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int k = 0; k < 3; ++k) {
+            std::uint32_t a = mesh.indices[t + size_t(k)], b = mesh.indices[t + size_t((k + 1) % 3)];
+            if (group[a] > group[b]) std::swap(a, b);
+            if (group[a] == group[b]) continue;
+            const std::uint64_t key = (std::uint64_t(group[a]) << 32) | group[b];
+            const auto [it, inserted] = edge_uvs.try_emplace(key, mesh.vertices[a].uv, mesh.vertices[b].uv);
+            if (inserted) continue;
+            const glm::vec2 da = mesh.vertices[a].uv - it->second.first, db = mesh.vertices[b].uv - it->second.second;
+            if (different_uv(da, glm::vec2(0.0f)) || different_uv(db, glm::vec2(0.0f)) || glm::length(da - db) > 1e-5f)
+                seam[group[a]] = seam[group[b]] = 1;
+        }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i)
+        if (seam[group[i]]) {
+            height_sum[group[i]] += double(height(mesh.vertices[i].uv));
+            ++members[group[i]];
+        }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i) {
+        const std::uint32_t g = group[i];
+        DisplacementVertex& d = out[i];
+        const float len = glm::length(sum[g]);
+        d.normal = len > 0.0f ? sum[g] / len : glm::normalize(mesh.vertices[i].normal);
+        if (seam[g]) {
+            d.seam_weight = 1.0f;
+            d.seam_height = float(height_sum[g] / double(members[g]));
+        } else {
+            // Off seams the vertex's own height: a point between a seam vertex and this one blends towards
+            // the line between the two agreed heights.
+            d.seam_height = height(mesh.vertices[i].uv);
+        }
+    }
+    return out;
+}
+
+}  // namespace relief::mesh
