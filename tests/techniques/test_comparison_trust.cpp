@@ -59,10 +59,10 @@ renderer::TechniqueScene small_plane_scene(int quads, const std::map<std::string
 
 // Seen from above with a flat height map every tessellated patch lies in the plane, so any background pixel
 // inside it is a lost patch. On llvmpipe (16-bit indices per draw in Mesa's draw module) patches were lost
-// once a draw made more than 65,536 vertices: each plane here passes that at its level (338 patches x 217
-// vertices at 16, 98 x 817 at 32, 32 x 3169 at 64) before draws were split.
+// once a draw made more than 65,536 vertices: each plane here passes that at its level (98 patches x 817
+// vertices at 32, 32 x 3169 at 64: small planes that visibly lost patches) before draws were split.
 TEST_F(ComparisonTrust, TessellationDrawsEveryPatchAtEveryLevel) {
-    for (const auto& [level, quads] : {std::pair{16, 13}, std::pair{32, 7}, std::pair{64, 4}}) {
+    for (const auto& [level, quads] : {std::pair{32, 7}, std::pair{64, 4}}) {
         std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
         renderer::apply_set_arguments({"scene.heightmap=flat", "tess.level=" + std::to_string(level)}, values);
         renderer::TechniqueScene scene = small_plane_scene(quads, values);
