@@ -4,6 +4,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/input_file.h"
 #include "maps/image_io_internal.h"
 
 #include <ImfChannelList.h>
@@ -67,11 +68,17 @@ using detail::check_dimensions;
 constexpr std::uintmax_t kMaxInMemoryFile = std::uintmax_t(2) << 30;
 
 // Refuses what cannot be an image file before anything opens it: a FIFO or device would block a reader.
+// A decoder's reason for a failure, never empty (stb and libtiff sometimes give none).
+std::string decoder_reason(const char* reason) {
+    return reason && *reason ? std::string(reason) : std::string("corrupt or truncated data; the decoder gave no reason");
+}
+
 void check_regular_file(const std::string& path) {
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) throw file_error(path, "file not found");
     if (std::filesystem::is_directory(status)) throw file_error(path, "is a directory, not an image");
+    check_input_file(path);  // one line saying what it is: a FIFO or device would block or never end
     if (!std::filesystem::is_regular_file(status)) throw file_error(path, "is not a regular file (a FIFO, socket or device is not read as an image)");
     if (std::filesystem::file_size(path, ec) == 0) throw file_error(path, "file is empty");
 }
@@ -148,7 +155,7 @@ LoadedImage load_tiff(const std::string& path) {
     TIFFOpenOptionsSetWarningHandlerExtR(options, tiff_warning_handler, nullptr);
     std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpenExt(path.c_str(), "r", options), TIFFClose);
     TIFFOpenOptionsFree(options);
-    if (!tif) throw file_error(path, "not a readable TIFF (" + message + ")");
+    if (!tif) throw file_error(path, "not a readable TIFF (" + decoder_reason(message.c_str()) + ")");
     std::uint32_t w = 0, h = 0;
     std::uint16_t spp = 1, bps = 8, format = SAMPLEFORMAT_UINT, planar = PLANARCONFIG_CONTIG, photometric = PHOTOMETRIC_MINISBLACK;
     TIFFGetField(tif.get(), TIFFTAG_IMAGEWIDTH, &w);
@@ -173,7 +180,7 @@ LoadedImage load_tiff(const std::string& path) {
         if (line.size() < row_samples * (bps / 8)) throw file_error(path, "TIFF scanline is shorter than its width");
         for (std::uint32_t y = 0; y < h; ++y) {
             message.clear();
-            if (TIFFReadScanline(tif.get(), line.data(), y) < 0) throw file_error(path, "truncated or corrupt TIFF (" + message + ")");
+            if (TIFFReadScanline(tif.get(), line.data(), y) < 0) throw file_error(path, "truncated or corrupt TIFF (" + decoder_reason(message.c_str()) + ")");
             float* dst = &img.pixels[size_t(y) * row_samples];
             for (size_t i = 0; i < row_samples; ++i) {
                 if (bps == 8) dst[i] = float(line[i]) / 255.0f;
@@ -195,7 +202,7 @@ LoadedImage load_tiff(const std::string& path) {
     // Anything else (palette, YCbCr, tiles, planar, odd depths): libtiff's RGBA reader, 8 bits per sample.
     std::vector<std::uint32_t> rgba(size_t(w) * h);
     if (!TIFFReadRGBAImageOriented(tif.get(), w, h, rgba.data(), ORIENTATION_TOPLEFT, 0)) {
-        throw file_error(path, "cannot decode TIFF (" + message + ")");
+        throw file_error(path, "cannot decode TIFF (" + decoder_reason(message.c_str()) + ")");
     }
     ImageF img(int(w), int(h), 4);
     for (size_t i = 0; i < rgba.size(); ++i) {
@@ -396,19 +403,19 @@ LoadedImage decode_with_stb(const std::string& path, const std::vector<std::uint
     const auto* data = bytes.data();
     const int size = int(std::min<size_t>(bytes.size(), size_t(INT32_MAX)));
     int w = 0, h = 0, c = 0;
-    if (!stbi_info_from_memory(data, size, &w, &h, &c)) throw file_error(path, std::string("not a readable image (") + stbi_failure_reason() + ")");
+    if (!stbi_info_from_memory(data, size, &w, &h, &c)) throw file_error(path, "not a readable image (" + decoder_reason(stbi_failure_reason()) + ")");
     check_dimensions(path, w, h);
     LoadedImage out;
     if (stbi_is_16_bit_from_memory(data, size)) {
         std::unique_ptr<stbi_us, void (*)(void*)> px(stbi_load_16_from_memory(data, size, &w, &h, &c, 0), stbi_image_free);
-        if (!px) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        if (!px) throw file_error(path, "cannot decode image (" + decoder_reason(stbi_failure_reason()) + ")");
         Image16 img(w, h, c);
         std::copy(px.get(), px.get() + img.pixels.size(), img.pixels.begin());
         out.image = to_float(img);
         out.bits_per_sample = 16;
     } else {
         std::unique_ptr<stbi_uc, void (*)(void*)> px(stbi_load_from_memory(data, size, &w, &h, &c, 0), stbi_image_free);
-        if (!px) throw file_error(path, std::string("cannot decode image (") + stbi_failure_reason() + ")");
+        if (!px) throw file_error(path, "cannot decode image (" + decoder_reason(stbi_failure_reason()) + ")");
         out.image = codes_to_float(px.get(), w, h, c);
     }
     out.format = "stb";

@@ -243,32 +243,49 @@ DrawStats draw_pane(Technique& technique, const TechniqueScene& scene, const Par
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options) {
+    std::vector<PaneJob> jobs;
+    for (const std::string& id : ids) {
+        Technique& t = techniques.get(id);
+        jobs.push_back({&t, &scene, values.at(id), t.info().short_name});
+    }
+    PaneJob truth;
+    if (const std::string& truth_id = techniques.truth_id(); !truth_id.empty())
+        truth = {&techniques.get(truth_id), &scene, values.at(truth_id), ""};
+    return render_pane_jobs(jobs, truth, options);
+}
+
+PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth, const PaneRenderOptions& options) {
     const bool trustworthy = query_gl_info().timer_queries_trustworthy;
     RenderTarget target(options.width, options.height, "comparison.pane", true);
     // Round-robin: frame f of every technique before frame f + 1 of any, so a load spike on a shared machine
     // lands on all techniques alike instead of on whichever was being timed (ratios stay comparable).
-    const size_t n = ids.size();
+    const size_t n = jobs.size();
     std::vector<Pane> panes(n);
     std::vector<PaneTimer> timers;
+    const auto draw = [&](const PaneJob& j, std::uint64_t* primitives_generated = nullptr) {
+        return draw_pane(*j.technique, *j.scene, j.values, options.width, options.height, primitives_generated);
+    };
+    const auto is_truth = [&](const PaneJob& j) {
+        return truth.technique && j.technique == truth.technique && j.scene == truth.scene && j.values.to_string() == truth.values.to_string();
+    };
     for (size_t i = 0; i < n; ++i) {
-        const Technique& t = techniques.get(ids[i]);
-        panes[i].technique_id = ids[i];
-        panes[i].label = t.info().short_name;
-        panes[i].params = values.at(ids[i]).to_string();
-        panes[i].invalid_reason = pane_input_problem(t.info(), scene.data()).value_or("");
+        panes[i].technique_id = jobs[i].technique->info().id;
+        panes[i].label = jobs[i].label;
+        panes[i].params = jobs[i].values.to_string();
+        panes[i].invalid_reason = pane_input_problem(jobs[i].technique->info(), jobs[i].scene->data()).value_or("");
         timers.emplace_back(trustworthy);
     }
     target.bind();
     for (int f = 0; f < options.warmup_frames; ++f)
-        for (size_t i = 0; i < n; ++i) draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+        for (size_t i = 0; i < n; ++i) draw(jobs[i]);
     for (int f = 0; f < std::max(1, options.timed_frames); ++f)
         for (size_t i = 0; i < n; ++i) {
             timers[i].begin();
-            panes[i].stats = draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height);
+            panes[i].stats = draw(jobs[i]);
             timers[i].end();
         }
-    const std::string& truth_id = techniques.truth_id();
     PaneSet set;
+    std::vector<bool> truth_pane(n, false);
     for (size_t i = 0; i < n; ++i) {
         Pane& pane = panes[i];
         pane.timing_source = timers[i].source();
@@ -276,26 +293,28 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
         pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
         pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
         pane.cpu_submit_ms = percentile(timers[i].cpu_times(), 0.5);
-        // Untimed, for the image and the GPU's own primitive count.
-        draw_pane(techniques.get(ids[i]), scene, values.at(ids[i]), options.width, options.height, &pane.primitives_generated);
+        draw(jobs[i], &pane.primitives_generated);  // untimed, for the image and the GPU's own primitive count
         pane.image = target.read_rgba8();
         pane.surface_uv = target.read_surface_uv();
         target.bind();
-        if (ids[i] == truth_id) set.truth = pane.image, set.truth_uv = pane.surface_uv;
+        truth_pane[i] = is_truth(jobs[i]);
+        if (truth_pane[i] && set.truth.empty()) set.truth = pane.image, set.truth_uv = pane.surface_uv;
         set.panes.push_back(std::move(pane));
     }
-    if (set.truth.empty() && !truth_id.empty()) {
-        draw_pane(techniques.get(truth_id), scene, values.at(truth_id), options.width, options.height);
+    if (set.truth.empty() && truth.technique) {
+        draw(truth);
         set.truth = target.read_rgba8();
         set.truth_uv = target.read_surface_uv();
     }
-    const glm::vec2 texels_per_uv(float(scene.heights().width), float(scene.heights().height));
     if (!set.truth.empty())
-        for (Pane& p : set.panes)
-            if (p.technique_id != truth_id && p.invalid_reason.empty()) {
-                p.error = measure_error(p.image, set.truth, options.error_threshold);
-                measure_uv_error(p.error, p.image, set.truth, p.surface_uv, set.truth_uv, texels_per_uv);
-            }
+        for (size_t i = 0; i < n; ++i) {
+            Pane& p = set.panes[i];
+            if (truth_pane[i] || !p.invalid_reason.empty()) continue;
+            const maps::ImageF& heights = jobs[i].scene->heights();
+            p.error = measure_error(p.image, set.truth, options.error_threshold);
+            measure_uv_error(p.error, p.image, set.truth, p.surface_uv, set.truth_uv,
+                             glm::vec2(float(heights.width), float(heights.height)));
+        }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return set;
 }
@@ -363,7 +382,7 @@ void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>&
 std::vector<std::string> pane_label_lines(const Pane& p) {
     std::vector<std::string> lines;
     lines.push_back(p.label);
-    lines.push_back(format("%.2f ms ", p.frame_ms) + timing_source_name(p.timing_source));
+    lines.push_back((p.timings_hidden ? std::string("-- ms ") : format("%.2f ms ", p.frame_ms)) + timing_source_name(p.timing_source));
     if (!p.invalid_reason.empty()) {
         lines.push_back("err n/a: invalid input");
         lines.push_back(p.invalid_reason);
@@ -377,10 +396,11 @@ std::vector<std::string> pane_label_lines(const Pane& p) {
         lines.push_back("reference (ground truth)");
     }
     // The GPU's count where there is one (labelled as such), else the technique's estimate.
+    const std::string cpu = p.timings_hidden ? std::string("  cpu -- ms") : format("  cpu %.2f ms", p.cpu_submit_ms);
     if (p.primitives_generated > 0)
-        lines.push_back(count_text(p.primitives_generated) + " prims generated" + format("  cpu %.2f ms", p.cpu_submit_ms));
+        lines.push_back(count_text(p.primitives_generated) + " prims generated" + cpu);
     else
-        lines.push_back(count_text(p.stats.triangles_drawn) + " tris (est.)" + format("  cpu %.2f ms", p.cpu_submit_ms));
+        lines.push_back(count_text(p.stats.triangles_drawn) + " tris (est.)" + cpu);
     return lines;
 }
 

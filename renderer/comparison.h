@@ -138,6 +138,7 @@ struct Pane {
     /// Why this pane cannot be right for this scene (its method's inputs are invalid: "UVs overlap (100%
     /// shared)" for an object-space map on the cube); empty when it can. Such a pane's error is "n/a".
     std::string invalid_reason;
+    bool timings_hidden = false;  ///< labels show "--" for times (deterministic renders: byte-stable images)
 };
 
 /// Why `info`'s method cannot be right on `scene` (see Pane::invalid_reason), or nothing. Object-space normal
@@ -164,6 +165,19 @@ struct PaneSet {
 PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
                                const std::map<std::string, ParamValues>& values, const std::vector<std::string>& ids,
                                const PaneRenderOptions& options);
+
+/// One pane to draw: a technique with its values in a scene. Variant panes (renderer/variant_panes.h) repeat a
+/// technique with other values, or draw it in a scene made with other scene parameters.
+struct PaneJob {
+    Technique* technique = nullptr;
+    const TechniqueScene* scene = nullptr;
+    ParamValues values;
+    std::string label;  ///< the pane's label (its first line)
+};
+
+/// render_panes for any list of jobs, timed round-robin the same way; `truth` is the reference every other
+/// pane's error is measured against (a job equal to it supplies its image). Needs a current context.
+PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth, const PaneRenderOptions& options);
 
 /// Draws one technique into the bound framebuffer region after clearing it (background, alpha 0). With
 /// `primitives_generated`, counts what the GPU assembled (GL_PRIMITIVES_GENERATED; waits for the result, so

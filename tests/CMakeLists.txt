@@ -26,6 +26,11 @@ relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LAB
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")
 relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS cli)
 add_dependencies(test_cli_foundation relief)
+# docs/CLI.md's exit-code table, row by row; output-path faults (kill -9, full disk, concurrent jobs).
+relief_add_test(test_exit_codes SOURCES cli/test_exit_codes.cpp DEPS relief_app_lib LABELS cli)
+add_dependencies(test_exit_codes relief)
+relief_add_test(test_output_faults SOURCES cli/test_output_faults.cpp DEPS relief_maps LABELS cli)
+add_dependencies(test_output_faults relief)
 
 # maps/ generators (issue 4): references, properties, file formats, bad input (tests/data/maps/), relief gen.
 relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
@@ -34,6 +39,7 @@ relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp maps/te
 relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS cli)
 add_subdirectory(mesh)
 add_subdirectory(bake)
+add_subdirectory(badinput)
 # Hostile meshes (issues 14/15), generated at test time; runs the relief binary and the libraries.
 relief_add_test(test_bad_meshes SOURCES badinput/test_bad_meshes.cpp DEPS relief_bake relief_mesh relief_renderer LABELS cli)
 add_dependencies(test_bad_meshes relief)
@@ -52,3 +58,11 @@ relief_add_test(test_viewer_headless SOURCES viewer/test_viewer_headless.cpp DEP
 relief_add_test(test_viewer_bake SOURCES viewer/test_viewer_bake.cpp DEPS relief_viewer relief_bake relief_golden_support LABELS "gl;golden")
 relief_add_test(test_viewer_window SOURCES viewer/test_viewer_window.cpp DEPS relief_maps relief_golden_support LABELS "viewer;golden")
 add_dependencies(test_viewer_window relief)
+
+# The students' lab (issue 12): cameras (arcball, orthographic), scene and camera flags, variant panes.
+relief_add_test(test_lab_cameras SOURCES lab/test_lab_cameras.cpp DEPS relief_app_lib LABELS cpu)
+relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps LABELS cli)
+add_dependencies(test_lab_cli relief)
+relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS gl)
+relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS cpu)
+relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "gl;golden")

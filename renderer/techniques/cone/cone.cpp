@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: MIT
+// Cone step mapping (Dummer 2006) and relaxed cone step mapping with a final binary search (Policarpo and
+// Oliveira, GPU Gems 3 ch. 18). The cone maps are made from the scene's heights on first use
+// (TechniqueScene, maps::cone_ratio_map).
+#include "renderer/techniques/parallax/family.h"
+
+namespace relief::renderer {
+
+namespace {
+
+std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed) {
+    ShaderTechnique::Config c;
+    c.info = std::move(info);
+    c.programs = {{.label = "technique." + c.info.id, .vertex = kMeshVertexShader, .fragment = "techniques/cone/cone.frag",
+                   .defines = {std::string("CONE_RELAXED ") + (relaxed ? "1" : "0")}}};
+    c.bindings = {{.key = "steps", .uniform = "u_cone_steps"},
+                  {.key = "shadows", .define = "PARALLAX_SHADOWS"},
+                  {.key = "shadow_steps", .uniform = "u_shadow_steps"},
+                  {.key = "silhouette", .define = "PARALLAX_SILHOUETTE"}};
+    if (relaxed) c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
+    return std::make_unique<ShaderTechnique>(std::move(c));
+}
+
+}  // namespace
+
+TechniqueInfo cone_info() {
+    TechniqueInfo i;
+    i.id = "cone";
+    i.display_name = "Cone step mapping (Dummer)";
+    i.short_name = "Cone";
+    i.explanation =
+        "A cone map stores, for every texel, the widest upward cone from its top that no relief rises into. The "
+        "view ray reads it and jumps straight to that cone's boundary: long jumps over open space, short ones near "
+        "walls, and it never passes under the surface, so there is no overshoot and no stair-stepping. It closes in "
+        "on the hit from above and never quite reaches it, so the few last steps are spent creeping; the map costs "
+        "a pre-pass (the cone search) and one more texture read per step.";
+    i.params = {{.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 24, .min = 1, .max = 256, .step = 1,
+                 .help = "cone steps along the view ray"}};
+    for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
+    i.maps = kNeedsHeight | kNeedsConeMap;
+    return i;
+}
+
+TechniqueInfo rcone_info() {
+    TechniqueInfo i;
+    i.id = "rcone";
+    i.display_name = "Relaxed cone step mapping (Policarpo)";
+    i.short_name = "Relaxed cone";
+    i.explanation =
+        "Relaxed cones are wider: they may contain relief, as long as a ray entering one crosses the surface at "
+        "most once inside it. The ray jumps to the cone boundary as in cone stepping, so it may land under the "
+        "surface, but then the crossing lies within the last jump and a short binary search finds it. Fewer steps "
+        "than cone stepping or POM reach the same hit; the price is the cone map's longer pre-pass.";
+    i.params = {
+        {.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 10, .min = 1, .max = 256, .step = 1,
+         .help = "relaxed cone steps along the view ray"},
+        {.key = "refine_steps", .label = "Binary steps", .type = ParamType::Int, .default_value = 6, .min = 0, .max = 16, .step = 1,
+         .help = "halvings of the last step"},
+    };
+    for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
+    i.maps = kNeedsHeight | kNeedsRelaxedConeMap;
+    return i;
+}
+
+std::unique_ptr<Technique> make_cone() { return make_cone_technique(cone_info(), false); }
+std::unique_ptr<Technique> make_rcone() { return make_cone_technique(rcone_info(), true); }
+
+}  // namespace relief::renderer
