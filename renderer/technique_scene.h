@@ -9,17 +9,17 @@
 #include "renderer/scene.h"
 #include "renderer/technique.h"
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace relief::renderer {
 
 /// The scene's own parameters (`--set scene.key=value`): quantisation, height scale, map size, specular model.
 const TechniqueInfo& scene_param_info();
 
-/// GLSL uniform names every technique program may declare (shaders/techniques/common/surface.glsl); the
-/// scene sets them on each program with bind_maps().
 struct HeightEncoding {
     int bits = 16;  ///< 8: R8, 16: R16 (hardware-filtered); 24: RGB8, 32: RGBA8 packed (seed 3.2), filtered in the shader
 };
@@ -46,6 +46,48 @@ struct SceneMaps {
     maps::ImageF albedo{};
 };
 
+/// How a map kind is stored on the GPU.
+enum class MapUpload {
+    LinearRgba8,  ///< 8-bit codes, linear filtering (normal maps)
+    SrgbRgba8,    ///< 8-bit sRGB codes, linear filtering in linear space (colour maps)
+    NearestR32F,  ///< one float per texel, never blended (cone ratios belong to their texel)
+};
+
+/// One map a scene holds beside its heights and tangent-space normals: 8-bit codes or float values, and the
+/// CPU time it took to make (0 when given).
+struct MadeMap {
+    maps::Image8 codes{};   ///< MapUpload::LinearRgba8 / SrgbRgba8 kinds
+    maps::ImageF values{};  ///< MapUpload::NearestR32F kinds
+    double build_ms = 0.0;
+};
+
+/// One kind of map the scene gives techniques. scene_map_kinds() is THE table: a new kind (a cone map, a
+/// curvature map) is one row there plus its MapNeed bit (renderer/technique.h); a technique asks for it in
+/// TechniqueInfo::maps, its shader declares `uniform sampler2D <sampler>;`, and the scene makes the map (ahead
+/// on prepare_technique_scene's thread, or on the first bind for a lazy kind), uploads it as `upload` says
+/// (repeating), binds it at `texture_unit` and points every technique program's `sampler` at that unit.
+struct SceneMapKind {
+    unsigned need = 0;        ///< the MapNeed bit; 0: bound for every technique whenever the scene has it (the albedo)
+    std::string name{};       ///< "object_normal": its key in TechniqueSceneData::made_maps
+    int texture_unit = 0;     ///< shared_layout.h's RELIEF_TEX_* (shaders may bind them by layout too)
+    std::string sampler{};    ///< the GLSL sampler uniform; also the texture's debug label
+    MapUpload upload = MapUpload::LinearRgba8;
+    bool lazy = false;        ///< made on first use (costly, rarely needed) unless asked for ahead
+    /// Makes the map from the scene data: CPU only, no GL, any thread. Empty for the maps every scene makes
+    /// from its parameters (the quantised heights, the tangent-space normals) or only takes as given (the albedo).
+    std::function<MadeMap(const struct TechniqueSceneData&)> make{};
+};
+/// The map kinds, in texture-unit order (a fresh table per call).
+std::vector<SceneMapKind> scene_map_kinds();
+
+/// The scene's uniforms in one program (surface.glsl: u_height_bits, u_height_size, u_uv_tiles,
+/// u_height_scale), looked up once per built program (-1: not active there).
+struct SceneProgramUniforms {
+    GLint height_bits = -1, height_size = -1, uv_tiles = -1, height_scale = -1;
+};
+/// Looks the scene's uniforms up in a freshly built program and points its map samplers at their units.
+SceneProgramUniforms prepare_scene_program(GLuint program);
+
 /// Everything a TechniqueScene holds on the CPU: the mesh with its tangents, the view, the quantised heights
 /// and the normal maps. Made by prepare_technique_scene with no GL call, so a caller may make it on any
 /// thread (the viewer does it in the background) and upload it with TechniqueScene(data) on the GL thread.
@@ -57,8 +99,9 @@ struct TechniqueSceneData {
     HeightEncoding encoding;
     maps::ImageF heights;
     maps::Image8 tangent_normals;
-    maps::Image8 object_normals;  ///< empty unless asked for (else baked on first use, on the GL thread)
-    maps::Image8 albedo;          ///< sRGB codes, RGB; empty = the material's base colour
+    /// The maps of the other kinds (scene_map_kinds()), by kind name: the given ones (the albedo as sRGB
+    /// codes, the object-space normals) and those made ahead; lazy kinds are added on first use, on the GL thread.
+    std::map<std::string, MadeMap> made_maps;
     std::string cache_key;
     /// Meshes techniques draw instead of cpu_mesh (Technique::prepare_mesh), by key; each is uploaded and
     /// dropped on its technique's first draw.
@@ -76,12 +119,12 @@ struct TechniqueSceneData {
     float height_scale() const { return view.height_scale; }
 };
 
-/// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the
-/// object-space normal map when `object_normals` is set.
+/// The CPU part of the TechniqueScene constructors below (same arguments, same errors), plus the lazy maps
+/// whose MapNeed bits are in `maps_ahead` (e.g. kNeedsObjectNormal when a shown pane will draw with it).
 TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const ParamValues& scene_params,
-                                           const SceneMaps& maps = {}, bool object_normals = false);
+                                           const SceneMaps& maps = {}, unsigned maps_ahead = kNeedsNoMaps);
 TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& scene_params, const SceneMaps& maps = {},
-                                           bool object_normals = false);
+                                           unsigned maps_ahead = kNeedsNoMaps);
 
 class TechniqueScene {
 public:
@@ -129,34 +172,34 @@ public:
     size_t prepared_mesh_count() const { return data_.prepared_meshes.size(); }
 
     const maps::Image8& tangent_normal_map() const { return data_.tangent_normals; }
-    /// Baked on first use (bake_object_normals costs ~0.7 s at 512²): only techniques that need it pay.
-    const maps::Image8& object_normal_map() const;
+    /// A made map kind's map (one with a maker in scene_map_kinds()), made first if it is lazy and not yet
+    /// there (the object-space bake costs ~0.7 s at 512²: only techniques that need it pay).
+    const MadeMap& made_map(unsigned need) const;
+    const maps::Image8& object_normal_map() const { return made_map(kNeedsObjectNormal).codes; }
 
     /// The cone ratios of the heights (maps::cone_ratio_map, tiling), Dummer's or the relaxed ones; made on first
     /// use (bind_maps with kNeedsConeMap / kNeedsRelaxedConeMap, or here) and kept, with the time it took.
-    const maps::ImageF& cone_ratios(bool relaxed) const;
-    double cone_build_ms(bool relaxed) const { return cone_ms_[relaxed ? 1 : 0]; }
+    const maps::ImageF& cone_ratios(bool relaxed) const { return made_map(relaxed ? kNeedsRelaxedConeMap : kNeedsConeMap).values; }
+    /// CPU milliseconds the cone map took; 0 while it has not been made (no pane needed it).
+    double cone_build_ms(bool relaxed) const;
     static constexpr int kConeRadius = 16;  ///< texels searched around each texel for its cone
 
-    /// Binds the maps `needs` asks for (and the albedo map, if any) at the units of shared_layout.h and sets the surface uniforms
-    /// (u_height_bits, u_height_size, u_uv_tiles, u_height_scale) on `program`.
-    void bind_maps(GLuint program, unsigned needs) const;
+    /// Binds the maps `needs` asks for (and the albedo, if the scene has one) at their kinds' units and sets the
+    /// surface uniforms on `program` (locations from prepare_scene_program).
+    void bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& uniforms) const;
     /// Changes whenever anything a technique may have derived from the scene changes (mesh, heights, s).
     const std::string& cache_key() const { return data_.cache_key; }
     /// Uploads the frame/object uniform blocks for a width x height target and binds them.
     void bind_uniforms(int width, int height) const;
 
 private:
-    void ensure_object_normals() const;
+    /// Makes (lazy kinds) and uploads kind `i` if not done yet.
+    void ensure_map(size_t i) const;
 
-    mutable TechniqueSceneData data_;  ///< mutable: object_normals is baked on first use, prepared meshes are taken
+    mutable TechniqueSceneData data_;  ///< mutable: lazy maps are made on first use, prepared meshes are taken
     GpuMesh gpu_mesh_;
-    gl::Texture height_texture_, tangent_normal_texture_, albedo_texture_;
-    mutable gl::Texture object_normal_texture_;
-    mutable maps::ImageF cone_ratios_[2];  ///< [0] Dummer, [1] relaxed; empty until first use
-    mutable gl::Texture cone_texture_[2];
-    mutable double cone_ms_[2] = {0.0, 0.0};
-    void ensure_cone_map(bool relaxed) const;
+    std::vector<SceneMapKind> kinds_;
+    mutable std::vector<gl::Texture> textures_;  ///< per kind; empty until made and uploaded
     SceneUniforms uniforms_;
 };
 

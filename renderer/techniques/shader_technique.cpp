@@ -104,9 +104,11 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     uniforms_.clear();
+    scene_uniforms_.clear();
     for (const ProgramDesc& desc : config_.programs) {
         built_.push_back(shaders.build(desc));
         uniforms_.emplace_back(built_.back().id(), config_.bindings);
+        scene_uniforms_.push_back(prepare_scene_program(built_.back().id()));
     }
     tess_vertex_limit_ = query_gl_info().max_tess_vertices_per_draw;
 }
@@ -157,7 +159,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
     check_pane_budget(config_.info.id, mesh->triangle_count(), amp, pane_triangle_budget());  // before any GL work
     in.scene.bind_uniforms(in.width, in.height);
-    in.scene.bind_maps(program, config_.info.maps);
+    in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
     uniforms_.at(index).apply(program, in.params);
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;

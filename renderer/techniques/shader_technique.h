@@ -89,6 +89,7 @@ private:
     size_t variant_count_ = 1;                      ///< product of their value counts
     std::vector<gl::Program> built_;
     std::vector<ParamUniforms> uniforms_;           ///< per built program
+    std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
     std::uint64_t tess_vertex_limit_ = 0;  ///< GlInfo::max_tess_vertices_per_draw at build()
