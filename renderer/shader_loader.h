@@ -5,6 +5,7 @@
 #include "renderer/gl/objects.h"
 #include "renderer/program_desc.h"
 
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,13 +33,17 @@ PreprocessedShader preprocess_shader(const std::string& root, const std::string&
 /// Rewrites Mesa ("0:12(5): error") and NVIDIA ("0(12) : error") log locations to "file:line".
 std::string map_shader_log(const std::string& log, const std::vector<std::string>& files);
 
-
-/// The shader root a program is built from; Relief's own shaders are at RELIEF_SHADER_DIR.
+/// The shader root a program is built from (default_shader_root() for Relief's own shaders).
 struct ShaderLibrary {
     std::string root;
     gl::Program build(const ProgramDesc& desc) const;  ///< throws ShaderError with mapped logs
 };
 
+/// Relief's own shader folder, found at run time: $RELIEF_SHADER_DIR when set, else share/relief/shaders in
+/// one of the three folders above the executable's (PREFIX/bin/relief -> PREFIX/share/relief/shaders; the
+/// build tree has the same layout). Throws relief::Error saying where it looked.
 std::string default_shader_root();
+/// The rule of default_shader_root() with its inputs given (tests).
+std::string find_shader_root(const char* env_value, const std::filesystem::path& exe_dir);
 
 }  // namespace relief::renderer
