@@ -18,6 +18,7 @@ relief_add_library(relief_app_lib
     cmd_gen.cpp
     cmd_bake.cpp
     cmd_bench.cpp
+    bench_sweep.cpp
     cmd_view.cpp
     scene_flags.cpp
     program_catalog.cpp

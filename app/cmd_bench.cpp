@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `relief bench`: each technique drawn full size for a warm-up plus N timed frames; JSON + CSV + a chart of
 // cost (ratio to the Phong pane) against error (vs the ground truth).
+#include "app/bench_sweep.h"
 #include "app/commands.h"
 #include "app/scene_flags.h"
 #include "app/technique_flags.h"
@@ -21,6 +22,8 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <functional>
+#include <optional>
 #include <sstream>
 
 namespace relief::app {
@@ -114,6 +117,68 @@ maps::Image8 cost_error_chart(const std::vector<renderer::Pane>& panes, double p
     return img;
 }
 
+/// Writes `files` (name -> bytes writer) into `out_dir` together or not at all; the folder is made only now and
+/// removed again if the write fails, so a failed run leaves no empty folder.
+void write_results(const std::string& out_dir, const std::function<void(AtomicFileSet&)>& add) {
+    std::error_code ec;
+    const bool made_dir = std::filesystem::create_directories(out_dir, ec);
+    try {
+        AtomicFileSet outputs;
+        add(outputs);
+        outputs.commit();
+    } catch (...) {
+        if (made_dir) std::filesystem::remove(out_dir, ec);
+        throw;
+    }
+}
+
+/// --sweep: every pane at each angle (the pane set built once; each angle moves the camera or light).
+int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const renderer::PaneRenderOptions& opts, SceneFlags flags,
+              const std::string& out_dir, const renderer::GlInfo& gl, float aspect, const std::string& title) {
+    std::vector<glm::vec3> points;
+    for (const mesh::Vertex& v : panes.base_scene().cpu_mesh().vertices) points.push_back(v.position);
+    size_t phong_index = 0;
+    for (size_t i = 0; i < panes.specs().size(); ++i)
+        if (panes.specs()[i].technique_id == "phong" && renderer::differing_params_text(panes.specs()[i]).empty()) phong_index = i;
+    std::vector<SweepStep> steps;
+    const std::vector<double> values = sweep.values();
+    for (size_t k = 0; k < values.size(); ++k) {
+        apply_sweep_value(sweep, values[k], flags);
+        apply_camera_flags(flags, points, aspect, panes.base_scene().view());
+        steps.push_back({values[k], panes.render(opts).panes});
+        std::printf("%s = %g (%zu/%zu)\n", sweep.key.c_str(), values[k], k + 1, values.size());
+        std::fflush(stdout);
+    }
+    const std::string source = steps.empty() ? "" : renderer::timing_source_name(steps.front().panes.front().timing_source);
+    SweepOutputs out = sweep_outputs(sweep, steps, phong_index, title + ", timing " + source + ", " + gl.renderer);
+    out.json["date_utc"] = utc_now();
+    out.json["command"] = "relief bench --sweep " + sweep.text();
+    out.json["gl"] = {{"renderer", gl.renderer}, {"version", gl.version}, {"timer_queries_trustworthy", gl.timer_queries_trustworthy},
+                      {"timer_query_note", gl.timer_query_note}};
+    out.json["settings"] = {{"mesh", flags.mesh}, {"width", opts.width}, {"height", opts.height}, {"warmup_frames", opts.warmup_frames},
+                            {"timed_frames", opts.timed_frames}};
+    out.json["peer"] = "phong";
+    write_results(out_dir, [&](AtomicFileSet& files) {
+        files.add_text(out_dir + "/sweep.json", out.json.dump(2) + "\n");
+        files.add_text(out_dir + "/sweep.csv", out.csv);
+        files.add(out_dir + "/sweep_plot.png", [&out](const std::string& t) { maps::save_png(t, out.plot); });
+    });
+    std::printf("%-22s", "pane \\ error at");
+    for (double v : values) std::printf(" %8g", v);
+    std::printf("\n");
+    for (size_t i = 0; i < steps.front().panes.size(); ++i) {
+        std::printf("%-22s", steps.front().panes[i].label.substr(0, 22).c_str());
+        for (const SweepStep& s : steps) {
+            const renderer::Pane& p = s.panes[i];
+            if (p.error.measured) std::printf(" %8.4f", p.error.mean_abs_linear);
+            else std::printf(" %8s", "n/a");
+        }
+        std::printf("\n");
+    }
+    std::printf("wrote %s/sweep.json, sweep.csv, sweep_plot.png\n", out_dir.c_str());
+    return 0;
+}
+
 int run_bench(const ParsedArgs& args) {
     std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
     // --techniques (default all unless --pane names the panes) then each --pane; Phong, the ratio's peer, first
@@ -131,6 +196,7 @@ int run_bench(const ParsedArgs& args) {
     const std::string out_dir = args.get("out-dir", "bench-out");
     const int warmup_frames = args.get_int("warmup", 3, 0, 1000);
     const int timed_frames = args.get_int("frames", 20, 1, 10000);
+    const std::optional<SweepSpec> sweep = args.has("sweep") ? std::optional(parse_sweep(args.get("sweep"))) : std::nullopt;
     check_out_dir(out_dir);
 
     auto ctx = renderer::create_headless_context({});
@@ -142,6 +208,8 @@ int run_bench(const ParsedArgs& args) {
     opts.height = h;
     opts.warmup_frames = warmup_frames;
     opts.timed_frames = timed_frames;
+    if (sweep) return run_sweep(*sweep, panes, opts, scene_flags, out_dir, gl, float(w) / float(h),
+                                "sweep " + sweep->text() + ", " + mesh_name + " " + std::to_string(w) + "x" + std::to_string(h));
     const auto t0 = std::chrono::steady_clock::now();
     const renderer::PaneSet set = panes.render(opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -191,19 +259,11 @@ int run_bench(const ParsedArgs& args) {
     }
     const maps::Image8 chart = cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
                                                                          std::to_string(h) + ", " + gl.renderer);
-    // The folder is made only now, and removed again if the write fails: a failed run leaves no empty folder.
-    std::error_code ec;
-    const bool made_dir = std::filesystem::create_directories(out_dir, ec);
-    try {
-        AtomicFileSet outputs;  // the three files together or none
+    write_results(out_dir, [&](AtomicFileSet& outputs) {  // the three files together or none
         outputs.add_text(out_dir + "/bench.json", j.dump(2) + "\n");
         outputs.add_text(out_dir + "/bench.csv", csv.str());
         outputs.add(out_dir + "/bench_chart.png", [&chart](const std::string& t) { maps::save_png(t, chart); });
-        outputs.commit();
-    } catch (...) {
-        if (made_dir) std::filesystem::remove(out_dir, ec);
-        throw;
-    }
+    });
 
     std::printf("%s, %dx%d, mesh %s, %d warm-up + %d frames per technique\n", gl.renderer.c_str(), w, h, mesh_name.c_str(),
                 opts.warmup_frames, opts.timed_frames);
@@ -224,7 +284,7 @@ CommandSpec bench_command() {
     CommandSpec c;
     c.name = "bench";
     c.summary = "time every technique (warm-up + N frames) and write JSON, CSV and a cost-vs-error chart";
-    c.synopsis = "relief bench [--techniques LIST] [--pane ID:KEY=V,...]... [--mesh NAME|PATH] [--view Y,P[,D]] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
+    c.synopsis = "relief bench [--techniques LIST] [--pane ID:KEY=V,...]... [--mesh NAME|PATH] [--view Y,P[,D]] [--sweep KEY=A:B:STEP] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
     c.description =
         "A benchmark, not a test. Each technique is drawn full size into its own target: warm-up frames first, then "
         "timed frames (GPU timer queries where trustworthy, else glFinish + steady clock; the source is recorded). "
@@ -235,6 +295,8 @@ CommandSpec bench_command() {
                {"warmup", "N", "untimed frames per technique (default 3)"},
                {"frames", "N", "timed frames per technique (default 20)"},
                {"set", "ID.KEY=VALUE", "technique or scene parameter", true},
+               {"sweep", "KEY=FROM:TO:STEP", "render every pane at each angle: view.elevation (camera above the horizon), view.pitch, "
+                                             "view.yaw, light.elevation, light.azimuth (degrees); writes sweep.json, sweep.csv, sweep_plot.png"},
                {"out-dir", "DIR", "where bench.json, bench.csv and bench_chart.png go (default bench-out)"}};
     for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()}) c.flags.insert(c.flags.end(), more.begin(), more.end());
     c.run = run_bench;

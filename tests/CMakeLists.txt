@@ -66,7 +66,7 @@ add_dependencies(test_viewer_window relief)
 
 # The students' lab (issue 12): cameras (arcball, orthographic), scene and camera flags, variant panes.
 relief_add_test(test_lab_cameras SOURCES lab/test_lab_cameras.cpp DEPS relief_app_lib LABELS "app;cpu")
-relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps LABELS "app;cli")
+relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps nlohmann_json::nlohmann_json LABELS "app;cli")
 add_dependencies(test_lab_cli relief)
 relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")

@@ -5,7 +5,9 @@
 #include "tests/support/run_command.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -164,4 +166,53 @@ TEST(LabCli, BadSceneFlagsAreOneLineErrors) {
     EXPECT_EQ(test::line_count(r.err), 1) << r.err;
     EXPECT_NE(r.err.find("no_uv.obj: the techniques need UVs"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
+}
+
+// bench --sweep (issue 12 item 3): each angle's panes are the panes a single bench at that angle gives (same
+// errors: rendering is deterministic), the light really moves between angles, and the JSON, CSV and plot are
+// written together.
+TEST(LabCli, SweepStepsEqualSingleBenchesAtThoseAngles) {
+    const std::string out = dir() + "/sweep", single = dir() + "/sweep_single";
+    fs::remove_all(out);
+    fs::remove_all(single);
+    const std::string common = " --techniques normal,pom --size 96x54 --warmup 0 --frames 1 --set truth.density=2";
+    const auto r = test::run_command(kRelief + " bench" + common + " --sweep light.elevation=20:60:40 --out-dir " + out);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(read_bytes(out + "/sweep.json"));
+    ASSERT_EQ(j["sweep"]["values"].size(), 2u);
+    EXPECT_EQ(j["sweep"]["key"], "light.elevation");
+    const auto pane = [](const nlohmann::json& doc, const std::string& technique) {
+        for (const nlohmann::json& p : doc["panes"])
+            if (p["technique"] == technique) return p;
+        return nlohmann::json();
+    };
+    const nlohmann::json pom = pane(j, "pom");
+    ASSERT_FALSE(pom.is_null());
+    ASSERT_EQ(pom["error_mean_abs_linear"].size(), 2u);
+    EXPECT_NE(pom["error_mean_abs_linear"][0].get<double>(), pom["error_mean_abs_linear"][1].get<double>())
+        << "the light moved: the error changes";
+
+    const auto s = test::run_command(kRelief + " bench" + common + " --light -45,60 --out-dir " + single);
+    ASSERT_EQ(s.exit_code, 0) << s.err;
+    const nlohmann::json b = nlohmann::json::parse(read_bytes(single + "/bench.json"));
+    for (const nlohmann::json& t : b["techniques"]) {
+        if (t["id"] != "pom" && t["id"] != "normal") continue;
+        const nlohmann::json swept = pane(j, t["id"].get<std::string>());
+        EXPECT_DOUBLE_EQ(swept["error_mean_abs_linear"][1].get<double>(), t["error_mean_abs_linear"].get<double>()) << t["id"];
+    }
+
+    const std::string csv = read_bytes(out + "/sweep.csv");
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 2 * long(pom.is_null() ? 0 : j["panes"].size()));
+    const maps::Image8 plot = load8(out + "/sweep_plot.png");
+    EXPECT_EQ(plot.width, 3 * 360);
+}
+
+TEST(LabCli, BadSweepsAreUsageErrors) {
+    for (const char* bad : {"view.roll=0:10:5", "light.elevation=0:100:5", "view.elevation=10:0:5", "view.elevation=0:10:0",
+                            "view.elevation=0:85", "view.elevation=0:89:0.1"}) {
+        const auto r = test::run_command(kRelief + " bench --techniques phong --sweep " + std::string(bad) + " --out-dir " + dir() + "/bad_sweep");
+        EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--sweep"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir() + "/bad_sweep")) << bad;
+    }
 }
