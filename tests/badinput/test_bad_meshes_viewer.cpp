@@ -79,6 +79,7 @@ TEST_F(BadMeshesViewer, TheRealLoaderChildLoadsTheModel) {
 }
 
 TEST_F(BadMeshesViewer, APaneOverTheWorkBudgetStaysEmptyWithOneMessage) {
+    // Level 64 on the sphere's 3968 patches: 6144 triangles each (what the tessellator makes, 1.5 x 64^2).
     ::setenv("RELIEF_PANE_TRIANGLES", "1000000", 1);
     ViewerOptions o;
     o.deterministic = true;
@@ -92,7 +93,7 @@ TEST_F(BadMeshesViewer, APaneOverTheWorkBudgetStaysEmptyWithOneMessage) {
         EXPECT_FALSE(host.render(viewer).empty());
         int refusals = 0;
         for (const Message& m : viewer.messages())
-            refusals += m.level == MessageLevel::Error && m.text.find("tess: about 1.6e+07 triangles per frame") != std::string::npos &&
+            refusals += m.level == MessageLevel::Error && m.text.find("tess: about 2.4e+07 triangles per frame") != std::string::npos &&
                         m.text.find("RELIEF_PANE_TRIANGLES") != std::string::npos;
         EXPECT_EQ(refusals, 1) << "one message, not one per frame";
     }

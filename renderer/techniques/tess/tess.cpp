@@ -33,16 +33,20 @@ TechniqueInfo tess_info() {
 std::unique_ptr<Technique> make_tess() {
     ShaderTechnique::Config c;
     c.info = tess_info();
-    c.programs = {{.label = "technique.tess", .vertex = kMeshVertexShader, .tess_control = "techniques/tess/tess.tesc",
+    c.programs = {{.label = "technique.tess", .vertex = "techniques/common/patch.vert", .tess_control = "techniques/tess/tess.tesc",
                    .tess_eval = "techniques/tess/tess.tese", .fragment = "techniques/common/height_normal.frag"}};
     c.bindings = {{.key = "mode", .define = "TESS_ADAPTIVE"},
                   {.key = "level", .uniform = "u_tess_level"},
                   {.key = "edge_pixels", .uniform = "u_tess_edge_pixels"},
                   {.key = "max_level", .uniform = "u_tess_max_level"}};
-    // Uniform: level^2 triangles per patch. Adaptive: an upper bound (max_level^2).
+    // Uniform: what the tessellator makes of a patch at that level. Adaptive: an upper bound (every edge at
+    // max_level); the pane's GL_PRIMITIVES_GENERATED count says what was really drawn.
     c.amplification = [](const ParamValues& v) {
         const double level = v.get_choice("mode") == "uniform" ? v.get("level") : v.get("max_level");
-        return level * level;
+        return double(triangle_patch_triangle_count(level));
+    };
+    c.max_patch_level = [](const ParamValues& v) {
+        return v.get_choice("mode") == "uniform" ? v.get("level") : v.get("max_level");
     };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
