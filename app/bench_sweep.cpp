@@ -17,8 +17,11 @@ struct SweepKey {
     const char* name;
     double min, max;
 };
-constexpr SweepKey kSweepKeys[] = {{"view.elevation", -89.9, 89.9}, {"view.pitch", -89.9, 89.9}, {"view.yaw", -3600, 3600},
-                                   {"light.elevation", -90, 90},     {"light.azimuth", -3600, 3600}};
+constexpr SweepKey kSweepKeys[] = {{"view.elevation", -89.9, 89.9},
+                                   {"view.pitch", -89.9, 89.9},
+                                   {"view.yaw", -3600, 3600},
+                                   {"light.elevation", -90, 90},
+                                   {"light.azimuth", -3600, 3600}};
 constexpr size_t kMaxSweepValues = 200;
 
 double parse_number(const std::string& part, const std::string& text) {
@@ -47,7 +50,9 @@ std::vector<double> SweepSpec::values() const {
     return v;
 }
 
-std::string SweepSpec::text() const { return key + "=" + number_text(from) + ":" + number_text(to) + ":" + number_text(step); }
+std::string SweepSpec::text() const {
+    return key + "=" + number_text(from) + ":" + number_text(to) + ":" + number_text(step);
+}
 
 SweepSpec parse_sweep(const std::string& text) {
     const size_t eq = text.find('=');
@@ -60,7 +65,8 @@ SweepSpec parse_sweep(const std::string& text) {
         if (s.key == k.name) key = &k;
     }
     if (!key) throw UsageError("--sweep: unknown key '" + s.key + "' (valid: " + valid + ")");
-    if (eq == std::string::npos) throw UsageError("--sweep: '" + text + "' is not KEY=FROM:TO:STEP (degrees, e.g. view.elevation=0:85:5)");
+    if (eq == std::string::npos)
+        throw UsageError("--sweep: '" + text + "' is not KEY=FROM:TO:STEP (degrees, e.g. view.elevation=0:85:5)");
     std::vector<std::string> parts;
     std::string rest = text.substr(eq + 1);
     for (size_t start = 0;;) {
@@ -69,15 +75,16 @@ SweepSpec parse_sweep(const std::string& text) {
         if (colon == std::string::npos) break;
         start = colon + 1;
     }
-    if (parts.size() != 3) throw UsageError("--sweep: '" + text + "' is not KEY=FROM:TO:STEP (degrees, e.g. view.elevation=0:85:5)");
+    if (parts.size() != 3)
+        throw UsageError("--sweep: '" + text + "' is not KEY=FROM:TO:STEP (degrees, e.g. view.elevation=0:85:5)");
     s.from = parse_number(parts[0], text);
     s.to = parse_number(parts[1], text);
     s.step = parse_number(parts[2], text);
     if (!(s.step > 0)) throw UsageError("--sweep: the step must be > 0, not '" + parts[2] + "'");
     if (s.to < s.from) throw UsageError("--sweep: FROM must not exceed TO ('" + text + "')");
     if (s.from < key->min || s.to > key->max)
-        throw UsageError("--sweep: " + s.key + " must stay within [" + number_text(key->min) + ", " + number_text(key->max) + "], not '" +
-                         parts[0] + ":" + parts[1] + "'");
+        throw UsageError("--sweep: " + s.key + " must stay within [" + number_text(key->min) + ", " +
+                         number_text(key->max) + "], not '" + parts[0] + ":" + parts[1] + "'");
     if ((s.to - s.from) / s.step + 1 > double(kMaxSweepValues))
         throw UsageError("--sweep: more than " + std::to_string(kMaxSweepValues) + " angles; use a larger step");
     return s;
@@ -99,7 +106,8 @@ void apply_sweep_value(const SweepSpec& sweep, double value, SceneFlags& flags) 
     }
 }
 
-SweepOutputs sweep_outputs(const SweepSpec& sweep, const std::vector<SweepStep>& steps, size_t phong_index, const std::string& title) {
+SweepOutputs sweep_outputs(const SweepSpec& sweep, const std::vector<SweepStep>& steps, size_t phong_index,
+                           const std::string& title) {
     SweepOutputs out;
     const double nan = std::numeric_limits<double>::quiet_NaN();
     // The kinds along the sweep: cost first, then each error (NaN where a pane has none: the truth itself,
@@ -110,10 +118,13 @@ SweepOutputs sweep_outputs(const SweepSpec& sweep, const std::vector<SweepStep>&
         bool log_y;
         double (*get)(const renderer::Pane&, double phong_ms);
     };
-    const auto measured = [](const renderer::Pane& p, double v) { return p.error.measured ? v : std::numeric_limits<double>::quiet_NaN(); };
+    const auto measured = [](const renderer::Pane& p, double v) {
+        return p.error.measured ? v : std::numeric_limits<double>::quiet_NaN();
+    };
     static const Kind kinds[] = {
         {"median_ms", "frame cost (ms, median)", true, [](const renderer::Pane& p, double) { return p.frame_ms; }},
-        {"ratio_to_phong", "cost, ratio to phong", true, [](const renderer::Pane& p, double phong) { return p.frame_ms / phong; }},
+        {"ratio_to_phong", "cost, ratio to phong", true,
+         [](const renderer::Pane& p, double phong) { return p.frame_ms / phong; }},
         {"error_mean_abs_linear", "error vs truth (mean abs, linear)", false, nullptr},
         {"error_share_over", "share of pixels over the threshold", false, nullptr},
         {"silhouette_mismatch", "silhouette mismatch (share)", false, nullptr},
@@ -136,15 +147,16 @@ SweepOutputs sweep_outputs(const SweepSpec& sweep, const std::vector<SweepStep>&
         for (const SweepStep& s : steps) x.push_back(s.value);
         return x;
     }();
-    out.json["sweep"] = {{"key", sweep.key}, {"from", sweep.from}, {"to", sweep.to}, {"step", sweep.step}, {"values", xs}};
+    out.json["sweep"] = {
+        {"key", sweep.key}, {"from", sweep.from}, {"to", sweep.to}, {"step", sweep.step}, {"values", xs}};
     std::ostringstream csv;
     csv << "sweep_key,value,pane,technique,median_ms,ratio_to_phong,timing_source,error_mean_abs_linear,error_share_over,"
            "silhouette_mismatch,shading_error,uv_error_texels,invalid_reason\n";
     for (const SweepStep& s : steps) {
         const double phong_ms = std::max(s.panes.at(phong_index).frame_ms, 1e-6);
         for (const renderer::Pane& p : s.panes) {
-            csv << sweep.key << ',' << s.value << ",\"" << p.label << "\"," << p.technique_id << ',' << p.frame_ms << ','
-                << p.frame_ms / phong_ms << ',' << renderer::timing_source_name(p.timing_source);
+            csv << sweep.key << ',' << s.value << ",\"" << p.label << "\"," << p.technique_id << ',' << p.frame_ms
+                << ',' << p.frame_ms / phong_ms << ',' << renderer::timing_source_name(p.timing_source);
             for (size_t k = 2; k < std::size(kinds); ++k) {
                 const double v = value_of(kinds[k], p, phong_ms);
                 csv << ',';
@@ -166,7 +178,8 @@ SweepOutputs sweep_outputs(const SweepSpec& sweep, const std::vector<SweepStep>&
         plot.log_y = k.log_y;
         for (size_t i = 0; i < pane_count; ++i) {
             renderer::PlotSeries series{steps.front().panes[i].label, {}};
-            for (const SweepStep& s : steps) series.y.push_back(value_of(k, s.panes[i], std::max(s.panes.at(phong_index).frame_ms, 1e-6)));
+            for (const SweepStep& s : steps)
+                series.y.push_back(value_of(k, s.panes[i], std::max(s.panes.at(phong_index).frame_ms, 1e-6)));
             plot.series.push_back(std::move(series));
         }
         if (std::string(k.key) != "median_ms") plots.push_back(plot);  // the ratio plot shows the cost

@@ -133,13 +133,15 @@ void write_results(const std::string& out_dir, const std::function<void(AtomicFi
 }
 
 /// --sweep: every pane at each angle (the pane set built once; each angle moves the camera or light).
-int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const renderer::PaneRenderOptions& opts, SceneFlags flags,
-              const std::string& out_dir, const renderer::GlInfo& gl, float aspect, const std::string& title) {
+int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const renderer::PaneRenderOptions& opts,
+              SceneFlags flags, const std::string& out_dir, const renderer::GlInfo& gl, float aspect,
+              const std::string& title) {
     std::vector<glm::vec3> points;
     for (const mesh::Vertex& v : panes.base_scene().cpu_mesh().vertices) points.push_back(v.position);
     size_t phong_index = 0;
     for (size_t i = 0; i < panes.specs().size(); ++i)
-        if (panes.specs()[i].technique_id == "phong" && renderer::differing_params_text(panes.specs()[i]).empty()) phong_index = i;
+        if (panes.specs()[i].technique_id == "phong" && renderer::differing_params_text(panes.specs()[i]).empty())
+            phong_index = i;
     std::vector<SweepStep> steps;
     const std::vector<double> values = sweep.values();
     for (size_t k = 0; k < values.size(); ++k) {
@@ -149,13 +151,19 @@ int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const ren
         std::printf("%s = %g (%zu/%zu)\n", sweep.key.c_str(), values[k], k + 1, values.size());
         std::fflush(stdout);
     }
-    const std::string source = steps.empty() ? "" : renderer::timing_source_name(steps.front().panes.front().timing_source);
+    const std::string source =
+        steps.empty() ? "" : renderer::timing_source_name(steps.front().panes.front().timing_source);
     SweepOutputs out = sweep_outputs(sweep, steps, phong_index, title + ", timing " + source + ", " + gl.renderer);
     out.json["date_utc"] = utc_now();
     out.json["command"] = "relief bench --sweep " + sweep.text();
-    out.json["gl"] = {{"renderer", gl.renderer}, {"version", gl.version}, {"timer_queries_trustworthy", gl.timer_queries_trustworthy},
+    out.json["gl"] = {{"renderer", gl.renderer},
+                      {"version", gl.version},
+                      {"timer_queries_trustworthy", gl.timer_queries_trustworthy},
                       {"timer_query_note", gl.timer_query_note}};
-    out.json["settings"] = {{"mesh", flags.mesh}, {"width", opts.width}, {"height", opts.height}, {"warmup_frames", opts.warmup_frames},
+    out.json["settings"] = {{"mesh", flags.mesh},
+                            {"width", opts.width},
+                            {"height", opts.height},
+                            {"warmup_frames", opts.warmup_frames},
                             {"timed_frames", opts.timed_frames}};
     out.json["peer"] = "phong";
     write_results(out_dir, [&](AtomicFileSet& files) {
@@ -196,7 +204,8 @@ int run_bench(const ParsedArgs& args) {
     const std::string out_dir = args.get("out-dir", "bench-out");
     const int warmup_frames = args.get_int("warmup", 3, 0, 1000);
     const int timed_frames = args.get_int("frames", 20, 1, 10000);
-    const std::optional<SweepSpec> sweep = args.has("sweep") ? std::optional(parse_sweep(args.get("sweep"))) : std::nullopt;
+    const std::optional<SweepSpec> sweep =
+        args.has("sweep") ? std::optional(parse_sweep(args.get("sweep"))) : std::nullopt;
     check_out_dir(out_dir);
 
     auto ctx = renderer::create_headless_context({});
@@ -208,8 +217,10 @@ int run_bench(const ParsedArgs& args) {
     opts.height = h;
     opts.warmup_frames = warmup_frames;
     opts.timed_frames = timed_frames;
-    if (sweep) return run_sweep(*sweep, panes, opts, scene_flags, out_dir, gl, float(w) / float(h),
-                                "sweep " + sweep->text() + ", " + mesh_name + " " + std::to_string(w) + "x" + std::to_string(h));
+    if (sweep)
+        return run_sweep(
+            *sweep, panes, opts, scene_flags, out_dir, gl, float(w) / float(h),
+            "sweep " + sweep->text() + ", " + mesh_name + " " + std::to_string(w) + "x" + std::to_string(h));
     const auto t0 = std::chrono::steady_clock::now();
     const renderer::PaneSet set = panes.render(opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -237,25 +248,33 @@ int run_bench(const ParsedArgs& args) {
         const double ratio = p.frame_ms / phong_ms;
         // Errors of the truth itself and of panes whose inputs are invalid are not applicable: null / "n/a".
         const auto metric = [&](double v) { return p.error.measured ? nlohmann::json(v) : nlohmann::json(nullptr); };
-        j["techniques"].push_back({{"id", p.technique_id}, {"pane", p.label}, {"median_ms", p.frame_ms}, {"p95_ms", p.frame_p95_ms},
-                                   {"ratio_to_phong", ratio}, {"cpu_submit_ms", p.cpu_submit_ms},
+        j["techniques"].push_back({{"id", p.technique_id},
+                                   {"pane", p.label},
+                                   {"median_ms", p.frame_ms},
+                                   {"p95_ms", p.frame_p95_ms},
+                                   {"ratio_to_phong", ratio},
+                                   {"cpu_submit_ms", p.cpu_submit_ms},
                                    {"timing_source", renderer::timing_source_name(p.timing_source)},
                                    {"triangles_submitted", p.stats.triangles_submitted},
-                                   {"triangles_drawn", p.stats.triangles_drawn}, {"samples_ms", p.frame_samples_ms},
-                                   {"error_measured", p.error.measured}, {"error_mean_abs_linear", metric(p.error.mean_abs_linear)},
+                                   {"triangles_drawn", p.stats.triangles_drawn},
+                                   {"samples_ms", p.frame_samples_ms},
+                                   {"error_measured", p.error.measured},
+                                   {"error_mean_abs_linear", metric(p.error.mean_abs_linear)},
                                    {"error_share_over", metric(p.error.share_over)},
                                    {"silhouette_mismatch", metric(p.error.silhouette_mismatch)},
                                    {"shading_error", metric(p.error.shading_error)},
                                    {"uv_error_texels", p.error.uv_measured ? metric(p.error.uv_error_texels) : nullptr},
                                    {"primitives_generated", p.primitives_generated},
-                                   {"invalid_reason", p.invalid_reason}, {"params", p.params}});
+                                   {"invalid_reason", p.invalid_reason},
+                                   {"params", p.params}});
         const auto cell = [&](double v) { return p.error.measured ? std::to_string(v) : std::string("n/a"); };
-        csv << p.technique_id << ',' << p.frame_ms << ',' << p.frame_p95_ms << ',' << ratio << ',' << p.cpu_submit_ms << ','
-            << renderer::timing_source_name(p.timing_source) << ',' << p.stats.triangles_submitted << ','
+        csv << p.technique_id << ',' << p.frame_ms << ',' << p.frame_p95_ms << ',' << ratio << ',' << p.cpu_submit_ms
+            << ',' << renderer::timing_source_name(p.timing_source) << ',' << p.stats.triangles_submitted << ','
             << p.stats.triangles_drawn << ',' << cell(p.error.mean_abs_linear) << ',' << cell(p.error.share_over) << ','
             << cell(p.error.silhouette_mismatch) << ',' << cell(p.error.shading_error) << ','
-            << (p.error.uv_measured ? cell(p.error.uv_error_texels) : std::string("n/a")) << ',' << p.primitives_generated
-            << ",\"" << p.invalid_reason << "\",\"" << p.params << "\",\"" << gl.renderer << "\"\n";
+            << (p.error.uv_measured ? cell(p.error.uv_error_texels) : std::string("n/a")) << ','
+            << p.primitives_generated << ",\"" << p.invalid_reason << "\",\"" << p.params << "\",\"" << gl.renderer
+            << "\"\n";
     }
     const maps::Image8 chart = cost_error_chart(set.panes, phong_ms, "cost vs error, " + mesh_name + " " + std::to_string(w) + "x" +
                                                                          std::to_string(h) + ", " + gl.renderer);
@@ -269,8 +288,8 @@ int run_bench(const ParsedArgs& args) {
                 opts.warmup_frames, opts.timed_frames);
     std::printf("%-10s %9s %9s %8s %-16s %9s %10s  %s\n", "technique", "median", "p95", "x phong", "source", "err", "tris", "pane");
     for (const renderer::Pane& p : set.panes)
-        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9s %10llu  %s%s%s\n", p.technique_id.c_str(), p.frame_ms, p.frame_p95_ms,
-                    p.frame_ms / phong_ms, renderer::timing_source_name(p.timing_source),
+        std::printf("%-10s %9.2f %9.2f %8.2f %-16s %9s %10llu  %s%s%s\n", p.technique_id.c_str(), p.frame_ms,
+                    p.frame_p95_ms, p.frame_ms / phong_ms, renderer::timing_source_name(p.timing_source),
                     p.error.measured ? std::to_string(p.error.mean_abs_linear).c_str() : "n/a",
                     static_cast<unsigned long long>(p.stats.triangles_drawn), p.label.c_str(),
                     p.invalid_reason.empty() ? "" : "  ", p.invalid_reason.c_str());
@@ -284,7 +303,8 @@ CommandSpec bench_command() {
     CommandSpec c;
     c.name = "bench";
     c.summary = "time every technique (warm-up + N frames) and write JSON, CSV and a cost-vs-error chart";
-    c.synopsis = "relief bench [--techniques LIST] [--pane ID:KEY=V,...]... [--mesh NAME|PATH] [--view Y,P[,D]] [--sweep KEY=A:B:STEP] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
+    c.synopsis =
+        "relief bench [--techniques LIST] [--pane ID:KEY=V,...]... [--mesh NAME|PATH] [--view Y,P[,D]] [--sweep KEY=A:B:STEP] [--size WxH] [--warmup N] [--frames N] [--set id.key=value]... [--out-dir DIR]";
     c.description =
         "A benchmark, not a test. Each technique is drawn full size into its own target: warm-up frames first, then "
         "timed frames (GPU timer queries where trustworthy, else glFinish + steady clock; the source is recorded). "
@@ -295,8 +315,9 @@ CommandSpec bench_command() {
                {"warmup", "N", "untimed frames per technique (default 3)"},
                {"frames", "N", "timed frames per technique (default 20)"},
                {"set", "ID.KEY=VALUE", "technique or scene parameter", true},
-               {"sweep", "KEY=FROM:TO:STEP", "render every pane at each angle: view.elevation (camera above the horizon), view.pitch, "
-                                             "view.yaw, light.elevation, light.azimuth (degrees); writes sweep.json, sweep.csv, sweep_plot.png"},
+               {"sweep", "KEY=FROM:TO:STEP",
+                "render every pane at each angle: view.elevation (camera above the horizon), view.pitch, "
+                "view.yaw, light.elevation, light.azimuth (degrees); writes sweep.json, sweep.csv, sweep_plot.png"},
                {"out-dir", "DIR", "where bench.json, bench.csv and bench_chart.png go (default bench-out)"}};
     for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()}) c.flags.insert(c.flags.end(), more.begin(), more.end());
     c.run = run_bench;

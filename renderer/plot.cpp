@@ -12,8 +12,8 @@ namespace relief::renderer {
 
 namespace {
 
-constexpr Rgba8 kBackground{28, 28, 28, 255}, kFrame{150, 150, 150, 255}, kGrid{58, 58, 58, 255}, kText{230, 230, 230, 255},
-    kTitle{255, 230, 120, 255};
+constexpr Rgba8 kBackground{28, 28, 28, 255}, kFrame{150, 150, 150, 255}, kGrid{58, 58, 58, 255},
+    kText{230, 230, 230, 255}, kTitle{255, 230, 120, 255};
 
 std::string tick_text(double v) {
     char buf[32];
@@ -34,7 +34,8 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
             break;
         }
     std::vector<double> ticks;
-    for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step) ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
+    for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + step * 1e-9; t += step)
+        ticks.push_back(std::abs(t) < step * 1e-9 ? 0.0 : t);
     return ticks;
 }
 
@@ -54,9 +55,10 @@ void draw_line(maps::Image8& img, int x0, int y0, int x1, int y1, Rgba8 c) {
 }  // namespace
 
 Rgba8 plot_color(size_t i) {
-    static const Rgba8 palette[12] = {{255, 120, 60, 255},  {90, 200, 255, 255},  {140, 230, 90, 255},  {250, 210, 60, 255},
-                                      {220, 110, 230, 255}, {255, 255, 255, 255}, {60, 160, 120, 255},  {255, 150, 170, 255},
-                                      {150, 150, 255, 255}, {200, 170, 120, 255}, {120, 255, 220, 255}, {180, 60, 60, 255}};
+    static const Rgba8 palette[12] = {{255, 120, 60, 255},  {90, 200, 255, 255},  {140, 230, 90, 255},
+                                      {250, 210, 60, 255},  {220, 110, 230, 255}, {255, 255, 255, 255},
+                                      {60, 160, 120, 255},  {255, 150, 170, 255}, {150, 150, 255, 255},
+                                      {200, 170, 120, 255}, {120, 255, 220, 255}, {180, 60, 60, 255}};
     return palette[i % 12];
 }
 
@@ -100,22 +102,27 @@ void draw_line_plot(maps::Image8& img, int x, int y, int width, int height, cons
     }
     fill_rect(img, left, top, 1, bottom - top + 1, kFrame);
     fill_rect(img, left, bottom, right - left + 1, 1, kFrame);
-    draw_text(img, left + (right - left - measure_text(plot.x_label, 1).first) / 2, bottom + 18, plot.x_label, kText, 1);
+    draw_text(img, left + (right - left - measure_text(plot.x_label, 1).first) / 2, bottom + 18, plot.x_label, kText,
+              1);
     draw_text(img, x + width - 12 - measure_text(plot.y_label, 1).first, y + 6, plot.y_label, kText, 1);
 
     for (size_t s = 0; s < plot.series.size(); ++s) {
         const Rgba8 c = plot_color(s);
         const std::vector<double>& v = plot.series[s].y;
-        const auto drawable = [&](size_t i) { return i < v.size() && std::isfinite(v[i]) && (!plot.log_y || v[i] > 0.0); };
+        const auto drawable = [&](size_t i) {
+            return i < v.size() && std::isfinite(v[i]) && (!plot.log_y || v[i] > 0.0);
+        };
         for (size_t i = 0; i < plot.x.size(); ++i) {
             if (!drawable(i)) continue;
             fill_rect(img, px(plot.x[i]) - 2, py(v[i]) - 2, 5, 5, c);
-            if (i + 1 < plot.x.size() && drawable(i + 1)) draw_line(img, px(plot.x[i]), py(v[i]), px(plot.x[i + 1]), py(v[i + 1]), c);
+            if (i + 1 < plot.x.size() && drawable(i + 1))
+                draw_line(img, px(plot.x[i]), py(v[i]), px(plot.x[i + 1]), py(v[i + 1]), c);
         }
     }
 }
 
-maps::Image8 plot_sheet(const std::string& title, const std::vector<LinePlot>& plots, int columns, int cell_width, int cell_height) {
+maps::Image8 plot_sheet(const std::string& title, const std::vector<LinePlot>& plots, int columns, int cell_width,
+                        int cell_height) {
     columns = std::max(1, columns);
     const int rows = std::max(1, int((plots.size() + size_t(columns) - 1) / size_t(columns)));
     // The legend: one entry per series of the first plot, wrapped over as many lines as it needs.
@@ -141,7 +148,8 @@ maps::Image8 plot_sheet(const std::string& title, const std::vector<LinePlot>& p
     }
     for (size_t i = 0; i < plots.size(); ++i) {
         const int c = int(i) % columns, r = int(i) / columns;
-        draw_line_plot(img, c * cell_width + 2, header + r * cell_height + 2, cell_width - 4, cell_height - 4, plots[i]);
+        draw_line_plot(img, c * cell_width + 2, header + r * cell_height + 2, cell_width - 4, cell_height - 4,
+                       plots[i]);
     }
     return img;
 }

@@ -21,7 +21,7 @@ struct LinePlot {
     std::string x_label, y_label;
     std::vector<double> x;  ///< increasing
     std::vector<PlotSeries> series;
-    bool log_y = false;     ///< for costs spanning orders of magnitude (values <= 0 are not drawn)
+    bool log_y = false;  ///< for costs spanning orders of magnitude (values <= 0 are not drawn)
 };
 
 /// The colour of series i (12 distinct ones, then repeating), shared by every plot and the legend.
@@ -32,6 +32,7 @@ std::array<std::uint8_t, 4> plot_color(size_t i);
 void draw_line_plot(maps::Image8& image, int x, int y, int width, int height, const LinePlot& plot);
 
 /// Several plots in a grid of `columns` with one title and one legend (the first plot's series names) on top.
-maps::Image8 plot_sheet(const std::string& title, const std::vector<LinePlot>& plots, int columns, int cell_width, int cell_height);
+maps::Image8 plot_sheet(const std::string& title, const std::vector<LinePlot>& plots, int columns, int cell_width,
+                        int cell_height);
 
 }  // namespace relief::renderer

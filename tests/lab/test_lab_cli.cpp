@@ -176,7 +176,8 @@ TEST(LabCli, SweepStepsEqualSingleBenchesAtThoseAngles) {
     fs::remove_all(out);
     fs::remove_all(single);
     const std::string common = " --techniques normal,pom --size 96x54 --warmup 0 --frames 1 --set truth.density=2";
-    const auto r = test::run_command(kRelief + " bench" + common + " --sweep light.elevation=20:60:40 --out-dir " + out);
+    const auto r =
+        test::run_command(kRelief + " bench" + common + " --sweep light.elevation=20:60:40 --out-dir " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(read_bytes(out + "/sweep.json"));
     ASSERT_EQ(j["sweep"]["values"].size(), 2u);
@@ -198,7 +199,8 @@ TEST(LabCli, SweepStepsEqualSingleBenchesAtThoseAngles) {
     for (const nlohmann::json& t : b["techniques"]) {
         if (t["id"] != "pom" && t["id"] != "normal") continue;
         const nlohmann::json swept = pane(j, t["id"].get<std::string>());
-        EXPECT_DOUBLE_EQ(swept["error_mean_abs_linear"][1].get<double>(), t["error_mean_abs_linear"].get<double>()) << t["id"];
+        EXPECT_DOUBLE_EQ(swept["error_mean_abs_linear"][1].get<double>(), t["error_mean_abs_linear"].get<double>())
+            << t["id"];
     }
 
     const std::string csv = read_bytes(out + "/sweep.csv");
@@ -208,9 +210,10 @@ TEST(LabCli, SweepStepsEqualSingleBenchesAtThoseAngles) {
 }
 
 TEST(LabCli, BadSweepsAreUsageErrors) {
-    for (const char* bad : {"view.roll=0:10:5", "light.elevation=0:100:5", "view.elevation=10:0:5", "view.elevation=0:10:0",
-                            "view.elevation=0:85", "view.elevation=0:89:0.1"}) {
-        const auto r = test::run_command(kRelief + " bench --techniques phong --sweep " + std::string(bad) + " --out-dir " + dir() + "/bad_sweep");
+    for (const char* bad : {"view.roll=0:10:5", "light.elevation=0:100:5", "view.elevation=10:0:5",
+                            "view.elevation=0:10:0", "view.elevation=0:85", "view.elevation=0:89:0.1"}) {
+        const auto r = test::run_command(kRelief + " bench --techniques phong --sweep " + std::string(bad) +
+                                         " --out-dir " + dir() + "/bad_sweep");
         EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
         EXPECT_NE(r.err.find("--sweep"), std::string::npos) << r.err;
         EXPECT_FALSE(fs::exists(dir() + "/bad_sweep")) << bad;

@@ -53,11 +53,13 @@ TEST(ObjectNormalBake, SceneMapCoversTheBakersTexelsAndAgreesWithTheBake) {
                 const glm::vec3 ours = glm::normalize(decode(scene, x, y));
                 if (baked.coverage.at(x, y, 0) == 0) {
                     // Outside the layout the scene's map keeps its +Z fill (code 128, 128, 255).
-                    if (scene.at(x, y, 0) != 128 || scene.at(x, y, 1) != 128 || scene.at(x, y, 2) != 255) ++coverage_mismatch;
+                    if (scene.at(x, y, 0) != 128 || scene.at(x, y, 1) != 128 || scene.at(x, y, 2) != 255)
+                        ++coverage_mismatch;
                     continue;
                 }
                 ++covered;
-                const glm::vec3 theirs = glm::normalize(glm::vec3(baked.normal.at(x, y, 0), baked.normal.at(x, y, 1), baked.normal.at(x, y, 2)));
+                const glm::vec3 theirs = glm::normalize(
+                    glm::vec3(baked.normal.at(x, y, 0), baked.normal.at(x, y, 1), baked.normal.at(x, y, 2)));
                 const double degrees = glm::degrees(std::acos(std::clamp(double(glm::dot(ours, theirs)), -1.0, 1.0)));
                 worst = std::max(worst, degrees);
                 if (degrees > 2.0) ++disagreeing;  // 8-bit codes: ~0.5 deg; ray hits a hair off the texel centre
