@@ -58,7 +58,8 @@ void BakePanel::start(const BakeRequest& panel_request) {
     const auto low = std::make_shared<const mesh::Mesh>(context_.low_poly);
     const std::function<void(const std::string&)> hook = context_.job_hook;
     const bool normals = request.kind == BakeKind::Normals;
-    const std::string low_name = context_.low_poly_name;  // the scene may change meanwhile; the result names what it used
+    const std::string low_name =
+        context_.low_poly_name;  // the scene may change meanwhile; the result names what it used
     job_.start(normals ? "normal bake" : "height from model", [request, low, low_name, hook](JobControl& control) {
         if (hook) hook("bake");
         BakeOutput out = run_bake(request, *low, control);
@@ -85,8 +86,8 @@ const BakeOutput* BakePanel::collect() {
         return nullptr;
     }
     if (r->kind == BakeKind::Normals) {
-        messages.add(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + r->low_name + ": " +
-                                             r->normals.report.summary());
+        messages.add(MessageLevel::Info, "baked " + r->high_path + " (" + r->high_summary + ") onto " + r->low_name +
+                                             ": " + r->normals.report.summary());
         for (const std::string& w : r->normals.report.warnings) messages.add(MessageLevel::Warning, "bake: " + w);
     } else {
         const int n = r->height.height.width;
@@ -108,7 +109,9 @@ bool BakePanel::save(const std::string& path) {
         // are complete, so a failing write leaves neither (and no earlier pair half replaced).
         AtomicFileSet outputs;
         if (bake.kind == BakeKind::Normals) {
-            outputs.add(path, [&bake](const std::string& temp) { maps::save_png(temp, encoded_normals8(bake.normals.normal)); });
+            outputs.add(path, [&bake](const std::string& temp) {
+                maps::save_png(temp, encoded_normals8(bake.normals.normal));
+            });
             if (!bake.normals.height.empty()) {
                 const std::string height_path = (p.parent_path() / (p.stem().string() + "_height.png")).string();
                 outputs.add(height_path, [&bake](const std::string& temp) {
@@ -117,7 +120,9 @@ bool BakePanel::save(const std::string& path) {
                 written += " and " + height_path;
             }
         } else {
-            outputs.add(path, [&bake](const std::string& temp) { maps::save_png16(temp, bake::quantise_height16(bake.height)); });
+            outputs.add(path, [&bake](const std::string& temp) {
+                maps::save_png16(temp, bake::quantise_height16(bake.height));
+            });
         }
         outputs.commit();
         context_.messages.add(MessageLevel::Info, "saved " + written);
@@ -143,7 +148,8 @@ void BakePanel::draw() {
     ImGui::PushItemWidth(170.0f);
     if (r.kind == BakeKind::Normals) {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.", file_name(context_.low_poly_name).c_str(),
+        ImGui::TextDisabled("Low-poly: the current mesh (%s)%s. High-poly: a model file.",
+                            file_name(context_.low_poly_name).c_str(),
                             context_.low_poly.has_uvs ? "" : ", which has NO UVs");
         ImGui::PopTextWrapPos();
         if (ImGui::InputTextWithHint("##high", "high-poly model path", high_input_, sizeof high_input_))
@@ -163,16 +169,18 @@ void BakePanel::draw() {
         ImGui::Checkbox("Also bake height", &r.settings.bake_height);
     } else {
         ImGui::PushTextWrapPos(0.0f);
-        ImGui::TextDisabled("The seed's Height Maker: the current mesh (%s) seen orthographically, fitted to its bounds, by ray "
-                            "casting. The result replaces the height map of the panes.", file_name(context_.low_poly_name).c_str());
+        ImGui::TextDisabled(
+            "The seed's Height Maker: the current mesh (%s) seen orthographically, fitted to its bounds, by ray "
+            "casting. The result replaces the height map of the panes.",
+            file_name(context_.low_poly_name).c_str());
         ImGui::PopTextWrapPos();
         // Only `resolution` of `relief bake height`'s settings applies here (ray casting, 16-bit).
         ParamValues values("height", {*find_param(bake::height_bake_params(), "resolution")});
         try {
             values.set("resolution", r.height_resolution);
-        } catch (const Error&) {
-        }
-        if (draw_param_controls(values, bake_flag_hint("height")).changed) r.height_resolution = values.get_int("resolution");
+        } catch (const Error&) {}
+        if (draw_param_controls(values, bake_flag_hint("height")).changed)
+            r.height_resolution = values.get_int("resolution");
         int dir = r.height_direction.y < -0.5f ? 0 : 1;
         ImGui::RadioButton("From above", &dir, 0);
         ImGui::SameLine();

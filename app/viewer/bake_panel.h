@@ -19,10 +19,10 @@ class BakePanel {
 public:
     /// What the panel needs from the viewer. The references outlive the panel (they are the viewer's members).
     struct Context {
-        const mesh::Mesh& low_poly;            ///< the current scene mesh: what a bake goes onto
-        const std::string& low_poly_name;      ///< its built-in name or path (settings().mesh)
+        const mesh::Mesh& low_poly;        ///< the current scene mesh: what a bake goes onto
+        const std::string& low_poly_name;  ///< its built-in name or path (settings().mesh)
         MessageLog& messages;
-        std::string mesh_loader;               ///< ViewerOptions::mesh_loader: loads the high-poly in a child process
+        std::string mesh_loader;  ///< ViewerOptions::mesh_loader: loads the high-poly in a child process
         bool allow_files_outside_folder = false;
         std::function<void(const std::string& job)> job_hook;  ///< ViewerOptions::job_hook, called with "bake"
     };

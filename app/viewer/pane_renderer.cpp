@@ -48,7 +48,8 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.11f, 0.11f, 0.12f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const std::vector<PanePlacement> placements = place_panes(settings.layout, int(panes_.size()), scene_area, settings.wipe_position);
+    const std::vector<PanePlacement> placements =
+        place_panes(settings.layout, int(panes_.size()), scene_area, settings.wipe_position);
     if (frame.scene) frame.scene->view() = view;  // every technique reads the camera and light from here
     last_triangles_ = 0;
     bool complete = frame.scene_ready && !frame.scene_preparing && !placements.empty();
@@ -68,8 +69,8 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
         if (vis.empty()) continue;
         const int sx = vis.x - r.x, sy = r.height - (vis.y - r.y) - vis.height;
         const int dy = height - (vis.y + vis.height);
-        glBlitNamedFramebuffer(pane.target.framebuffer(), framebuffer, sx, sy, sx + vis.width, sy + vis.height, vis.x, dy,
-                               vis.x + vis.width, dy + vis.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+        glBlitNamedFramebuffer(pane.target.framebuffer(), framebuffer, sx, sy, sx + vis.width, sy + vis.height, vis.x,
+                               dy, vis.x + vis.width, dy + vis.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     glViewport(0, 0, width, height);
@@ -78,7 +79,8 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
 }
 
 void PaneRenderer::bind_own_uniforms(const renderer::SceneView& view, int width, int height, const PaneFrame& frame) {
-    uniforms_.upload(renderer::make_frame_uniforms(view, width, height), renderer::make_object_uniforms(view, frame.albedo.present()));
+    uniforms_.upload(renderer::make_frame_uniforms(view, width, height),
+                     renderer::make_object_uniforms(view, frame.albedo.present()));
     uniforms_.bind();
     glBindTextureUnit(RELIEF_TEX_HEIGHT, frame.height.texture.id());
     glBindTextureUnit(RELIEF_TEX_NORMAL, frame.normal.texture.id());
@@ -97,7 +99,8 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const auto drawn = frame.drawn_values.find(pane.source->id());
     if (technique && drawn != frame.drawn_values.end()) {
         pane.triangles = pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height).triangles_drawn;
-        if (std::optional<std::string> refused = pane.source->take_new_budget_error()) frame.messages.add(MessageLevel::Error, *refused);
+        if (std::optional<std::string> refused = pane.source->take_new_budget_error())
+            frame.messages.add(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -147,8 +150,8 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int y = 0; y < heat.height; ++y) {
-        glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                            &heat.pixels[heat.index(0, y)]);
+        glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA,
+                            GL_UNSIGNED_BYTE, &heat.pixels[heat.index(0, y)]);
     }
 }
 

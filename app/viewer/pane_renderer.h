@@ -39,19 +39,19 @@ struct Pane {
 
 /// What one frame's panes are drawn from: the viewer's state, by reference (valid for the call).
 struct PaneFrame {
-    const ViewerSettings& settings;             ///< layout, wipe, debug view, overlays, heat map
-    renderer::TechniqueScene* scene;            ///< null: a mesh without UVs (plain shading)
+    const ViewerSettings& settings;                          ///< layout, wipe, debug view, overlays, heat map
+    renderer::TechniqueScene* scene;                         ///< null: a mesh without UVs (plain shading)
     const std::map<std::string, ParamValues>& drawn_values;  ///< per technique id: the values its pane draws with
-    bool scene_ready;                           ///< a scene preparation ended once (before: nothing is drawn)
+    bool scene_ready;  ///< a scene preparation ended once (before: nothing is drawn)
     bool scene_preparing;
     const renderer::GpuMesh& mesh;
     std::size_t mesh_triangles;
-    glm::vec2 mesh_y_range;                     ///< the RecolorFromY debug view's range
+    glm::vec2 mesh_y_range;  ///< the RecolorFromY debug view's range
     float scene_radius;
     const SceneMap& height;
     const SceneMap& normal;
     const SceneMap& albedo;
-    TechniquePane* truth;                       ///< the ground truth (heat map); may be null
+    TechniquePane* truth;  ///< the ground truth (heat map); may be null
     MessageLog& messages;
 };
 
@@ -68,7 +68,8 @@ public:
     /// Draws every pane into its target and blits the visible parts into `framebuffer` (width x height, the
     /// window's pixels, y down in `scene_area`). Writes `view` into the scene first: every technique reads the
     /// camera and light from there. Returns true when every pane drew its technique with its current values.
-    bool render(GLuint framebuffer, int width, int height, Rect scene_area, const renderer::SceneView& view, const PaneFrame& frame);
+    bool render(GLuint framebuffer, int width, int height, Rect scene_area, const renderer::SceneView& view,
+                const PaneFrame& frame);
     /// Triangles drawn by the last render(), over all panes.
     std::size_t last_triangles() const { return last_triangles_; }
     /// The viewer's own programs (debug views, lines, wireframe, fallback): reloaded and reported with the techniques.

@@ -57,7 +57,8 @@ void SceneJobs::start_scene(SceneInputs inputs) {
                       : renderer::prepare_technique_scene(in->builtin_name, in->scene_params, in->maps, in->maps_ahead);
         for (const auto& [id, values] : in->pane_values) {
             if (control.cancelled()) throw Cancelled{};
-            std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
+            std::optional<renderer::Technique::PreparedMesh> m =
+                renderer::make_technique(id)->prepare_mesh(data, values);
             if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
         }
         return data;
@@ -65,7 +66,8 @@ void SceneJobs::start_scene(SceneInputs inputs) {
     if (context_.wait) scene_job_.wait();
 }
 
-void SceneJobs::start_pane_mesh(const renderer::TechniqueSceneData& scene, const std::string& id, const ParamValues& values) {
+void SceneJobs::start_pane_mesh(const renderer::TechniqueSceneData& scene, const std::string& id,
+                                const ParamValues& values) {
     // A copy of the scene's CPU data without what the mesh hooks never read (prepared meshes, object normals).
     auto data = std::make_shared<renderer::TechniqueSceneData>();
     data->mesh_info = scene.mesh_info;

@@ -25,10 +25,10 @@ namespace relief::viewer {
 class SceneJobs {
 public:
     struct Context {
-        std::string mesh_loader;                 ///< ViewerOptions::mesh_loader (empty: load in this process)
+        std::string mesh_loader;  ///< ViewerOptions::mesh_loader (empty: load in this process)
         bool allow_files_outside_folder = false;
         std::function<void(const std::string& job)> job_hook;  ///< called with "model", "scene", "pane mesh"
-        bool wait = false;                       ///< wait for each job as it starts (see above)
+        bool wait = false;                                     ///< wait for each job as it starts (see above)
     };
     explicit SceneJobs(Context context) : context_(std::move(context)) {}
 
@@ -60,7 +60,7 @@ public:
         std::string builtin_name;
         ParamValues scene_params;
         renderer::SceneMaps maps;
-        unsigned maps_ahead = 0;                  ///< lazy map kinds a shown pane needs: made with the rest
+        unsigned maps_ahead = 0;  ///< lazy map kinds a shown pane needs: made with the rest
         std::vector<std::pair<std::string, ParamValues>> pane_values;  ///< the shown panes, for their own meshes
     };
     /// Starts a preparation (one at a time: the caller starts the next once this one is taken).
@@ -68,7 +68,9 @@ public:
     bool scene_running() const { return scene_job_.running(); }
     bool scene_done() const { return scene_job_.done(); }
     /// Once done: the prepared data (null when it failed or stopped; see `error`).
-    std::unique_ptr<renderer::TechniqueSceneData> take_scene(std::string* error) { return scene_job_.take_result(error); }
+    std::unique_ptr<renderer::TechniqueSceneData> take_scene(std::string* error) {
+        return scene_job_.take_result(error);
+    }
 
     // --- a pane's own mesh (ground truth, dense meshes) for changed parameters
     struct PaneMesh {

@@ -51,7 +51,7 @@ public:
         std::function<void(const std::string& name_or_path)> load_mesh;
         std::function<void(int which)> fit;  ///< 0 above, 1 front, 2 this angle
         std::function<std::string()> view_flags;
-        std::function<void()> panes_changed;  ///< settings.panes was edited
+        std::function<void()> panes_changed;           ///< settings.panes was edited
         std::function<void()> scene_params_committed;  ///< an edit of the "scene" values finished
         std::function<void(MapSlot slot, const std::string& path)> load_map;
         std::function<void()> restore_scene_maps;

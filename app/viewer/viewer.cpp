@@ -56,33 +56,34 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                                .mesh_loader = options_.mesh_loader,
                                .allow_files_outside_folder = options_.allow_files_outside_folder,
                                .job_hook = options_.job_hook}),
-      side_panel_(SidePanel::State{.settings = settings_,
-                                   .values = values_,
-                                   .techniques = techniques_,
-                                   .mesh = mesh_,
-                                   .height = height_,
-                                   .normal = normal_,
-                                   .albedo = albedo_,
-                                   .orbit = orbit_,
-                                   .fly = fly_,
-                                   .arcball = arcball_,
-                                   .panes = pane_renderer_,
-                                   .frame_history = frame_history_,
-                                   .last_cpu_ms = last_cpu_ms_,
-                                   .messages = messages_,
-                                   .generator = generator_,
-                                   .bake = bake_,
-                                   .deterministic = options_.deterministic},
-                  SidePanel::Actions{.load_mesh = [this](const std::string& name) { load_mesh(name); },
-                                     .fit = [this](int which) { fit(which); },
-                                     .view_flags = [this] { return view_flags(); },
-                                     .panes_changed = [this] { rebuild_panes(); },
-                                     .scene_params_committed = [this] { scene_dirty_ = true; },
-                                     .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
-                                     .restore_scene_maps = [this] { restore_scene_maps(); },
-                                     .screenshot = [this] { screenshot_request_ = ""; },
-                                     .save_settings = [this] { save_settings_now(); },
-                                     .reload_shaders = [this] { reload_all_shaders(); }}) {
+      side_panel_(
+          SidePanel::State{.settings = settings_,
+                           .values = values_,
+                           .techniques = techniques_,
+                           .mesh = mesh_,
+                           .height = height_,
+                           .normal = normal_,
+                           .albedo = albedo_,
+                           .orbit = orbit_,
+                           .fly = fly_,
+                           .arcball = arcball_,
+                           .panes = pane_renderer_,
+                           .frame_history = frame_history_,
+                           .last_cpu_ms = last_cpu_ms_,
+                           .messages = messages_,
+                           .generator = generator_,
+                           .bake = bake_,
+                           .deterministic = options_.deterministic},
+          SidePanel::Actions{.load_mesh = [this](const std::string& name) { load_mesh(name); },
+                             .fit = [this](int which) { fit(which); },
+                             .view_flags = [this] { return view_flags(); },
+                             .panes_changed = [this] { rebuild_panes(); },
+                             .scene_params_committed = [this] { scene_dirty_ = true; },
+                             .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
+                             .restore_scene_maps = [this] { restore_scene_maps(); },
+                             .screenshot = [this] { screenshot_request_ = ""; },
+                             .save_settings = [this] { save_settings_now(); },
+                             .reload_shaders = [this] { reload_all_shaders(); }}) {
     std::string warning;
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
     if (!warning.empty()) messages_.add(MessageLevel::Warning, warning);
@@ -173,7 +174,9 @@ void Viewer::load_mesh(const std::string& name_or_path) {
         jobs_.load_model(name_or_path);
         if (jobs_.waits()) take_model_result();  // scripted runs: the frame that asks shows it
     } else {
-        messages_.add(MessageLevel::Error, "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        messages_.add(
+            MessageLevel::Error,
+            "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
         if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
     }
 }
@@ -182,8 +185,10 @@ void Viewer::take_model_result() {
     // A queued request starts as one is taken: in waiting runs it is done at once, so take it too.
     while (std::optional<SceneJobs::ModelLoad> load = jobs_.take_model()) {
         if (load->loaded) {
-            messages_.add(MessageLevel::Info, load->path + ": " + load->loaded->report.summary() +
-                                                  (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+            messages_.add(
+                MessageLevel::Info,
+                load->path + ": " + load->loaded->report.summary() +
+                    (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
             set_mesh(std::move(load->loaded->mesh), load->path);
         } else {
             messages_.add(MessageLevel::Error, load->error);
@@ -348,7 +353,9 @@ void Viewer::load_map(MapSlot kind, const std::string& path) {
 void Viewer::open_file(const std::string& path) {
     if (is_model_path(path)) load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
-    else messages_.add(MessageLevel::Error, path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+    else
+        messages_.add(MessageLevel::Error,
+                      path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
 }
 
 renderer::SceneView Viewer::scene_view() const {
@@ -423,9 +430,7 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
-bool Viewer::busy() const {
-    return generator_.running() || bake_.running() || jobs_.busy();
-}
+bool Viewer::busy() const { return generator_.running() || bake_.running() || jobs_.busy(); }
 
 void Viewer::take_generator_result() {
     const maps::Map* r = generator_.result();
@@ -469,10 +474,12 @@ void Viewer::apply_bake(const BakeOutput& r) {
         // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
         baked_object_normals_ = encoded_normals(r.normals.normal);
         user_maps_ = scene_dirty_ = true;
-        messages_.add(MessageLevel::Info, "bake: the object-space normals go to the object-space normal pane (objnormal)");
+        messages_.add(MessageLevel::Info,
+                      "bake: the object-space normals go to the object-space normal pane (objnormal)");
     } else {
-        messages_.add(MessageLevel::Info, "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
-                                          "object-space map must cover its UV range once; Save writes them");
+        messages_.add(MessageLevel::Info,
+                      "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
+                      "object-space map must cover its UV range once; Save writes them");
     }
 }
 
@@ -531,13 +538,15 @@ void Viewer::frame(const FrameInput& in) {
         take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
     }
     if (const BakeOutput* baked = bake_.collect()) apply_bake(*baked);  // may mark the scene dirty too
-    take_model_result();  // so may a model that finished loading
+    take_model_result();                                                // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
     const bool first_frame = frames_seen_ == 0;
     if (!first_frame) update_technique_scene();
     ++frames_seen_;
-    if (const auto placed = place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position); !placed.empty()) {
+    if (const auto placed =
+            place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
+        !placed.empty()) {
         pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
     }
     if (pending_fit_ >= 0) {
@@ -566,8 +575,8 @@ void Viewer::frame(const FrameInput& in) {
                           .albedo = albedo_,
                           .truth = truth_technique(),
                           .messages = messages_};
-    complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height, scene_area,
-                                                   scene_view(), shown);
+    complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height,
+                                                   scene_area, scene_view(), shown);
     draw_pane_labels(scene_area);  // after rendering, so labels show this frame's costs
     draw_toasts(scene_area);
     // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).

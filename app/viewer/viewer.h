@@ -188,7 +188,7 @@ private:
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
     ViewerSettings settings_;
-    MessageLog messages_;  ///< before the panels that report to it
+    MessageLog messages_;                        ///< before the panels that report to it
     std::map<std::string, ParamValues> values_;  ///< per technique id, and "scene"
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     PaneRenderer pane_renderer_;  ///< the shown panes, their targets and costs, the viewer's own programs

@@ -47,8 +47,9 @@ void help_marker(const char* text) {
 void SidePanel::draw(float width, float height) {
     ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
     ImGui::SetNextWindowSize(ImVec2(width, height));
-    ImGui::Begin("Relief", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
+    ImGui::Begin("Relief", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoBringToFrontOnFocus);
     ImGui::TextWrapped("Drag: turn  Shift/middle drag: pan  Wheel: zoom  Tab: hide panel  F12: screenshot  F: fit");
     if (ImGui::Button("Screenshot")) actions_.screenshot();
     ImGui::SameLine();
@@ -102,8 +103,10 @@ void SidePanel::draw_scene_section() {
         if (CameraMode(mode) == CameraMode::Arcball) state_.arcball = arcball_from_orbit(state_.orbit);
         state_.settings.camera_mode = CameraMode(mode);
     }
-    if (state_.settings.camera_mode == CameraMode::Fly) ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
-    if (state_.settings.camera_mode == CameraMode::Arcball) ImGui::TextDisabled("drag turns on a virtual sphere (Shoemake), rolls near its rim");
+    if (state_.settings.camera_mode == CameraMode::Fly)
+        ImGui::TextDisabled("WASD move, Q/E down/up, Shift faster, drag to look");
+    if (state_.settings.camera_mode == CameraMode::Arcball)
+        ImGui::TextDisabled("drag turns on a virtual sphere (Shoemake), rolls near its rim");
     ImGui::Checkbox("Orthographic", &state_.settings.orthographic);
     // The flags that give this view in `relief render` / `relief view` (rounded to 0.01 degree).
     if (const std::string flags = actions_.view_flags(); !flags.empty()) {
@@ -137,7 +140,8 @@ bool SidePanel::draw_light_gizmo() {
     dl->AddCircleFilled(centre, radius, IM_COL32(40, 44, 52, 255), 48);
     dl->AddCircle(centre, radius, IM_COL32(120, 120, 130, 255), 48);
     dl->AddCircle(centre, radius * std::cos(glm::radians(45.0f)), IM_COL32(80, 80, 90, 255), 48);
-    const float az = glm::radians(state_.settings.light.azimuth_degrees), el = glm::radians(state_.settings.light.elevation_degrees);
+    const float az = glm::radians(state_.settings.light.azimuth_degrees),
+                el = glm::radians(state_.settings.light.elevation_degrees);
     const ImVec2 dot(centre.x + radius * std::cos(el) * std::sin(az), centre.y + radius * std::cos(el) * std::cos(az));
     const glm::vec3 c = glm::clamp(state_.settings.light.color, 0.0f, 1.0f);
     dl->AddLine(centre, dot, IM_COL32(200, 200, 120, 255), 1.5f);
@@ -160,13 +164,15 @@ void SidePanel::draw_light_section() {
     ImGui::PopItemWidth();
     ImGui::Checkbox("Animate", &state_.settings.light.animate);
     ImGui::EndGroup();
-    if (state_.settings.light.animate) ImGui::SliderFloat("Speed", &state_.settings.light.animation_degrees_per_second, -180.0f, 180.0f, "%.0f deg/s");
+    if (state_.settings.light.animate)
+        ImGui::SliderFloat("Speed", &state_.settings.light.animation_degrees_per_second, -180.0f, 180.0f, "%.0f deg/s");
     int kind = state_.settings.light.point_light ? 1 : 0;
     ImGui::RadioButton("Directional", &kind, 0);
     ImGui::SameLine();
     ImGui::RadioButton("Point", &kind, 1);
     state_.settings.light.point_light = kind == 1;
-    if (state_.settings.light.point_light) ImGui::SliderFloat("Distance", &state_.settings.light.point_distance, 0.5f, 10.0f, "%.1f x radius");
+    if (state_.settings.light.point_light)
+        ImGui::SliderFloat("Distance", &state_.settings.light.point_distance, 0.5f, 10.0f, "%.1f x radius");
     ImGui::ColorEdit3("Colour", &state_.settings.light.color.x);
 }
 
@@ -181,17 +187,22 @@ void SidePanel::draw_panes_section() {
     ImGui::SameLine();
     ImGui::RadioButton("Wipe", &layout, int(PaneLayout::Wipe));
     state_.settings.layout = PaneLayout(layout);
-    ImGui::TextDisabled(state_.settings.layout == PaneLayout::Wipe ? "Drag the divider to compare the first two panes"
-                                                             : "Tick the techniques to show; click a name for its settings");
+    ImGui::TextDisabled(state_.settings.layout == PaneLayout::Wipe
+                            ? "Drag the divider to compare the first two panes"
+                            : "Tick the techniques to show; click a name for its settings");
     bool changed = false;
     if (ImGui::BeginChild("technique_list", ImVec2(0.0f, 150.0f), true)) {
         for (size_t i = 0; i < state_.techniques.size(); ++i) {
             TechniquePane& t = *state_.techniques[i];
-            bool shown = std::find(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()) != state_.settings.panes.end();
+            bool shown = std::find(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()) !=
+                         state_.settings.panes.end();
             ImGui::PushID(int(i));
             if (ImGui::Checkbox("##shown", &shown)) {
                 if (shown) state_.settings.panes.push_back(t.id());
-                else state_.settings.panes.erase(std::remove(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()), state_.settings.panes.end());
+                else
+                    state_.settings.panes.erase(
+                        std::remove(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()),
+                        state_.settings.panes.end());
                 changed = true;
             }
             ImGui::SameLine();
@@ -222,8 +233,9 @@ void SidePanel::draw_panes_section() {
         }
     }
     ImGui::Separator();
-    const bool has_truth = std::any_of(state_.techniques.begin(), state_.techniques.end(),
-                                       [](const std::unique_ptr<TechniquePane>& t) { return t->info().is_ground_truth; });
+    const bool has_truth =
+        std::any_of(state_.techniques.begin(), state_.techniques.end(),
+                    [](const std::unique_ptr<TechniquePane>& t) { return t->info().is_ground_truth; });
     if (!has_truth) ImGui::BeginDisabled();
     ImGui::Checkbox("Error heat map against ground truth", &state_.settings.error_heat_map);
     if (!has_truth) ImGui::EndDisabled();
@@ -240,7 +252,9 @@ void SidePanel::draw_maps_section() {
     const MapSlot kinds[] = {MapSlot::Height, MapSlot::Normal, MapSlot::Albedo};
     const float preview = 72.0f;
     for (int i = 0; i < 3; ++i) {
-        const SceneMap& m = kinds[i] == MapSlot::Height ? state_.height : kinds[i] == MapSlot::Normal ? state_.normal : state_.albedo;
+        const SceneMap& m = kinds[i] == MapSlot::Height   ? state_.height
+                            : kinds[i] == MapSlot::Normal ? state_.normal
+                                                          : state_.albedo;
         ImGui::PushID(i);
         if (m.present()) {
             // Textures are stored bottom row first; flip v so the preview shows the image upright.
@@ -271,7 +285,8 @@ void SidePanel::draw_maps_section() {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextDisabled("Loaded or generated height and normal maps replace the scene's in the technique panes; an albedo map colours them.");
     ImGui::PopTextWrapPos();
-    if (ImGui::Button(state_.settings.generator_open ? "Close map generator" : "Open map generator")) state_.settings.generator_open = !state_.settings.generator_open;
+    if (ImGui::Button(state_.settings.generator_open ? "Close map generator" : "Open map generator"))
+        state_.settings.generator_open = !state_.settings.generator_open;
     if (state_.generator.running()) {
         ImGui::SameLine();
         ImGui::ProgressBar(state_.generator.progress(), ImVec2(120.0f, 0.0f));
@@ -284,7 +299,8 @@ void SidePanel::draw_debug_section() {
     if (!ImGui::CollapsingHeader("Debug views")) return;
     if (ImGui::BeginCombo("Surface", label(state_.settings.debug_view))) {
         for (int v = 0; v <= int(DebugView::HeightColor); ++v) {
-            if (ImGui::Selectable(label(DebugView(v)), int(state_.settings.debug_view) == v)) state_.settings.debug_view = DebugView(v);
+            if (ImGui::Selectable(label(DebugView(v)), int(state_.settings.debug_view) == v))
+                state_.settings.debug_view = DebugView(v);
         }
         ImGui::EndCombo();
     }
@@ -293,11 +309,13 @@ void SidePanel::draw_debug_section() {
     ImGui::SameLine();
     ImGui::Checkbox("Tangents (red)", &state_.settings.show_tangents);
     ImGui::Checkbox("Bitangents (green)", &state_.settings.show_bitangents);
-    ImGui::SliderFloat("Line length", &state_.settings.debug_line_length, 0.005f, 0.3f, "%.3f x radius", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("Line length", &state_.settings.debug_line_length, 0.005f, 0.3f, "%.3f x radius",
+                       ImGuiSliderFlags_Logarithmic);
 }
 
 void SidePanel::draw_profiler_section() {
-    if (!ImGui::CollapsingHeader("Profiler", state_.settings.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0)) return;
+    if (!ImGui::CollapsingHeader("Profiler", state_.settings.show_profiler ? ImGuiTreeNodeFlags_DefaultOpen : 0))
+        return;
     if (state_.deterministic) {
         ImGui::TextDisabled("timings hidden (--deterministic)");
         ImGui::Text("triangles: %zu   panes: %zu", state_.panes.last_triangles(), state_.panes.panes().size());
@@ -307,8 +325,10 @@ void SidePanel::draw_profiler_section() {
     const size_t n = state_.frame_history.copy_to(values);
     char overlay[96];
     std::snprintf(overlay, sizeof overlay, "frame %.1f ms (%.0f fps), max %.1f", state_.frame_history.average(),
-                  state_.frame_history.average() > 0 ? 1000.0f / state_.frame_history.average() : 0.0f, state_.frame_history.max());
-    ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f, std::max(state_.frame_history.max() * 1.1f, 1.0f),
+                  state_.frame_history.average() > 0 ? 1000.0f / state_.frame_history.average() : 0.0f,
+                  state_.frame_history.max());
+    ImGui::PlotLines("##frames", values.data(), int(n), 0, overlay, 0.0f,
+                     std::max(state_.frame_history.max() * 1.1f, 1.0f),
                      ImVec2(ImGui::GetContentRegionAvail().x, 60.0f));
     ImGui::Text("CPU (UI + submit): %.2f ms   triangles: %zu", state_.last_cpu_ms, state_.panes.last_triangles());
     if (ImGui::BeginTable("panes", 4, ImGuiTableFlags_BordersInnerH | ImGuiTableFlags_SizingStretchProp)) {
@@ -330,10 +350,11 @@ void SidePanel::draw_profiler_section() {
         }
         ImGui::EndTable();
     }
-    help_marker(state_.panes.timer_queries_trustworthy()
-                    ? "Pane costs come from GL_TIME_ELAPSED timer queries (gpu-timer-query), read a few frames later."
-                    : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so each pane "
-                      "is timed with the CPU clock between glFinish calls (cpu-glfinish): the pane's own rendering time.");
+    help_marker(
+        state_.panes.timer_queries_trustworthy()
+            ? "Pane costs come from GL_TIME_ELAPSED timer queries (gpu-timer-query), read a few frames later."
+            : "This GL is a software rasteriser: its GL_TIME_ELAPSED measures only command submission, so each pane "
+              "is timed with the CPU clock between glFinish calls (cpu-glfinish): the pane's own rendering time.");
 }
 
 void SidePanel::draw_messages_section() {
@@ -349,7 +370,8 @@ void SidePanel::draw_messages_section() {
 
 void Viewer::draw_pane_labels(Rect scene_area) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const std::vector<PanePlacement> placements = place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
+    const std::vector<PanePlacement> placements =
+        place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
     for (size_t i = 0; i < placements.size(); ++i) {
         const Pane& p = pane_renderer_.panes()[i];
         const Rect& v = placements[i].visible;

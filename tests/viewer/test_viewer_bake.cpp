@@ -184,7 +184,8 @@ TEST_F(ViewerBake, SaveWritesTheNormalsAndTheHeightTogetherOrNeither) {
     std::vector<std::string> names;
     for (const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
     std::sort(names.begin(), names.end());
-    EXPECT_EQ(names, (std::vector<std::string>{"old.png", "old_height.png", "pair_height.png"})) << "no temporaries left";
+    EXPECT_EQ(names, (std::vector<std::string>{"old.png", "old_height.png", "pair_height.png"}))
+        << "no temporaries left";
 
     std::filesystem::remove_all(dir + "/pair_height.png");
     EXPECT_TRUE(viewer.bake().save(dir + "/pair.png"));
