@@ -2,7 +2,11 @@
 #include "renderer/techniques/shader_technique.h"
 
 #include "core/error.h"
+#include "renderer/gl_context.h"
 #include "renderer/pane_budget.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace relief::renderer {
 
@@ -106,6 +110,7 @@ void ShaderTechnique::build(const ShaderLibrary& shaders) {
         uniforms_.emplace_back(built_.back().id(), config_.bindings);
         scene_uniforms_.push_back(prepare_scene_program(built_.back().id()));
     }
+    tess_vertex_limit_ = query_gl_info().max_tess_vertices_per_draw;
 }
 
 std::vector<std::string> ShaderTechnique::inactive_uniforms() const {
@@ -117,6 +122,21 @@ std::vector<std::string> ShaderTechnique::inactive_uniforms() const {
         if (!active) out.push_back(b.key + " (" + b.uniform + ")");
     }
     return out;
+}
+
+std::uint64_t triangle_patch_vertex_bound(double level) {
+    const std::uint64_t n = std::uint64_t(std::clamp(std::ceil(level), 1.0, 64.0));
+    return n % 2 == 0 ? 3 * n * n / 4 + 3 * n / 2 + 1 : 3 * (n + 1) * (n + 1) / 4;
+}
+
+std::uint64_t triangle_patch_triangle_count(double level) {
+    const std::uint64_t n = std::uint64_t(std::clamp(std::ceil(level), 1.0, 64.0));
+    return n % 2 == 0 ? 3 * n * n / 2 : (3 * n * n - 1) / 2;
+}
+
+std::uint64_t patches_per_draw(double max_level, std::uint64_t vertex_limit, std::uint64_t patch_count) {
+    if (vertex_limit == 0) return std::max<std::uint64_t>(patch_count, 1);
+    return std::max<std::uint64_t>(1, vertex_limit / triangle_patch_vertex_bound(max_level));
 }
 
 DrawStats ShaderTechnique::draw(const DrawInputs& in) {
@@ -146,7 +166,16 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (patches) state.patch_vertices = 3;
     apply(state);
     glUseProgram(program);
-    mesh->draw(patches ? GL_PATCHES : GL_TRIANGLES);
+    if (patches && tess_vertex_limit_ > 0) {
+        // Split so no draw generates more vertices than the driver indexes (see GlInfo).
+        const double level = config_.max_patch_level ? config_.max_patch_level(in.params) : 64.0;
+        const std::uint64_t count = mesh->triangle_count();
+        const std::uint64_t step = patches_per_draw(level, tess_vertex_limit_, count);
+        for (std::uint64_t first = 0; first < count; first += step)
+            mesh->draw_range(GL_PATCHES, GLsizei(first * 3), GLsizei(std::min(step, count - first) * 3));
+    } else {
+        mesh->draw(patches ? GL_PATCHES : GL_TRIANGLES);
+    }
     glUseProgram(0);
     glBindVertexArray(0);
 

@@ -24,7 +24,7 @@ TechniqueInfo gs_info() {
 std::unique_ptr<Technique> make_gs() {
     ShaderTechnique::Config c;
     c.info = gs_info();
-    c.programs = {{.label = "technique.gs", .vertex = kMeshVertexShader, .geometry = "techniques/gs/subdivide.geom",
+    c.programs = {{.label = "technique.gs", .vertex = "techniques/common/patch.vert", .geometry = "techniques/gs/subdivide.geom",
                    .fragment = "techniques/common/height_normal.frag"}};
     c.bindings = {{.key = "level", .uniform = "u_gs_level"}};
     c.amplification = [](const ParamValues& v) { return double(v.get_int("level") * v.get_int("level")); };

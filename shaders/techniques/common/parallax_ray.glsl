@@ -74,5 +74,5 @@ void shade_parallax_hit(ParallaxRay r, float depth_hit, vec2 uv) {
         }
     }
 #endif
-    write_color(shade(m, p_hit, surface_albedo(uv), shadow));
+    write_color(shade(m, p_hit, surface_albedo(uv), shadow), uv);
 }
