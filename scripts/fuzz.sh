@@ -5,7 +5,10 @@
 #   scripts/fuzz.sh [SECONDS] [BUILD_DIR]      SECONDS default 30; BUILD_DIR default build-fuzz (configured
 #                                              with the fuzz preset when missing; build-sanitize, which CI
 #                                              uses, with the sanitize preset)
-# The table at the end gives each target's executions, final corpus size and findings.
+# The table at the end gives each target's executions, final corpus size and findings. Slow units
+# (libFuzzer's slow-unit-*: an input that took over 10 s but finished, often a load spike on a shared
+# machine) are listed as "slow" with their replay command and do not fail the run; timeouts (-timeout=10
+# kills the input: timeout-*), crashes, leaks and OOMs do.
 # RELIEF_FUZZ_TARGETS="fuzz_obj fuzz_png" picks targets (RELIEF_FUZZ_ALL=1: the default list and the known ones); RELIEF_FUZZ_JOBS (default: the core count) runs that
 # many at once. New inputs go to a scratch corpus, not into fuzz/corpus/; findings (reproducers) go to
 # BUILD_DIR/fuzz-findings/<target>/ and are listed at the end with the command that replays them.
@@ -59,9 +62,10 @@ run_one() {  # target -> writes $scratch/<target>.result: "target executions cor
   local execs corpus found
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$work/log" | grep -o '[0-9]*$' || echo "?")
   corpus=$(find "$work/corpus" -type f | wc -l)
-  found=$(find "$findings" -type f | wc -l)
+  found=$(find "$findings" -type f ! -name 'slow-unit-*' | wc -l)
+  slow=$(find "$findings" -type f -name 'slow-unit-*' | wc -l)
   if [[ $rc -ne 0 && $found -eq 0 ]]; then found=1; fi
-  echo "$t ${execs:-?} $corpus $found $rc" > "$scratch/$t.result"
+  echo "$t ${execs:-?} $corpus $found $rc $slow" > "$scratch/$t.result"
   if [[ $found -ne 0 ]]; then
     echo "---- $t: rc=$rc, last lines of its log:" >&2
     grep -E 'ERROR|SUMMARY|runtime error|Test unit written|#[0-9]+ 0x' "$work/log" | head -30 >&2 || tail -30 "$work/log" >&2
@@ -79,13 +83,14 @@ done
 wait || true
 
 failed=0
-printf '%-15s %12s %8s %9s\n' target executions corpus findings
+printf '%-15s %12s %8s %9s %5s\n' target executions corpus findings slow
 for t in "${targets[@]}"; do
-  read -r name execs corpus found rc < "$scratch/$t.result" || { echo "$t: no result" >&2; failed=1; continue; }
-  printf '%-15s %12s %8s %9s\n' "$name" "$execs" "$corpus" "$found"
+  read -r name execs corpus found rc slow < "$scratch/$t.result" || { echo "$t: no result" >&2; failed=1; continue; }
+  printf '%-15s %12s %8s %9s %5s\n' "$name" "$execs" "$corpus" "$found" "$slow"
   if [[ "$found" != 0 ]]; then
     failed=1
-    for f in "$build"/fuzz-findings/"$t"/*; do [[ -f "$f" ]] && echo "  replay: $build/fuzz/$t $f"; done
+    for f in "$build"/fuzz-findings/"$t"/*; do [[ -f "$f" && "$f" != */slow-unit-* ]] && echo "  replay: $build/fuzz/$t $f"; done
   fi
+  for f in "$build"/fuzz-findings/"$t"/slow-unit-*; do [[ -f "$f" ]] && echo "  slow (not a failure): $build/fuzz/$t $f"; done
 done
 exit $failed
