@@ -22,9 +22,11 @@ int render_techniques(const ParsedArgs& args) {
     forbid_with(args, {"scene", "shading"}, "pane");
     std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
     std::vector<renderer::PaneSpec> specs = as_usage([&] { return read_pane_specs(args, values); });
-    const renderer::Layout layout = as_usage([&] { return renderer::parse_layout(args.get("layout", "grid")); });
-    if (layout == renderer::Layout::Wipe && specs.size() != 2) throw UsageError("--layout wipe: needs exactly two techniques");
-    if (layout == renderer::Layout::Single && specs.size() != 1) throw UsageError("--layout single: needs exactly one technique");
+    const renderer::PaneLayout layout = layout_flag(args);
+    if (layout == renderer::PaneLayout::Wipe && specs.size() != 2)
+        throw UsageError("--layout wipe: needs exactly two techniques");
+    if (layout == renderer::PaneLayout::Single && specs.size() != 1)
+        throw UsageError("--layout single: needs exactly one technique");
     const auto [w, h] = args.get_size("size", {1280, 720}, 16, 4096);
     const SceneFlags scene_flags = read_scene_flags(args, "plane");
     const std::string& mesh_name = scene_flags.mesh;

@@ -97,13 +97,7 @@ CommandSpec view_command() {
             }
         }
         technique_values_from(args);  // every --set checked now (exit 2), not as a message in the window
-        if (args.has("layout")) {
-            const std::string l = args.get("layout");
-            if (l == "single") v.layout = viewer::PaneLayout::Single;
-            else if (l == "grid") v.layout = viewer::PaneLayout::Grid;
-            else if (l == "wipe") v.layout = viewer::PaneLayout::Wipe;
-            else throw UsageError("--layout: unknown layout '" + l + "' (valid: single, grid, wipe)");
-        }
+        if (args.has("layout")) v.layout = layout_flag(args);
         v.parameter_overrides = args.get_all("set");
         if (args.has("view")) {
             const ViewFlag f = parse_view_flag(args.get("view"));

@@ -119,6 +119,14 @@ void apply_camera_flags(const SceneFlags& flags, std::span<const glm::vec3> poin
     if (flags.ortho) viewer::make_orthographic(view.camera, glm::length(view.camera.target - view.camera.position));
 }
 
+renderer::PaneLayout layout_flag(const ParsedArgs& args) {
+    try {
+        return renderer::parse_pane_layout(args.get("layout", "grid"));
+    } catch (const Error& e) {
+        throw UsageError(std::string("--") + e.what());
+    }
+}
+
 std::vector<renderer::PaneSpec> read_pane_specs(const ParsedArgs& args, const std::map<std::string, renderer::ParamValues>& values) {
     std::vector<std::string> texts;
     if (args.has("techniques"))

@@ -6,6 +6,7 @@
 // the mesh's box centre, fitted to the pane when left out), --ortho, --light AZIMUTH,ELEVATION (degrees, the
 // viewer's light). The viewer prints the flags that reproduce its current view (viewer::view_flags_text).
 #include "app/cli.h"
+#include "renderer/pane_layout.h"
 #include "renderer/scene.h"
 #include "renderer/technique.h"
 #include "renderer/technique_scene.h"
@@ -60,6 +61,9 @@ renderer::TechniqueSceneData prepare_scene(const SceneFlags& flags, const render
 void apply_camera_flags(const SceneFlags& flags, std::span<const glm::vec3> points, float aspect, renderer::SceneView& view);
 
 /// The panes of --techniques LIST (each with the values of `values`) followed by each --pane SPEC.
+/// --layout single|grid|wipe (default grid) for `relief render` and `relief view`; a usage error for others.
+renderer::PaneLayout layout_flag(const ParsedArgs& args);
+
 std::vector<renderer::PaneSpec> read_pane_specs(const ParsedArgs& args, const std::map<std::string, renderer::ParamValues>& values);
 
 /// The panes' techniques and scenes (made from `flags` with each distinct set of scene values), the camera

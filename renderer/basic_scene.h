@@ -4,6 +4,7 @@
 // (renderer/techniques/) build on the same uniforms, mesh upload and render targets.
 #include "maps/image.h"
 #include "mesh/mesh.h"
+#include "renderer/pane_metrics.h"  // kBackgroundSrgb
 #include "renderer/scene.h"
 #include "renderer/shader_loader.h"
 
@@ -23,8 +24,5 @@ std::vector<ProgramDesc> basic_scene_programs();
 /// sRGB codes, top row first). Needs a current context.
 maps::Image8 render_basic_scene(const ShaderLibrary& shaders, const mesh::Mesh& mesh, SceneView view,
                                 BasicShading shading, int width, int height);
-
-/// Background colour of every Relief render (linear 0.02 grey → sRGB code 40, opaque).
-inline constexpr float kBackgroundSrgb = 40.0f / 255.0f;
 
 }  // namespace relief::renderer

@@ -6,7 +6,6 @@
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/techniques/registry.h"
-#include "renderer/text_overlay.h"
 
 #include <algorithm>
 #include <cmath>
@@ -40,10 +39,6 @@ Technique& TechniqueSet::get(const std::string& id) {
 
 // ---------------------------------------------------------------------------------------------------------
 // Timing
-
-const char* timing_source_name(TimingSource s) {
-    return s == TimingSource::CpuGlFinish ? "cpu-glfinish" : "gpu-timer-query";
-}
 
 GpuTimerRing::GpuTimerRing(int size) : pending_(size_t(size), false) {
     for (int i = 0; i < size; ++i) queries_.push_back(gl::create_query(GL_TIME_ELAPSED));
@@ -127,91 +122,7 @@ double percentile(std::vector<double> v, double p) {
     const size_t lo = size_t(std::floor(pos)), hi = std::min(v.size() - 1, lo + 1);
     return v[lo] + (v[hi] - v[lo]) * (pos - double(lo));
 }
-
-float srgb_code_to_linear(std::uint8_t c) { return maps::srgb_to_linear(float(c) / 255.0f); }
 }  // namespace
-
-// ---------------------------------------------------------------------------------------------------------
-// Error
-
-PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, double threshold) {
-    if (pane.width != truth.width || pane.height != truth.height || pane.channels != 4 || truth.channels != 4)
-        throw Error("measure_error: panes must be RGBA8 of the same size");
-    float lut[256];
-    for (int i = 0; i < 256; ++i) lut[i] = srgb_code_to_linear(std::uint8_t(i));
-    PaneError e;
-    e.measured = true;
-    size_t over = 0, mismatch = 0;
-    double sum = 0, sum_both = 0;
-    for (int y = 0; y < pane.height; ++y) {
-        for (int x = 0; x < pane.width; ++x) {
-            const bool a = pane.at(x, y, 3) > 0, b = truth.at(x, y, 3) > 0;
-            if (!a && !b) continue;
-            ++e.pixels_compared;
-            if (a != b) ++mismatch;
-            double worst = 0, total = 0;
-            for (int c = 0; c < 3; ++c) {
-                const double d = std::abs(double(lut[pane.at(x, y, c)]) - double(lut[truth.at(x, y, c)]));
-                total += d;
-                worst = std::max(worst, d);
-            }
-            sum += total / 3.0;
-            if (a && b) sum_both += total / 3.0, ++e.pixels_both;
-            if (worst > threshold) ++over;
-        }
-    }
-    if (e.pixels_compared) {
-        const double n = double(e.pixels_compared);
-        e.mean_abs_linear = sum / n;
-        e.share_over = double(over) / n;
-        e.silhouette_mismatch = double(mismatch) / n;
-    }
-    if (e.pixels_both) e.shading_error = sum_both / double(e.pixels_both);
-    return e;
-}
-
-void measure_uv_error(PaneError& e, const maps::Image8& pane, const maps::Image8& truth, const maps::ImageF& pane_uv,
-                      const maps::ImageF& truth_uv, glm::vec2 texels_per_uv) {
-    if (pane_uv.empty() || truth_uv.empty() || pane_uv.width != pane.width || truth_uv.width != truth.width ||
-        pane_uv.height != pane.height || truth_uv.height != truth.height || pane.width != truth.width || pane.height != truth.height)
-        return;
-    double sum = 0;
-    size_t n = 0;
-    for (int y = 0; y < pane.height; ++y)
-        for (int x = 0; x < pane.width; ++x) {
-            if (pane.at(x, y, 3) == 0 || truth.at(x, y, 3) == 0) continue;
-            glm::vec2 d(pane_uv.at(x, y, 0) - truth_uv.at(x, y, 0), pane_uv.at(x, y, 1) - truth_uv.at(x, y, 1));
-            d -= glm::round(d);  // the maps repeat every uv unit
-            sum += double(glm::length(d * texels_per_uv));
-            ++n;
-        }
-    e.uv_measured = true;
-    e.uv_error_texels = n ? sum / double(n) : 0.0;
-}
-
-maps::Image8 error_heat_map(const maps::Image8& pane, const maps::Image8& truth, double full_scale) {
-    maps::Image8 out(pane.width, pane.height, 4, 0, maps::ColorSpace::Srgb);
-    const std::uint8_t bg = std::uint8_t(std::lround(kBackgroundSrgb * 255.0f));
-    for (int y = 0; y < pane.height; ++y) {
-        for (int x = 0; x < pane.width; ++x) {
-            const bool a = pane.at(x, y, 3) > 0, b = truth.at(x, y, 3) > 0;
-            if (!a && !b) {
-                for (int c = 0; c < 3; ++c) out.at(x, y, c) = bg;
-                continue;
-            }
-            double worst = 0;
-            for (int c = 0; c < 3; ++c)
-                worst = std::max(worst, std::abs(double(srgb_code_to_linear(pane.at(x, y, c))) -
-                                                 double(srgb_code_to_linear(truth.at(x, y, c)))));
-            const double t = std::clamp(worst / full_scale, 0.0, 1.0) * 3.0;  // black -> red -> yellow -> white
-            out.at(x, y, 0) = std::uint8_t(std::lround(255.0 * std::clamp(t, 0.0, 1.0)));
-            out.at(x, y, 1) = std::uint8_t(std::lround(255.0 * std::clamp(t - 1.0, 0.0, 1.0)));
-            out.at(x, y, 2) = std::uint8_t(std::lround(255.0 * std::clamp(t - 2.0, 0.0, 1.0)));
-            out.at(x, y, 3) = 255;
-        }
-    }
-    return out;
-}
 
 // ---------------------------------------------------------------------------------------------------------
 // Panes
@@ -317,133 +228,6 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth,
         }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return set;
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// Layouts
-
-Layout parse_layout(const std::string& name) {
-    if (name == "grid") return Layout::Grid;
-    if (name == "wipe") return Layout::Wipe;
-    if (name == "single") return Layout::Single;
-    throw Error("--layout: unknown layout '" + name + "' (valid: grid, wipe, single)");
-}
-
-LayoutGeometry layout_geometry(Layout layout, int count, int width, int height) {
-    LayoutGeometry g;
-    if (layout != Layout::Grid || count <= 1) {
-        g.pane_width = width, g.pane_height = height;
-        return g;
-    }
-    double best = 1e9;
-    for (int c = 1; c <= count; ++c) {
-        const int r = (count + c - 1) / c;
-        const double aspect = (double(width) / c) / (double(height) / r);
-        const double score = std::abs(std::log(aspect / 1.1)) + 0.35 * double(c * r - count);
-        if (score < best) best = score, g.columns = c, g.rows = r;
-    }
-    g.pane_width = width / g.columns;
-    g.pane_height = height / g.rows;
-    return g;
-}
-
-namespace {
-std::string format(const char* fmt, double a) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, a);
-    return buf;
-}
-std::string count_text(std::uint64_t n) {
-    if (n >= 1000000) return format("%.2fM", double(n) / 1e6);
-    if (n >= 1000) return format("%.1fk", double(n) / 1e3);
-    return std::to_string(n);
-}
-
-void blit(maps::Image8& dst, const maps::Image8& src, int dx, int dy, int src_x0 = 0, int src_x1 = -1) {
-    if (src_x1 < 0) src_x1 = src.width;
-    for (int y = 0; y < src.height && dy + y < dst.height; ++y)
-        for (int x = src_x0; x < src_x1 && dx + x < dst.width; ++x) {
-            for (int c = 0; c < 3; ++c) dst.at(dx + x, dy + y, c) = src.at(x, y, c);
-            dst.at(dx + x, dy + y, 3) = 255;
-        }
-}
-
-void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>& lines, int scale) {
-    int w = 0, h = 0;
-    const int line_h = 10 * scale;
-    for (const std::string& l : lines) w = std::max(w, measure_text(l, scale).first);
-    h = int(lines.size()) * line_h;
-    fill_rect(img, x, y, w + 8, h + 6, {0, 0, 0, 170});
-    for (size_t i = 0; i < lines.size(); ++i)
-        draw_text(img, x + 4, y + 4 + int(i) * line_h, lines[i], i == 0 ? Rgba8{255, 230, 120, 255} : Rgba8{235, 235, 235, 255}, scale);
-}
-}  // namespace
-
-std::vector<std::string> pane_label_lines(const Pane& p) {
-    std::vector<std::string> lines;
-    lines.push_back(p.label);
-    lines.push_back((p.timings_hidden ? std::string("-- ms ") : format("%.2f ms ", p.frame_ms)) + timing_source_name(p.timing_source));
-    if (!p.invalid_reason.empty()) {
-        lines.push_back("err n/a: invalid input");
-        lines.push_back(p.invalid_reason);
-    } else if (p.error.measured) {
-        lines.push_back(format("err %.4f", p.error.mean_abs_linear) + format(" >%.1f%%", 100.0 * p.error.share_over) +
-                        format(" sil %.1f%%", 100.0 * p.error.silhouette_mismatch));
-        std::string kinds = format("shade %.4f", p.error.shading_error);
-        if (p.error.uv_measured) kinds += format(" uv %.2f tx", p.error.uv_error_texels);
-        lines.push_back(kinds);
-    } else {
-        lines.push_back("reference (ground truth)");
-    }
-    // The GPU's count where there is one (labelled as such), else the technique's estimate.
-    const std::string cpu = p.timings_hidden ? std::string("  cpu -- ms") : format("  cpu %.2f ms", p.cpu_submit_ms);
-    if (p.primitives_generated > 0)
-        lines.push_back(count_text(p.primitives_generated) + " prims generated" + cpu);
-    else
-        lines.push_back(count_text(p.stats.triangles_drawn) + " tris (est.)" + cpu);
-    return lines;
-}
-
-maps::Image8 compose_layout(Layout layout, const std::vector<Pane>& panes, const maps::Image8* truth, int width,
-                            int height, const ComposeOptions& options) {
-    if (panes.empty()) throw Error("compose_layout: no panes");
-    maps::Image8 out(width, height, 4, 0, maps::ColorSpace::Srgb);
-    const std::uint8_t bg = std::uint8_t(std::lround(kBackgroundSrgb * 255.0f));
-    for (size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = (i % 4 == 3) ? 255 : bg;
-    auto image_of = [&](const Pane& p) {
-        if (options.heat_map && truth) return error_heat_map(p.image, *truth);
-        return p.image;
-    };
-    if (layout == Layout::Wipe) {
-        if (panes.size() != 2) throw Error("--layout wipe: needs exactly two techniques");
-        const int divider = std::clamp(int(std::lround(options.wipe_position * width)), 0, width);
-        blit(out, image_of(panes[0]), 0, 0, 0, divider);
-        blit(out, image_of(panes[1]), 0, 0, divider, width);
-        fill_rect(out, divider - 1, 0, 2, height, {255, 255, 255, 255});
-        const int scale = width >= 800 ? 2 : 1;
-        if (options.labels) {
-            draw_label(out, 4, 4, pane_label_lines(panes[0]), scale);
-            const std::vector<std::string> right = pane_label_lines(panes[1]);
-            int w = 0;
-            for (const std::string& l : right) w = std::max(w, measure_text(l, scale).first);
-            draw_label(out, width - w - 12, 4, right, scale);
-        }
-        return out;
-    }
-    const LayoutGeometry g = layout_geometry(layout, int(panes.size()), width, height);
-    const int scale = g.pane_width >= 400 ? 2 : 1;
-    for (size_t i = 0; i < panes.size(); ++i) {
-        const int px = int(i % size_t(g.columns)) * g.pane_width, py = int(i / size_t(g.columns)) * g.pane_height;
-        maps::Image8 pane = image_of(panes[i]);
-        if (options.labels) draw_label(pane, 3, 3, pane_label_lines(panes[i]), scale);  // clipped to the pane
-        blit(out, pane, px, py);
-        if (g.columns * g.rows > 1) {  // thin separators
-            fill_rect(out, px, py, g.pane_width, 1, {90, 90, 90, 255});
-            fill_rect(out, px, py, 1, g.pane_height, {90, 90, 90, 255});
-        }
-        if (layout == Layout::Single) break;
-    }
-    return out;
 }
 
 }  // namespace relief::renderer

@@ -26,7 +26,6 @@ struct EnumNames {
     E value;
     const char* name;
 };
-constexpr EnumNames<PaneLayout> kLayouts[] = {{PaneLayout::Single, "single"}, {PaneLayout::Grid, "grid"}, {PaneLayout::Wipe, "wipe"}};
 constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}, {CameraMode::Arcball, "arcball"}};
 constexpr EnumNames<DebugView> kDebugViews[] = {
     {DebugView::Off, "off"},           {DebugView::UvChecker, "uv-checker"}, {DebugView::WorldNormal, "world-normal"},
@@ -104,7 +103,7 @@ glm::vec3 read_vec3(const json& j, const char* key, glm::vec3 fallback) {
 
 }  // namespace
 
-const char* to_string(PaneLayout v) { return name_of(kLayouts, v); }
+const char* to_string(PaneLayout v) { return renderer::pane_layout_name(v); }
 const char* to_string(CameraMode v) { return name_of(kCameraModes, v); }
 const char* to_string(DebugView v) { return name_of(kDebugViews, v); }
 const char* label(DebugView v) {
@@ -182,7 +181,12 @@ ViewerSettings settings_from_json(const std::string& text) {
     read(j, "ui_visible", s.ui_visible);
     read(j, "mesh", s.mesh);
     std::string text_value;
-    if (read(j, "layout", text_value), !text_value.empty()) s.layout = parse_enum(kLayouts, text_value, s.layout);
+    if (read(j, "layout", text_value), !text_value.empty()) {
+        try {
+            s.layout = renderer::parse_pane_layout(text_value);
+        } catch (const Error&) {  // an unknown name keeps the default, like every other enum here
+        }
+    }
     read(j, "panes", s.panes);
     read(j, "wipe_position", s.wipe_position);
     s.wipe_position = std::clamp(s.wipe_position, 0.0f, 1.0f);

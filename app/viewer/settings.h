@@ -4,6 +4,8 @@
 // (default $XDG_CONFIG_HOME/relief/viewer.json, else ~/.config/relief/viewer.json; `relief view
 // --settings PATH` picks another). Reading accepts partial or unknown keys: a missing key keeps its default,
 // a broken file gives defaults plus a one-line warning, never a failure.
+#include "renderer/pane_layout.h"
+
 #include <glm/glm.hpp>
 
 #include <map>
@@ -12,7 +14,7 @@
 
 namespace relief::viewer {
 
-enum class PaneLayout { Single, Grid, Wipe };
+using renderer::PaneLayout;  // the one layout rule, shared with `relief render`: renderer/pane_layout.h
 enum class CameraMode { Orbit, Fly, Arcball };
 /// What the panes show: the technique's shading or one of the debug views.
 /// HeightColor is the seed's RecolorFromY (Height Maker): grey by (y - min y) / (max y - min y) of the mesh.

@@ -81,7 +81,7 @@ TEST_F(GoldenComparison, GridAndHeatMapMatchReference) {
     const renderer::TechniqueScene scene("plane", values.at("scene"));
     const std::vector<std::string> ids = {"phong", "normal", "pom", "tess"};
     renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
-    const renderer::LayoutGeometry g = renderer::layout_geometry(renderer::Layout::Grid, 4, 256, 192);
+    const renderer::LayoutGeometry g = renderer::layout_geometry(renderer::PaneLayout::Grid, 4, 256, 192);
     EXPECT_EQ(g.columns, 2);
     EXPECT_EQ(g.rows, 2);
     renderer::PaneRenderOptions o;
@@ -89,11 +89,13 @@ TEST_F(GoldenComparison, GridAndHeatMapMatchReference) {
     const renderer::PaneSet panes = renderer::render_panes(set, scene, values, ids, o);
     renderer::ComposeOptions compose;
     compose.labels = false;
-    EXPECT_TRUE(test::matches_golden("techniques", "layout_grid",
-                                     renderer::compose_layout(renderer::Layout::Grid, panes.panes, &panes.truth, 256, 192, compose),
-                                     kTolerance));
+    EXPECT_TRUE(test::matches_golden(
+        "techniques", "layout_grid",
+        renderer::compose_layout(renderer::PaneLayout::Grid, panes.panes, &panes.truth, 256, 192, compose),
+        kTolerance));
     compose.heat_map = true;
-    EXPECT_TRUE(test::matches_golden("techniques", "layout_grid_heat",
-                                     renderer::compose_layout(renderer::Layout::Grid, panes.panes, &panes.truth, 256, 192, compose),
-                                     kTolerance));
+    EXPECT_TRUE(test::matches_golden(
+        "techniques", "layout_grid_heat",
+        renderer::compose_layout(renderer::PaneLayout::Grid, panes.panes, &panes.truth, 256, 192, compose),
+        kTolerance));
 }

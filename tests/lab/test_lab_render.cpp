@@ -27,7 +27,7 @@ TEST_F(LabRender, VariantPanesDifferWhereTheirParametersDoAndMatchGolden) {
     renderer::VariantPaneSet panes(shaders, specs, values.at("scene"), values.at("truth"),
                                    [](const renderer::ParamValues& sv) { return renderer::prepare_technique_scene("plane", sv); });
     EXPECT_EQ(panes.scene_count(), 2u) << "the 8-bit pane has a scene of its own";
-    const renderer::LayoutGeometry g = renderer::layout_geometry(renderer::Layout::Grid, 4, 320, 240);
+    const renderer::LayoutGeometry g = renderer::layout_geometry(renderer::PaneLayout::Grid, 4, 320, 240);
     renderer::PaneRenderOptions opts;
     opts.width = g.pane_width;
     opts.height = g.pane_height;
@@ -41,7 +41,7 @@ TEST_F(LabRender, VariantPanesDifferWhereTheirParametersDoAndMatchGolden) {
     EXPECT_GT(set.panes[0].error.mean_abs_linear, 1.25 * set.panes[1].error.mean_abs_linear);
     EXPECT_NE(set.panes[1].image.pixels, set.panes[2].image.pixels) << "8-bit heights draw differently";
     for (renderer::Pane& p : set.panes) p.timings_hidden = true;
-    const maps::Image8 img = renderer::compose_layout(renderer::Layout::Grid, set.panes, &set.truth, 320, 240, {});
+    const maps::Image8 img = renderer::compose_layout(renderer::PaneLayout::Grid, set.panes, &set.truth, 320, 240, {});
     EXPECT_TRUE(test::matches_golden("lab", "variant_panes_pom", img, kTolerance));
 }
 

@@ -107,11 +107,10 @@ TEST(ViewerCameras, OrbitAndFlyMoveAsTheControlsSay) {
 }
 
 TEST(ViewerLayout, GridTilesTheAreaAndWipeSplitsIt) {
-    int c = 0, r = 0;
-    grid_shape(3, c, r);
-    EXPECT_EQ(c, 2);
-    EXPECT_EQ(r, 2);
     const Rect area{370, 0, 910, 720};
+    const renderer::GridShape three = grid_shape(3, area.width, area.height);
+    EXPECT_EQ(three.columns, 2);
+    EXPECT_EQ(three.rows, 2);
     const auto grid = place_panes(PaneLayout::Grid, 4, area, 0.5f);
     ASSERT_EQ(grid.size(), 4u);
     long covered = 0;

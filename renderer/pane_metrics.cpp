@@ -1,0 +1,102 @@
+// SPDX-License-Identifier: MIT
+#include "renderer/pane_metrics.h"
+
+#include "core/error.h"
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace relief::renderer {
+
+namespace {
+float srgb_code_to_linear(std::uint8_t c) { return maps::srgb_to_linear(float(c) / 255.0f); }
+}  // namespace
+
+std::array<std::uint8_t, 3> heat_colour(double t) {
+    t = std::clamp(t, 0.0, 1.0) * 3.0;  // black -> red -> yellow -> white
+    return {std::uint8_t(std::lround(255.0 * std::clamp(t, 0.0, 1.0))),
+            std::uint8_t(std::lround(255.0 * std::clamp(t - 1.0, 0.0, 1.0))),
+            std::uint8_t(std::lround(255.0 * std::clamp(t - 2.0, 0.0, 1.0)))};
+}
+
+PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, double threshold) {
+    if (pane.width != truth.width || pane.height != truth.height || pane.channels != 4 || truth.channels != 4)
+        throw Error("measure_error: panes must be RGBA8 of the same size");
+    float lut[256];
+    for (int i = 0; i < 256; ++i) lut[i] = srgb_code_to_linear(std::uint8_t(i));
+    PaneError e;
+    e.measured = true;
+    size_t over = 0, mismatch = 0;
+    double sum = 0, sum_both = 0;
+    for (int y = 0; y < pane.height; ++y) {
+        for (int x = 0; x < pane.width; ++x) {
+            const bool a = pane.at(x, y, 3) > 0, b = truth.at(x, y, 3) > 0;
+            if (!a && !b) continue;
+            ++e.pixels_compared;
+            if (a != b) ++mismatch;
+            double worst = 0, total = 0;
+            for (int c = 0; c < 3; ++c) {
+                const double d = std::abs(double(lut[pane.at(x, y, c)]) - double(lut[truth.at(x, y, c)]));
+                total += d;
+                worst = std::max(worst, d);
+            }
+            sum += total / 3.0;
+            if (a && b) sum_both += total / 3.0, ++e.pixels_both;
+            if (worst > threshold) ++over;
+        }
+    }
+    if (e.pixels_compared) {
+        const double n = double(e.pixels_compared);
+        e.mean_abs_linear = sum / n;
+        e.share_over = double(over) / n;
+        e.silhouette_mismatch = double(mismatch) / n;
+    }
+    if (e.pixels_both) e.shading_error = sum_both / double(e.pixels_both);
+    return e;
+}
+
+void measure_uv_error(PaneError& e, const maps::Image8& pane, const maps::Image8& truth, const maps::ImageF& pane_uv,
+                      const maps::ImageF& truth_uv, glm::vec2 texels_per_uv) {
+    if (pane_uv.empty() || truth_uv.empty() || pane_uv.width != pane.width || truth_uv.width != truth.width ||
+        pane_uv.height != pane.height || truth_uv.height != truth.height || pane.width != truth.width ||
+        pane.height != truth.height)
+        return;
+    double sum = 0;
+    size_t n = 0;
+    for (int y = 0; y < pane.height; ++y)
+        for (int x = 0; x < pane.width; ++x) {
+            if (pane.at(x, y, 3) == 0 || truth.at(x, y, 3) == 0) continue;
+            glm::vec2 d(pane_uv.at(x, y, 0) - truth_uv.at(x, y, 0), pane_uv.at(x, y, 1) - truth_uv.at(x, y, 1));
+            d -= glm::round(d);  // the maps repeat every uv unit
+            sum += double(glm::length(d * texels_per_uv));
+            ++n;
+        }
+    e.uv_measured = true;
+    e.uv_error_texels = n ? sum / double(n) : 0.0;
+}
+
+maps::Image8 error_heat_map(const maps::Image8& pane, const maps::Image8& truth, double full_scale) {
+    maps::Image8 out(pane.width, pane.height, 4, 0, maps::ColorSpace::Srgb);
+    const std::uint8_t bg = std::uint8_t(std::lround(kBackgroundSrgb * 255.0f));
+    for (int y = 0; y < pane.height; ++y) {
+        for (int x = 0; x < pane.width; ++x) {
+            const bool a = pane.at(x, y, 3) > 0, b = truth.at(x, y, 3) > 0;
+            if (!a && !b) {
+                for (int c = 0; c < 3; ++c) out.at(x, y, c) = bg;
+                continue;
+            }
+            double worst = 0;
+            for (int c = 0; c < 3; ++c)
+                worst = std::max(worst, std::abs(double(srgb_code_to_linear(pane.at(x, y, c))) -
+                                                 double(srgb_code_to_linear(truth.at(x, y, c)))));
+            const std::array<std::uint8_t, 3> rgb = heat_colour(worst / full_scale);
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = rgb[size_t(c)];
+            out.at(x, y, 3) = 255;
+        }
+    }
+    return out;
+}
+
+}  // namespace relief::renderer
