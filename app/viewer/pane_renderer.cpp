@@ -192,4 +192,37 @@ void PaneRenderer::draw_overlays(const PaneFrame& frame) {
     glUseProgram(0);
 }
 
+void reload_all_programs(const std::vector<std::unique_ptr<TechniquePane>>& techniques, PaneRenderer& panes,
+                         MessageLog& messages) {
+    for (const auto& t : techniques)
+        if (t->ready() || !t->error().empty()) t->rebuild();
+    for (HotProgram* p : panes.own_programs()) {
+        if (!p->built()) continue;
+        p->rebuild();
+        if (!p->error().empty()) messages.add(MessageLevel::Error, p->error());
+    }
+}
+
+void reload_changed_programs(const std::vector<std::unique_ptr<TechniquePane>>& techniques, PaneRenderer& panes,
+                             MessageLog& messages) {
+    for (const auto& t : techniques) {
+        const std::string before = t->error();
+        if (!t->reload_if_changed()) continue;
+        if (!t->error().empty()) {
+            if (t->error() != before) messages.add(MessageLevel::Error, t->error());
+        } else {
+            messages.add(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
+        }
+    }
+    for (HotProgram* p : panes.own_programs()) {
+        const std::string before = p->error();
+        if (!p->reload_if_changed()) continue;
+        if (!p->error().empty()) {
+            if (p->error() != before) messages.add(MessageLevel::Error, p->error());
+        } else {
+            messages.add(MessageLevel::Info, p->desc().label + ": shaders reloaded");
+        }
+    }
+}
+
 }  // namespace relief::viewer

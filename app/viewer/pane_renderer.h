@@ -92,4 +92,12 @@ private:
     std::size_t last_triangles_ = 0;
 };
 
+/// F5 and the Reload button: rebuilds every technique that was built (or failed) and the panes' own built
+/// programs; errors become messages.
+void reload_all_programs(const std::vector<std::unique_ptr<TechniquePane>>& techniques, PaneRenderer& panes,
+                         MessageLog& messages);
+/// Hot reload: rebuilds each program whose shader files changed on disk, with a message per reload or new error.
+void reload_changed_programs(const std::vector<std::unique_ptr<TechniquePane>>& techniques, PaneRenderer& panes,
+                             MessageLog& messages);
+
 }  // namespace relief::viewer

@@ -76,4 +76,16 @@ renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, c
     }
 }
 
+TechniquePane* find_technique(const std::vector<std::unique_ptr<TechniquePane>>& techniques, const std::string& id) {
+    for (const auto& t : techniques)
+        if (t->id() == id) return t.get();
+    return nullptr;
+}
+
+TechniquePane* find_truth(const std::vector<std::unique_ptr<TechniquePane>>& techniques) {
+    for (const auto& t : techniques)
+        if (t->info().is_ground_truth) return t.get();
+    return nullptr;
+}
+
 }  // namespace relief::viewer

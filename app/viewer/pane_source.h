@@ -59,4 +59,9 @@ private:
     std::vector<std::filesystem::file_time_type> stamps_;
 };
 
+/// The technique pane of `id`, or null.
+TechniquePane* find_technique(const std::vector<std::unique_ptr<TechniquePane>>& techniques, const std::string& id);
+/// The ground truth's technique pane, or null.
+TechniquePane* find_truth(const std::vector<std::unique_ptr<TechniquePane>>& techniques);
+
 }  // namespace relief::viewer

@@ -14,6 +14,7 @@
 #include "app/viewer/pane_renderer.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
+#include "app/viewer/view_cameras.h"
 #include "mesh/mesh.h"
 
 #include <functional>
@@ -49,7 +50,7 @@ public:
     /// What the panel asks of the viewer.
     struct Actions {
         std::function<void(const std::string& name_or_path)> load_mesh;
-        std::function<void(int which)> fit;  ///< 0 above, 1 front, 2 this angle
+        std::function<void(Fit which)> fit;
         std::function<std::string()> view_flags;
         std::function<void()> panes_changed;           ///< settings.panes was edited
         std::function<void()> scene_params_committed;  ///< an edit of the "scene" values finished

@@ -24,15 +24,6 @@ namespace {
 constexpr double kReloadCheckSeconds = 0.5;
 constexpr float kPanelWidth = 370.0f;
 
-std::vector<glm::vec3> positions_of(const mesh::Mesh& m) {
-    std::vector<glm::vec3> p;
-    p.reserve(m.vertices.size());
-    for (const mesh::Vertex& v : m.vertices) p.push_back(v.position);
-    return p;
-}
-
-std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
-
 bool is_builtin_mesh(const std::string& name) {
     const std::vector<std::string> builtins = mesh::builtin_mesh_names();
     return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
@@ -56,34 +47,40 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                                .mesh_loader = options_.mesh_loader,
                                .allow_files_outside_folder = options_.allow_files_outside_folder,
                                .job_hook = options_.job_hook}),
-      side_panel_(
-          SidePanel::State{.settings = settings_,
-                           .values = values_,
-                           .techniques = techniques_,
-                           .mesh = mesh_,
-                           .height = height_,
-                           .normal = normal_,
-                           .albedo = albedo_,
-                           .orbit = orbit_,
-                           .fly = fly_,
-                           .arcball = arcball_,
-                           .panes = pane_renderer_,
-                           .frame_history = frame_history_,
-                           .last_cpu_ms = last_cpu_ms_,
-                           .messages = messages_,
-                           .generator = generator_,
-                           .bake = bake_,
-                           .deterministic = options_.deterministic},
-          SidePanel::Actions{.load_mesh = [this](const std::string& name) { load_mesh(name); },
-                             .fit = [this](int which) { fit(which); },
-                             .view_flags = [this] { return view_flags(); },
-                             .panes_changed = [this] { rebuild_panes(); },
-                             .scene_params_committed = [this] { scene_dirty_ = true; },
-                             .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
-                             .restore_scene_maps = [this] { restore_scene_maps(); },
-                             .screenshot = [this] { screenshot_request_ = ""; },
-                             .save_settings = [this] { save_settings_now(); },
-                             .reload_shaders = [this] { reload_all_shaders(); }}) {
+      side_panel_(SidePanel::State{.settings = settings_,
+                                   .values = values_,
+                                   .techniques = techniques_,
+                                   .mesh = mesh_,
+                                   .height = maps_.height,
+                                   .normal = maps_.normal,
+                                   .albedo = maps_.albedo,
+                                   .orbit = cameras_.orbit,
+                                   .fly = cameras_.fly,
+                                   .arcball = cameras_.arcball,
+                                   .panes = pane_renderer_,
+                                   .frame_history = frame_history_,
+                                   .last_cpu_ms = last_cpu_ms_,
+                                   .messages = messages_,
+                                   .generator = generator_,
+                                   .bake = bake_,
+                                   .deterministic = options_.deterministic},
+                  SidePanel::Actions{
+                      .load_mesh = [this](const std::string& name) { load_mesh(name); },
+                      .fit = [this](Fit which) { cameras_.fit(which, settings_.camera_mode); },
+                      .view_flags = [this] { return cameras_.view_flags(settings_); },
+                      .panes_changed = [this] { rebuild_panes(); },
+                      .scene_params_committed = [this] { scene_dirty_ = true; },
+                      .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
+                      .restore_scene_maps =
+                          [this] {
+                              if (maps_.restore_scene_maps(technique_scene_.get())) scene_dirty_ = true;
+                              settings_.height_map.clear();
+                              settings_.normal_map.clear();
+                              settings_.albedo_map.clear();
+                          },
+                      .screenshot = [this] { screenshot_request_ = ""; },
+                      .save_settings = [this] { save_settings_now(); },
+                      .reload_shaders = [this] { reload_all_programs(techniques_, pane_renderer_, messages_); }}) {
     std::string warning;
     if (!options_.settings_path.empty()) settings_ = load_settings(options_.settings_path, &warning);
     if (!warning.empty()) messages_.add(MessageLevel::Warning, warning);
@@ -96,7 +93,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     // Command-line pane ids and --set values are checked strictly (a typo is a one-line error); the ones
     // remembered in the settings file only produce a message.
     for (const std::string& id : options_.panes) {
-        if (!find_technique(id)) {
+        if (!find_technique(techniques_, id)) {
             std::string valid;
             for (auto& t : techniques_) valid += (valid.empty() ? "" : ", ") + t->id();
             throw Error("--pane: unknown technique '" + id + "' (valid: " + valid + ")");
@@ -119,7 +116,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         settings_.light.animate = false;
     }
     if (options_.view) {
-        initial_view_pending_ = true;
+        cameras_.set_initial_view(*options_.view);
         settings_.camera_mode = CameraMode::Orbit;
     }
     if (!options_.panes.empty()) settings_.panes = options_.panes;
@@ -153,18 +150,6 @@ Viewer::~Viewer() = default;
 
 // ---------------------------------------------------------------------------------------------------------------------
 // Scene
-
-TechniquePane* Viewer::find_technique(const std::string& id) {
-    for (auto& t : techniques_)
-        if (t->id() == id) return t.get();
-    return nullptr;
-}
-
-TechniquePane* Viewer::truth_technique() {
-    for (auto& t : techniques_)
-        if (t->info().is_ground_truth) return t.get();
-    return nullptr;
-}
 
 void Viewer::load_mesh(const std::string& name_or_path) {
     if (is_builtin_mesh(name_or_path)) {
@@ -203,14 +188,12 @@ void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
     gpu_mesh_ = renderer::GpuMesh(mesh_);
     mesh_is_builtin_ = is_builtin_mesh(name_or_path);
     settings_.mesh = name_or_path;
-    scene_radius_ = bounding_radius(positions_of(mesh_));
+    cameras_.set_mesh(mesh_);
     mesh_y_range_ = glm::vec2(0.0f, 1.0f);
     if (!mesh_.vertices.empty()) {
         mesh_y_range_ = glm::vec2(mesh_.vertices[0].position.y);
         for (const mesh::Vertex& v : mesh_.vertices) mesh_y_range_ = glm::vec2(std::min(mesh_y_range_.x, v.position.y), std::max(mesh_y_range_.y, v.position.y));
     }
-    orbit_ = OrbitCamera{};
-    pending_fit_ = 2;  // at the next frame, when the panes' aspect is known
     scene_dirty_ = true;
 }
 
@@ -224,8 +207,7 @@ void Viewer::update_technique_scene() {
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
     // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
     SceneJobs::SceneInputs inputs;
-    if (user_maps_) inputs.maps = {height_.image, normal_.image, baked_object_normals_};
-    inputs.maps.albedo = albedo_.image;
+    inputs.maps = maps_.scene_inputs();
     inputs.scene_params = values_.at("scene");
     // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
     // own meshes (the ground truth's displaced mesh, dense meshes).
@@ -254,9 +236,7 @@ void Viewer::take_scene_result() {
         messages_.add(MessageLevel::Error, e.what());
         return;
     }
-    if (!user_maps_) show_scene_maps();
-    else if (!normal_.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
-        set_map(MapSlot::Normal, maps::to_float(technique_scene_->tangent_normal_map()), "derived from the height map");
+    maps_.scene_made(*technique_scene_);
 }
 
 void Viewer::update_pane_meshes() {
@@ -279,7 +259,7 @@ void Viewer::update_pane_meshes() {
     std::vector<TechniquePane*> shown;
     for (const Pane& p : pane_renderer_.panes()) shown.push_back(p.source);
     if (settings_.error_heat_map)
-        if (TechniquePane* truth = truth_technique()) shown.push_back(truth);
+        if (TechniquePane* truth = find_truth(techniques_)) shown.push_back(truth);
     for (TechniquePane* t : shown) {
         if (!t->ensure_built()) continue;
         const std::string& id = t->id();
@@ -301,53 +281,12 @@ void Viewer::update_pane_meshes() {
     }
 }
 
-void Viewer::show_scene_maps() {
-    if (!technique_scene_) return;
-    const int size = technique_scene_->heights().width;
-    const std::string what = "scene: bricks " + std::to_string(size) + "x" + std::to_string(size) + ", " +
-                             std::to_string(technique_scene_->height_bits()) + "-bit heights";
-    set_map(MapSlot::Height, technique_scene_->heights(), what);
-    set_map(MapSlot::Normal, maps::to_float(technique_scene_->tangent_normal_map()), what);
-}
-
-SceneMap& Viewer::map_slot(MapSlot kind) {
-    switch (kind) {
-        case MapSlot::Height: return height_;
-        case MapSlot::Normal: return normal_;
-        case MapSlot::Albedo: return albedo_;
-    }
-    return height_;
-}
-
-void Viewer::set_map(MapSlot kind, maps::ImageF image, std::string source) {
-    if (kind != MapSlot::Albedo) baked_object_normals_ = maps::ImageF{};
-    else scene_dirty_ = true;  // the technique panes shade with it (renderer::SceneMaps::albedo)
-    SceneMap& slot = map_slot(kind);
-    slot.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
-    slot.image = std::move(image);
-    slot.source = std::move(source);
-}
-
-void Viewer::restore_scene_maps() {
-    show_scene_maps();
-    if (user_maps_) user_maps_ = false, scene_dirty_ = true;
-    if (albedo_.present()) scene_dirty_ = true;
-    albedo_ = SceneMap{};
-    settings_.height_map.clear();
-    settings_.normal_map.clear();
-    settings_.albedo_map.clear();
-}
-
 void Viewer::load_map(MapSlot kind, const std::string& path) {
-    try {
-        maps::LoadedImage img = maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
-        set_map(kind, std::move(img.image), path);
-        if (kind != MapSlot::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
-        (kind == MapSlot::Height ? settings_.height_map : kind == MapSlot::Normal ? settings_.normal_map : settings_.albedo_map) = path;
-        messages_.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
-    } catch (const Error& e) {
-        messages_.add(MessageLevel::Error, e.what());
-    }
+    if (!maps_.load(kind, path, messages_)) return;
+    scene_dirty_ = true;  // the panes follow (next frame)
+    (kind == MapSlot::Height   ? settings_.height_map
+     : kind == MapSlot::Normal ? settings_.normal_map
+                               : settings_.albedo_map) = path;
 }
 
 void Viewer::open_file(const std::string& path) {
@@ -360,62 +299,16 @@ void Viewer::open_file(const std::string& path) {
 
 renderer::SceneView Viewer::scene_view() const {
     renderer::SceneView v = technique_scene_ ? technique_scene_->view() : renderer::SceneView{};
-    switch (settings_.camera_mode) {
-        case CameraMode::Orbit: v.camera = orbit_.camera(scene_radius_); break;
-        case CameraMode::Arcball: v.camera = arcball_.camera(scene_radius_); break;
-        case CameraMode::Fly: v.camera = fly_.camera(scene_radius_); break;
-    }
-    if (settings_.orthographic) {
-        // Orbit and arcball keep the view size at their target; free fly shows the scene's diameter.
-        const float d = settings_.camera_mode == CameraMode::Orbit     ? orbit_.distance
-                        : settings_.camera_mode == CameraMode::Arcball ? arcball_.distance
-                                                                       : scene_radius_ / std::tan(glm::radians(v.camera.fov_y_degrees) * 0.5f);
-        make_orthographic(v.camera, d);
-    }
-    const glm::vec3 dir = light_direction(settings_.light.azimuth_degrees, settings_.light.elevation_degrees);
-    v.light.direction = dir;
-    v.light.is_point = settings_.light.point_light;
-    v.light.position = dir * settings_.light.point_distance * scene_radius_;
-    v.light.color = settings_.light.color;
-    v.light.intensity = settings_.light.intensity;
+    v.camera = cameras_.camera(settings_.camera_mode, settings_.orthographic);
+    apply_light_settings(settings_.light, cameras_.scene_radius(), v.light);
     return v;
-}
-
-void Viewer::fit(int which) {
-    if (mesh_.vertices.empty()) return;  // the first model is still loading
-    const std::vector<glm::vec3> points = positions_of(mesh_);
-    const float aspect = pane_aspect_;
-    if (which == 2 && initial_view_pending_ && options_.view) {  // --view: its angles, and its distance if given
-        orbit_.yaw_degrees = options_.view->yaw_degrees;
-        orbit_.pitch_degrees = options_.view->pitch_degrees;
-        fit_any_angle(orbit_, points, aspect);
-        if (options_.view->distance) orbit_.distance = *options_.view->distance;
-        initial_view_pending_ = false;
-    } else if (which == 2 && settings_.camera_mode == CameraMode::Arcball) {
-        orbit_ = orbit_from_arcball(arcball_);  // keep the arcball's direction (its roll is fitted away)
-        fit_any_angle(orbit_, points, aspect);
-    } else if (which == 0) {
-        fit_from_above(orbit_, points, aspect);
-    } else if (which == 1) {
-        fit_front(orbit_, points, aspect);
-    } else {
-        fit_any_angle(orbit_, points, aspect);
-    }
-    fly_ = fly_from_orbit(orbit_);
-    arcball_ = arcball_from_orbit(orbit_);
-}
-
-std::string Viewer::view_flags() const {
-    if (settings_.camera_mode == CameraMode::Fly) return "";
-    const OrbitCamera o = settings_.camera_mode == CameraMode::Orbit ? orbit_ : orbit_from_arcball(arcball_);
-    return view_flags_text(o, settings_.orthographic, settings_.light.azimuth_degrees, settings_.light.elevation_degrees);
 }
 
 void Viewer::rebuild_panes() {
     std::vector<std::string> known;
     std::vector<TechniquePane*> sources;
     for (const std::string& id : settings_.panes) {
-        TechniquePane* t = find_technique(id);
+        TechniquePane* t = find_technique(techniques_, id);
         if (!t || std::find(known.begin(), known.end(), id) != known.end()) continue;
         sources.push_back(t);
         known.push_back(id);
@@ -430,58 +323,12 @@ std::vector<std::string> Viewer::pane_ids() const {
     return ids;
 }
 
+void Viewer::check_shaders_now() {
+    next_reload_check_ = clock_seconds_ + kReloadCheckSeconds;
+    reload_changed_programs(techniques_, pane_renderer_, messages_);
+}
+
 bool Viewer::busy() const { return generator_.running() || bake_.running() || jobs_.busy(); }
-
-void Viewer::take_generator_result() {
-    const maps::Map* r = generator_.result();
-    if (!r || !generator_.send_to_scene) return;
-    const auto encoded_normals = [](const maps::Map& m) {
-        maps::ImageF out(m.image.width, m.image.height, 3);
-        for (int y = 0; y < m.image.height; ++y)
-            for (int x = 0; x < m.image.width; ++x)
-                for (int c = 0; c < 3; ++c) out.at(x, y, c) = float(maps::encode_normal_component(m.image.at(x, y, c))) / 255.0f;
-        return out;
-    };
-    const maps::Map& original = generator_.output()->original;
-    if (r->kind == maps::MapKind::Normal && r->image.channels >= 3) {
-        set_map(MapSlot::Normal, encoded_normals(*r), "map generator");
-        if (original.kind == maps::MapKind::Height) set_map(MapSlot::Height, original.image, "map generator");
-        user_maps_ = scene_dirty_ = true;
-    } else if (r->kind == maps::MapKind::Height) {
-        set_map(MapSlot::Height, r->image, "map generator");
-        user_maps_ = scene_dirty_ = true;
-    } else if (r->kind == maps::MapKind::Color) {
-        set_map(MapSlot::Albedo, r->image, "map generator");
-    }
-}
-
-void Viewer::apply_bake(const BakeOutput& r) {
-    if (r.kind == BakeKind::HeightFromModel) {
-        set_map(MapSlot::Height, height_with_neutral_misses(r.height), "height maker: " + file_name(r.low_name));
-        normal_ = SceneMap{};  // the scene derives normals from the new heights (take_scene_result shows them)
-        user_maps_ = scene_dirty_ = true;
-        return;
-    }
-    const std::string source = "bake: " + file_name(r.high_path) + " onto " + file_name(r.low_name);
-    if (!r.normals.height.empty()) {
-        set_map(MapSlot::Height, normalised_bake_height(r.normals), source);
-        user_maps_ = scene_dirty_ = true;
-    }
-    if (r.normal_space == bake::NormalSpace::Tangent) {
-        set_map(MapSlot::Normal, encoded_normals(r.normals.normal), source);
-        user_maps_ = scene_dirty_ = true;
-    } else if (technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f)) {
-        // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
-        baked_object_normals_ = encoded_normals(r.normals.normal);
-        user_maps_ = scene_dirty_ = true;
-        messages_.add(MessageLevel::Info,
-                      "bake: the object-space normals go to the object-space normal pane (objnormal)");
-    } else {
-        messages_.add(MessageLevel::Info,
-                      "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
-                      "object-space map must cover its UV range once; Save writes them");
-    }
-}
 
 std::optional<std::string> Viewer::take_screenshot_request() {
     std::optional<std::string> r = std::move(screenshot_request_);
@@ -535,9 +382,14 @@ void Viewer::frame(const FrameInput& in) {
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
-        take_generator_result();  // may mark the scene dirty: it is remade just below, in this frame
+        // May mark the scene dirty: it is remade just below, in this frame.
+        if (const maps::Map* r = generator_.result(); r && generator_.send_to_scene)
+            scene_dirty_ |= maps_.take_generator_result(*r, generator_.output()->original);
     }
-    if (const BakeOutput* baked = bake_.collect()) apply_bake(*baked);  // may mark the scene dirty too
+    if (const BakeOutput* baked = bake_.collect()) {  // may mark the scene dirty too
+        const bool object_space_fits = technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f);
+        scene_dirty_ |= maps_.take_bake(*baked, object_space_fits, messages_);
+    }
     take_model_result();                                                // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
@@ -547,15 +399,12 @@ void Viewer::frame(const FrameInput& in) {
     if (const auto placed =
             place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
         !placed.empty()) {
-        pane_aspect_ = float(placed[0].render.width) / float(std::max(placed[0].render.height, 1));
-    }
-    if (pending_fit_ >= 0) {
-        fit(pending_fit_);
-        pending_fit_ = -1;
+        cameras_.update(float(placed[0].render.width) / float(std::max(placed[0].render.height, 1)),
+                        settings_.camera_mode);
     }
     handle_input(in, scene_area);
-    update_light(options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
-    poll_hot_reload(clock_seconds_);
+    animate_light(settings_.light, options_.deterministic ? 1.0 / 60.0 : in.dt_seconds);
+    if (clock_seconds_ >= next_reload_check_) check_shaders_now();
     if (settings_.ui_visible) side_panel_.draw(float(scene_area.x), float(in.framebuffer_height));
     generator_.draw(&settings_.generator_open);
     if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
@@ -569,11 +418,11 @@ void Viewer::frame(const FrameInput& in) {
                           .mesh = gpu_mesh_,
                           .mesh_triangles = mesh_.triangle_count(),
                           .mesh_y_range = mesh_y_range_,
-                          .scene_radius = scene_radius_,
-                          .height = height_,
-                          .normal = normal_,
-                          .albedo = albedo_,
-                          .truth = truth_technique(),
+                          .scene_radius = cameras_.scene_radius(),
+                          .height = maps_.height,
+                          .normal = maps_.normal,
+                          .albedo = maps_.albedo,
+                          .truth = find_truth(techniques_),
                           .messages = messages_};
     complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height,
                                                    scene_area, scene_view(), shown);
@@ -589,91 +438,26 @@ void Viewer::frame(const FrameInput& in) {
 
 void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
     const ImGuiIO& io = ImGui::GetIO();
-    if (!io.WantCaptureKeyboard) {
+    const bool keys = !io.WantCaptureKeyboard;
+    if (keys) {
         if (in.pressed(Key::Tab)) settings_.ui_visible = !settings_.ui_visible;
         if (in.pressed(Key::F12)) screenshot_request_ = "";
-        if (in.pressed(Key::F)) fit(2);
-        if (in.pressed(Key::F5)) reload_all_shaders();
-        if (settings_.camera_mode == CameraMode::Fly) {
-            glm::vec3 move(0.0f);
-            if (in.down(Key::W)) move.z += 1.0f;
-            if (in.down(Key::S)) move.z -= 1.0f;
-            if (in.down(Key::D)) move.x += 1.0f;
-            if (in.down(Key::A)) move.x -= 1.0f;
-            if (in.down(Key::E)) move.y += 1.0f;
-            if (in.down(Key::Q)) move.y -= 1.0f;
-            const float speed = scene_radius_ * (in.down(Key::Shift) ? 3.0f : 1.0f);
-            fly_.move(move, speed, float(in.dt_seconds));
-        }
+        if (in.pressed(Key::F)) cameras_.fit(Fit::ThisAngle, settings_.camera_mode);
+        if (in.pressed(Key::F5)) reload_all_programs(techniques_, pane_renderer_, messages_);
     }
-    if (io.WantCaptureMouse && !dragging_wipe_) return;
-    const bool inside = scene_area.contains(in.mouse.x, in.mouse.y);
+    bool mouse = !io.WantCaptureMouse || dragging_wipe_;
     // The wipe divider: grab it within 6 pixels.
-    if (settings_.layout == PaneLayout::Wipe && pane_renderer_.panes().size() >= 2) {
+    if (mouse && settings_.layout == PaneLayout::Wipe && pane_renderer_.panes().size() >= 2) {
         const float divider = float(scene_area.x) + settings_.wipe_position * float(scene_area.width);
+        const bool inside = scene_area.contains(in.mouse.x, in.mouse.y);
         if (!in.mouse_left) dragging_wipe_ = false;
         else if (inside && std::abs(in.mouse.x - divider) < 6.0f && in.mouse_delta == glm::vec2(0.0f)) dragging_wipe_ = true;
         if (dragging_wipe_) {
             settings_.wipe_position = std::clamp((in.mouse.x - float(scene_area.x)) / float(std::max(scene_area.width, 1)), 0.0f, 1.0f);
-            return;
+            mouse = false;
         }
     }
-    if (!inside) return;
-    if (settings_.camera_mode == CameraMode::Orbit) {
-        const bool pan = in.mouse_middle || (in.mouse_left && in.down(Key::Shift));
-        if (pan) orbit_.pan(in.mouse_delta.x, in.mouse_delta.y, float(scene_area.height));
-        else if (in.mouse_left) orbit_.rotate(in.mouse_delta.x, in.mouse_delta.y);
-        if (in.wheel != 0.0f) orbit_.zoom(in.wheel);
-    } else if (settings_.camera_mode == CameraMode::Arcball) {
-        // The virtual sphere fills the scene area's shorter side, centred on it.
-        const bool pan = in.mouse_middle || (in.mouse_left && in.down(Key::Shift));
-        const glm::vec2 centre(float(scene_area.x) + 0.5f * float(scene_area.width), float(scene_area.y) + 0.5f * float(scene_area.height));
-        const float radius = 0.5f * float(std::min(scene_area.width, scene_area.height));
-        if (pan) arcball_.pan(in.mouse_delta.x, in.mouse_delta.y, float(scene_area.height));
-        else if (in.mouse_left) arcball_.drag(in.mouse - in.mouse_delta, in.mouse, centre, radius);
-        if (in.wheel != 0.0f) arcball_.zoom(in.wheel);
-    } else {
-        if (in.mouse_right || in.mouse_left) fly_.look(in.mouse_delta.x, in.mouse_delta.y);
-        if (in.wheel != 0.0f) fly_.fov_y_degrees = std::clamp(fly_.fov_y_degrees - 2.0f * in.wheel, 10.0f, 100.0f);
-    }
-}
-
-void Viewer::update_light(double dt) {
-    if (!settings_.light.animate) return;
-    settings_.light.azimuth_degrees = std::fmod(settings_.light.azimuth_degrees + float(dt) * settings_.light.animation_degrees_per_second + 540.0f, 360.0f) - 180.0f;
-}
-
-void Viewer::reload_all_shaders() {
-    for (auto& t : techniques_)
-        if (t->ready() || !t->error().empty()) t->rebuild();
-    for (HotProgram* p : pane_renderer_.own_programs()) {
-        if (!p->built()) continue;
-        p->rebuild();
-        if (!p->error().empty()) messages_.add(MessageLevel::Error, p->error());
-    }
-}
-
-void Viewer::poll_hot_reload(double now) {
-    if (now < next_reload_check_) return;
-    next_reload_check_ = now + kReloadCheckSeconds;
-    for (auto& t : techniques_) {
-        const std::string before = t->error();
-        if (!t->reload_if_changed()) continue;
-        if (!t->error().empty()) {
-            if (t->error() != before) messages_.add(MessageLevel::Error, t->error());
-        } else {
-            messages_.add(MessageLevel::Info, t->info().display_name + ": shaders reloaded");
-        }
-    }
-    for (HotProgram* p : pane_renderer_.own_programs()) {
-        const std::string before = p->error();
-        if (!p->reload_if_changed()) continue;
-        if (!p->error().empty()) {
-            if (p->error() != before) messages_.add(MessageLevel::Error, p->error());
-        } else {
-            messages_.add(MessageLevel::Info, p->desc().label + ": shaders reloaded");
-        }
-    }
+    cameras_.handle_input(in, scene_area, settings_.camera_mode, keys, mouse);
 }
 
 }  // namespace relief::viewer

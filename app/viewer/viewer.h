@@ -9,17 +9,19 @@
 #include "app/viewer/background_job.h"
 #include "app/viewer/bake_panel.h"
 #include "app/viewer/cameras.h"
+#include "app/viewer/frame_input.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
 #include "app/viewer/layout.h"
 #include "app/viewer/map_generator.h"
-#include "app/viewer/map_textures.h"
+#include "app/viewer/map_slots.h"
 #include "app/viewer/messages.h"
 #include "app/viewer/pane_renderer.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/scene_jobs.h"
 #include "app/viewer/settings.h"
 #include "app/viewer/side_panel.h"
+#include "app/viewer/view_cameras.h"
 #include "mesh/mesh_io.h"
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
@@ -39,24 +41,6 @@
 
 namespace relief::viewer {
 
-/// Keys the viewer reacts to (the host maps its own key codes to these).
-enum class Key { W, A, S, D, Q, E, F, R, Tab, F12, F5, Shift, Count };
-
-struct FrameInput {
-    int framebuffer_width = 0, framebuffer_height = 0;  ///< 0 x 0 while minimised: nothing is drawn
-    GLuint output_framebuffer = 0;  ///< where the frame goes: 0 = the window, or the headless host's FBO
-    double dt_seconds = 1.0 / 60.0;
-    glm::vec2 mouse{0.0f};        ///< framebuffer pixels, y down
-    glm::vec2 mouse_delta{0.0f};
-    bool mouse_left = false, mouse_right = false, mouse_middle = false;
-    float wheel = 0.0f;
-    bool key_down[int(Key::Count)] = {};
-    bool key_pressed[int(Key::Count)] = {};  ///< went down this frame
-    std::vector<std::string> dropped_files;
-    bool down(Key k) const { return key_down[int(k)]; }
-    bool pressed(Key k) const { return key_pressed[int(k)]; }
-};
-
 struct ViewerOptions {
     std::string settings_path;    ///< where settings are read and written; empty = neither
     std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
@@ -67,10 +51,7 @@ struct ViewerOptions {
     std::optional<std::string> bake_high;  ///< the Bake panel's high-poly model path (--bake-high)
     /// --view YAW,PITCH[,DISTANCE]: the orbit camera's angles for the first mesh (its distance fitted to the
     /// panes when absent), as `relief render --view` takes them.
-    struct InitialView {
-        float yaw_degrees = 0.0f, pitch_degrees = -20.0f;
-        std::optional<float> distance;
-    };
+    using InitialView = ViewCameras::InitialView;
     std::optional<InitialView> view;
     bool orthographic = false;              ///< --ortho (overrides settings)
     std::optional<glm::vec2> light;         ///< --light AZIMUTH,ELEVATION in degrees (overrides settings)
@@ -111,14 +92,15 @@ public:
     /// The UI edits these; hosts and tests may too (changes apply from the next frame).
     ViewerSettings& edit_settings() { return settings_; }
     /// Rebuilds every program whose files changed on disk now (frames do it every 0.5 s).
-    void check_shaders_now() { next_reload_check_ = 0.0; poll_hot_reload(clock_seconds_); }
+    void check_shaders_now();
     /// Saves the settings file (no-op without a settings path). Errors become a message.
     void save_settings_now();
     /// Loads a file as it would be if dropped on the window.
     void open_file(const std::string& path);
     const MessageLog& messages() const { return messages_; }
-    /// Where a scene map came from ("scene: bricks ...", a path, "map generator"); empty if none.
-    const std::string& map_source(MapSlot kind) { return map_slot(kind).source; }
+    /// The map slots; slot(kind).source says where a map came from ("scene: bricks ...", a path, "map
+    /// generator"; empty if none).
+    const MapSlots& maps() const { return maps_; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return pane_renderer_.last_triangles(); }
     /// What the technique panes draw: null before the second frame and for a model without UVs.
@@ -139,19 +121,16 @@ public:
 
     /// The Bake panel: its request, job and last result (tests drive it as the panel's buttons do).
     BakePanel& bake() { return bake_; }
-    /// The map generator panel (open it with open_generator()).
+    /// The map generator panel (settings().generator_open shows it).
     MapGeneratorPanel& generator() { return generator_; }
-    void open_generator(bool open) { settings_.generator_open = open; }
     /// False until a frame has drawn every pane with its technique and the scene's maps. The first frame
     /// only shows the window and the UI; the technique scene (maps) is made at the start of the second.
     bool complete_frame_drawn() const { return complete_frame_drawn_; }
-    /// The command-line flags that reproduce the current camera and light (`--view Y,P,D [--ortho] --light A,E`;
-    /// empty in free-fly mode, which has no orbit equivalent). Shown in the Scene panel.
-    std::string view_flags() const;
     /// The camera the panes draw from this frame (after the mode, the fit and the orthographic toggle).
     renderer::Camera current_camera() const { return scene_view().camera; }
-    /// The arcball camera (tests drive it; the UI selects it with CameraMode::Arcball).
-    ArcballCamera& arcball() { return arcball_; }
+    /// The cameras (tests drive the arcball as the mouse does; view_flags() gives the `relief render` flags
+    /// of this view, shown in the Scene panel).
+    ViewCameras& cameras() { return cameras_; }
     /// The pane ids currently shown.
     std::vector<std::string> pane_ids() const;
 
@@ -163,23 +142,12 @@ private:
     void update_technique_scene();
     void take_scene_result();
     void update_pane_meshes();
-    void load_map(MapSlot kind, const std::string& path);
-    void show_scene_maps();
-    void set_map(MapSlot kind, maps::ImageF image, std::string source);
-    SceneMap& map_slot(MapSlot kind);
+    void load_map(MapSlot kind, const std::string& path);  ///< into its slot, remembered in the settings
     renderer::SceneView scene_view() const;
-    void fit(int which);  // 0 above, 1 front, 2 any angle
-    TechniquePane* find_technique(const std::string& id);
-    TechniquePane* truth_technique();
 
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
-    void update_light(double dt);
     void rebuild_panes();
-    void poll_hot_reload(double now);
-    void reload_all_shaders();
-
-    void restore_scene_maps();  ///< the Maps section's "Restore scene maps"
 
     // over the panes (viewer_ui.cpp)
     void draw_pane_labels(Rect scene_area);
@@ -196,11 +164,9 @@ private:
     mesh::Mesh mesh_;
     renderer::GpuMesh gpu_mesh_;
     bool mesh_is_builtin_ = true;
-    bool user_maps_ = false;         ///< the height/normal slots hold loaded or generated maps: the panes use them
     bool scene_dirty_ = true;        ///< the technique scene must be (re)made before the next pane draw
     bool complete_frame_drawn_ = false;
     int frames_seen_ = 0;
-    float scene_radius_ = 1.0f;
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
     bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
     SceneJobs jobs_;
@@ -208,19 +174,10 @@ private:
     /// the change needs a new mesh of the technique's own (ground truth density, dense meshes): that mesh is
     /// made on a SceneJobs pane-mesh job while the pane keeps drawing the values it has (the UI never waits for it).
     std::map<std::string, ParamValues> drawn_values_;
-    SceneMap height_, normal_, albedo_;
-    /// An object-space bake for the object-space normal pane (encoded like the normal slot); any new height or
-    /// normal map clears it (set_map), since it would no longer match them.
-    maps::ImageF baked_object_normals_;
-
-    OrbitCamera orbit_;
-    FlyCamera fly_;
-    ArcballCamera arcball_;
-    bool initial_view_pending_ = false;  ///< options_.view is applied at the first fit
+    MapSlots maps_;
+    ViewCameras cameras_;
     glm::vec2 mesh_y_range_{0.0f, 1.0f};  ///< min and max y of the mesh (the RecolorFromY debug view)
     bool dragging_wipe_ = false;
-    int pending_fit_ = -1;      ///< fit to run at the next frame (0 above, 1 front, 2 this angle)
-    float pane_aspect_ = 16.0f / 9.0f;
 
     double next_reload_check_ = 0.0;
 
@@ -231,11 +188,8 @@ private:
 
     MapGeneratorPanel generator_;
     int applied_generator_serial_ = 0;
-    void take_generator_result();
 
     BakePanel bake_;
-    /// A finished bake's maps into the slots (tangent-space normals and heights; object-space normals to their pane).
-    void apply_bake(const BakeOutput& bake);
 
     SidePanel side_panel_;  ///< after everything it edits
 

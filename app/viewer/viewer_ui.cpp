@@ -83,11 +83,11 @@ void SidePanel::draw_scene_section() {
     ImGui::TextDisabled("or drop a model or an image on the window");
     ImGui::TextUnformatted("Fit view:");
     ImGui::SameLine();
-    if (ImGui::Button("Above")) actions_.fit(0);
+    if (ImGui::Button("Above")) actions_.fit(Fit::FromAbove);
     ImGui::SameLine();
-    if (ImGui::Button("Front")) actions_.fit(1);
+    if (ImGui::Button("Front")) actions_.fit(Fit::Front);
     ImGui::SameLine();
-    if (ImGui::Button("This angle")) actions_.fit(2);
+    if (ImGui::Button("This angle")) actions_.fit(Fit::ThisAngle);
     int mode = int(state_.settings.camera_mode);
     ImGui::TextUnformatted("Camera:");
     ImGui::SameLine();

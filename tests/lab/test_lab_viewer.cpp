@@ -74,7 +74,7 @@ TEST_F(LabViewer, ViewLightAndOrthoOptionsAndTheFlagsTextAgree) {
     Viewer viewer(o, library);
     host.render(viewer);
     host.render(viewer);
-    EXPECT_EQ(viewer.view_flags(), "--view 30.00,-40.00,2.5 --light 70.00,12.50");
+    EXPECT_EQ(viewer.cameras().view_flags(viewer.settings()), "--view 30.00,-40.00,2.5 --light 70.00,12.50");
     const renderer::Camera c = viewer.current_camera();
     EXPECT_NEAR(glm::distance(c.position, c.target), 2.5f, 1e-5f);
     OrbitCamera expected;
@@ -85,9 +85,9 @@ TEST_F(LabViewer, ViewLightAndOrthoOptionsAndTheFlagsTextAgree) {
     viewer.edit_settings().orthographic = true;
     EXPECT_TRUE(viewer.current_camera().orthographic);
     EXPECT_NEAR(viewer.current_camera().ortho_half_height, 2.5f * std::tan(glm::radians(20.0f)), 1e-5f);
-    EXPECT_EQ(viewer.view_flags(), "--view 30.00,-40.00,2.5 --ortho --light 70.00,12.50");
+    EXPECT_EQ(viewer.cameras().view_flags(viewer.settings()), "--view 30.00,-40.00,2.5 --ortho --light 70.00,12.50");
     viewer.edit_settings().camera_mode = CameraMode::Fly;
-    EXPECT_EQ(viewer.view_flags(), "") << "free fly has no --view equivalent";
+    EXPECT_EQ(viewer.cameras().view_flags(viewer.settings()), "") << "free fly has no --view equivalent";
 }
 
 TEST_F(LabViewer, RecolorFromYIsBrightAtTheTopAndDarkAtTheBottom) {

@@ -117,7 +117,8 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "baked " + bake_data("quad_high.obj"), MessageLevel::Info));
-    EXPECT_EQ(viewer.map_source(MapSlot::Normal).rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u) << viewer.map_source(MapSlot::Normal);
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source.rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u)
+        << viewer.maps().slot(MapSlot::Normal).source;
 
     // The same bake, straight from the baker: the low-poly is the scene's model as loaded.
     bake::MapBakeSettings s = BakeRequest::default_bake_settings();
@@ -202,7 +203,7 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     OpenAtEnd open_at_end{gate};
     host.render(viewer);
     host.render(viewer);
-    const std::string before = viewer.map_source(MapSlot::Normal);
+    const std::string before = viewer.maps().slot(MapSlot::Normal).source;
     const maps::Image8 normals_before = viewer.technique_scene()->tangent_normal_map();
     ASSERT_EQ(before.rfind("scene: bricks", 0), 0u) << before;
 
@@ -225,7 +226,7 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     EXPECT_FALSE(viewer.bake().in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake cancelled", MessageLevel::Info));
     EXPECT_EQ(viewer.bake().last(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapSlot::Normal), before) << "no result applied";
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, before) << "no result applied";
     EXPECT_FALSE(viewer.scene_preparing());
     EXPECT_EQ(viewer.technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
     EXPECT_FALSE(host.render(viewer).empty());
@@ -239,7 +240,7 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     Viewer viewer(options_for(bake_data("quad_low.obj")), library);
     host.render(viewer);
     host.render(viewer);
-    const std::string before = viewer.map_source(MapSlot::Normal);
+    const std::string before = viewer.maps().slot(MapSlot::Normal).source;
     BakeRequest request = viewer.bake().request();
     request.settings.width = request.settings.height = 32;
 
@@ -264,7 +265,7 @@ TEST_F(ViewerBake, BadInputsAreMessagesNotCrashes) {
     EXPECT_FALSE(viewer.bake().in_progress());
     EXPECT_TRUE(any_message_contains(viewer, "bake: samples: must be 1, 4 or 16, not '3'", MessageLevel::Error));
     EXPECT_EQ(viewer.bake().last(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapSlot::Normal), before);
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, before);
 
     // A low-poly without UVs: a message before any work.
     Viewer no_uvs(options_for(bake_data("no_uvs.obj")), library);
@@ -301,8 +302,8 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     viewer.bake().start(request);
     pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
-    EXPECT_EQ(viewer.map_source(MapSlot::Height), "height maker: sphere");
-    EXPECT_EQ(viewer.map_source(MapSlot::Normal), "derived from the height map");
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "height maker: sphere");
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, "derived from the height map");
 
     const mesh::Mesh sphere = mesh::make_builtin("sphere");
     const bake::HeightMap direct = bake::ray_cast_height_map(sphere, bake::fit_height_view(sphere, {0, -1, 0}, 64));

@@ -217,7 +217,7 @@ TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
     ViewerOptions o = deterministic_options();
     o.panes = {"phong"};
     Viewer viewer(o, library);
-    viewer.open_generator(true);
+    viewer.edit_settings().generator_open = true;
     MapRecipe& recipe = viewer.generator().recipe();
     recipe.generator = "bricks";
     recipe.generator_params = {{"size", "1024"}, {"rows", "6"}};
@@ -228,8 +228,8 @@ TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
     viewer.generator().wait();
     viewer.edit_settings().debug_view = DebugView::NormalMap;
     const maps::Image8 img = host.render(viewer);
-    EXPECT_EQ(viewer.map_source(MapSlot::Normal), "map generator");
-    EXPECT_EQ(viewer.map_source(MapSlot::Height), "map generator") << "the stack's original height goes along";
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, "map generator");
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "map generator") << "the stack's original height goes along";
     ASSERT_NE(viewer.generator().result(), nullptr);
     EXPECT_EQ(viewer.generator().result()->image.width, 1024);
     EXPECT_TRUE(test::matches_golden("viewer", "generator_800x450", img, kUiTolerance));

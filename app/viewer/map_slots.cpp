@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/map_slots.h"
+
+#include "core/error.h"
+#include "maps/image_io.h"
+#include "maps/normal_encoding.h"
+
+#include <filesystem>
+
+namespace relief::viewer {
+
+namespace {
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+}  // namespace
+
+SceneMap& MapSlots::slot(MapSlot kind) {
+    switch (kind) {
+        case MapSlot::Height: return height;
+        case MapSlot::Normal: return normal;
+        case MapSlot::Albedo: return albedo;
+    }
+    return height;
+}
+
+const SceneMap& MapSlots::slot(MapSlot kind) const { return const_cast<MapSlots*>(this)->slot(kind); }
+
+bool MapSlots::set(MapSlot kind, maps::ImageF image, std::string source) {
+    if (kind != MapSlot::Albedo) baked_object_normals = maps::ImageF{};
+    SceneMap& s = slot(kind);
+    s.texture = upload_map(image, kind, std::string("viewer.") + to_string(kind));
+    s.image = std::move(image);
+    s.source = std::move(source);
+    return kind == MapSlot::Albedo;  // the technique panes shade with it (renderer::SceneMaps::albedo)
+}
+
+bool MapSlots::load(MapSlot kind, const std::string& path, MessageLog& messages) {
+    try {
+        maps::LoadedImage img =
+            maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
+        set(kind, std::move(img.image), path);
+        if (kind != MapSlot::Albedo) user_maps = true;
+        messages.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+        return true;
+    } catch (const Error& e) {
+        messages.add(MessageLevel::Error, e.what());
+        return false;
+    }
+}
+
+void MapSlots::show_scene_maps(const renderer::TechniqueScene& scene) {
+    const int size = scene.heights().width;
+    const std::string what = "scene: bricks " + std::to_string(size) + "x" + std::to_string(size) + ", " +
+                             std::to_string(scene.height_bits()) + "-bit heights";
+    set(MapSlot::Height, scene.heights(), what);
+    set(MapSlot::Normal, maps::to_float(scene.tangent_normal_map()), what);
+}
+
+void MapSlots::scene_made(const renderer::TechniqueScene& scene) {
+    if (!user_maps) show_scene_maps(scene);
+    else if (!normal.present())  // a height map alone (e.g. from the Height Maker): show the normals made from it
+        set(MapSlot::Normal, maps::to_float(scene.tangent_normal_map()), "derived from the height map");
+}
+
+bool MapSlots::restore_scene_maps(const renderer::TechniqueScene* scene) {
+    if (scene) show_scene_maps(*scene);
+    const bool remake = user_maps || albedo.present();
+    user_maps = false;
+    albedo = SceneMap{};
+    return remake;
+}
+
+bool MapSlots::take_generator_result(const maps::Map& r, const maps::Map& original) {
+    const auto encoded = [](const maps::Map& m) {
+        maps::ImageF out(m.image.width, m.image.height, 3);
+        for (int y = 0; y < m.image.height; ++y)
+            for (int x = 0; x < m.image.width; ++x)
+                for (int c = 0; c < 3; ++c)
+                    out.at(x, y, c) = float(maps::encode_normal_component(m.image.at(x, y, c))) / 255.0f;
+        return out;
+    };
+    if (r.kind == maps::MapKind::Normal && r.image.channels >= 3) {
+        set(MapSlot::Normal, encoded(r), "map generator");
+        if (original.kind == maps::MapKind::Height) set(MapSlot::Height, original.image, "map generator");
+        return user_maps = true;
+    }
+    if (r.kind == maps::MapKind::Height) {
+        set(MapSlot::Height, r.image, "map generator");
+        return user_maps = true;
+    }
+    if (r.kind == maps::MapKind::Color) return set(MapSlot::Albedo, r.image, "map generator");
+    return false;
+}
+
+bool MapSlots::take_bake(const BakeOutput& r, bool object_space_fits, MessageLog& messages) {
+    if (r.kind == BakeKind::HeightFromModel) {
+        set(MapSlot::Height, height_with_neutral_misses(r.height), "height maker: " + file_name(r.low_name));
+        normal = SceneMap{};  // the scene derives normals from the new heights (scene_made shows them)
+        return user_maps = true;
+    }
+    const std::string source = "bake: " + file_name(r.high_path) + " onto " + file_name(r.low_name);
+    bool remake = false;
+    if (!r.normals.height.empty()) {
+        set(MapSlot::Height, normalised_bake_height(r.normals), source);
+        remake = user_maps = true;
+    }
+    if (r.normal_space == bake::NormalSpace::Tangent) {
+        set(MapSlot::Normal, encoded_normals(r.normals.normal), source);
+        remake = user_maps = true;
+    } else if (object_space_fits) {
+        // The object-space map covers the UV range once: it goes to the object-space normal pane (objnormal).
+        baked_object_normals = encoded_normals(r.normals.normal);
+        remake = user_maps = true;
+        messages.add(MessageLevel::Info,
+                     "bake: the object-space normals go to the object-space normal pane (objnormal)");
+    } else {
+        messages.add(MessageLevel::Info,
+                     "bake: object-space normals are not shown: this mesh's UVs repeat the maps, and an "
+                     "object-space map must cover its UV range once; Save writes them");
+    }
+    return remake;
+}
+
+renderer::SceneMaps MapSlots::scene_inputs() const {
+    renderer::SceneMaps m;
+    if (user_maps) m = {height.image, normal.image, baked_object_normals, {}};
+    m.albedo = albedo.image;
+    return m;
+}
+
+}  // namespace relief::viewer
