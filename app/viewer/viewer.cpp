@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "app/viewer/viewer.h"
 
+#include "app/viewer/overlays.h"
 #include "app/viewer/param_controls.h"
 #include "core/error.h"
 #include "maps/image_io.h"
@@ -24,11 +25,6 @@ namespace {
 constexpr double kReloadCheckSeconds = 0.5;
 constexpr float kPanelWidth = 370.0f;
 
-bool is_builtin_mesh(const std::string& name) {
-    const std::vector<std::string> builtins = mesh::builtin_mesh_names();
-    return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
-}
-
 }  // namespace
 
 std::vector<std::string> default_pane_ids() { return {"phong", "bump", "normal", "pom"}; }
@@ -37,11 +33,16 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
     : options_(std::move(options)),
       library_(library),
       pane_renderer_(library_, renderer::query_gl_info().timer_queries_trustworthy),
-      jobs_(SceneJobs::Context{.mesh_loader = options_.mesh_loader,
-                               .allow_files_outside_folder = options_.allow_files_outside_folder,
-                               .job_hook = options_.job_hook,
-                               .wait = options_.deterministic || options_.wait_for_scene}),
-      bake_(BakePanel::Context{.low_poly = mesh_,
+      scene_(ViewerScene::Context{.messages = messages_,
+                                  .maps = maps_,
+                                  .cameras = cameras_,
+                                  .values = values_,
+                                  .mesh_name = settings_.mesh,
+                                  .jobs = {.mesh_loader = options_.mesh_loader,
+                                           .allow_files_outside_folder = options_.allow_files_outside_folder,
+                                           .job_hook = options_.job_hook,
+                                           .wait = options_.deterministic || options_.wait_for_scene}}),
+      bake_(BakePanel::Context{.low_poly = scene_.mesh(),
                                .low_poly_name = settings_.mesh,
                                .messages = messages_,
                                .mesh_loader = options_.mesh_loader,
@@ -50,7 +51,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
       side_panel_(SidePanel::State{.settings = settings_,
                                    .values = values_,
                                    .techniques = techniques_,
-                                   .mesh = mesh_,
+                                   .mesh = scene_.mesh(),
                                    .height = maps_.height,
                                    .normal = maps_.normal,
                                    .albedo = maps_.albedo,
@@ -65,15 +66,15 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                                    .bake = bake_,
                                    .deterministic = options_.deterministic},
                   SidePanel::Actions{
-                      .load_mesh = [this](const std::string& name) { load_mesh(name); },
+                      .load_mesh = [this](const std::string& name) { scene_.load_mesh(name); },
                       .fit = [this](Fit which) { cameras_.fit(which, settings_.camera_mode); },
                       .view_flags = [this] { return cameras_.view_flags(settings_); },
                       .panes_changed = [this] { rebuild_panes(); },
-                      .scene_params_committed = [this] { scene_dirty_ = true; },
+                      .scene_params_committed = [this] { scene_.invalidate(); },
                       .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
                       .restore_scene_maps =
                           [this] {
-                              if (maps_.restore_scene_maps(technique_scene_.get())) scene_dirty_ = true;
+                              if (maps_.restore_scene_maps(scene_.technique_scene())) scene_.invalidate();
                               settings_.height_map.clear();
                               settings_.normal_map.clear();
                               settings_.albedo_map.clear();
@@ -132,7 +133,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         if (!pane_renderer_.panes().empty() && techniques_[i].get() == pane_renderer_.panes().back().source)
             side_panel_.select_technique(int(i));
 
-    load_mesh(options_.mesh.value_or(settings_.mesh));
+    scene_.load_mesh(options_.mesh.value_or(settings_.mesh));
     const auto map_path = [](const std::optional<std::string>& cli, const std::string& remembered) {
         return cli ? *cli : remembered;
     };
@@ -151,146 +152,16 @@ Viewer::~Viewer() = default;
 // ---------------------------------------------------------------------------------------------------------------------
 // Scene
 
-void Viewer::load_mesh(const std::string& name_or_path) {
-    if (is_builtin_mesh(name_or_path)) {
-        set_mesh(mesh::make_builtin(name_or_path), name_or_path);
-    } else if (is_model_path(name_or_path)) {
-        // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
-        jobs_.load_model(name_or_path);
-        if (jobs_.waits()) take_model_result();  // scripted runs: the frame that asks shows it
-    } else {
-        messages_.add(
-            MessageLevel::Error,
-            "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
-        if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
-    }
-}
-
-void Viewer::take_model_result() {
-    // A queued request starts as one is taken: in waiting runs it is done at once, so take it too.
-    while (std::optional<SceneJobs::ModelLoad> load = jobs_.take_model()) {
-        if (load->loaded) {
-            messages_.add(
-                MessageLevel::Info,
-                load->path + ": " + load->loaded->report.summary() +
-                    (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
-            set_mesh(std::move(load->loaded->mesh), load->path);
-        } else {
-            messages_.add(MessageLevel::Error, load->error);
-            if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
-        }
-        if (!jobs_.waits()) break;
-    }
-}
-
-void Viewer::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
-    mesh_ = std::move(m);
-    gpu_mesh_ = renderer::GpuMesh(mesh_);
-    mesh_is_builtin_ = is_builtin_mesh(name_or_path);
-    settings_.mesh = name_or_path;
-    cameras_.set_mesh(mesh_);
-    mesh_y_range_ = glm::vec2(0.0f, 1.0f);
-    if (!mesh_.vertices.empty()) {
-        mesh_y_range_ = glm::vec2(mesh_.vertices[0].position.y);
-        for (const mesh::Vertex& v : mesh_.vertices) mesh_y_range_ = glm::vec2(std::min(mesh_y_range_.x, v.position.y), std::max(mesh_y_range_.y, v.position.y));
-    }
-    scene_dirty_ = true;
-}
-
-void Viewer::update_technique_scene() {
-    // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
-    // dropped), so no request ever blocks the UI thread on a join.
-    if (jobs_.scene_done()) take_scene_result();
-    if (!scene_dirty_ || jobs_.scene_running()) return;
-    scene_dirty_ = false;
-    // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
-    // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
-    // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
-    SceneJobs::SceneInputs inputs;
-    inputs.maps = maps_.scene_inputs();
-    inputs.scene_params = values_.at("scene");
-    // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
-    // own meshes (the ground truth's displaced mesh, dense meshes).
-    inputs.maps_ahead = renderer::kNeedsNoMaps;
-    for (const Pane& p : pane_renderer_.panes()) {
-        inputs.maps_ahead |= p.source->info().maps;
-        inputs.pane_values.emplace_back(p.source->id(), values_.at(p.source->id()));
-    }
-    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
-    inputs.builtin_name = settings_.mesh;
-    jobs_.start_scene(std::move(inputs));
-    if (jobs_.waits()) take_scene_result();  // screenshots, goldens: the frame that asks draws it
-}
-
-void Viewer::take_scene_result() {
-    std::string error;
-    std::unique_ptr<renderer::TechniqueSceneData> data = jobs_.take_scene(&error);
-    if (scene_dirty_) return;  // something changed meanwhile: the next preparation replaces this one
-    scene_ready_ = true;
-    technique_scene_.reset();
-    try {
-        if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
-        technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
-        drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
-    } catch (const Error& e) {
-        messages_.add(MessageLevel::Error, e.what());
-        return;
-    }
-    maps_.scene_made(*technique_scene_);
-}
-
-void Viewer::update_pane_meshes() {
-    if (!technique_scene_) return;
-    if (jobs_.pane_mesh_done()) {
-        std::string error;
-        std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
-        if (!error.empty()) messages_.add(MessageLevel::Error, error);
-        // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
-        // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
-        std::string prefix = technique_scene_->cache_key();
-        prefix += '|';
-        if (made && made->key.rfind(prefix, 0) == 0) {
-            prefix += made->id;
-            prefix += '|';
-            technique_scene_->drop_prepared_meshes(prefix);
-            technique_scene_->add_prepared_mesh(made->key, std::move(made->mesh));
-        }
-    }
-    std::vector<TechniquePane*> shown;
-    for (const Pane& p : pane_renderer_.panes()) shown.push_back(p.source);
-    if (settings_.error_heat_map)
-        if (TechniquePane* truth = find_truth(techniques_)) shown.push_back(truth);
-    for (TechniquePane* t : shown) {
-        if (!t->ensure_built()) continue;
-        const std::string& id = t->id();
-        const ParamValues& wanted = values_.at(id);
-        const auto drawn = drawn_values_.find(id);
-        if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
-        const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
-        const bool same_mesh = drawn != drawn_values_.end() && key == t->prepared_mesh_key(*technique_scene_, drawn->second);
-        if (!key || same_mesh || technique_scene_->has_prepared_mesh(*key)) {
-            drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
-            continue;
-        }
-        if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends
-        jobs_.start_pane_mesh(technique_scene_->data(), id, wanted);
-        if (jobs_.waits()) {  // screenshots, goldens: shown in this frame
-            update_pane_meshes();
-            return;
-        }
-    }
-}
-
 void Viewer::load_map(MapSlot kind, const std::string& path) {
     if (!maps_.load(kind, path, messages_)) return;
-    scene_dirty_ = true;  // the panes follow (next frame)
+    scene_.invalidate();  // the panes follow (next frame)
     (kind == MapSlot::Height   ? settings_.height_map
      : kind == MapSlot::Normal ? settings_.normal_map
                                : settings_.albedo_map) = path;
 }
 
 void Viewer::open_file(const std::string& path) {
-    if (is_model_path(path)) load_mesh(path);
+    if (is_model_path(path)) scene_.load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
     else
         messages_.add(MessageLevel::Error,
@@ -298,7 +169,8 @@ void Viewer::open_file(const std::string& path) {
 }
 
 renderer::SceneView Viewer::scene_view() const {
-    renderer::SceneView v = technique_scene_ ? technique_scene_->view() : renderer::SceneView{};
+    const renderer::TechniqueScene* scene = scene_.technique_scene();
+    renderer::SceneView v = scene ? scene->view() : renderer::SceneView{};
     v.camera = cameras_.camera(settings_.camera_mode, settings_.orthographic);
     apply_light_settings(settings_.light, cameras_.scene_radius(), v.light);
     return v;
@@ -317,6 +189,12 @@ void Viewer::rebuild_panes() {
     settings_.panes = known;
 }
 
+std::vector<TechniquePane*> Viewer::shown_techniques() const {
+    std::vector<TechniquePane*> shown;
+    for (const Pane& p : pane_renderer_.panes()) shown.push_back(p.source);
+    return shown;
+}
+
 std::vector<std::string> Viewer::pane_ids() const {
     std::vector<std::string> ids;
     for (const Pane& p : pane_renderer_.panes()) ids.push_back(p.source->id());
@@ -328,7 +206,7 @@ void Viewer::check_shaders_now() {
     reload_changed_programs(techniques_, pane_renderer_, messages_);
 }
 
-bool Viewer::busy() const { return generator_.running() || bake_.running() || jobs_.busy(); }
+bool Viewer::busy() const { return generator_.running() || bake_.running() || scene_.jobs().busy(); }
 
 std::optional<std::string> Viewer::take_screenshot_request() {
     std::optional<std::string> r = std::move(screenshot_request_);
@@ -384,17 +262,18 @@ void Viewer::frame(const FrameInput& in) {
         applied_generator_serial_ = generator_.result_serial();
         // May mark the scene dirty: it is remade just below, in this frame.
         if (const maps::Map* r = generator_.result(); r && generator_.send_to_scene)
-            scene_dirty_ |= maps_.take_generator_result(*r, generator_.output()->original);
+            if (maps_.take_generator_result(*r, generator_.output()->original)) scene_.invalidate();
     }
     if (const BakeOutput* baked = bake_.collect()) {  // may mark the scene dirty too
-        const bool object_space_fits = technique_scene_ && technique_scene_->mesh_info().uv_tiles == glm::vec2(1.0f);
-        scene_dirty_ |= maps_.take_bake(*baked, object_space_fits, messages_);
+        const renderer::TechniqueScene* scene = scene_.technique_scene();
+        const bool object_space_fits = scene && scene->mesh_info().uv_tiles == glm::vec2(1.0f);
+        if (maps_.take_bake(*baked, object_space_fits, messages_)) scene_.invalidate();
     }
-    take_model_result();                                                // so may a model that finished loading
+    scene_.update_model();  // so may a model that finished loading
     // The first frame shows the window at once; the scene (its maps; the object-space bake only when a pane
     // needs it) is prepared from the second on, in the background.
     const bool first_frame = frames_seen_ == 0;
-    if (!first_frame) update_technique_scene();
+    if (!first_frame) scene_.update(shown_techniques());
     ++frames_seen_;
     if (const auto placed =
             place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
@@ -407,17 +286,20 @@ void Viewer::frame(const FrameInput& in) {
     if (clock_seconds_ >= next_reload_check_) check_shaders_now();
     if (settings_.ui_visible) side_panel_.draw(float(scene_area.x), float(in.framebuffer_height));
     generator_.draw(&settings_.generator_open);
-    if (!first_frame) update_technique_scene();  // a change made in the panels (deterministic: shown at once)
-    update_pane_meshes();
+    if (!first_frame) scene_.update(shown_techniques());  // a change made in the panels (deterministic: shown at once)
+    std::vector<TechniquePane*> meshes_for = shown_techniques();
+    if (settings_.error_heat_map)
+        if (TechniquePane* truth = find_truth(techniques_)) meshes_for.push_back(truth);
+    scene_.update_pane_meshes(meshes_for);
 
     const PaneFrame shown{.settings = settings_,
-                          .scene = technique_scene_.get(),
-                          .drawn_values = drawn_values_,
-                          .scene_ready = scene_ready_,
-                          .scene_preparing = scene_preparing(),
-                          .mesh = gpu_mesh_,
-                          .mesh_triangles = mesh_.triangle_count(),
-                          .mesh_y_range = mesh_y_range_,
+                          .scene = scene_.technique_scene(),
+                          .drawn_values = scene_.drawn_values(),
+                          .scene_ready = scene_.ready(),
+                          .scene_preparing = scene_.preparing(),
+                          .mesh = scene_.gpu_mesh(),
+                          .mesh_triangles = scene_.mesh().triangle_count(),
+                          .mesh_y_range = scene_.mesh_y_range(),
                           .scene_radius = cameras_.scene_radius(),
                           .height = maps_.height,
                           .normal = maps_.normal,
@@ -426,8 +308,8 @@ void Viewer::frame(const FrameInput& in) {
                           .messages = messages_};
     complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height,
                                                    scene_area, scene_view(), shown);
-    draw_pane_labels(scene_area);  // after rendering, so labels show this frame's costs
-    draw_toasts(scene_area);
+    draw_pane_labels(settings_, pane_renderer_, scene_, options_.deterministic, scene_area);  // this frame's costs
+    draw_toasts(messages_, clock_seconds_, pane_renderer_, techniques_, scene_area);
     // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
     double gpu_wait_ms = 0.0;
     for (const Pane& p : pane_renderer_.panes())

@@ -22,6 +22,7 @@
 #include "app/viewer/settings.h"
 #include "app/viewer/side_panel.h"
 #include "app/viewer/view_cameras.h"
+#include "app/viewer/viewer_scene.h"
 #include "mesh/mesh_io.h"
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
@@ -103,17 +104,14 @@ public:
     const MapSlots& maps() const { return maps_; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return pane_renderer_.last_triangles(); }
-    /// What the technique panes draw: null before the second frame and for a model without UVs.
-    const renderer::TechniqueScene* technique_scene() const { return technique_scene_.get(); }
-    /// True from a change that needs a new technique scene (a model, maps, scene parameters) until the
-    /// frame that puts it in place. Meanwhile the panes draw the previous scene and say "preparing".
-    /// The CPU part runs in the background; in deterministic mode the frame waits for it.
-    bool scene_preparing() const { return scene_dirty_ || jobs_.scene_running() || jobs_.scene_done(); }
-    /// The background jobs on what the panes show. jobs().model_loading(): a model file loads (Assimp and
-    /// tangents; deterministic and scripted runs wait for it), the current mesh stays meanwhile and
-    /// settings().mesh names it until the new one is in. jobs().pane_mesh_preparing(): a pane's own mesh (ground
-    /// truth, dense mesh) for changed parameters is made, the pane draws its previous values meanwhile.
-    const SceneJobs& jobs() const { return jobs_; }
+    /// What the panes show. scene().technique_scene(): what the technique panes draw (null before the second
+    /// frame and for a model without UVs). scene().preparing(): from a change that needs a new technique scene
+    /// (a model, maps, scene parameters) until the frame that puts it in place; meanwhile the panes draw the
+    /// previous scene and say "preparing" (the CPU part runs in the background; deterministic runs wait).
+    /// scene().jobs().model_loading(): a model file loads, the current mesh stays meanwhile and settings().mesh
+    /// names it until the new one is in; jobs().pane_mesh_preparing(): a pane's own mesh (ground truth, dense
+    /// mesh) for changed parameters is made, the pane draws its previous values meanwhile.
+    const ViewerScene& scene() const { return scene_; }
     /// A technique's (or "scene"'s) parameter values: the UI edits them; tests may too (from the next frame).
     ParamValues& edit_values(const std::string& id) { return values_.at(id); }
     /// True while a background job (map stack, bake, scene preparation, a pane's mesh) runs.
@@ -135,23 +133,13 @@ public:
     std::vector<std::string> pane_ids() const;
 
 private:
-    // scene
-    void load_mesh(const std::string& name_or_path);
-    void set_mesh(mesh::Mesh m, const std::string& name_or_path);
-    void take_model_result();
-    void update_technique_scene();
-    void take_scene_result();
-    void update_pane_meshes();
+    std::vector<TechniquePane*> shown_techniques() const;  ///< the panes' techniques, in pane order
     void load_map(MapSlot kind, const std::string& path);  ///< into its slot, remembered in the settings
     renderer::SceneView scene_view() const;
 
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
     void rebuild_panes();
-
-    // over the panes (viewer_ui.cpp)
-    void draw_pane_labels(Rect scene_area);
-    void draw_toasts(Rect scene_area);
 
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
@@ -161,22 +149,11 @@ private:
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     PaneRenderer pane_renderer_;  ///< the shown panes, their targets and costs, the viewer's own programs
 
-    mesh::Mesh mesh_;
-    renderer::GpuMesh gpu_mesh_;
-    bool mesh_is_builtin_ = true;
-    bool scene_dirty_ = true;        ///< the technique scene must be (re)made before the next pane draw
     bool complete_frame_drawn_ = false;
     int frames_seen_ = 0;
-    std::unique_ptr<renderer::TechniqueScene> technique_scene_;  ///< null for a model without UVs
-    bool scene_ready_ = false;  ///< a scene preparation has ended once: the panes draw (before: "preparing")
-    SceneJobs jobs_;
-    /// Per technique id, the parameter values its pane draws with. They follow values_ at once, except when
-    /// the change needs a new mesh of the technique's own (ground truth density, dense meshes): that mesh is
-    /// made on a SceneJobs pane-mesh job while the pane keeps drawing the values it has (the UI never waits for it).
-    std::map<std::string, ParamValues> drawn_values_;
     MapSlots maps_;
     ViewCameras cameras_;
-    glm::vec2 mesh_y_range_{0.0f, 1.0f};  ///< min and max y of the mesh (the RecolorFromY debug view)
+    ViewerScene scene_;  ///< after what its context refers to
     bool dragging_wipe_ = false;
 
     double next_reload_check_ = 0.0;

@@ -2,6 +2,7 @@
 // The viewer's ImGui drawing: the side panel's sections (SidePanel: scene, light, panes and their parameters,
 // maps, debug views, profiler, messages; the Bake section is BakePanel's), and the Viewer's labels over each
 // pane and message toasts.
+#include "app/viewer/overlays.h"
 #include "app/viewer/side_panel.h"
 #include "app/viewer/viewer.h"
 
@@ -368,31 +369,32 @@ void SidePanel::draw_messages_section() {
     }
 }
 
-void Viewer::draw_pane_labels(Rect scene_area) {
+void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes, const ViewerScene& scene,
+                      bool deterministic, Rect scenearea) {
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
     const std::vector<PanePlacement> placements =
-        place_panes(settings_.layout, int(pane_renderer_.panes().size()), scene_area, settings_.wipe_position);
+        place_panes(settings.layout, int(panes.panes().size()), scenearea, settings.wipe_position);
     for (size_t i = 0; i < placements.size(); ++i) {
-        const Pane& p = pane_renderer_.panes()[i];
+        const Pane& p = panes.panes()[i];
         const Rect& v = placements[i].visible;
         if (v.width < 40) continue;
         std::string text = p.source->info().short_name;
-        if (settings_.debug_view != DebugView::Off) text += " | debug: " + std::string(to_string(settings_.debug_view));
+        if (settings.debug_view != DebugView::Off) text += " | debug: " + std::string(to_string(settings.debug_view));
         char line[160];
-        if (options_.deterministic || !p.cost.valid) {
+        if (deterministic || !p.cost.valid) {
             std::snprintf(line, sizeof line, "\n%llu tris", static_cast<unsigned long long>(p.triangles));
         } else {
             std::snprintf(line, sizeof line, "\n%.2f ms (%s)  %llu tris", p.cost.milliseconds, renderer::timing_source_name(p.timing_source),
                           static_cast<unsigned long long>(p.triangles));
         }
         text += line;
-        if (settings_.error_heat_map && p.error.measured) {
+        if (settings.error_heat_map && p.error.measured) {
             std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%", p.error.mean_abs_linear, 100.0 * p.error.silhouette_mismatch);
             text += line;
         }
-        if (jobs_.model_loading()) text += "\nloading " + jobs_.model_path() + "...";
-        else if (!scene_ready_ || scene_preparing()) text += "\npreparing the scene (maps, programs)...";
-        else if (!technique_scene_) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
+        if (scene.jobs().model_loading()) text += "\nloading " + scene.jobs().model_path() + "...";
+        else if (!scene.ready() || scene.preparing()) text += "\npreparing the scene (maps, programs)...";
+        else if (!scene.technique_scene()) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         dl->AddRectFilled(ImVec2(pos.x - 3, pos.y - 2), ImVec2(pos.x + size.x + 3, pos.y + size.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);
@@ -402,19 +404,21 @@ void Viewer::draw_pane_labels(Rect scene_area) {
                         p.source->ready() ? "shader error: last good program in use" : "shader error: nothing to draw");
         }
     }
-    if (settings_.layout == PaneLayout::Wipe && placements.size() >= 2) {
+    if (settings.layout == PaneLayout::Wipe && placements.size() >= 2) {
         const float x = float(placements[1].visible.x);
-        dl->AddLine(ImVec2(x, float(scene_area.y)), ImVec2(x, float(scene_area.y + scene_area.height)), IM_COL32(255, 255, 255, 200), 2.0f);
-        const float mid = float(scene_area.y) + 0.5f * float(scene_area.height);
+        dl->AddLine(ImVec2(x, float(scenearea.y)), ImVec2(x, float(scenearea.y + scenearea.height)),
+                    IM_COL32(255, 255, 255, 200), 2.0f);
+        const float mid = float(scenearea.y) + 0.5f * float(scenearea.height);
         dl->AddCircleFilled(ImVec2(x, mid), 7.0f, IM_COL32(255, 255, 255, 220));
     }
 }
 
-void Viewer::draw_toasts(Rect scene_area) {
+void draw_toasts(const MessageLog& messages, double clock_seconds, const PaneRenderer& panes,
+                 const std::vector<std::unique_ptr<TechniquePane>>& techniques, Rect scenearea) {
     // Errors and warnings of the last 8 seconds (and shader errors while they last) at the scene's bottom.
     std::vector<std::pair<ImU32, std::string>> lines;
-    for (const Message& m : messages_) {
-        if (clock_seconds_ - m.time_seconds < 8.0) lines.emplace_back(message_colour(m.level), m.text);
+    for (const Message& m : messages) {
+        if (clock_seconds - m.time_seconds < 8.0) lines.emplace_back(message_colour(m.level), m.text);
     }
     // Shader errors stay on screen while they last, once each.
     const auto add_lasting = [&lines](const std::string& error) {
@@ -423,16 +427,16 @@ void Viewer::draw_toasts(Rect scene_area) {
             if (l.second == error) return;
         lines.emplace_back(message_colour(MessageLevel::Error), error);
     };
-    for (const HotProgram* p : std::as_const(pane_renderer_).own_programs()) add_lasting(p->error());
-    for (const auto& t : techniques_) add_lasting(t->error());
+    for (const HotProgram* p : panes.own_programs()) add_lasting(p->error());
+    for (const auto& t : techniques) add_lasting(t->error());
     if (lines.empty()) return;
     ImDrawList* dl = ImGui::GetBackgroundDrawList();
-    const float wrap = float(scene_area.width) - 24.0f;
-    float y = float(scene_area.y + scene_area.height) - 8.0f;
-    for (auto it = lines.rbegin(); it != lines.rend() && y > float(scene_area.y) + 40.0f; ++it) {
+    const float wrap = float(scenearea.width) - 24.0f;
+    float y = float(scenearea.y + scenearea.height) - 8.0f;
+    for (auto it = lines.rbegin(); it != lines.rend() && y > float(scenearea.y) + 40.0f; ++it) {
         const ImVec2 size = ImGui::CalcTextSize(it->second.c_str(), nullptr, false, wrap);
         y -= size.y + 8.0f;
-        const ImVec2 pos(float(scene_area.x) + 12.0f, y);
+        const ImVec2 pos(float(scenearea.x) + 12.0f, y);
         dl->AddRectFilled(ImVec2(pos.x - 4, pos.y - 3), ImVec2(pos.x + size.x + 4, pos.y + size.y + 3), IM_COL32(0, 0, 0, 190), 3.0f);
         dl->AddText(ImGui::GetFont(), ImGui::GetFontSize(), pos, it->first, it->second.c_str(), nullptr, wrap);
     }

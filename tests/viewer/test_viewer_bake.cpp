@@ -114,7 +114,7 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     request.settings.bake_height = true;
     viewer.bake().start(request);
     EXPECT_TRUE(viewer.bake().in_progress());
-    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "baked " + bake_data("quad_high.obj"), MessageLevel::Info));
     EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source.rfind("bake: quad_high.obj onto quad_low.obj", 0), 0u)
@@ -127,8 +127,8 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     const bake::MapBakeResult direct = bake::bake_maps(mesh::load_mesh(bake_data("quad_low.obj")).mesh,
                                                        mesh::load_mesh(bake_data("quad_high.obj")).mesh, s);
     const maps::Image8 expected = encoded_normals8(direct.normal);
-    ASSERT_NE(viewer.technique_scene(), nullptr);
-    const maps::Image8& panes = viewer.technique_scene()->tangent_normal_map();
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+    const maps::Image8& panes = viewer.scene().technique_scene()->tangent_normal_map();
     ASSERT_EQ(panes.width, 64);
     ASSERT_EQ(panes.height, 64);
     EXPECT_EQ(panes.pixels, expected.pixels) << "the panes draw exactly the baked tangent-space normals";
@@ -140,7 +140,7 @@ TEST_F(ViewerBake, NormalBakeReachesThePanesWithTheBakersValues) {
     EXPECT_GT(tilted, 64u * 32u);
     // The baked height went along: the scene's heights are the normalised distances, quantised to 16 bits.
     const maps::ImageF height = normalised_bake_height(direct);
-    const maps::ImageF& scene_heights = viewer.technique_scene()->heights();
+    const maps::ImageF& scene_heights = viewer.scene().technique_scene()->heights();
     ASSERT_EQ(scene_heights.width, 64);
     for (size_t i = 0; i < height.pixels.size(); ++i) ASSERT_NEAR(scene_heights.pixels[i], height.pixels[i], 0.6f / 65535.0f) << i;
 
@@ -168,7 +168,7 @@ TEST_F(ViewerBake, SaveWritesTheNormalsAndTheHeightTogetherOrNeither) {
     request.settings.width = request.settings.height = 32;
     request.settings.bake_height = true;
     viewer.bake().start(request);
-    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
 
     const std::string dir = test::output_dir("viewer") + "/bake_save_pair";
@@ -204,7 +204,7 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     host.render(viewer);
     host.render(viewer);
     const std::string before = viewer.maps().slot(MapSlot::Normal).source;
-    const maps::Image8 normals_before = viewer.technique_scene()->tangent_normal_map();
+    const maps::Image8 normals_before = viewer.scene().technique_scene()->tangent_normal_map();
     ASSERT_EQ(before.rfind("scene: bricks", 0), 0u) << before;
 
     gate.close();
@@ -227,8 +227,8 @@ TEST_F(ViewerBake, CancelKeepsTheOldMapsAndTheUiRuns) {
     EXPECT_TRUE(any_message_contains(viewer, "bake cancelled", MessageLevel::Info));
     EXPECT_EQ(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, before) << "no result applied";
-    EXPECT_FALSE(viewer.scene_preparing());
-    EXPECT_EQ(viewer.technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
+    EXPECT_FALSE(viewer.scene().preparing());
+    EXPECT_EQ(viewer.scene().technique_scene()->tangent_normal_map().pixels, normals_before.pixels);
     EXPECT_FALSE(host.render(viewer).empty());
     EXPECT_FALSE(viewer.bake().save(test::output_dir("viewer") + "/nothing.png"));
     EXPECT_TRUE(any_message_contains(viewer, "bake: nothing baked yet", MessageLevel::Error));
@@ -300,7 +300,7 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     request.kind = BakeKind::HeightFromModel;
     request.height_resolution = 64;
     viewer.bake().start(request);
-    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "height maker: sphere");
     EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, "derived from the height map");
@@ -308,8 +308,8 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     const mesh::Mesh sphere = mesh::make_builtin("sphere");
     const bake::HeightMap direct = bake::ray_cast_height_map(sphere, bake::fit_height_view(sphere, {0, -1, 0}, 64));
     const maps::ImageF expected = height_with_neutral_misses(direct);
-    ASSERT_NE(viewer.technique_scene(), nullptr);
-    const maps::ImageF& heights = viewer.technique_scene()->heights();
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+    const maps::ImageF& heights = viewer.scene().technique_scene()->heights();
     ASSERT_EQ(heights.width, 64);
     ASSERT_EQ(heights.height, 64);
     size_t hits = 0;
@@ -337,11 +337,11 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
     OpenAtEnd open_models{model_gate}, open_scenes{scene_gate};
     viewer.edit_settings().ui_visible = false;
     host.render(viewer);
-    EXPECT_TRUE(viewer.scene_preparing());
-    pump(host, viewer, [&] { return viewer.scene_preparing(); });
-    ASSERT_NE(viewer.technique_scene(), nullptr);
+    EXPECT_TRUE(viewer.scene().preparing());
+    pump(host, viewer, [&] { return viewer.scene().preparing(); });
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
     const size_t sphere_triangles = mesh::make_builtin("sphere").triangle_count();
-    EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles);
+    EXPECT_EQ(viewer.scene().technique_scene()->cpu_mesh().triangle_count(), sphere_triangles);
     EXPECT_TRUE(viewer.complete_frame_drawn());
     EXPECT_EQ(scene_gate.held(), 1);
 
@@ -350,30 +350,31 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
     const std::string model = bake_data("quad_low.obj");
     viewer.open_file(model);
     const auto old_scene_is_drawn = [&](const char* stage) {
-        ASSERT_NE(viewer.technique_scene(), nullptr) << stage;
-        EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), sphere_triangles) << stage << ": the old scene stays";
+        ASSERT_NE(viewer.scene().technique_scene(), nullptr) << stage;
+        EXPECT_EQ(viewer.scene().technique_scene()->cpu_mesh().triangle_count(), sphere_triangles)
+            << stage << ": the old scene stays";
         EXPECT_EQ(viewer.last_frame_triangles(), sphere_triangles) << stage << ": and is drawn";
     };
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the load is held
-        EXPECT_TRUE(viewer.jobs().model_loading());
+        EXPECT_TRUE(viewer.scene().jobs().model_loading());
         EXPECT_EQ(viewer.settings().mesh, "sphere");
         old_scene_is_drawn("loading");
     }
     EXPECT_EQ(model_gate.held(), 1);
     model_gate.open();
-    pump(host, viewer, [&] { return viewer.jobs().model_loading(); });
+    pump(host, viewer, [&] { return viewer.scene().jobs().model_loading(); });
     EXPECT_EQ(viewer.settings().mesh, model);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the preparation is held
-        EXPECT_TRUE(viewer.scene_preparing());
+        EXPECT_TRUE(viewer.scene().preparing());
         old_scene_is_drawn("preparing");
     }
     EXPECT_EQ(scene_gate.held(), 2);
     scene_gate.open();
-    pump(host, viewer, [&] { return viewer.scene_preparing(); });
-    EXPECT_FALSE(viewer.scene_preparing());
-    EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), 2u);
+    pump(host, viewer, [&] { return viewer.scene().preparing(); });
+    EXPECT_FALSE(viewer.scene().preparing());
+    EXPECT_EQ(viewer.scene().technique_scene()->cpu_mesh().triangle_count(), 2u);
     EXPECT_EQ(viewer.last_frame_triangles(), 2u) << "the panes draw the new mesh";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
 
@@ -384,7 +385,7 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
     viewer.open_file(bake_data("garbage.obj"));
     host.render(viewer);
     model_gate.open();
-    pump(host, viewer, [&] { return viewer.jobs().model_loading() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.scene().jobs().model_loading() || viewer.scene().preparing(); });
     EXPECT_EQ(model_gate.held(), 3);
     EXPECT_TRUE(any_message_contains(viewer, "garbage.obj", MessageLevel::Error));
     EXPECT_EQ(viewer.settings().mesh, bake_data("quad_high.obj"));
@@ -434,11 +435,11 @@ TEST_F(ViewerBake, PanesOwnMeshesArePreparedWithTheScene) {
     viewer.edit_settings().debug_view = DebugView(1);
     host.render(viewer);
     host.render(viewer);
-    ASSERT_NE(viewer.technique_scene(), nullptr);
-    EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 1u);
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+    EXPECT_EQ(viewer.scene().technique_scene()->prepared_mesh_count(), 1u);
     viewer.edit_settings().debug_view = DebugView::Off;
     host.render(viewer);
-    EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u);
+    EXPECT_EQ(viewer.scene().technique_scene()->prepared_mesh_count(), 0u);
     EXPECT_EQ(viewer.last_frame_triangles(), mesh::make_builtin("plane", 2).triangle_count());
 }
 
@@ -454,7 +455,7 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     Viewer viewer(o, library);
     OpenAtEnd open_at_end{gate};
     viewer.edit_settings().ui_visible = false;
-    pump(host, viewer, [&] { return viewer.scene_preparing() || !viewer.complete_frame_drawn(); });
+    pump(host, viewer, [&] { return viewer.scene().preparing() || !viewer.complete_frame_drawn(); });
     const size_t at_2 = mesh::make_builtin("plane", 2).triangle_count(), at_3 = mesh::make_builtin("plane", 3).triangle_count();
     ASSERT_NE(at_2, at_3);
     EXPECT_EQ(viewer.last_frame_triangles(), at_2);
@@ -464,15 +465,15 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     viewer.edit_values("truth").set("density", 3);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the mesh job is held
-        EXPECT_TRUE(viewer.jobs().pane_mesh_preparing());
+        EXPECT_TRUE(viewer.scene().jobs().pane_mesh_preparing());
         EXPECT_TRUE(viewer.busy());
         EXPECT_EQ(viewer.last_frame_triangles(), at_2) << "the previous mesh is drawn meanwhile";
     }
     EXPECT_EQ(gate.held(), 1) << "one job, however many frames ask";
     gate.open();
-    pump(host, viewer, [&] { return viewer.jobs().pane_mesh_preparing(); });
+    pump(host, viewer, [&] { return viewer.scene().jobs().pane_mesh_preparing(); });
     EXPECT_EQ(viewer.last_frame_triangles(), at_3) << "the new mesh is drawn once made";
-    EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u) << "and was taken by the pane";
+    EXPECT_EQ(viewer.scene().technique_scene()->prepared_mesh_count(), 0u) << "and was taken by the pane";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
 }
 
@@ -484,15 +485,15 @@ TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
     viewer.edit_settings().ui_visible = false;
     host.render(viewer);
     host.render(viewer);
-    ASSERT_NE(viewer.technique_scene(), nullptr);
-    ASSERT_EQ(viewer.technique_scene()->mesh_info().uv_tiles, glm::vec2(1.0f));
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+    ASSERT_EQ(viewer.scene().technique_scene()->mesh_info().uv_tiles, glm::vec2(1.0f));
     BakeRequest request = viewer.bake().request();
     request.kind = BakeKind::Normals;
     request.high_path = bake_data("quad_high.obj");
     request.settings.width = request.settings.height = 64;
     request.settings.normal_space = bake::NormalSpace::Object;
     viewer.bake().start(request);
-    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_TRUE(any_message_contains(viewer, "object-space normals go to the object-space normal pane", MessageLevel::Info));
 
@@ -502,16 +503,17 @@ TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
     const bake::MapBakeResult direct = bake::bake_maps(mesh::load_mesh(bake_data("quad_low.obj")).mesh,
                                                        mesh::load_mesh(bake_data("quad_high.obj")).mesh, s);
     const maps::Image8 expected = encoded_normals8(direct.normal);
-    const maps::Image8& shown = viewer.technique_scene()->object_normal_map();
+    const maps::Image8& shown = viewer.scene().technique_scene()->object_normal_map();
     ASSERT_EQ(shown.width, 64);
     EXPECT_EQ(shown.pixels, expected.pixels) << "the object-space pane draws exactly the baked object-space normals";
-    EXPECT_EQ(viewer.last_frame_triangles(), viewer.technique_scene()->cpu_mesh().triangle_count()) << "and the pane drew";
+    EXPECT_EQ(viewer.last_frame_triangles(), viewer.scene().technique_scene()->cpu_mesh().triangle_count())
+        << "and the pane drew";
 
     // The Height Maker's new heights: the object-space map is made from the scene's maps again, not the bake's.
     BakeRequest height = viewer.bake().request();
     height.kind = BakeKind::HeightFromModel;
     height.height_resolution = 64;
     viewer.bake().start(height);
-    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene_preparing(); });
-    EXPECT_NE(viewer.technique_scene()->object_normal_map().pixels, expected.pixels);
+    pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
+    EXPECT_NE(viewer.scene().technique_scene()->object_normal_map().pixels, expected.pixels);
 }

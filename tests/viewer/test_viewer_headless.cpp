@@ -286,9 +286,9 @@ TEST_F(ViewerHeadless, LoadedModelAndMapsReachTheTechniquePanes) {
         viewer.edit_settings().ui_visible = false;
         host.render(viewer);
         const maps::Image8 img = host.render(viewer);
-        EXPECT_NE(viewer.technique_scene(), nullptr) << pane;
-        if (viewer.technique_scene()) {
-            EXPECT_EQ(viewer.technique_scene()->cpu_mesh().triangle_count(), 2u);
+        EXPECT_NE(viewer.scene().technique_scene(), nullptr) << pane;
+        if (viewer.scene().technique_scene()) {
+            EXPECT_EQ(viewer.scene().technique_scene()->cpu_mesh().triangle_count(), 2u);
         }
         EXPECT_EQ(viewer.last_frame_triangles(), 2u) << "the quad itself, not a built-in mesh";
         return img;

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+#include "app/viewer/viewer_scene.h"
+
+#include "core/error.h"
+#include "mesh/mesh_io.h"
+#include "mesh/primitives.h"
+
+#include <algorithm>
+
+namespace relief::viewer {
+
+namespace {
+bool is_builtin_mesh(const std::string& name) {
+    const std::vector<std::string> builtins = mesh::builtin_mesh_names();
+    return std::find(builtins.begin(), builtins.end(), name) != builtins.end();
+}
+}  // namespace
+
+ViewerScene::ViewerScene(Context context) : ctx_(std::move(context)), jobs_(ctx_.jobs) {}
+
+void ViewerScene::load_mesh(const std::string& name_or_path) {
+    if (is_builtin_mesh(name_or_path)) {
+        set_mesh(mesh::make_builtin(name_or_path), name_or_path);
+    } else if (is_model_path(name_or_path)) {
+        // Model files load in the background (Assimp, tangents); the current mesh stays until the new one is in.
+        jobs_.load_model(name_or_path);
+        if (jobs_.waits()) update_model();  // scripted runs: the frame that asks shows it
+    } else {
+        ctx_.messages.add(
+            MessageLevel::Error,
+            "mesh: '" + name_or_path + "' is neither a built-in mesh (plane, sphere, cube, torus) nor a model file");
+        if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
+    }
+}
+
+void ViewerScene::update_model() {
+    // A queued request starts as one is taken: in waiting runs it is done at once, so take it too.
+    while (std::optional<SceneJobs::ModelLoad> load = jobs_.take_model()) {
+        if (load->loaded) {
+            ctx_.messages.add(
+                MessageLevel::Info,
+                load->path + ": " + load->loaded->report.summary() +
+                    (load->loaded->mesh.has_uvs ? "" : " (no UVs: the UV and map debug views show nothing useful)"));
+            set_mesh(std::move(load->loaded->mesh), load->path);
+        } else {
+            ctx_.messages.add(MessageLevel::Error, load->error);
+            if (!gpu_mesh_ && !jobs_.model_loading()) set_mesh(mesh::make_builtin("sphere"), "sphere");
+        }
+        if (!jobs_.waits()) break;
+    }
+}
+
+void ViewerScene::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
+    mesh_ = std::move(m);
+    gpu_mesh_ = renderer::GpuMesh(mesh_);
+    mesh_is_builtin_ = is_builtin_mesh(name_or_path);
+    ctx_.mesh_name = name_or_path;
+    ctx_.cameras.set_mesh(mesh_);
+    mesh_y_range_ = glm::vec2(0.0f, 1.0f);
+    if (!mesh_.vertices.empty()) {
+        mesh_y_range_ = glm::vec2(mesh_.vertices[0].position.y);
+        for (const mesh::Vertex& v : mesh_.vertices)
+            mesh_y_range_ = glm::vec2(std::min(mesh_y_range_.x, v.position.y), std::max(mesh_y_range_.y, v.position.y));
+    }
+    dirty_ = true;
+}
+
+void ViewerScene::update(const std::vector<TechniquePane*>& shown) {
+    // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
+    // dropped), so no request ever blocks the UI thread on a join.
+    if (jobs_.scene_done()) take_scene_result();
+    if (!dirty_ || jobs_.scene_running()) return;
+    dirty_ = false;
+    // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
+    // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
+    // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
+    SceneJobs::SceneInputs inputs;
+    inputs.maps = ctx_.maps.scene_inputs();
+    inputs.scene_params = ctx_.values.at("scene");
+    // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
+    // own meshes (the ground truth's displaced mesh, dense meshes).
+    inputs.maps_ahead = renderer::kNeedsNoMaps;
+    for (const TechniquePane* t : shown) {
+        inputs.maps_ahead |= t->info().maps;
+        inputs.pane_values.emplace_back(t->id(), ctx_.values.at(t->id()));
+    }
+    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
+    inputs.builtin_name = ctx_.mesh_name;
+    jobs_.start_scene(std::move(inputs));
+    if (jobs_.waits()) take_scene_result();  // screenshots, goldens: the frame that asks draws it
+}
+
+void ViewerScene::take_scene_result() {
+    std::string error;
+    std::unique_ptr<renderer::TechniqueSceneData> data = jobs_.take_scene(&error);
+    if (dirty_) return;  // something changed meanwhile: the next preparation replaces this one
+    ready_ = true;
+    technique_scene_.reset();
+    try {
+        if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
+        technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
+        drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
+    } catch (const Error& e) {
+        ctx_.messages.add(MessageLevel::Error, e.what());
+        return;
+    }
+    ctx_.maps.scene_made(*technique_scene_);
+}
+
+void ViewerScene::update_pane_meshes(const std::vector<TechniquePane*>& shown) {
+    if (!technique_scene_) return;
+    if (jobs_.pane_mesh_done()) {
+        std::string error;
+        std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
+        if (!error.empty()) ctx_.messages.add(MessageLevel::Error, error);
+        // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
+        // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
+        std::string prefix = technique_scene_->cache_key();
+        prefix += '|';
+        if (made && made->key.rfind(prefix, 0) == 0) {
+            prefix += made->id;
+            prefix += '|';
+            technique_scene_->drop_prepared_meshes(prefix);
+            technique_scene_->add_prepared_mesh(made->key, std::move(made->mesh));
+        }
+    }
+    for (TechniquePane* t : shown) {
+        if (!t->ensure_built()) continue;
+        const std::string& id = t->id();
+        const ParamValues& wanted = ctx_.values.at(id);
+        const auto drawn = drawn_values_.find(id);
+        if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
+        const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
+        const bool same_mesh =
+            drawn != drawn_values_.end() && key == t->prepared_mesh_key(*technique_scene_, drawn->second);
+        if (!key || same_mesh || technique_scene_->has_prepared_mesh(*key)) {
+            drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
+            continue;
+        }
+        if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends
+        jobs_.start_pane_mesh(technique_scene_->data(), id, wanted);
+        if (jobs_.waits()) {  // screenshots, goldens: shown in this frame
+            update_pane_meshes(shown);
+            return;
+        }
+    }
+}
+
+}  // namespace relief::viewer

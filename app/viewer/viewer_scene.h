@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+// What the panes show: the mesh (built-in or a model file loaded in the background), its GPU copy, and the
+// technique scene made from it with the map slots and the scene parameters (prepared in the background by
+// SceneJobs, uploaded on the UI thread), plus the panes' own meshes (the ground truth's displaced mesh, dense
+// meshes) made when their parameters change. Deterministic and scripted runs wait for each job instead.
+#include "app/viewer/map_slots.h"
+#include "app/viewer/messages.h"
+#include "app/viewer/pane_source.h"
+#include "app/viewer/scene_jobs.h"
+#include "app/viewer/view_cameras.h"
+#include "core/params.h"
+#include "mesh/mesh.h"
+#include "renderer/gpu_mesh.h"
+#include "renderer/technique_scene.h"
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace relief::viewer {
+
+class ViewerScene {
+public:
+    struct Context {
+        MessageLog& messages;
+        MapSlots& maps;
+        ViewCameras& cameras;                              ///< fitted to each new mesh
+        const std::map<std::string, ParamValues>& values;  ///< per technique id, and "scene"
+        std::string& mesh_name;  ///< the settings' mesh: the built-in name or the model path shown
+        SceneJobs::Context jobs;
+    };
+    explicit ViewerScene(Context context);
+
+    /// A built-in mesh by name, or a model file (in the background; the current mesh stays meanwhile). An
+    /// unknown name, or a model that fails while no mesh is shown, gives a message and the sphere.
+    void load_mesh(const std::string& name_or_path);
+    /// Takes a model that finished loading (each frame).
+    void update_model();
+    /// Marks the technique scene for remaking (new maps, scene parameters).
+    void invalidate() { dirty_ = true; }
+    /// Takes a finished preparation and starts the next one when something changed; `shown`: the panes'
+    /// techniques, whose lazy maps and own meshes are made with the scene.
+    void update(const std::vector<TechniquePane*>& shown);
+    /// Takes a finished pane mesh and starts the next one that `shown` needs for its current values.
+    void update_pane_meshes(const std::vector<TechniquePane*>& shown);
+
+    const mesh::Mesh& mesh() const { return mesh_; }
+    const renderer::GpuMesh& gpu_mesh() const { return gpu_mesh_; }
+    glm::vec2 mesh_y_range() const { return mesh_y_range_; }  ///< min and max y (the RecolorFromY debug view)
+    /// Null before the first preparation ends and for a model without UVs.
+    const renderer::TechniqueScene* technique_scene() const { return technique_scene_.get(); }
+    renderer::TechniqueScene* technique_scene() {
+        return technique_scene_.get();
+    }  ///< the panes draw (and cache) with it
+    /// A preparation has ended once: the panes draw (before: "preparing").
+    bool ready() const { return ready_; }
+    /// From a change that needs a new technique scene until the update that puts it in place.
+    bool preparing() const { return dirty_ || jobs_.scene_running() || jobs_.scene_done(); }
+    /// Per technique id, the values its pane draws with (they lag values while the pane's own mesh is made).
+    const std::map<std::string, ParamValues>& drawn_values() const { return drawn_values_; }
+    const SceneJobs& jobs() const { return jobs_; }
+
+private:
+    void set_mesh(mesh::Mesh m, const std::string& name_or_path);
+    void take_scene_result();
+
+    Context ctx_;
+    SceneJobs jobs_;
+    mesh::Mesh mesh_;
+    renderer::GpuMesh gpu_mesh_;
+    bool mesh_is_builtin_ = true;
+    glm::vec2 mesh_y_range_{0.0f, 1.0f};
+    bool dirty_ = true;
+    bool ready_ = false;
+    std::unique_ptr<renderer::TechniqueScene> technique_scene_;
+    std::map<std::string, ParamValues> drawn_values_;
+};
+
+}  // namespace relief::viewer
