@@ -137,14 +137,14 @@ TEST(ViewerSettings, RoundTripAndPartialFiles) {
     s.panes = {"basic.flat", "pom"};
     s.light.color = glm::vec3(1.0f, 0.5f, 0.25f);
     s.debug_view = DebugView::TbnBasis;
-    s.parameters["pom.steps"] = "32";
+    s.parameters["pom.max_steps"] = "32";
     const ViewerSettings back = settings_from_json(settings_to_json(s));
     EXPECT_EQ(back.window_width, 900);
     EXPECT_EQ(back.layout, PaneLayout::Wipe);
     EXPECT_EQ(back.panes, s.panes);
     EXPECT_EQ(back.light.color, s.light.color);
     EXPECT_EQ(back.debug_view, DebugView::TbnBasis);
-    EXPECT_EQ(back.parameters.at("pom.steps"), "32");
+    EXPECT_EQ(back.parameters.at("pom.max_steps"), "32");
     // Partial files keep defaults; wrong types and unknown keys are ignored; sizes are clamped.
     const ViewerSettings partial = settings_from_json(R"({"window_height": 5, "layout": 7, "nonsense": true, "light": {"intensity": 2}})");
     EXPECT_EQ(partial.window_height, 240);
