@@ -47,11 +47,13 @@ GpuMesh::GpuMesh(const mesh::Mesh& mesh)
 }
 
 void GpuMesh::draw(GLenum mode) const {
+    if (!vao_) return;  // no mesh yet (the first model still loading): nothing to draw, not a GL error
     glBindVertexArray(vao_.id());
     glDrawElements(mode, index_count_, GL_UNSIGNED_INT, nullptr);
 }
 
 void GpuMesh::draw_range(GLenum mode, GLsizei first, GLsizei count) const {
+    if (!vao_) return;
     glBindVertexArray(vao_.id());
     glDrawElements(mode, count, GL_UNSIGNED_INT, reinterpret_cast<const void*>(std::uintptr_t(first) * sizeof(std::uint32_t)));
 }

@@ -67,8 +67,8 @@ void BakePanel::start(const BakeRequest& panel_request) {
         return out;
     });
     if (normals) {
-        messages.add(MessageLevel::Info, "bake started: " + request.high_path + " onto " + low_name + " at " +
-                                             size_text(request.settings.width, request.settings.height));
+        messages.add(MessageLevel::Info, "bake started: " + request.high_path + " onto " + file_name(low_name) +
+                                             " at " + size_text(request.settings.width, request.settings.height));
     } else {
         messages.add(MessageLevel::Info, "height from " + low_name + " started at " +
                                              size_text(request.height_resolution, request.height_resolution));

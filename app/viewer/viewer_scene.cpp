@@ -6,6 +6,7 @@
 #include "mesh/primitives.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace relief::viewer {
 
@@ -54,7 +55,9 @@ void ViewerScene::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
     mesh_ = std::move(m);
     gpu_mesh_ = renderer::GpuMesh(mesh_);
     mesh_is_builtin_ = is_builtin_mesh(name_or_path);
-    ctx_.mesh_name = name_or_path;
+    // A model is remembered by its absolute path, so the next session finds it from any working directory.
+    ctx_.mesh_name =
+        mesh_is_builtin_ ? name_or_path : std::filesystem::absolute(name_or_path).lexically_normal().string();
     ctx_.cameras.set_mesh(mesh_);
     mesh_y_range_ = glm::vec2(0.0f, 1.0f);
     if (!mesh_.vertices.empty()) {
@@ -70,6 +73,7 @@ void ViewerScene::update(const std::vector<TechniquePane*>& shown) {
     // dropped), so no request ever blocks the UI thread on a join.
     if (jobs_.scene_done()) take_scene_result();
     if (!dirty_ || jobs_.scene_running()) return;
+    if (!gpu_mesh_) return;  // the first model is still loading: nothing to prepare a scene for yet
     dirty_ = false;
     // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
     // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace

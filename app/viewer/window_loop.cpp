@@ -174,7 +174,9 @@ int run_viewer_window(const WindowRunOptions& options) {
         }
         if (last_scripted_frame) break;
     }
-    viewer.save_settings_now();
+    // Scripted runs (--frames, --screenshot: CI, docs) read the settings but never write them: a screenshot
+    // job must not change what the user's next session opens with.
+    if (options.frames == 0) viewer.save_settings_now();
     return 0;
 }
 

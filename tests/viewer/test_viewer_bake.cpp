@@ -23,6 +23,7 @@
 
 using namespace relief;
 using namespace relief::viewer;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -516,4 +517,46 @@ TEST_F(ViewerBake, ObjectSpaceBakeReachesTheObjectSpacePane) {
     viewer.bake().start(height);
     pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     EXPECT_NE(viewer.scene().technique_scene()->object_normal_map().pixels, expected.pixels);
+}
+
+// Issue 13 item 7: a remembered model that cannot be loaded gives one message and the default scene. Frames
+// drawn while the first model loads have no mesh to draw (before the fix each pane called glDrawElements on
+// the empty mesh: a GL_INVALID_OPERATION per pane and frame, which the fixture's KHR_debug count catches).
+TEST_F(ViewerBake, ARememberedModelThatCannotLoadGivesOneMessageAndTheDefaultScene) {
+    const std::string settings = test::output_dir("viewer") + "/remembered_missing_model.json";
+    std::ofstream(settings) << "{\"mesh\": \"gone/terr.obj\"}\n";
+    JobGate model_gate("model");
+    model_gate.close();
+    ViewerOptions o = options_for("sphere", {"phong", "bump"});
+    o.mesh.reset();  // the remembered one
+    o.settings_path = settings;
+    o.deterministic = false;  // deterministic runs wait for the load: no frame would see it running
+    o.job_hook = model_gate.hook();
+    HeadlessHost host(320, 180);
+    Viewer viewer(o, library);
+    OpenAtEnd open_models{model_gate};
+    for (int i = 0; i < 3; ++i) host.render(viewer);  // the load is held: frames go on with nothing to draw
+    EXPECT_TRUE(viewer.scene().jobs().model_loading());
+    EXPECT_EQ(context()->debug_counters().errors, 0u) << context()->debug_counters().last_error;
+    model_gate.open();
+    pump(host, viewer, [&] { return viewer.scene().jobs().model_loading(); });
+    pump(host, viewer, [&] { return viewer.scene().preparing(); });
+    int errors = 0;
+    for (const Message& m : viewer.messages()) errors += m.level == MessageLevel::Error;
+    EXPECT_EQ(errors, 1) << "one message for the missing model";
+    EXPECT_TRUE(any_message_contains(viewer, "gone/terr.obj", MessageLevel::Error));
+    EXPECT_EQ(viewer.settings().mesh, "sphere") << "the default scene";
+    EXPECT_EQ(viewer.last_frame_triangles(), 2 * mesh::make_builtin("sphere").triangle_count());
+}
+
+// A model is remembered by its absolute path, so the next session finds it from any working directory.
+TEST_F(ViewerBake, ALoadedModelIsRememberedByItsAbsolutePath) {
+    const fs::path before = fs::current_path();
+    fs::current_path(test::data_dir() + "/bake");
+    HeadlessHost host(160, 90);
+    Viewer viewer(options_for("quad_low.obj", {"phong"}), library);
+    host.render(viewer);
+    fs::current_path(before);
+    EXPECT_EQ(viewer.settings().mesh, fs::path(bake_data("quad_low.obj")).lexically_normal().string());
+    EXPECT_TRUE(fs::path(viewer.settings().mesh).is_absolute());
 }

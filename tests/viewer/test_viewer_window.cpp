@@ -56,20 +56,29 @@ TEST(ViewerWindow, ScreenshotOfTheRealWindowMatchesGolden) {
     EXPECT_TRUE(test::matches_golden("viewer", "headless_ui_800x450", img, kWindowTolerance));
 }
 
-TEST(ViewerWindow, RemembersTheWindowSize) {
+TEST(ViewerWindow, ScriptedRunsReadTheSettingsButNeverWriteThem) {
     REQUIRE_DISPLAY();
     const std::string dir = test::output_dir("viewer");
     const std::string settings = dir + "/window_size_settings.json", shot = dir + "/window_size_shot.png";
-    fs::remove(settings);
-    ASSERT_EQ(test::run_command(view_command(settings, "--size 500x300 --frames 1")).exit_code, 0);
-    std::ifstream in(settings);
-    const std::string text((std::istreambuf_iterator<char>(in)), {});
-    EXPECT_NE(text.find("\"window_width\": 500"), std::string::npos) << text;
-    const test::CommandResult again = test::run_command(view_command(settings, "--frames 1 --screenshot " + shot));
-    ASSERT_EQ(again.exit_code, 0) << again.err;
+    {
+        std::ofstream out(settings, std::ios::binary);
+        out << "{\"window_width\": 500, \"window_height\": 300, \"mesh\": \"torus\"}\n";
+    }
+    const auto read_all = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        return std::string((std::istreambuf_iterator<char>(in)), {});
+    };
+    const std::string before = read_all(settings);
+    const test::CommandResult r = test::run_command(view_command(settings, "--frames 1 --screenshot " + shot));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
     const maps::Image8 img = maps::to_8bit(maps::load_image(shot).image);
-    EXPECT_EQ(img.width, 500);
+    EXPECT_EQ(img.width, 500) << "the remembered window size is used";
     EXPECT_EQ(img.height, 300);
+    EXPECT_EQ(read_all(settings), before) << "a scripted run leaves the user's settings file as it was";
+    const std::string fresh = dir + "/never_written_settings.json";
+    fs::remove(fresh);
+    ASSERT_EQ(test::run_command(view_command(fresh, "--size 320x200 --frames 1")).exit_code, 0);
+    EXPECT_FALSE(fs::exists(fresh)) << "nor creates one";
 }
 
 TEST(ViewerWindow, MissingFileOnTheCommandLineIsOneClearLine) {
