@@ -262,7 +262,8 @@ void Viewer::frame(const FrameInput& in) {
         applied_generator_serial_ = generator_.result_serial();
         // May mark the scene dirty: it is remade just below, in this frame.
         if (const maps::Map* r = generator_.result(); r && generator_.send_to_scene)
-            if (maps_.take_generator_result(*r, generator_.output()->original)) scene_.invalidate();
+            if (maps_.take_generator_result(*r, generator_.output()->original, generator_.output()->after_step))
+                scene_.invalidate();
     }
     if (const BakeOutput* baked = bake_.collect()) {  // may mark the scene dirty too
         const renderer::TechniqueScene* scene = scene_.technique_scene();

@@ -304,7 +304,7 @@ TEST_F(ViewerBake, HeightFromModelReplacesThePanesHeights) {
     pump(host, viewer, [&] { return viewer.bake().in_progress() || viewer.scene().preparing(); });
     ASSERT_NE(viewer.bake().last(), nullptr);
     EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "height maker: sphere");
-    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, "derived from the height map");
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source.rfind("derived from the height map at height scale", 0), 0u);
 
     const mesh::Mesh sphere = mesh::make_builtin("sphere");
     const bake::HeightMap direct = bake::ray_cast_height_map(sphere, bake::fit_height_view(sphere, {0, -1, 0}, 64));

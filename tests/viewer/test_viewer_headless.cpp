@@ -6,11 +6,14 @@
 #include "core/error.h"
 #include "maps/image_compare.h"
 #include "maps/image_io.h"
+#include "maps/normal_encoding.h"
+#include "maps/normal_maps.h"
 #include "mesh/primitives.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/golden.h"
 #include "tests/support/test_paths.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -228,8 +231,10 @@ TEST_F(ViewerHeadless, GeneratorResultsReachTheSceneMaps) {
     viewer.generator().wait();
     viewer.edit_settings().debug_view = DebugView::NormalMap;
     const maps::Image8 img = host.render(viewer);
-    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source, "map generator");
-    EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "map generator") << "the stack's original height goes along";
+    // The height goes along, and the panes' normals are derived from it at the scene's height scale (issue 11
+    // item 8), so the normal-map view shows them, not the generator's own strength.
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source.rfind("derived from the height map at height scale", 0), 0u);
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "map generator (the height the normals came from)");
     ASSERT_NE(viewer.generator().result(), nullptr);
     EXPECT_EQ(viewer.generator().result()->image.width, 1024);
     EXPECT_TRUE(test::matches_golden("viewer", "generator_800x450", img, kUiTolerance));
@@ -303,4 +308,108 @@ TEST_F(ViewerHeadless, LoadedModelAndMapsReachTheTechniquePanes) {
     const std::string flat = "flat_height.png";
     maps::save_png(flat, maps::Image8(64, 64, 1, 255));
     EXPECT_LT(strip_difference(render_pane("pom", flat), phong), 0.5) << "the loaded height map replaced the bricks";
+}
+
+// Issue 11 item 8: every pane shows the same surface. `normals` and `heights` describe one surface when the
+// normals' x component follows minus the height's x gradient (central differences, wrapping): correlation.
+namespace {
+double normal_height_correlation(const maps::Image8& normals, const maps::ImageF& heights) {
+    if (normals.width != heights.width || normals.height != heights.height) return -2.0;
+    double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0;
+    const int w = heights.width, h = heights.height;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const double a = maps::decode_normal_component(normals.at(x, y, 0));
+            const double b = -(double(heights.at((x + 1) % w, y, 0)) - double(heights.at((x + w - 1) % w, y, 0)));
+            sa += a, sb += b, saa += a * a, sbb += b * b, sab += a * b;
+        }
+    const double n = double(w) * h;
+    const double cov = sab / n - sa / n * sb / n;
+    return cov / std::sqrt((saa / n - sa / n * sa / n) * (sbb / n - sb / n * sb / n) + 1e-30);
+}
+
+maps::Image8 to_codes(const maps::ImageF& normals) {
+    maps::Image8 out(normals.width, normals.height, 3);
+    for (int y = 0; y < normals.height; ++y)
+        for (int x = 0; x < normals.width; ++x)
+            for (int c = 0; c < 3; ++c) out.at(x, y, c) = maps::encode_normal_component(normals.at(x, y, c));
+    return out;
+}
+
+// A smooth tileable bump pattern (two periods each way), 128 x 128.
+maps::ImageF bump_heights() {
+    maps::ImageF h(128, 128, 1);
+    for (int y = 0; y < 128; ++y)
+        for (int x = 0; x < 128; ++x)
+            h.at(x, y) = 0.5f + 0.25f * std::sin(float(x) * 0.0981748f) * std::cos(float(y) * 0.0490874f);
+    return h;
+}
+}  // namespace
+
+// Before: the generator's normals (of the inverted height) went to the normal pane while the stack's original,
+// not inverted, went to bump, POM and the truth: grooves beside raised bricks (correlation about -1).
+TEST_F(ViewerHeadless, GeneratedNormalsComeWithTheHeightTheyWereMadeFrom) {
+    HeadlessHost host(320, 180);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"normal", "bump"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().generator_open = true;
+    MapRecipe& recipe = viewer.generator().recipe();
+    recipe.generator = "bricks";
+    recipe.generator_params = {{"size", "256"}, {"rows", "4"}};
+    recipe.steps = {{"invert", {}, true}, {"normal", {{"method", "sobel"}, {"strength", "8"}}, true}};
+    viewer.generator().mark_changed();
+    host.render(viewer);
+    host.render(viewer);
+    viewer.generator().wait();
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    const renderer::TechniqueScene* scene = viewer.scene().technique_scene();
+    ASSERT_NE(scene, nullptr);
+    EXPECT_GT(normal_height_correlation(scene->tangent_normal_map(), scene->heights()), 0.9);
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "map generator (the height the normals came from)");
+    EXPECT_EQ(viewer.maps().slot(MapSlot::Normal).source.rfind("derived from the height map at height scale", 0), 0u)
+        << viewer.maps().slot(MapSlot::Normal).source;
+}
+
+// A normal map loaded alone gives the panes' height by integration (before: the bricks stayed under bump and
+// POM); a normal map loaded beside a height is matched to it at the scene's height scale (before: used as
+// loaded, with its own strength, so the normal pane looked flat or steep beside bump).
+TEST_F(ViewerHeadless, LoadedNormalAndHeightMapsDescribeOneSurface) {
+    const std::string dir = test::output_dir("viewer");
+    const maps::ImageF heights = bump_heights();
+    maps::NormalOptions steep;
+    steep.strength = 40.0f;
+    maps::save_png(dir + "/matched_normal.png", to_codes(maps::height_to_normals(heights, steep)));
+    maps::save_png(dir + "/matched_height.png", maps::to_8bit(heights));
+    HeadlessHost host(320, 180);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"normal", "bump"};
+    o.normal_map = dir + "/matched_normal.png";
+    {
+        Viewer viewer(o, library);
+        for (int i = 0; i < 3; ++i) host.render(viewer);
+        const renderer::TechniqueScene* scene = viewer.scene().technique_scene();
+        ASSERT_NE(scene, nullptr);
+        EXPECT_GT(normal_height_correlation(scene->tangent_normal_map(), scene->heights()), 0.9);
+        EXPECT_GT(normal_height_correlation(scene->tangent_normal_map(), heights), 0.9)
+            << "the loaded surface, not the bricks";
+        EXPECT_EQ(viewer.maps().slot(MapSlot::Height).source, "integrated from matched_normal.png");
+    }
+    o.height_map = dir + "/matched_height.png";
+    maps::Image8 pair_normals, height_only_normals;
+    {
+        Viewer viewer(o, library);
+        for (int i = 0; i < 3; ++i) host.render(viewer);
+        ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+        pair_normals = viewer.scene().technique_scene()->tangent_normal_map();
+    }
+    o.normal_map.reset();
+    {
+        Viewer viewer(o, library);
+        for (int i = 0; i < 3; ++i) host.render(viewer);
+        ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+        height_only_normals = viewer.scene().technique_scene()->tangent_normal_map();
+    }
+    EXPECT_TRUE(pair_normals.pixels == height_only_normals.pixels)
+        << "the panes' normals come from the height at the scene's scale, whatever the loaded normal map's strength";
 }
