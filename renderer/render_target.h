@@ -24,6 +24,7 @@ public:
     maps::Image8 read_rgba8() const;
     /// Reads the surface-uv target (2 channels, top row first); empty without one.
     maps::ImageF read_surface_uv() const;
+    bool has_surface_uv() const { return bool(uv_); }
 
 private:
     int width_ = 0, height_ = 0;

@@ -89,8 +89,11 @@ void PaneRenderer::bind_own_uniforms(const renderer::SceneView& view, int width,
 
 void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view, const PaneFrame& frame) {
     const ViewerSettings& settings = frame.settings;
-    if (pane.target.width() != rect.width || pane.target.height() != rect.height) {
-        pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id());
+    // With the heat map, each pane also writes the surface uv it shows (for the position error).
+    const bool want_uv = settings.error_heat_map;
+    if (pane.target.width() != rect.width || pane.target.height() != rect.height ||
+        pane.target.has_surface_uv() != want_uv) {
+        pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id(), want_uv);
     }
     pane.target.bind();
     const bool technique = settings.debug_view == DebugView::Off && frame.scene && pane.source->ensure_built();
@@ -138,7 +141,7 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     TechniquePane* truth = frame.truth;
     if (!truth || !frame.scene || !truth->ensure_built() || frame.settings.debug_view != DebugView::Off) return;
     if (truth_target_.width() != rect.width || truth_target_.height() != rect.height) {
-        truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth");
+        truth_target_ = renderer::RenderTarget(rect.width, rect.height, "viewer.truth", true);
     }
     truth_target_.bind();
     const auto drawn = frame.drawn_values.find(truth->id());
@@ -147,6 +150,9 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     const maps::Image8 truth_image = truth_target_.read_rgba8();
     const maps::Image8 pane_image = pane.target.read_rgba8();
     pane.error = renderer::measure_error(pane_image, truth_image, 0.05);
+    const maps::ImageF& heights = frame.scene->heights();
+    renderer::measure_uv_error(pane.error, pane_image, truth_image, pane.target.read_surface_uv(),
+                               truth_target_.read_surface_uv(), glm::vec2(float(heights.width), float(heights.height)));
     const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int y = 0; y < heat.height; ++y) {

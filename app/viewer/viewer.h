@@ -104,6 +104,8 @@ public:
     const MapSlots& maps() const { return maps_; }
     /// Triangles drawn in the last frame, over all panes.
     size_t last_frame_triangles() const { return pane_renderer_.last_triangles(); }
+    /// The shown panes: technique, cost, and (with the error heat map) every error kind against the truth.
+    const std::vector<Pane>& panes() const { return pane_renderer_.panes(); }
     /// What the panes show. scene().technique_scene(): what the technique panes draw (null before the second
     /// frame and for a model without UVs). scene().preparing(): from a change that needs a new technique scene
     /// (a model, maps, scene parameters) until the frame that puts it in place; meanwhile the panes draw the

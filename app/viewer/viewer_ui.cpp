@@ -388,9 +388,14 @@ void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes,
                           static_cast<unsigned long long>(p.triangles));
         }
         text += line;
-        if (settings.error_heat_map && p.error.measured) {
-            std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%", p.error.mean_abs_linear, 100.0 * p.error.silhouette_mismatch);
+        if (settings.error_heat_map && p.error.measured) {  // every error kind, as `relief render` labels them
+            std::snprintf(line, sizeof line, "\nerror %.4f, silhouette %.1f%%\nshading %.4f", p.error.mean_abs_linear,
+                          100.0 * p.error.silhouette_mismatch, p.error.shading_error);
             text += line;
+            if (p.error.uv_measured) {
+                std::snprintf(line, sizeof line, ", position %.2f texels", p.error.uv_error_texels);
+                text += line;
+            }
         }
         if (scene.jobs().model_loading()) text += "\nloading " + scene.jobs().model_path() + "...";
         else if (!scene.ready() || scene.preparing()) text += "\npreparing the scene (maps, programs)...";

@@ -413,3 +413,26 @@ TEST_F(ViewerHeadless, LoadedNormalAndHeightMapsDescribeOneSurface) {
     EXPECT_TRUE(pair_normals.pixels == height_only_normals.pixels)
         << "the panes' normals come from the height at the scene's scale, whatever the loaded normal map's strength";
 }
+
+// Issue 11 item 3: with the heat map on, the viewer reports every error kind `relief render` does, the
+// position error included (each pane writes the surface uv it shows): POM moves the surface point where
+// Phong does not, so its position error is the smaller.
+TEST_F(ViewerHeadless, HeatMapReportsEveryErrorKind) {
+    HeadlessHost host(256, 128);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"phong", "pom"};
+    o.parameter_overrides = {"scene.height_scale=0.12"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().error_heat_map = true;
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    ASSERT_EQ(viewer.panes().size(), 2u);
+    const renderer::PaneError& phong = viewer.panes()[0].error;
+    const renderer::PaneError& pom = viewer.panes()[1].error;
+    ASSERT_TRUE(phong.measured && pom.measured);
+    ASSERT_TRUE(phong.uv_measured && pom.uv_measured) << "the panes and the truth write their surface uv";
+    EXPECT_GT(phong.uv_error_texels, 0.5);
+    EXPECT_LT(pom.uv_error_texels, 0.6 * phong.uv_error_texels);
+    EXPECT_GT(phong.pixels_both, 1000u);
+    EXPECT_GE(phong.shading_error, 0.0);
+}
