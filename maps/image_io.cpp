@@ -328,6 +328,59 @@ LoadedImage load_hgt(const std::string& path) {
     return out;
 }
 
+/// Counts the scans (SOS markers) of a JPEG by walking its marker segments and skipping each scan's
+/// entropy-coded data (where 0xFF is followed by a stuffed 0x00 or a restart marker), up to EOI or the end.
+size_t count_jpeg_scans(const std::vector<std::uint8_t>& d) {
+    size_t scans = 0, pos = 2;  // after SOI
+    while (pos + 4 <= d.size()) {
+        if (d[pos] != 0xff) return scans;  // lost step: libjpeg-turbo reports the corruption itself
+        const std::uint8_t marker = d[pos + 1];
+        if (marker == 0xff) {  // fill byte
+            ++pos;
+            continue;
+        }
+        if (marker == 0xd9) return scans;                            // EOI
+        if (marker == 0x01 || (marker >= 0xd0 && marker <= 0xd7)) {  // TEM, RSTn: no length
+            pos += 2;
+            continue;
+        }
+        pos += 2 + (size_t(d[pos + 2]) << 8 | d[pos + 3]);
+        if (marker != 0xda) continue;
+        ++scans;
+        while (pos + 1 < d.size() &&
+               !(d[pos] == 0xff && d[pos + 1] != 0x00 && (d[pos + 1] < 0xd0 || d[pos + 1] > 0xd7)))
+            ++pos;
+    }
+    return scans;
+}
+
+/// Bounds a JPEG's decoding work by its size before the decoder runs, so a small file cannot take minutes
+/// (fuzz_jpeg found a small file that decoded for 53 s under ASan). Two ways a small file asks for much:
+/// - declared dimensions: every well-formed JPEG codes at least one bit per 8x8 block in its first (DC or
+///   sequential) scan, so a file holding less than half a bit per block is truncated or forged (a
+///   16384x16384 header in a 6 KB file made libjpeg-turbo decode 268 Mpx of padding before it warned);
+/// - progressive scans: each scan visits every block of its components, and an AC scan's end-of-band runs
+///   cover 32767 blocks in 15 bits, so 68 KB of 3,500 scans over a 2048x2048 image is 2.3e8 block visits
+///   (3 CPU-s in release, more under ASan). A DC scan costs a bit per block, so libjpeg's standard 10-scan
+///   script needs at most 80 visits per file byte; the budget is 1024 per byte plus 2^24 (small images
+///   never meet it), at most 500 scans (libjpeg-turbo's own limit, TJFLAG_LIMITSCANS, also passed).
+/// Arithmetic-coded files can code a flat block in under a bit; the rare huge flat one is refused.
+void check_jpeg_work(const std::string& path, const std::vector<std::uint8_t>& bytes, int w, int h, int components) {
+    const std::uint64_t blocks = std::uint64_t((w + 7) / 8) * std::uint64_t((h + 7) / 8);
+    const std::uint64_t size = bytes.size();
+    if (blocks > 16 * size)
+        throw file_error(path, "JPEG declares " + std::to_string(w) + "x" + std::to_string(h) + " (" +
+                                   std::to_string(blocks) + " blocks), more than the " + std::to_string(size) +
+                                   "-byte file can hold (truncated or corrupt)");
+    const std::uint64_t scans = count_jpeg_scans(bytes);
+    const std::uint64_t visits = scans * blocks * std::uint64_t(std::max(components, 1));
+    const std::uint64_t budget = 1024 * size + (std::uint64_t(1) << 24);
+    if (scans > 500 || visits > budget)
+        throw file_error(path, "JPEG has " + std::to_string(scans) + " scans over " + std::to_string(w) + "x" +
+                                   std::to_string(h) + ", more decoding work than a " + std::to_string(size) +
+                                   "-byte file can need (corrupt or hostile)");
+}
+
 LoadedImage decode_jpeg(const std::string& path, const std::vector<std::uint8_t>& bytes) {
     std::unique_ptr<void, int (*)(tjhandle)> tj(tjInitDecompress(), tjDestroy);
     if (!tj) throw file_error(path, "cannot start the JPEG decoder");
@@ -335,13 +388,16 @@ LoadedImage decode_jpeg(const std::string& path, const std::vector<std::uint8_t>
     if (tjDecompressHeader3(tj.get(), bytes.data(), (unsigned long)bytes.size(), &w, &h, &subsampling, &colorspace) != 0)
         throw file_error(path, std::string("cannot decode JPEG (") + tjGetErrorStr2(tj.get()) + ")");
     check_dimensions(path, w, h);
+    check_jpeg_work(path, bytes, w, h, colorspace == TJCS_GRAY ? 1 : 3);
     if (colorspace == TJCS_CMYK || colorspace == TJCS_YCCK) throw file_error(path, "CMYK JPEGs are not supported (convert to RGB)");
     const int channels = colorspace == TJCS_GRAY ? 1 : 3;
     std::vector<std::uint8_t> codes(size_t(w) * size_t(h) * size_t(channels));
-    if (tjDecompress2(tj.get(), bytes.data(), (unsigned long)bytes.size(), codes.data(), w, 0, h, channels == 1 ? TJPF_GRAY : TJPF_RGB, 0) != 0) {
-        // A warning leaves a complete image except for a truncated file, whose missing rows are grey: refuse that.
+    if (tjDecompress2(tj.get(), bytes.data(), (unsigned long)bytes.size(), codes.data(), w, 0, h,
+                      channels == 1 ? TJPF_GRAY : TJPF_RGB, TJFLAG_LIMITSCANS) != 0) {
+        // A warning leaves a complete image except for a truncated file or scan ("Premature end of JPEG file",
+        // "premature end of data segment"), whose missing rows are grey: refuse that.
         const std::string why = tjGetErrorStr2(tj.get());
-        if (tjGetErrorCode(tj.get()) == TJERR_FATAL || why.find("Premature end") != std::string::npos)
+        if (tjGetErrorCode(tj.get()) == TJERR_FATAL || why.find("remature end") != std::string::npos)
             throw file_error(path, "cannot decode JPEG (" + why + ")");
     }
     LoadedImage out;

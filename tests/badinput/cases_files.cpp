@@ -4,6 +4,9 @@
 // Exit code 1: the command line is fine, the file is not. (Hostile meshes in depth: test_bad_meshes.cpp.)
 #include "tests/badinput/bad_input.h"
 
+#include <algorithm>
+#include <cstdint>
+
 namespace {
 
 using namespace relief::test;
@@ -19,6 +22,47 @@ BadInputCase image(const std::string& name, const std::string& bytes, const std:
 
 std::string be32(std::uint32_t v) {
     return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+/// A progressive grey JPEG of w x h whose Huffman tables hold one 1-bit code each: a DC scan coding
+/// `dc_fraction` of the blocks (category 0), then `ac_scans` AC scans, each covering every block with
+/// end-of-band runs (15 bits per 32767 blocks). The hostile shapes fuzz_jpeg finds: many cheap scans over a
+/// big image, or big dimensions over little data (maps/image_io.cpp, check_jpeg_work).
+std::string progressive_jpeg(int w, int h, int ac_scans, double dc_fraction = 1.0) {
+    auto segment = [](int marker, const std::string& payload) {
+        const size_t n = payload.size() + 2;
+        return std::string{char(0xff), char(marker), char(n >> 8), char(n & 0xff)} + payload;
+    };
+    const long long blocks = (long long)((w + 7) / 8) * ((h + 7) / 8);
+    std::string d("\xff\xd8", 2);
+    d += segment(0xdb, std::string(1, '\0') + std::string(64, '\1'));
+    d += segment(0xc2, std::string{8, char(h >> 8), char(h & 0xff), char(w >> 8), char(w & 0xff), 1, 1, 0x11, 0});
+    const std::string one_code = std::string(1, '\1') + std::string(15, '\0');
+    d += segment(0xc4, std::string(1, '\0') + one_code + std::string(1, '\0'));      // DC: category 0
+    d += segment(0xc4, std::string(1, '\x10') + one_code + std::string(1, '\xe0'));  // AC: EOB14
+    d += segment(0xda, std::string("\1\1\0\0\0\0", 6));
+    d += std::string(size_t(double(blocks) * dc_fraction) / 8, '\0');  // one 0 bit per block
+    for (int s = 0; s < ac_scans; ++s) {
+        d += segment(0xda, std::string("\1\1\0\1\x3f\0", 6));
+        std::uint32_t acc = 0;
+        int bits = 0;
+        auto put = [&](std::uint32_t v, int n) {
+            for (int i = n - 1; i >= 0; --i) {
+                acc = acc << 1 | ((v >> i) & 1);
+                if (++bits == 8) {
+                    d += char(acc);
+                    if (acc == 0xff) d += '\0';
+                    acc = 0, bits = 0;
+                }
+            }
+        };
+        for (long long left = blocks; left > 0; left -= 32767) {
+            const long long run = std::max(16384LL, std::min(left, 32767LL));  // EOB14: 2^14 + 14 bits
+            put(0, 1), put(std::uint32_t(run - 16384), 14);
+        }
+        if (bits) put((1u << (8 - bits)) - 1, 8 - bits);
+    }
+    return d + "\xff\xd9";
 }
 
 CaseList image_cases() {
@@ -55,6 +99,14 @@ CaseList image_cases() {
               "attribute 'comment' declares 2147483632 bytes", "in.exr"),
         image("hgt_wrong_size", std::string(1000, '\x01'), "in.hgt:", "in.hgt"),
         image("jpeg_signature_only", std::string("\xff\xd8\xff\xe0", 4), "in.jpg:", "in.jpg"),
+        // Decoding work bounded by the file's size (fuzz_jpeg's slow unit): each of these decoded before.
+        image("jpeg_declared_larger_than_file", progressive_jpeg(16384, 16384, 0, 0.01),
+              "JPEG declares 16384x16384 (4194304 blocks), more than the", "in.jpg"),
+        image("jpeg_over_500_scans", progressive_jpeg(2048, 2048, 600), "JPEG has 601 scans over 2048x2048", "in.jpg"),
+        image("jpeg_scan_work_over_budget", progressive_jpeg(4096, 4096, 450),
+              "JPEG has 451 scans over 4096x4096, more decoding work than", "in.jpg"),
+        // A scan cut short by the next marker left grey rows that were accepted as an image.
+        image("jpeg_truncated_scan", progressive_jpeg(256, 256, 0, 0.5), "premature end of data segment", "in.jpg"),
         image("bmp_truncated", std::string("BM\x46\0\0\0\0\0\0\0\x36\0\0\0\x28\0\0\0", 18), "in.bmp:", "in.bmp"),
         image("gif_header_only", "GIF89a", "in.gif:", "in.gif"),
         {"compare_fifo", "compare {dir}/a.png {dir}/in", 1, "is not a regular file but a FIFO",
