@@ -215,9 +215,46 @@ LoadedImage load_tiff(const std::string& path) {
     return out;
 }
 
-/// Walks the EXR header(s) and refuses an attribute that declares more bytes than the file holds, before
-/// OpenEXR allocates that much for it (a 514-byte file asked for ~2 GiB; issue 15: check sizes against the
-/// file before allocating). Anything else odd is left to OpenEXR.
+/// Bytes OpenEXR 3.1's TypedAttribute<T>::readValueFrom reads for a fixed-size type, whatever the declared
+/// size says (it reads the value's own structure, then goes on after it); 0 for the other types.
+std::uint32_t exr_fixed_value_size(const std::string& type) {
+    static const std::pair<const char*, std::uint32_t> kSizes[] = {{"box2i", 16},
+                                                                   {"box2f", 16},
+                                                                   {"chromaticities", 32},
+                                                                   {"compression", 1},
+                                                                   {"deepImageState", 1},
+                                                                   {"double", 8},
+                                                                   {"envmap", 1},
+                                                                   {"float", 4},
+                                                                   {"int", 4},
+                                                                   {"keycode", 28},
+                                                                   {"lineOrder", 1},
+                                                                   {"m33f", 36},
+                                                                   {"m33d", 72},
+                                                                   {"m44f", 64},
+                                                                   {"m44d", 128},
+                                                                   {"rational", 8},
+                                                                   {"tiledesc", 9},
+                                                                   {"timecode", 8},
+                                                                   {"v2i", 8},
+                                                                   {"v2f", 8},
+                                                                   {"v2d", 16},
+                                                                   {"v3i", 12},
+                                                                   {"v3f", 12},
+                                                                   {"v3d", 24}};
+    for (const auto& [name, size] : kSizes)
+        if (type == name) return size;
+    return 0;
+}
+
+/// Walks the EXR header(s) as OpenEXR 3.1's Header::readFrom does and refuses a size that asks for more
+/// bytes than the file holds, before OpenEXR allocates it (issue 15: check sizes against the file before
+/// allocating; a 514-byte file asked for ~2 GiB). Every known type is read by its own structure, as OpenEXR
+/// reads it, not skipped by its declared size: a `chlist` up to its empty name, fixed-size types by their
+/// size, a `stringvector` string by string, a `preview` by its width x height; `string`, `floatvector`,
+/// `idmanifest` and unknown (opaque) types by the declared size, which OpenEXR allocates. (Skipping every
+/// value by its declared size let a chlist whose size disagreed with its structure hide a later ~2 GiB
+/// attribute.) Anything else odd is left to OpenEXR.
 void check_exr_attribute_sizes(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     std::error_code ec;
@@ -236,21 +273,55 @@ void check_exr_attribute_sizes(const std::string& path) {
         }
         return false;
     };
-    for (std::string name, type;;) {
+    auto read_i32 = [&](std::int32_t& v) {
+        unsigned char b[4];
+        if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+        v = std::int32_t(std::uint32_t(b[0]) | std::uint32_t(b[1]) << 8 | std::uint32_t(b[2]) << 16 |
+                         std::uint32_t(b[3]) << 24);
+        return true;
+    };
+    auto left = [&] { return file_size - std::min(std::uintmax_t(std::streamoff(in.tellg())), file_size); };
+    auto refuse = [&](const std::string& name, const std::string& what, long long bytes) {
+        throw file_error(path, "EXR attribute '" + name + "' " + what + " " + std::to_string(bytes) +
+                                   " bytes, more than the " + std::to_string(file_size) + "-byte file holds");
+    };
+    for (std::string name, type, channel;;) {
         if (!read_text(name)) return;
         if (name.empty()) {  // end of one header
             if (!multipart || in.peek() == 0) return;
             continue;
         }
-        unsigned char size_bytes[4];
-        if (!read_text(type) || !in.read(reinterpret_cast<char*>(size_bytes), 4)) return;
-        const std::int32_t size = std::int32_t(std::uint32_t(size_bytes[0]) | std::uint32_t(size_bytes[1]) << 8 |
-                                               std::uint32_t(size_bytes[2]) << 16 | std::uint32_t(size_bytes[3]) << 24);
-        const auto at = std::uintmax_t(std::streamoff(in.tellg()));
-        if (size < 0 || std::uintmax_t(size) > file_size - std::min(at, file_size))
-            throw file_error(path, "EXR attribute '" + name + "' declares " + std::to_string(size) +
-                                       " bytes, more than the " + std::to_string(file_size) + "-byte file holds");
-        in.seekg(size, std::ios::cur);
+        std::int32_t size = 0;
+        if (!read_text(type) || !read_i32(size)) return;
+        if (size < 0) return;  // OpenEXR refuses it ("Invalid size field in header attribute")
+        if (type == "chlist") {
+            for (;;) {  // name, then pixel type, pLinear, 3 reserved bytes, x and y sampling
+                if (!read_text(channel)) return;
+                if (channel.empty()) break;
+                if (!in.seekg(16, std::ios::cur)) return;
+            }
+        } else if (type == "stringvector") {
+            for (std::int32_t done = 0; done < size;) {
+                std::int32_t n = 0;
+                if (!read_i32(n)) return;
+                if (n < 0 || std::uintmax_t(n) > left()) refuse(name, "holds a string of", n);
+                in.seekg(n, std::ios::cur);
+                done = std::int32_t(std::min<std::int64_t>(std::int64_t(done) + 4 + n, INT32_MAX));
+            }
+        } else if (type == "preview") {
+            std::int32_t w = 0, h = 0;
+            if (!read_i32(w) || !read_i32(h) || w < 0 || h < 0) return;
+            const auto bytes = 4 * std::uint64_t(w) * std::uint64_t(h);
+            if (bytes > left())
+                refuse(name, "is a " + std::to_string(w) + "x" + std::to_string(h) + " preview of", (long long)bytes);
+            in.seekg(std::streamoff(bytes), std::ios::cur);
+        } else if (const std::uint32_t fixed = exr_fixed_value_size(type); fixed != 0) {
+            if (!in.seekg(fixed, std::ios::cur)) return;
+        } else {  // string, floatvector, idmanifest, opaque: the declared size, allocated before it is read
+            if (std::uintmax_t(size) > left()) refuse(name, "declares", size);
+            in.seekg(size, std::ios::cur);
+        }
+        if (!in) return;
     }
 }
 

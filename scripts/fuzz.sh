@@ -21,18 +21,15 @@ build=${2:-build-fuzz}
 # until the fix lands, with the issue named; RELIEF_FUZZ_ALL=1 runs those too.
 targets=(
   fuzz_obj fuzz_gltf fuzz_glb
-  fuzz_png fuzz_jpeg fuzz_tiff fuzz_hdr fuzz_hgt
+  fuzz_png fuzz_jpeg fuzz_tiff fuzz_exr fuzz_hdr fuzz_hgt
   fuzz_pipeline fuzz_set fuzz_settings
 )
 # fuzz_hdr (issue 15: a truncated Radiance .hdr spun in stbi_load; Relief's own bounded decoder since
-# a656aaa) and fuzz_settings (issue 14: {"window_width": 1e300} was a float-cast-overflow; range-checked
-# since 33403f8) are back in the list; their reproducers are in their seed corpora.
-known_unfixed=(
-  fuzz_exr  # issue 15 "check counts against the file size before allocating": OpenEXR 3.1 allocates an
-            # attribute's declared size (up to 2 GiB) before reading it; load_exr's header walk refuses it
-            # when its parse agrees with OpenEXR's, but a chlist whose declared size differs from what
-            # OpenEXR reads desynchronises the walk (docs/FUZZING.md); timeouts under ASan in < 10 min
-)
+# a656aaa), fuzz_settings (issue 14: {"window_width": 1e300} was a float-cast-overflow; range-checked
+# since 33403f8) and fuzz_exr (issue 15: a ~2 GiB attribute, also hidden behind a chlist whose declared
+# size disagreed with its structure; load_exr walks the header as OpenEXR reads it) are back in the list;
+# their reproducers are in their seed corpora.
+known_unfixed=()
 if [[ -n "${RELIEF_FUZZ_ALL:-}" ]]; then targets+=(${known_unfixed[@]+"${known_unfixed[@]}"}); fi
 if [[ -n "${RELIEF_FUZZ_TARGETS:-}" ]]; then read -r -a targets <<< "$RELIEF_FUZZ_TARGETS"; fi
 jobs=${RELIEF_FUZZ_JOBS:-$(nproc)}

@@ -65,6 +65,35 @@ std::string progressive_jpeg(int w, int h, int ac_scans, double dc_fraction = 1.
     return d + "\xff\xd9";
 }
 
+std::string le32(std::uint32_t v) { return {char(v), char(v >> 8), char(v >> 16), char(v >> 24)}; }
+
+std::string exr_attribute(const std::string& name, const std::string& type, const std::string& value,
+                          std::uint32_t size) {
+    return name + '\0' + type + '\0' + le32(size) + value;
+}
+std::string exr_attribute(const std::string& name, const std::string& type, const std::string& value) {
+    return exr_attribute(name, type, value, std::uint32_t(value.size()));
+}
+
+/// A one-pixel EXR whose `channels` chlist declares the bytes of its one channel plus a hidden attribute
+/// that declares ~2 GiB: a header walk that skips each value by its declared size lands on the next
+/// attribute, while OpenEXR reads the chlist by its structure and then allocates the hidden one.
+std::string exr_chlist_hiding_huge_attribute() {
+    const std::string chlist =
+        std::string("Y\0", 2) + le32(2) + std::string(4, '\0') + le32(1) + le32(1) + std::string(1, '\0');
+    const std::string hidden = exr_attribute("x", "blob", "", 0x7ffffff0u);
+    const std::string box = le32(0) + le32(0) + le32(0) + le32(0), one = le32(0x3f800000u);
+    std::string d =
+        std::string("\x76\x2f\x31\x01\x02\0\0\0", 8) + exr_attribute("channels", "chlist", chlist + hidden) +
+        exr_attribute("compression", "compression", std::string(1, '\0')) + exr_attribute("dataWindow", "box2i", box) +
+        exr_attribute("displayWindow", "box2i", box) + exr_attribute("lineOrder", "lineOrder", std::string(1, '\0')) +
+        exr_attribute("pixelAspectRatio", "float", one) +
+        exr_attribute("screenWindowCenter", "v2f", le32(0) + le32(0)) +
+        exr_attribute("screenWindowWidth", "float", one) + std::string(1, '\0');
+    d += le32(std::uint32_t(d.size() + 8)) + le32(0);  // the offset table: one line
+    return d + le32(0) + le32(4) + le32(0x3f000000u);  // line 0: 4 bytes, 0.5
+}
+
 CaseList image_cases() {
     const std::string png = tiny_png();
     const std::string png_sig = png.substr(0, 8);
@@ -97,6 +126,10 @@ CaseList image_cases() {
         image("exr_attribute_larger_than_file",
               std::string("\x76\x2f\x31\x01\x02\0\0\0comment\0string\0\xf0\xff\xff\x7fx", 28),
               "attribute 'comment' declares 2147483632 bytes", "in.exr"),
+        // The same, hidden behind a chlist whose declared size disagrees with its structure (fuzz_exr's second
+        // finding): refused in milliseconds instead of a 2 GiB allocation.
+        image("exr_chlist_hides_huge_attribute", exr_chlist_hiding_huge_attribute(),
+              "attribute 'x' declares 2147483632 bytes, more than the 308-byte file holds", "in.exr"),
         image("hgt_wrong_size", std::string(1000, '\x01'), "in.hgt:", "in.hgt"),
         image("jpeg_signature_only", std::string("\xff\xd8\xff\xe0", 4), "in.jpg:", "in.jpg"),
         // Decoding work bounded by the file's size (fuzz_jpeg's slow unit): each of these decoded before.
