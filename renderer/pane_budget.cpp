@@ -8,15 +8,28 @@
 
 namespace relief::renderer {
 
-std::uint64_t pane_triangle_budget() {
-    const char* text = std::getenv(kPaneBudgetVariable);
-    if (!text || !*text) return kDefaultPaneTriangleBudget;
+namespace {
+
+std::uint64_t budget_from_environment(const char* variable, std::uint64_t fallback, const char* unit) {
+    const char* text = std::getenv(variable);
+    if (!text || !*text) return fallback;
     std::uint64_t v = 0;
     const char* end = text + std::strlen(text);
     const auto [p, ec] = std::from_chars(text, end, v);
     if (ec != std::errc() || p != end)
-        throw PaneOverBudget(std::string(kPaneBudgetVariable) + "='" + text + "': must be a whole number of triangles (0 = no limit)");
+        throw PaneOverBudget(std::string(variable) + "='" + text + "': must be a whole number of " + unit +
+                             " (0 = no limit)");
     return v;
+}
+
+}  // namespace
+
+std::uint64_t pane_triangle_budget() {
+    return budget_from_environment(kPaneBudgetVariable, kDefaultPaneTriangleBudget, "triangles");
+}
+
+std::uint64_t pane_fetch_budget() {
+    return budget_from_environment(kPaneFetchBudgetVariable, kDefaultPaneFetchBudget, "texture fetches");
 }
 
 void check_pane_budget(const std::string& technique, std::uint64_t submitted, double amplification, std::uint64_t budget) {
@@ -29,6 +42,20 @@ void check_pane_budget(const std::string& technique, std::uint64_t submitted, do
                   "lower its level or density, or raise the budget with %s=N (0 = no limit)",
                   technique.c_str(), estimate, static_cast<unsigned long long>(submitted), amplification, double(budget),
                   kPaneBudgetVariable);
+    throw PaneOverBudget(line);
+}
+
+void check_pane_fetches(const std::string& technique, std::uint64_t pixels, double fetches_per_pixel,
+                        std::uint64_t budget) {
+    if (budget == 0) return;
+    const double estimate = double(pixels) * fetches_per_pixel;
+    if (!(estimate > double(budget))) return;
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "%s: about %.2g texture fetches per frame (%llu pixels x %.0f per pixel at most), over the pane "
+                  "budget of %.2g; lower its steps or the size, or raise the budget with %s=N (0 = no limit)",
+                  technique.c_str(), estimate, static_cast<unsigned long long>(pixels), fetches_per_pixel,
+                  double(budget), kPaneFetchBudgetVariable);
     throw PaneOverBudget(line);
 }
 

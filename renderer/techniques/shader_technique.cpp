@@ -158,6 +158,10 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
 
     const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
     check_pane_budget(config_.info.id, mesh->triangle_count(), amp, pane_triangle_budget());  // before any GL work
+    if (config_.fetches_per_pixel)
+        check_pane_fetches(config_.info.id,
+                           std::uint64_t(std::max(in.width, 0)) * std::uint64_t(std::max(in.height, 0)),
+                           config_.fetches_per_pixel(in.params), pane_fetch_budget());
     in.scene.bind_uniforms(in.width, in.height);
     in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
     uniforms_.at(index).apply(program, in.params);

@@ -63,6 +63,9 @@ public:
         /// For MeshForm::Patches: the largest tessellation level any edge may get with these values (so
         /// draws can be split under the driver's per-draw vertex limit, GlInfo::max_tess_vertices_per_draw).
         std::function<double(const ParamValues&)> max_patch_level;
+        /// Height/cone-map reads per covered pixel at worst (a march at its step limit), for the pane's fetch
+        /// budget (renderer/pane_budget.h); unset: a few reads a pixel, not estimated.
+        std::function<double(const ParamValues&)> fetches_per_pixel;
     };
 
     /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared

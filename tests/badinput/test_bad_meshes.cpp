@@ -613,6 +613,49 @@ TEST(PaneBudget, RefusesPastTheBudgetAndSaysHowToRaiseIt) {
     }
 }
 
+TEST(PaneBudget, FetchesPastTheBudgetAreRefusedWithHowToRaiseIt) {
+    EXPECT_NO_THROW(renderer::check_pane_fetches("pom", 512 * 512, 330.0, 1'000'000'000));
+    EXPECT_NO_THROW(renderer::check_pane_fetches("pom", 4096 * 4096, 330.0, 0)) << "0 = no limit";
+    try {
+        renderer::check_pane_fetches("pom", 4096 * 4096, 258.0, 1'000'000'000);
+        ADD_FAILURE() << "no refusal";
+    } catch (const renderer::PaneOverBudget& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.rfind("pom: about 4.3e+09 texture fetches per frame (16777216 pixels x 258 per pixel", 0), 0u)
+            << what;
+        EXPECT_NE(what.find("RELIEF_PANE_FETCHES="), std::string::npos) << what;
+    }
+}
+
+TEST(PaneBudget, RenderRefusesAMarchOverTheFetchBudget) {
+    const std::string dir = case_dir();
+    const std::string out = dir + "/pom.png";
+    const std::string base =
+        "timeout 120 " + test::relief_binary() + " render --techniques pom --layout single --out '" + out + "'";
+    // POM at its step limit (256, with 64 shadow steps: 1 + 257 + 64 = 322 reads a pixel) at 2048x2048 is
+    // 1.35e9 fetches, over the default budget of 1e9: refused in one line, before drawing.
+    const std::string max = " --set pom.max_steps=256 --set pom.shadows=1 --set pom.shadow_steps=64";
+    test::CommandResult r = test::run_command(base + " --size 2048x2048" + max);
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_EQ(test::line_count(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("pom: about 1.4e+09 texture fetches per frame"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("RELIEF_PANE_FETCHES"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    // The same steps at a small size are drawn; a budget of 1e6 refuses even the default steps at 256x256
+    // (65536 pixels x 50 = 3.3e6), and a malformed budget is one line too.
+    r = test::run_command(base + " --size 128x128" + max);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    fs::remove(out);
+    r = test::run_command("RELIEF_PANE_FETCHES=1000000 " + base + " --size 256x256");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("over the pane budget"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    r = test::run_command("RELIEF_PANE_FETCHES=lots " + base + " --size 128x128");
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_NE(r.err.find("RELIEF_PANE_FETCHES='lots'"), std::string::npos) << r.err;
+}
+
 TEST(PaneBudget, RenderRefusesAPaneOverTheBudget) {
     const std::string dir = case_dir();
     const std::string out = dir + "/tess.png";

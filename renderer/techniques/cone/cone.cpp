@@ -18,6 +18,7 @@ std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed)
                   {.key = "shadow_steps", .uniform = "u_shadow_steps"},
                   {.key = "silhouette", .define = "PARALLAX_SILHOUETTE"}};
     if (relaxed) c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
+    c.fetches_per_pixel = parallax::march_fetches_per_pixel;
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 

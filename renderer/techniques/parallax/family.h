@@ -4,6 +4,8 @@
 // and its option parameters; each member is its own technique unit (parallax, steep, pom, relief).
 #include "renderer/techniques/shader_technique.h"
 
+#include <algorithm>
+
 namespace relief::renderer::parallax {
 
 enum class Method { OffsetLimited = 0, Steep = 1, Occlusion = 2, Relief = 3 };
@@ -20,6 +22,16 @@ inline std::vector<ParamSpec> option_params() {
     };
 }
 
+/// Height (or cone-map) reads per pixel at worst, for the pane's fetch budget: the march at its step limit
+/// (POM's max_steps at grazing views, plus its line intersection), the binary refinement, the shadow ray
+/// when on, and the final read. Cone stepping uses it too.
+inline double march_fetches_per_pixel(const ParamValues& v) {
+    auto param = [&](const char* key) { return v.find(key) ? v.get(key) : 0.0; };
+    const double march = v.find("max_steps") ? param("max_steps") + 1.0 : std::max(param("steps"), 1.0);
+    const double shadow = v.find("shadows") && v.get_bool("shadows") ? param("shadow_steps") : 0.0;
+    return 1.0 + march + param("refine_steps") + shadow;
+}
+
 /// A member's technique: `bindings` for its own parameters; the options' bindings are added for the options
 /// its info declares.
 inline std::unique_ptr<Technique> make(TechniqueInfo info, Method method, std::vector<ParamBinding> bindings = {}) {
@@ -33,6 +45,7 @@ inline std::unique_ptr<Technique> make(TechniqueInfo info, Method method, std::v
     for (const ParamBinding& b : options)
         if (c.info.find_param(b.key)) bindings.push_back(b);
     c.bindings = std::move(bindings);
+    c.fetches_per_pixel = march_fetches_per_pixel;
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 
