@@ -14,6 +14,8 @@
 // The result is per triangle corner; mesh vertices that receive two different spaces are split.
 #include "mesh/tangents.h"
 
+#include "core/intended_wrap.h"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -42,7 +44,7 @@ struct WeldKey {
     bool operator==(const WeldKey&) const = default;
 };
 struct WeldKeyHash {
-    size_t operator()(const WeldKey& k) const {
+    RELIEF_INTENDED_WRAP size_t operator()(const WeldKey& k) const {  // FNV-1a
         std::uint64_t h = 1469598103934665603ull;
         for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
         return size_t(h);

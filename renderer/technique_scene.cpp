@@ -2,6 +2,7 @@
 #include "renderer/technique_scene.h"
 
 #include "core/error.h"
+#include "core/intended_wrap.h"
 #include "maps/extra_maps.h"
 #include "maps/normal_encoding.h"
 #include "mesh/displacement.h"
@@ -209,7 +210,7 @@ gl::Texture upload_height(const maps::ImageF& h, int bits) {
 
 
 /// FNV-1a over raw bytes: tells scenes made from different meshes / maps apart in cache_key().
-std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 1469598103934665603ull) {
+RELIEF_INTENDED_WRAP std::uint64_t hash_bytes(const void* data, size_t size, std::uint64_t h = 1469598103934665603ull) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
     return h;
