@@ -4,12 +4,15 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 
+#include <unistd.h>
+
 #include <algorithm>
-#include <filesystem>
-#include <new>
 #include <charconv>
+#include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <new>
 #include <sstream>
 
 namespace relief::app {
@@ -68,6 +71,11 @@ std::pair<int, int> ParsedArgs::get_size(const std::string& flag, std::pair<int,
     return {w, h};
 }
 
+std::vector<size_t> ParsedArgs::positionals_before(const std::string& flag) const {
+    auto it = positions_.find(flag);
+    return it == positions_.end() ? std::vector<size_t>{} : it->second;
+}
+
 ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& args) {
     ParsedArgs out;
     for (size_t i = 0; i < args.size(); ++i) {
@@ -93,6 +101,7 @@ ParsedArgs parse_args(const CommandSpec& spec, const std::vector<std::string>& a
             auto& slot = out.values_[name];
             if (!slot.empty() && !flag->repeatable) throw UsageError("--" + name + " given more than once");
             slot.push_back(value);
+            out.positions_[name].push_back(out.positionals_.size());
         } else {
             out.positionals_.push_back(a);
         }
@@ -191,6 +200,68 @@ std::string main_usage(const std::vector<CommandSpec>& commands) {
 }
 }  // namespace
 
+namespace {
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+StageProgress::Mode StageProgress::mode_for(const ParsedArgs& args) {
+    if (args.has("quiet")) return Mode::Quiet;
+    if (isatty(STDERR_FILENO)) return Mode::Bar;
+    return args.has("progress") ? Mode::Lines : Mode::Quiet;
+}
+
+StageProgress::~StageProgress() {
+    if (drawn_) std::fprintf(stderr, "\n");  // an exception left a bar half drawn: end its line
+}
+
+void StageProgress::begin(const std::string& label) {
+    if (open_) end();
+    open_ = true;
+    drawn_ = false;
+    label_ = label;
+    start_ = now_seconds();
+    last_draw_ = -1;
+}
+
+bool StageProgress::update(double fraction) {
+    if (mode_ != Mode::Bar || !open_) return true;
+    const double t = now_seconds();
+    if (fraction < 1.0 && last_draw_ >= 0 && t - last_draw_ < 0.1) return true;
+    last_draw_ = t;
+    draw(fraction);
+    return true;
+}
+
+std::function<bool(float)> StageProgress::callback() {
+    if (mode_ == Mode::Quiet) return {};
+    return [this](float f) { return update(double(f)); };
+}
+
+void StageProgress::draw(double fraction) {
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    const int width = 30, filled = int(fraction * width + 0.5);
+    std::fprintf(stderr, "\r%-24s [%s%s] %3d%%", label_.c_str(), std::string(size_t(filled), '#').c_str(),
+                 std::string(size_t(width - filled), '.').c_str(), int(fraction * 100.0 + 0.5));
+    std::fflush(stderr);
+    drawn_ = true;
+}
+
+void StageProgress::end() {
+    if (!open_) return;
+    open_ = false;
+    const double seconds = now_seconds() - start_;
+    if (mode_ == Mode::Bar) {
+        draw(1.0);
+        std::fprintf(stderr, " %.2f s\n", seconds);
+    } else if (mode_ == Mode::Lines) {
+        std::fprintf(stderr, "%s: %.2f s\n", label_.c_str(), seconds);
+    }
+    std::fflush(stderr);
+    drawn_ = false;
+}
+
 int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::string>& args) {
     if (args.empty()) {
         // `relief` alone runs the viewer where there is one, as the README promises.
@@ -203,13 +274,20 @@ int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::st
         std::cout << main_usage(commands);
         return 0;
     }
-    const CommandSpec* spec = nullptr;
+    const CommandSpec* found = nullptr;
     for (const CommandSpec& c : commands)
-        if (c.name == args[0]) spec = &c;
-    if (!spec) {
+        if (c.name == args[0]) found = &c;
+    if (!found) {
         std::cerr << "relief: unknown command '" << one_line(args[0]) << "'\nsee relief --help\n";
         return 2;
     }
+    // Every command takes --quiet (no progress, no "wrote ..." lines; results and errors still print).
+    CommandSpec with_quiet = *found;
+    if (std::none_of(with_quiet.flags.begin(), with_quiet.flags.end(),
+                     [](const FlagSpec& f) { return f.name == "quiet"; }))
+        with_quiet.flags.push_back(
+            {"quiet", "", "no progress and no \"wrote ...\" lines (results, warnings and errors still print)"});
+    const CommandSpec* spec = &with_quiet;
     const std::vector<std::string> rest(args.begin() + 1, args.end());
     for (const std::string& a : rest) {
         if (a == "--help" || a == "-h") {

@@ -55,10 +55,14 @@ public:
     /// Parses "WxH" or "N" (square) within [lo, hi] per side.
     std::pair<int, int> get_size(const std::string& flag, std::pair<int, int> fallback, int lo, int hi) const;
     const std::vector<std::string>& positionals() const { return positionals_; }
+    /// For each value of `flag` (as get_all), how many positionals came before it on the command line: where
+    /// in a pipeline an `--out` was written (relief gen).
+    std::vector<size_t> positionals_before(const std::string& flag) const;
 
 private:
     friend ParsedArgs parse_args(const struct CommandSpec&, const std::vector<std::string>&);
     std::map<std::string, std::vector<std::string>> values_;
+    std::map<std::string, std::vector<size_t>> positions_;
     std::vector<std::string> positionals_;
 };
 
@@ -105,6 +109,38 @@ void check_outputs(const ParsedArgs& args, const std::vector<OutputFlag>& output
 /// given flag of `flags` when --OTHER is absent; forbid_with throws "--FLAG: not with --OTHER" when it is present.
 void require_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other);
 void forbid_with(const ParsedArgs& args, const std::vector<std::string>& flags, const std::string& other);
+
+/// Progress of a command's stages (load, compute steps, save) on stderr. On a terminal: one bar per stage,
+/// redrawn in place at most every 100 ms and ended with a newline. Elsewhere (a CI log, a pipe) a bar would
+/// flood the log with `\r` redraws, so there is none by default, and with --progress exactly one line per
+/// stage, when it ends ("[2/4] normal: 0.21 s"). --quiet: nothing (it wins over --progress). Errors and
+/// warnings are not progress: they are printed either way.
+class StageProgress {
+public:
+    enum class Mode { Quiet, Lines, Bar };
+    /// --quiet, --progress and whether stderr is a terminal decide.
+    static Mode mode_for(const ParsedArgs& args);
+    explicit StageProgress(Mode mode) : mode_(mode) {}
+    ~StageProgress();
+    StageProgress(const StageProgress&) = delete;
+    StageProgress& operator=(const StageProgress&) = delete;
+    /// A stage starts (the one before, if still open, ends).
+    void begin(const std::string& label);
+    /// The open stage's fraction done, in [0,1]; always returns true (for maps::ProgressFn and the bake's callback).
+    bool update(double fraction);
+    /// A callback for the open stage: update() (empty when quiet, so libraries skip progress bookkeeping).
+    std::function<bool(float)> callback();
+    /// The open stage ends: the bar is completed, or its one line printed.
+    void end();
+    Mode mode() const { return mode_; }
+
+private:
+    Mode mode_;
+    bool open_ = false, drawn_ = false;
+    std::string label_;
+    double start_ = 0, last_draw_ = -1;
+    void draw(double fraction);
+};
 
 /// Runs `relief` with argv; the full program, testable in-process.
 int run_main(const std::vector<CommandSpec>& commands, const std::vector<std::string>& args);

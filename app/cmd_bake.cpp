@@ -43,30 +43,28 @@ glm::vec3 parse_direction(const std::string& text) {
     return d;
 }
 
-/// A text progress bar on stderr.
-class ProgressBar {
-public:
-    explicit ProgressBar(std::string label) : label_(std::move(label)) {}
-    void operator()(double fraction) {
-        const int width = 40, filled = int(fraction * width + 0.5);
-        std::fprintf(stderr, "\r%s [%s%s] %3d%%", label_.c_str(), std::string(size_t(filled), '#').c_str(),
-                     std::string(size_t(width - filled), '.').c_str(), int(fraction * 100.0 + 0.5));
-        if (fraction >= 1.0) std::fprintf(stderr, "\n");
-        std::fflush(stderr);
-    }
-
-private:
-    std::string label_;
-};
-
-mesh::LoadedMesh load_reported(const std::string& role, const std::string& path, const ParsedArgs& args) {
+mesh::LoadedMesh load_reported(const std::string& role, const std::string& path, const ParsedArgs& args,
+                               StageProgress& progress) {
     const auto start = std::chrono::steady_clock::now();
     mesh::MeshLoadOptions options;
     options.allow_files_outside_folder = args.has("allow-outside-files");
+    progress.begin("load " + path);
     mesh::LoadedMesh m = reading_file(path, [&] { return mesh::load_mesh(path, options); });
+    progress.end();
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("%s %s: %s (loaded in %.2f s)\n", role.c_str(), path.c_str(), m.report.summary().c_str(), s);
+    if (!args.has("quiet"))
+        std::printf("%s %s: %s (loaded in %.2f s)\n", role.c_str(), path.c_str(), m.report.summary().c_str(), s);
     return m;
+}
+
+/// Writes the outputs (one stage of progress) and names each unless --quiet.
+void commit_reported(AtomicFileSet& outputs, const std::vector<std::string>& paths, const ParsedArgs& args,
+                     StageProgress& progress) {
+    progress.begin(paths.size() == 1 ? "save " + paths[0] : "save " + std::to_string(paths.size()) + " maps");
+    outputs.commit();
+    progress.end();
+    if (!args.has("quiet"))
+        for (const std::string& p : paths) std::printf("wrote %s\n", p.c_str());
 }
 
 /// One bake mode: its settings (declared in bake/, generated as flags) and its own file/vector flags.
@@ -124,7 +122,9 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
     if (!float_out && neutral > (1 << bits) - 1)
         throw UsageError("--neutral: must be -1.." + std::to_string((1 << bits) - 1) + " with --bits " +
                          std::to_string(bits) + ", not '" + std::to_string(neutral) + "'");
-    const mesh::LoadedMesh loaded = load_reported("model", model, args);
+    StageProgress progress(StageProgress::mode_for(args));
+    const mesh::LoadedMesh loaded = load_reported("model", model, args, progress);
+    progress.begin("bake height (" + method + ")");
     const bake::HeightView view = bake::fit_height_view(loaded.mesh, direction, resolution);
     bake::HeightMap map;
     if (method == "depth") {
@@ -148,10 +148,15 @@ int run_height(const ParsedArgs& args, const ParamValues& v) {
     height.image = map.height;
     for (size_t i = 0; i < height.image.pixels.size(); ++i)
         if (!map.hit.pixels[i]) height.image.pixels[i] = miss_value;
+    progress.end();
+    progress.begin("save " + out);
     maps::save_map(out, height, bits, format_name(out));
-    std::printf("wrote %s (%dx%d, %s, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(), resolution,
-                resolution, float_out ? (bits == 16 ? "half float" : "float") : (std::to_string(bits) + "-bit").c_str(),
-                method.c_str(), map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
+    progress.end();
+    if (!args.has("quiet"))
+        std::printf("wrote %s (%dx%d, %s, %s method, %zu pixels hit, extent %.4g, depth %.4g)\n", out.c_str(),
+                    resolution, resolution,
+                    float_out ? (bits == 16 ? "half float" : "float") : (std::to_string(bits) + "-bit").c_str(),
+                    method.c_str(), map.hit_count(), double(view.extent), double(view.far_depth - view.near_depth));
     return 0;
 }
 
@@ -197,17 +202,19 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     check_bits(args, map_flags, o.bits);
     if (args.has("green") && !args.has("out")) throw UsageError("--green: only with --out (the normal map)");
 
-    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"), args);
+    StageProgress progress(StageProgress::mode_for(args));
+    const mesh::LoadedMesh low = load_reported("low-poly", args.get("low"), args, progress);
     mesh::require_uvs(low, args.get("low"), "baking onto its UV layout");
-    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"), args);
+    const mesh::LoadedMesh high = load_reported("high-poly", args.get("high"), args, progress);
     std::optional<mesh::LoadedMesh> cage;
     if (args.has("cage")) {
-        cage = load_reported("cage", args.get("cage"), args);
+        cage = load_reported("cage", args.get("cage"), args, progress);
         s.cage = &cage->mesh;
     }
-    ProgressBar bar("bake");
-    s.progress = [&bar](double f) { bar(f); };
+    progress.begin("bake");
+    if (progress.mode() != StageProgress::Mode::Quiet) s.progress = [&progress](double f) { progress.update(f); };
     bake::MapBakeResult r = bake::bake_maps(low.mesh, high.mesh, s);
+    progress.end();
     std::printf("%s\n", r.report.summary().c_str());
     // A bake that missed more of the UV area than --max-miss fails: only the mask (where it missed) is written.
     const bool failed = bake::missed_too_much(r.report, o.max_miss_percent);
@@ -220,8 +227,7 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
             AtomicFileSet mask;
             add_map_output(mask, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
                            o.bits);
-            mask.commit();
-            std::printf("wrote %s\n", args.get("mask-out").c_str());
+            commit_reported(mask, {args.get("mask-out")}, args, progress);
         }
         throw Error(missed + ": no map written" +
                     (args.has("mask-out") ? "; the mask " + args.get("mask-out") + " shows where" : "") +
@@ -244,9 +250,10 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (args.has("mask-out"))
         add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
                        o.bits);
-    outputs.commit();
+    std::vector<std::string> written;
     for (const std::string& flag : map_flags)
-        if (args.has(flag)) std::printf("wrote %s\n", args.get(flag).c_str());
+        if (args.has(flag)) written.push_back(args.get(flag));
+    commit_reported(outputs, written, args, progress);
     return 0;
 }
 
@@ -255,17 +262,24 @@ int run_terrain(const ParsedArgs& args, const ParamValues& v) {
     check_outputs(args, {{"out", {".obj", ".gltf", ".glb"}}}, {args.positionals()[1]});
     bake::TerrainSettings s;
     bake::apply_terrain_values(v, s);
+    StageProgress progress(StageProgress::mode_for(args));
+    progress.begin("load " + args.positionals()[1]);
     const maps::LoadedImage img = reading_file(args.positionals()[1], [&] { return maps::load_image(args.positionals()[1]); });
+    progress.end();
     maps::ImageF height(img.image.width, img.image.height, 1);
     for (int y = 0; y < height.height; ++y)
         for (int x = 0; x < height.width; ++x) height.at(x, y) = img.image.at(x, y, 0);  // first channel
     if (height.width < 2 || height.height < 2) throw file_error(args.positionals()[1], "a terrain needs at least 2x2 pixels");
     bake::TerrainReport rep;
+    progress.begin("terrain");
     const mesh::Mesh m = bake::terrain_from_height(height, s, &rep);
+    progress.begin("save " + out);
     if (extension_of(out) == ".obj") mesh::save_obj(out, m);
     else mesh::write_gltf(out, m);  // with TANGENT: the MikkTSpace frames terrain_from_height computed
-    std::printf("wrote %s (%zu triangles, dense grid %zu, max error %.4g)\n", out.c_str(), rep.triangles, rep.dense_triangles,
-                double(rep.max_error));
+    progress.end();
+    if (!args.has("quiet"))
+        std::printf("wrote %s (%zu triangles, dense grid %zu, max error %.4g)\n", out.c_str(), rep.triangles,
+                    rep.dense_triangles, double(rep.max_error));
     return 0;
 }
 
@@ -280,10 +294,12 @@ std::vector<ParamSpec> normals_settings() {
 std::vector<BakeMode> bake_modes() {
     const FlagSpec out{"out", "PATH", "output file (required)"};
     const FlagSpec allow_outside{"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"};
+    const FlagSpec progress{"progress", "",
+                            "progress when stderr is not a terminal: one line per stage (load, bake, save)"};
     return {
         {"height",
          bake::height_bake_params(),
-         {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside},
+         {out, {"direction", "X,Y,Z", "view direction (default 0,-1,0: from above)"}, allow_outside, progress},
          2,
          "one MODEL file",
          run_height},
@@ -296,11 +312,12 @@ std::vector<BakeMode> bake_modes() {
           {"height-out", "PATH", "also bake height (auto: 16-bit PNG/TIFF, float EXR)"},
           {"ao-out", "PATH", "also bake ambient occlusion"},
           {"mask-out", "PATH", "write the miss mask (white = missed; written even when the bake fails --max-miss)"},
-          allow_outside},
+          allow_outside,
+          progress},
          1,
          "no positional arguments (use --low/--high)",
          run_normals},
-        {"terrain", bake::terrain_params(), {out}, 2, "one HEIGHT image", run_terrain},
+        {"terrain", bake::terrain_params(), {out, progress}, 2, "one HEIGHT image", run_terrain},
     };
 }
 

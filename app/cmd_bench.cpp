@@ -135,7 +135,7 @@ void write_results(const std::string& out_dir, const std::function<void(AtomicFi
 /// --sweep: every pane at each angle (the pane set built once; each angle moves the camera or light).
 int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const renderer::PaneRenderOptions& opts,
               SceneFlags flags, const std::string& out_dir, const renderer::GlInfo& gl, float aspect,
-              const std::string& title) {
+              const std::string& title, bool quiet) {
     std::vector<glm::vec3> points;
     for (const mesh::Vertex& v : panes.base_scene().cpu_mesh().vertices) points.push_back(v.position);
     size_t phong_index = 0;
@@ -148,7 +148,7 @@ int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const ren
         apply_sweep_value(sweep, values[k], flags);
         apply_camera_flags(flags, points, aspect, panes.base_scene().view());
         steps.push_back({values[k], panes.render(opts).panes});
-        std::printf("%s = %g (%zu/%zu)\n", sweep.key.c_str(), values[k], k + 1, values.size());
+        if (!quiet) std::printf("%s = %g (%zu/%zu)\n", sweep.key.c_str(), values[k], k + 1, values.size());
         std::fflush(stdout);
     }
     const std::string source =
@@ -183,7 +183,7 @@ int run_sweep(const SweepSpec& sweep, renderer::VariantPaneSet& panes, const ren
         }
         std::printf("\n");
     }
-    std::printf("wrote %s/sweep.json, sweep.csv, sweep_plot.png\n", out_dir.c_str());
+    if (!quiet) std::printf("wrote %s/sweep.json, sweep.csv, sweep_plot.png\n", out_dir.c_str());
     return 0;
 }
 
@@ -220,7 +220,8 @@ int run_bench(const ParsedArgs& args) {
     if (sweep)
         return run_sweep(
             *sweep, panes, opts, scene_flags, out_dir, gl, float(w) / float(h),
-            "sweep " + sweep->text() + ", " + mesh_name + " " + std::to_string(w) + "x" + std::to_string(h));
+            "sweep " + sweep->text() + ", " + mesh_name + " " + std::to_string(w) + "x" + std::to_string(h),
+            args.has("quiet"));
     const auto t0 = std::chrono::steady_clock::now();
     const renderer::PaneSet set = panes.render(opts);
     const double total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -293,7 +294,7 @@ int run_bench(const ParsedArgs& args) {
                     p.error.measured ? std::to_string(p.error.mean_abs_linear).c_str() : "n/a",
                     static_cast<unsigned long long>(p.stats.triangles_drawn), p.label.c_str(),
                     p.invalid_reason.empty() ? "" : "  ", p.invalid_reason.c_str());
-    std::printf("wrote %s/bench.json, bench.csv, bench_chart.png\n", out_dir.c_str());
+    if (!args.has("quiet")) std::printf("wrote %s/bench.json, bench.csv, bench_chart.png\n", out_dir.c_str());
     return 0;
 }
 

@@ -40,10 +40,11 @@ CommandSpec mesh_command() {
         const size_t before = loaded.mesh.vertices.size();
         mesh::compute_tangents(loaded.mesh);
         mesh::write_gltf(out, loaded.mesh);
-        std::printf("%s: %s\n", in.c_str(), loaded.report.summary().c_str());
-        std::printf("wrote %s (%zu triangles, %zu vertices, %zu split at mirrored-UV seams; MikkTSpace tangents)\n",
-                    out.c_str(), loaded.mesh.triangle_count(), loaded.mesh.vertices.size(),
-                    loaded.mesh.vertices.size() - before);
+        if (!args.has("quiet")) std::printf("%s: %s\n", in.c_str(), loaded.report.summary().c_str());
+        if (!args.has("quiet"))
+            std::printf("wrote %s (%zu triangles, %zu vertices, %zu split at mirrored-UV seams; MikkTSpace tangents)\n",
+                        out.c_str(), loaded.mesh.triangle_count(), loaded.mesh.vertices.size(),
+                        loaded.mesh.vertices.size() - before);
         return 0;
     };
     return c;

@@ -48,7 +48,8 @@ int render_techniques(const ParsedArgs& args) {
     renderer::PaneSet set = panes.render(opts);
     for (const bool relaxed : {false, true})
         if (const double ms = panes.base_scene().cone_build_ms(relaxed); ms > 0)
-            std::printf("%s made from the heights in %.0f ms\n", relaxed ? "relaxed cone map" : "cone map", ms);
+            if (!args.has("quiet"))
+                std::printf("%s made from the heights in %.0f ms\n", relaxed ? "relaxed cone map" : "cone map", ms);
     if (args.has("deterministic"))
         for (renderer::Pane& p : set.panes) p.timings_hidden = true;
     renderer::ComposeOptions compose;
@@ -57,8 +58,9 @@ int render_techniques(const ParsedArgs& args) {
     compose.wipe_position = args.get_double("wipe", 0.5, 0.0, 1.0);
     const maps::Image8 img = renderer::compose_layout(layout, set.panes, &set.truth, w, h, compose);
     maps::save_png(args.get("out"), img);
-    std::printf("wrote %s (%dx%d, mesh %s, %s)\n", args.get("out").c_str(), w, h, mesh_name.c_str(),
-                values.at("scene").to_string().c_str());
+    if (!args.has("quiet"))
+        std::printf("wrote %s (%dx%d, mesh %s, %s)\n", args.get("out").c_str(), w, h, mesh_name.c_str(),
+                    values.at("scene").to_string().c_str());
     // err: image error (either covers), sil: silhouette mismatch, shade: shading error (both cover), uv: position
     // error in height-map texels; prims: GL_PRIMITIVES_GENERATED of the pane's draw; then the pane's label.
     std::printf("%-8s %10s %-16s %10s %9s %8s %9s %9s %10s  %s\n", "pane", "ms", "source", "err", ">thr", "sil", "shade",
@@ -140,7 +142,9 @@ CommandSpec render_command() {
         const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
         const maps::Image8 img = renderer::render_basic_scene(shaders, mesh, view, shading, w, h);
         maps::save_png(args.get("out"), img);
-        std::printf("wrote %s (%dx%d, %s, %s)\n", args.get("out").c_str(), w, h, scene.c_str(), args.get("shading", "blinn-phong").c_str());
+        if (!args.has("quiet"))
+            std::printf("wrote %s (%dx%d, %s, %s)\n", args.get("out").c_str(), w, h, scene.c_str(),
+                        args.get("shading", "blinn-phong").c_str());
         return 0;
     };
     return c;

@@ -115,9 +115,39 @@ glm::vec3 from_tangent_space(glm::vec3 t, glm::vec3 N, glm::vec3 T, float w) {
 
 void dilate(maps::ImageF& image, maps::Image8& valid, int iterations) {
     const int w = image.width, h = image.height, c = image.channels;
-    // Each pass only touches the ring of invalid texels next to valid ones, so the cost follows the
-    // gutter, not the image.
-    std::vector<std::pair<int, int>> ring;
+    // Every gutter texel takes the value of the nearest valid texel (its source), copied: a mean of neighbours
+    // blurs along the border, and where the fronts of two islands meet it writes a line of a third value (the
+    // mean of both islands) into the gutter, the "ghost line" a mipmapped sample then shows.
+    // 1. Which texels are filled: rings of 8-neighbours, `iterations` deep (each ring only touches the texels
+    //    next to the previous one, so the cost follows the gutter, not the image); each ring texel starts with
+    //    the nearest of its filled neighbours' sources.
+    // 2. The sources are then relaxed over the filled texels (forward and backward sweeps, each texel taking a
+    //    neighbour's source when it is nearer) until nothing changes: ring order alone is chessboard order, and
+    //    can hand a texel a source that is not its Euclidean nearest.
+    std::vector<std::int32_t> source(size_t(w) * size_t(h), -1);
+    for (int i = 0; i < w * h; ++i)
+        if (valid.pixels[size_t(i)]) source[size_t(i)] = i;
+    const auto distance2 = [w](int x, int y, std::int32_t src) {
+        const long long dx = src % w - x, dy = src / w - y;
+        return dx * dx + dy * dy;
+    };
+    // The nearest source among (x, y)'s own and its 8-neighbours'; ties go to the lower texel index, so the
+    // result does not depend on the visiting order.
+    const auto best_source = [&](int x, int y) {
+        std::int32_t best = source[size_t(y) * size_t(w) + size_t(x)];
+        long long best_d = best >= 0 ? distance2(x, y, best) : -1;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const int nx = x + dx, ny = y + dy;
+                if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
+                const std::int32_t src = source[size_t(ny) * size_t(w) + size_t(nx)];
+                if (src < 0) continue;
+                const long long d = distance2(x, y, src);
+                if (best_d < 0 || d < best_d || (d == best_d && src < best)) best = src, best_d = d;
+            }
+        return best;
+    };
+    std::vector<std::pair<int, int>> ring, next_ring, filled;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
             if (!valid.at(x, y)) {
@@ -129,38 +159,43 @@ void dilate(maps::ImageF& image, maps::Image8& valid, int iterations) {
                     }
                 if (next_to_valid) ring.emplace_back(x, y);
             }
-    std::vector<float> values;
-    std::vector<std::pair<int, int>> next_ring;
+    std::vector<std::int32_t> chosen;
     for (int it = 0; it < iterations && !ring.empty(); ++it) {
-        values.assign(ring.size() * size_t(c), 0.0f);
+        chosen.resize(ring.size());
+        for (size_t r = 0; r < ring.size(); ++r) chosen[r] = best_source(ring[r].first, ring[r].second);
         for (size_t r = 0; r < ring.size(); ++r) {
             const auto [x, y] = ring[r];
-            int count = 0;
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    const int nx = x + dx, ny = y + dy;
-                    if (nx < 0 || ny < 0 || nx >= w || ny >= h || !valid.at(nx, ny)) continue;
-                    for (int k = 0; k < c; ++k) values[r * size_t(c) + size_t(k)] += image.at(nx, ny, k);
-                    ++count;
-                }
-            for (int k = 0; k < c; ++k) values[r * size_t(c) + size_t(k)] /= float(std::max(count, 1));
-        }
-        for (size_t r = 0; r < ring.size(); ++r) {
-            const auto [x, y] = ring[r];
-            for (int k = 0; k < c; ++k) image.at(x, y, k) = values[r * size_t(c) + size_t(k)];
+            source[size_t(y) * size_t(w) + size_t(x)] = chosen[r];
             valid.at(x, y) = 255;
         }
+        filled.insert(filled.end(), ring.begin(), ring.end());
         next_ring.clear();
         for (const auto& [x, y] : ring)
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const int nx = x + dx, ny = y + dy;
                     if (nx < 0 || ny < 0 || nx >= w || ny >= h || valid.at(nx, ny)) continue;
-                    valid.at(nx, ny) = 1;  // queued (still invalid for averaging: checked as != 255 below)
+                    valid.at(nx, ny) = 1;  // queued
                     next_ring.emplace_back(nx, ny);
                 }
         for (const auto& [x, y] : next_ring) valid.at(x, y) = 0;
         ring.swap(next_ring);
+    }
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int pass = 0; pass < 2; ++pass)
+            for (size_t k = 0; k < filled.size(); ++k) {
+                const auto [x, y] = filled[pass == 0 ? k : filled.size() - 1 - k];
+                const std::int32_t best = best_source(x, y);
+                std::int32_t& current = source[size_t(y) * size_t(w) + size_t(x)];
+                if (best != current) current = best, changed = true;
+            }
+    }
+    for (const auto& [x, y] : filled) {
+        const size_t src = size_t(source[size_t(y) * size_t(w) + size_t(x)]);
+        for (int k = 0; k < c; ++k)
+            image.pixels[(size_t(y) * size_t(w) + size_t(x)) * size_t(c) + size_t(k)] =
+                image.pixels[src * size_t(c) + size_t(k)];
     }
 }
 
@@ -409,6 +444,7 @@ struct Sample {
     glm::vec3 N, T;    ///< unnormalised interpolated low-poly normal and tangent (the shader's decode)
     float w;           ///< tangent handedness
     float base, sign;  ///< signed distance from the low-poly (+ outside) = base + sign * t
+    bool from_cage = false;  ///< a ray from the cage: a hit from behind means the cage point is inside the high-poly
 };
 struct Batch {
     std::vector<Sample> samples;
@@ -428,6 +464,7 @@ struct BandScratch {
     std::vector<float> height_sum, ao_sum;
     std::vector<int> hits, ao_count;
     std::vector<std::uint8_t> cage_diverged;  ///< per band texel: a cage ray left the low-poly normal's cone
+    std::vector<std::uint8_t> cage_crossed;   ///< per band texel: a cage ray started inside the high-poly
 };
 
 /// Phase 4: one band of texel rows at a time: first every sample's ray, then all of them traced in coherent
@@ -448,16 +485,20 @@ public:
     int band_rows() const { return 4 / grid_; }
     int bands() const { return (H_ + band_rows() - 1) / band_rows(); }
     /// Traces band `band` into the result; returns the rays traced and adds the band's missed texels to `missed`.
-    size_t trace(int band, BandScratch& s, std::atomic<size_t>& missed, std::atomic<size_t>& cage_diverged) const {
+    size_t trace(int band, BandScratch& s, std::atomic<size_t>& missed, std::atomic<size_t>& cage_diverged,
+                 std::atomic<size_t>& cage_crossed) const {
         const int y0 = band * band_rows(), rows = std::min(band_rows(), H_ - y0);
         s.cage_diverged.assign(size_t(rows) * size_t(W_), 0);
+        s.cage_crossed.assign(size_t(rows) * size_t(W_), 0);
         size_t rays = gather_and_intersect(y0, rows, s);
-        if (settings_.cage) {
-            size_t n = 0;
-            for (std::uint8_t d : s.cage_diverged) n += d;
-            cage_diverged.fetch_add(n, std::memory_order_relaxed);
-        }
         rays += shade(y0, rows, s, missed);
+        if (settings_.cage) {
+            size_t n = 0, crossed = 0;
+            for (std::uint8_t d : s.cage_diverged) n += d;
+            for (std::uint8_t d : s.cage_crossed) crossed += d;
+            cage_diverged.fetch_add(n, std::memory_order_relaxed);
+            cage_crossed.fetch_add(crossed, std::memory_order_relaxed);
+        }
         return rays;
     }
 
@@ -527,7 +568,7 @@ private:
                             // the cage so that a surface through the cage itself is hit.
                             const glm::vec3 d = (P - C) / len;
                             if (glm::dot(-d, dir) < kCageDivergenceCos) s.cage_diverged[size_t(texel)] = 1;
-                            s.first.samples.push_back({texel, N, T, w, len + offset, -1.0f});
+                            s.first.samples.push_back({texel, N, T, w, len + offset, -1.0f, true});
                             s.first.rays.push_back({C - d * offset, d, 0.0f, len + back + offset});
                             continue;
                         }
@@ -568,11 +609,23 @@ private:
         for (const Batch* batch : {&s.first, &s.nearest})
             for (size_t k = 0; k < batch->samples.size(); ++k) {
                 const RayHit& hit = batch->hits[k];
-                if (!hit.hit) continue;
                 const Sample& smp = batch->samples[k];
                 const size_t x = size_t(smp.texel);
+                if (!hit.hit) {
+                    // A cage ray that missed: if the high-poly lies above the cage point (an open high-poly the
+                    // cage dips under), the cage crosses it there. One ray outwards, for misses only.
+                    if (smp.from_cage && !s.cage_crossed[x]) {
+                        const Ray& ray = batch->rays[k];
+                        if (scene_.intersect(ray.origin, -ray.direction, 0.0f, reach_.low_diag).hit)
+                            s.cage_crossed[x] = 1;
+                    }
+                    continue;
+                }
                 ++s.hits[x];
                 const glm::vec3 nh = scene_.normal_at(hit);
+                // A cage ray runs inwards; hitting the high-poly from behind means it started inside it: the
+                // cage crosses the high-poly there, and the detail above the cage is lost.
+                if (smp.from_cage && glm::dot(batch->rays[k].direction, nh) > 0.0f) s.cage_crossed[x] = 1;
                 if (want_normals)
                     s.normal_sum[x] += settings_.normal_space == NormalSpace::Tangent ? to_tangent_space(nh, smp.N, smp.T, smp.w) : nh;
                 s.height_sum[x] += smp.base + smp.sign * hit.t;
@@ -707,7 +760,7 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
 
     const BandTracer tracer(layout, scene, settings, reach, W, H, result, hit_mask);
     tbb::enumerable_thread_specific<BandScratch> scratch;
-    std::atomic<size_t> rays{0}, rows_done{0}, missed{0}, cage_diverged{0};
+    std::atomic<size_t> rays{0}, rows_done{0}, missed{0}, cage_diverged{0}, cage_crossed{0};
     std::mutex progress_mutex;
     int last_percent = -1;
     std::atomic<bool> stop{false};
@@ -717,7 +770,8 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
             stop.store(true, std::memory_order_relaxed);
             return;
         }
-        rays.fetch_add(tracer.trace(band, scratch.local(), missed, cage_diverged), std::memory_order_relaxed);
+        rays.fetch_add(tracer.trace(band, scratch.local(), missed, cage_diverged, cage_crossed),
+                       std::memory_order_relaxed);
         const size_t rows = size_t(std::min(tracer.band_rows(), H - band * tracer.band_rows()));
         const size_t done = rows_done.fetch_add(rows) + rows;
         if (settings.progress) {
@@ -745,6 +799,17 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
           << 100.0 * double(report.cage_divergent_texels) / double(std::max<size_t>(1, report.texels_covered))
           << "% of the UV area) have cage rays more than " << std::defaultfloat << kCageDivergenceDegrees
           << " degrees from the low-poly normal (or from inside the low-poly): the cage is skewed there";
+        report.warnings.push_back(w.str());
+    }
+    report.cage_crossing_texels = cage_crossed.load();
+    if (report.cage_crossing_texels) {
+        std::ostringstream w;
+        w.setf(std::ios::fixed);
+        w.precision(2);
+        w << report.cage_crossing_texels << " texels ("
+          << 100.0 * double(report.cage_crossing_texels) / double(std::max<size_t>(1, report.texels_covered))
+          << "% of the UV area) have cage rays that start inside the high-poly: the cage crosses it there (push the "
+             "cage out past the high-poly)";
         report.warnings.push_back(w.str());
     }
     if (report.texels_missed)

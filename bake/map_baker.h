@@ -100,6 +100,9 @@ struct MapBakeReport {
     size_t hard_edges = 0;          ///< low-poly edges whose two sides have different normals
     /// Texels where a cage ray runs more than kCageDivergenceDegrees from the low-poly normal (warned about).
     size_t cage_divergent_texels = 0;
+    /// Texels where a cage ray starts inside the high-poly (its first hit is a back face): the cage crosses
+    /// the high-poly there (warned about with the share of the UV area).
+    size_t cage_crossing_texels = 0;
     size_t rays = 0;
     float front_distance = 0.0f, back_distance = 0.0f;
     double bvh_build_seconds = 0.0;
@@ -132,8 +135,10 @@ bool missed_too_much(const MapBakeReport& report, double max_miss_percent);
 /// UV area, a cage whose topology differs, empty meshes, and settings out of range.
 MapBakeResult bake_maps(const mesh::Mesh& low, const mesh::Mesh& high, const MapBakeSettings& settings);
 
-/// Fills up to `iterations` texels of gutter around the valid texels: each pass gives every invalid
-/// texel with a valid 8-neighbour the mean of those neighbours. `valid` is updated.
+/// Fills up to `iterations` texels of gutter around the valid texels (nonzero in `valid`): each pass gives
+/// every invalid texel with a valid 8-neighbour the value of the nearest valid texel (Euclidean, propagated
+/// ring by ring from the neighbours' sources), copied, never a mean: no blur along island borders and no line
+/// of a third value where two islands' gutters meet. `valid` is updated (255 for filled texels).
 void dilate(maps::ImageF& image, maps::Image8& valid, int iterations);
 
 /// Tangent-space normal (the convention above) of object-space `n` at a point whose interpolated,

@@ -147,6 +147,63 @@ ImageF cone_ratio_map(const ImageF& height, const ConeMapOptions& o, const Progr
     return out;
 }
 
+ImageF curvature_map(const ImageF& height, const CurvatureOptions& o, const ProgressFn& progress) {
+    if (height.empty()) throw Error("curvature: the input image is empty");
+    if (!(o.depth >= 0.0f) || !(o.radius > 0.0f)) throw Error("curvature: depth must be >= 0 and radius > 0");
+    const int w = height.width, h = height.height;
+    ImageF out(w, h, 1);
+    for_rows(h, progress, [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y) {
+            const int ym = edge_index(y - 1, h, o.edge), yp = edge_index(y + 1, h, o.edge);
+            for (int x = 0; x < w; ++x) {
+                const int xm = edge_index(x - 1, w, o.edge), xp = edge_index(x + 1, w, o.edge);
+                const double c = h0(height, x, y);
+                // Central differences in texel units (a clamped border repeats the edge: one-sided there).
+                const double zx = o.depth * (h0(height, xp, y) - h0(height, xm, y)) / 2.0;
+                const double zy = o.depth * (h0(height, x, yp) - h0(height, x, ym)) / 2.0;
+                const double zxx = o.depth * (h0(height, xp, y) - 2.0 * c + h0(height, xm, y));
+                const double zyy = o.depth * (h0(height, x, yp) - 2.0 * c + h0(height, x, ym));
+                const double zxy =
+                    o.depth * (h0(height, xp, yp) - h0(height, xm, yp) - h0(height, xp, ym) + h0(height, xm, ym)) / 4.0;
+                const double g = 1.0 + zx * zx + zy * zy;
+                const double mean =
+                    ((1.0 + zy * zy) * zxx - 2.0 * zx * zy * zxy + (1.0 + zx * zx) * zyy) / (2.0 * g * std::sqrt(g));
+                out.at(x, y) = float(0.5 + 0.5 * std::clamp(-mean * double(o.radius), -1.0, 1.0));
+            }
+        }
+    });
+    return out;
+}
+
+ImageF cavity_map(const ImageF& height, const CavityOptions& o, const ProgressFn& progress) {
+    if (height.empty()) throw Error("cavity: the input image is empty");
+    if (o.radius < 1 || o.radius > 256) throw Error("cavity: radius is out of range [1, 256]");
+    if (!(o.range > 0.0f)) throw Error("cavity: range must be > 0");
+    const int w = height.width, h = height.height, r = o.radius;
+    // The window mean as two box passes (rows, then columns), summed in double: exact for planes.
+    std::vector<double> rows(size_t(w) * size_t(h));
+    for_rows(h, sub_progress(progress, 0.0f, 0.5f), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < w; ++x) {
+                double sum = 0.0;
+                for (int k = -r; k <= r; ++k) sum += h0(height, edge_index(x + k, w, o.edge), y);
+                rows[size_t(y) * size_t(w) + size_t(x)] = sum;
+            }
+    });
+    const double window = double(2 * r + 1) * double(2 * r + 1);
+    ImageF out(w, h, 1);
+    for_rows(h, sub_progress(progress, 0.5f, 1.0f), [&](int y0, int y1) {
+        for (int y = y0; y < y1; ++y)
+            for (int x = 0; x < w; ++x) {
+                double sum = 0.0;
+                for (int k = -r; k <= r; ++k) sum += rows[size_t(edge_index(y + k, h, o.edge)) * size_t(w) + size_t(x)];
+                const double d = double(o.depth) * (sum / window - double(h0(height, x, y)));
+                out.at(x, y) = float(1.0 - std::clamp(d / double(o.range), 0.0, 1.0));
+            }
+    });
+    return out;
+}
+
 ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height) {
     if (normals.width != height.width || normals.height != height.height) throw Error("alpha: the normal and height maps differ in size");
     ImageF out(normals.width, normals.height, 4);

@@ -51,6 +51,30 @@ struct ConeMapOptions {
 /// crosses the surface at most once, so the crossing is found by a binary search over the last step.
 ImageF cone_ratio_map(const ImageF& height, const ConeMapOptions& options, const ProgressFn& progress = {});
 
+struct CurvatureOptions {
+    float depth = 8;    ///< the height range [0,1] spans this many texels (as for AO)
+    float radius = 16;  ///< the radius of curvature, in texels, shown as white (convex) or black (concave)
+    Edge edge = Edge::Clamp;
+};
+/// Mean curvature of the surface z = depth * h(x, y) (texel units), from central differences:
+///   H = ((1 + zy^2) zxx - 2 zx zy zxy + (1 + zx^2) zyy) / (2 (1 + zx^2 + zy^2)^(3/2)),
+/// written as c = 0.5 + 0.5 * clamp(-H * radius, -1, 1): 0.5 = flat or saddle-balanced, brighter = convex
+/// (a bump's top, an edge), darker = concave (a groove). A sphere cap of radius R texels has -H = 1/R, so
+/// it reads 0.5 + 0.5 R'/R with radius R' <= R. One channel.
+ImageF curvature_map(const ImageF& height, const CurvatureOptions& options, const ProgressFn& progress = {});
+
+struct CavityOptions {
+    int radius = 4;   ///< half-width of the square window around each texel
+    float depth = 8;  ///< the height range [0,1] spans this many texels
+    float range = 1;  ///< cavity depth (texels) shown black
+    Edge edge = Edge::Clamp;
+};
+/// Cavity: how far a texel lies below the mean of the (2 radius + 1)^2 window around it, in texels,
+///   d = depth * (mean(h over the window) - h),   c = 1 - clamp(d / range, 0, 1):
+/// white where the texel is level with or above its surroundings (planes and ramps, whose window mean is
+/// the texel itself, are exactly 1), dark in pits and crevices. One channel.
+ImageF cavity_map(const ImageF& height, const CavityOptions& options, const ProgressFn& progress = {});
+
 /// Normal map (3 channels, [-1,1]) plus height in a 4th channel ([0,1]), for parallax techniques.
 ImageF pack_height_in_alpha(const ImageF& normals, const ImageF& height);
 

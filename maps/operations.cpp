@@ -60,6 +60,7 @@ Map make(ImageF img, MapKind kind) {
 // map's 4th channel (its height) when it has one.
 ImageF as_height(const Map& m) {
     if (m.kind == MapKind::Normal) {
+        if (m.source_height) return *m.source_height;
         if (m.image.channels < 4) throw Error("the input is a normal map without height; integrate it with 'height' first");
         ImageF h(m.image.width, m.image.height, 1);
         for (size_t i = 0; i < h.pixels.size(); ++i) h.pixels[i] = m.image.pixels[i * 4 + 3];
@@ -222,10 +223,11 @@ std::vector<OperationSpec> build_table() {
                        const std::string& edge = v.get_choice("edge");
                        o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
                        o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
-                       const ImageF h = as_height(in[0]);
-                       ImageF n = height_to_normals(h, o, pr);
-                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
+                       auto h = std::make_shared<const ImageF>(as_height(in[0]));
+                       ImageF n = height_to_normals(*h, o, pr);
+                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, *h);
                        Map m = make(std::move(n), MapKind::Normal);
+                       m.source_height = std::move(h);
                        m.green = o.green;
                        m.tileable = in[0].tileable && o.edge == Edge::Wrap;
                        return m;
@@ -275,6 +277,43 @@ std::vector<OperationSpec> build_table() {
                        o.depth = float(v.get("depth"));
                        o.edge = edge_of(v);
                        return make(ambient_occlusion(as_height(in[0]), o, pr), MapKind::Data);
+                   }});
+    ops.push_back(
+        {"curvature",
+         "mean curvature from height: 0.5 flat, brighter convex, darker concave (extra_maps.h)",
+         1,
+         {p_float("depth", 0, 4096, 8, "height range [0,1] in texels"),
+          p_float("radius", 0.01, 100000, 16, "radius of curvature (texels) shown white (convex) or black (concave)"),
+          p_choice("edge", {"auto", "clamp", "wrap"},
+                   "beyond the border: auto = wrap when the input tiles, else clamp")},
+         [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+             CurvatureOptions o;
+             o.depth = float(v.get("depth"));
+             o.radius = float(v.get("radius"));
+             const std::string& edge = v.get_choice("edge");
+             o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
+             Map m = make(curvature_map(as_height(in[0]), o, pr), MapKind::Data);
+             m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+             return m;
+         }});
+    ops.push_back({"cavity",
+                   "cavity from height: 1 level or above the window mean, darker in pits (extra_maps.h)",
+                   1,
+                   {p_int("radius", 1, 256, 4, "half-width of the square window, texels"),
+                    p_float("depth", 0, 4096, 8, "height range [0,1] in texels"),
+                    p_float("range", 0.001, 4096, 1, "depth below the window mean (texels) shown black"),
+                    p_choice("edge", {"auto", "clamp", "wrap"},
+                             "beyond the border: auto = wrap when the input tiles, else clamp")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       CavityOptions o;
+                       o.radius = v.get_int("radius");
+                       o.depth = float(v.get("depth"));
+                       o.range = float(v.get("range"));
+                       const std::string& edge = v.get_choice("edge");
+                       o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
+                       Map m = make(cavity_map(as_height(in[0]), o, pr), MapKind::Data);
+                       m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+                       return m;
                    }});
     ops.push_back({"cone", "cone map for cone step mapping: R = height, G = cone ratio", 1,
                    {cone_radius_param()},
@@ -328,6 +367,10 @@ PipelineStep parse_step(const std::string& text) {
     if (step.operation.empty()) throw Error("'" + text + "': missing operation name");
     if (colon == std::string::npos) return step;
     std::string rest = text.substr(colon + 1);
+    if (step.operation == "save" && rest.rfind("path=", 0) != 0) {  // save:PATH, the path as it is
+        step.params["path"] = rest;
+        return step;
+    }
     size_t start = 0;
     while (start <= rest.size()) {
         const size_t comma = std::min(rest.find(',', start), rest.size());

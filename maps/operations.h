@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,10 @@ struct Map {
     /// The map tiles (a tileable generator made it, or its file says so: "Relief.Tileable"); `normal` then
     /// wraps at the border unless told otherwise. Filters that keep the image pass it on.
     bool tileable = false;
+    /// A normal map made by the `normal` step keeps the heights it came from, so later height steps (ao, cone,
+    /// curvature, cavity, ...) read them: `height-from-photo normal save:n.png ao save:ao.png` needs no
+    /// second height step. Shared, not copied, between the steps' maps.
+    std::shared_ptr<const ImageF> source_height;
 };
 
 struct OperationSpec {
@@ -55,12 +60,15 @@ const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::
 /// fills defaults. Throws relief::Error "op: key: must be ..., not 'text'" (core/params.h) and the like.
 ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given);
 
-/// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value".
+/// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value". The step
+/// "save" (maps/pipeline.h) writes the current map: "save:PATH" or "save:path=PATH,bits=16".
 struct PipelineStep {
     std::string operation;
     std::map<std::string, std::string> params;
+    bool enabled = true;  ///< a disabled step (the viewer's checkbox, kept in stack files) passes its input on
 };
 /// Parses a step; throws relief::Error naming the step on bad syntax (no unknown-name check here).
+/// "save:PATH" takes the whole rest as the path (commas and '=' included) unless it starts with "path=".
 PipelineStep parse_step(const std::string& text);
 
 /// Runs one operation by name with parameters given as text: the entry point for the viewer and the CLI.

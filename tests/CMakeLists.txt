@@ -29,7 +29,7 @@ target_link_libraries(relief_golden_support PUBLIC relief_maps relief_test_suppo
 relief_add_test(test_gl_context SOURCES gl/test_context.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_shaders SOURCES gl/test_shaders.cpp DEPS relief_app_lib LABELS "renderer;gl")
 relief_add_test(test_golden_scene SOURCES golden/test_golden_scene.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
-relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp DEPS relief_maps LABELS "app;cli")
+relief_add_test(test_cli_foundation SOURCES cli/test_cli_foundation.cpp cli/test_progress_quiet.cpp DEPS relief_maps LABELS "app;cli")
 add_dependencies(test_cli_foundation relief)
 # docs/CLI.md's exit-code table, row by row; output-path faults (kill -9, full disk, concurrent jobs).
 relief_add_test(test_exit_codes SOURCES cli/test_exit_codes.cpp DEPS relief_app_lib LABELS cli)
@@ -41,7 +41,7 @@ add_dependencies(test_output_faults relief)
 relief_add_test(test_maps_generators SOURCES maps/test_generators.cpp maps/test_normal_maps.cpp maps/test_filters_extra.cpp
   DEPS relief_maps LABELS "maps;cpu")
 relief_add_test(test_maps_operations SOURCES maps/test_operations_io.cpp maps/test_image_codecs.cpp DEPS relief_maps LABELS "maps;cpu")
-relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp DEPS relief_app_lib LABELS "maps;cli")
+relief_add_test(test_gen_cli SOURCES maps/test_gen_cli.cpp maps/test_gen_pipeline.cpp DEPS relief_app_lib nlohmann_json::nlohmann_json LABELS "maps;cli")
 add_subdirectory(mesh)
 add_subdirectory(bake)
 add_subdirectory(badinput)

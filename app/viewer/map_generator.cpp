@@ -28,7 +28,7 @@ MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& 
     }
     const maps::Map* current = &out.original;
     for (const MapStep& step : recipe.steps) {
-        if (!step.enabled) {
+        if (!step.enabled || step.operation == maps::kSaveStep) {
             out.after_step.push_back(*current);
         } else {
             out.after_step.push_back(maps::run_operation(step.operation, {*current}, step.params,
@@ -39,6 +39,31 @@ MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& 
     }
     if (progress && !progress(1.0f)) throw Cancelled();
     return out;
+}
+
+std::vector<maps::PipelineStep> recipe_steps(const MapRecipe& recipe) {
+    std::vector<maps::PipelineStep> steps;
+    if (!recipe.loaded) steps.push_back({recipe.generator, recipe.generator_params, true});
+    for (const MapStep& s : recipe.steps) steps.push_back({s.operation, s.params, s.enabled});
+    return steps;
+}
+
+void apply_stack(MapRecipe& recipe, const std::vector<maps::PipelineStep>& steps,
+                 const std::vector<maps::OperationSpec>& ops) {
+    size_t first = 0;
+    if (!steps.empty() && !maps::is_save_step(steps[0])) {
+        const maps::OperationSpec* spec = maps::find_operation(ops, steps[0].operation);
+        if (spec && spec->inputs == 0) {
+            recipe.generator = steps[0].operation;
+            recipe.generator_params = steps[0].params;
+            recipe.loaded.reset();
+            recipe.loaded_path.clear();
+            first = 1;
+        }
+    }
+    recipe.steps.clear();
+    for (size_t i = first; i < steps.size(); ++i)
+        recipe.steps.push_back({steps[i].operation, steps[i].params, steps[i].enabled});
 }
 
 maps::Image8 display_image(const maps::Map& map) {
@@ -187,6 +212,8 @@ void MapGeneratorPanel::draw(bool* open) {
         }
         if (open_step) {
             if (const maps::OperationSpec* op = maps::find_operation(ops_, step.operation)) changed |= draw_params(*op, step.params);
+            else if (step.operation == maps::kSaveStep)
+                ImGui::TextDisabled("writes %s (relief gen --stack)", step.params["path"].c_str());
             if (ImGui::SmallButton("up") && i > 0) {
                 std::swap(recipe_.steps[size_t(i)], recipe_.steps[size_t(i - 1)]);
                 changed = true;
@@ -240,6 +267,29 @@ void MapGeneratorPanel::draw(bool* open) {
         try {
             maps::save_map(save_path_, *result(), 8);
             status_ = std::string("saved ") + save_path_;
+        } catch (const Error& e) {
+            error_ = e.what();
+        }
+    }
+    // The stack as a file `relief gen --stack` runs (maps/pipeline.h), and back.
+    ImGui::InputText("##stack", stack_path_, sizeof stack_path_);
+    ImGui::SameLine();
+    if (ImGui::Button("Save stack")) {
+        try {
+            maps::save_stack(stack_path_, recipe_steps(recipe_), ops_);
+            status_ = std::string("saved ") + stack_path_ +
+                      (recipe_.loaded ? " (run it with relief gen --in IMAGE --stack)" : "");
+        } catch (const Error& e) {
+            error_ = e.what();
+        }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Load stack")) {
+        try {
+            apply_stack(recipe_, maps::load_stack(stack_path_, ops_), ops_);
+            selected_step_ = -1;
+            changed = true;
+            status_ = std::string("loaded ") + stack_path_;
         } catch (const Error& e) {
             error_ = e.what();
         }

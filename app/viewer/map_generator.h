@@ -9,6 +9,7 @@
 // and starts a new one (the latest edit wins), so the UI never waits.
 #include "app/viewer/background_job.h"
 #include "maps/operations.h"
+#include "maps/pipeline.h"
 #include "renderer/gl/objects.h"
 
 #include <map>
@@ -39,8 +40,17 @@ struct MapStackOutput {
     std::vector<std::string> report;
 };
 
-/// Runs the recipe; `progress` as in maps/progress.h (return false to cancel → Cancelled).
+/// Runs the recipe; `progress` as in maps/progress.h (return false to cancel → Cancelled). Save steps of a
+/// loaded stack file pass their input on (the viewer writes no files while editing).
 MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& progress);
+
+/// The recipe as the steps of a stack file (maps/pipeline.h), which `relief gen --stack` runs: the generator
+/// first unless an image is loaded (gen takes that as --in), then every step, disabled ones kept as such.
+std::vector<maps::PipelineStep> recipe_steps(const MapRecipe& recipe);
+/// Takes a stack file's steps into the recipe: a first step that creates an image becomes the generator (and
+/// unloads a loaded image); otherwise the original stays and every step becomes a stack step.
+void apply_stack(MapRecipe& recipe, const std::vector<maps::PipelineStep>& steps,
+                 const std::vector<maps::OperationSpec>& ops);
 
 /// A map as 8-bit RGB for display: heights grey, normals with Relief's encoding, colour as stored.
 maps::Image8 display_image(const maps::Map& map);
@@ -85,6 +95,7 @@ private:
     int texture_size_[3][2] = {};
     char load_path_[512] = {};
     char save_path_[512] = "relief-map.png";
+    char stack_path_[512] = "relief-stack.json";
     int add_choice_ = 0;
     int result_serial_ = 0;
     std::string status_;

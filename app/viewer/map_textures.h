@@ -5,8 +5,10 @@
 // of a colour file, seed 3.4.3), normal RGBA8 codes (decoded by shaders/common/normal_encoding.glsl), albedo
 // SRGB8_ALPHA8 (the sampler linearises). Height textures swizzle R to RGB so previews show grey. No mipmaps.
 #include "maps/image.h"
+#include "maps/normal_maps.h"
 #include "renderer/gl/objects.h"
 
+#include <optional>
 #include <string>
 
 namespace relief::viewer {
@@ -23,11 +25,19 @@ struct SceneMap {
 
 renderer::gl::Texture upload_map(const maps::ImageF& image, MapSlot kind, std::string_view label);
 
+/// A normal map file as the viewer's normal slot holds it: codes as c/max in the OpenGL (+Y green) convention
+/// the shaders decode. The file is read with maps::load_map, the reader `relief gen` uses, so its green tag
+/// ("Relief.NormalConvention", written by gen green=directx and bake --green directx) is honoured: a DirectX
+/// map has its green flipped (code -> 2 * flat - code, exact for Relief's encodings) and renders right without
+/// a flag. `green` overrides the tag; `*found` (if given) receives the convention the file was read with.
+maps::ImageF load_normal_map_image(const std::string& path, std::optional<maps::GreenAxis> green = {},
+                                   maps::GreenAxis* found = nullptr);
+
 /// Picks the kind from a file name: "normal", "nrm", "_n." → normal; "albedo", "color", "colour",
 /// "diffuse", "basecolor" → albedo; otherwise height.
 MapSlot guess_map_kind(const std::string& path);
 
-/// True for extensions the map loader reads (png, jpg, jpeg, tga, bmp), case-insensitive.
+/// True for extensions the map loader reads (png, jpg, jpeg, tga, bmp, tif, tiff, exr), case-insensitive.
 bool is_image_path(const std::string& path);
 /// True for extensions a mesh loader reads (obj, fbx, gltf, glb, ply, dae, stl), case-insensitive.
 bool is_model_path(const std::string& path);

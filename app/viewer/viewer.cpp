@@ -340,11 +340,19 @@ void Viewer::restore_scene_maps() {
 
 void Viewer::load_map(MapSlot kind, const std::string& path) {
     try {
-        maps::LoadedImage img = maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
-        set_map(kind, std::move(img.image), path);
+        maps::GreenAxis green = maps::GreenAxis::OpenGL;
+        if (kind == MapSlot::Normal) {  // the file's green tag honoured as relief gen reads it (map_textures.h)
+            set_map(kind, load_normal_map_image(path, {}, &green), path);
+        } else {
+            maps::LoadedImage img =
+                maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
+            set_map(kind, std::move(img.image), path);
+        }
         if (kind != MapSlot::Albedo) user_maps_ = scene_dirty_ = true;  // the panes follow (next frame)
         (kind == MapSlot::Height ? settings_.height_map : kind == MapSlot::Normal ? settings_.normal_map : settings_.albedo_map) = path;
-        messages_.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+        messages_.add(MessageLevel::Info,
+                      "loaded " + path + " as the " + to_string(kind) + " map" +
+                          (green == maps::GreenAxis::DirectX ? " (tagged DirectX: green flipped)" : ""));
     } catch (const Error& e) {
         messages_.add(MessageLevel::Error, e.what());
     }
@@ -354,8 +362,9 @@ void Viewer::open_file(const std::string& path) {
     if (is_model_path(path)) load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
     else
-        messages_.add(MessageLevel::Error,
-                      path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+        messages_.add(
+            MessageLevel::Error,
+            path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp, tif, exr)");
 }
 
 renderer::SceneView Viewer::scene_view() const {

@@ -72,13 +72,16 @@ TEST(BakeCli, HeightBothMethods8And16Bit) {
 }
 
 TEST(BakeCli, NormalsHeightAoAndMask) {
-    const CliRun r = run_relief("bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") +
-                         " --size 32 --samples 4 --front 0.5 --back 0.5 --out " + out("n.png") + " --height-out " +
-                         out("h.png") + " --ao-out " + out("ao.png") + " --mask-out " + out("mask.png"));
+    const CliRun r =
+        run_relief("bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") +
+                   " --size 32 --samples 4 --front 0.5 --back 0.5 --out " + out("n.png") + " --height-out " +
+                   out("h.png") + " --ao-out " + out("ao.png") + " --mask-out " + out("mask.png") + " --progress");
     ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
     EXPECT_NE(r.stdout_text.find("missed"), std::string::npos);
     EXPECT_NE(r.stdout_text.find("Mrays/s"), std::string::npos);
-    EXPECT_NE(r.stderr_text.find("100%"), std::string::npos) << "progress bar";
+    // stderr is a file here: progress is one line per stage (--progress), never a \r-redrawn bar.
+    EXPECT_NE(r.stderr_text.find("\nbake: "), std::string::npos) << r.stderr_text;
+    EXPECT_EQ(r.stderr_text.find('\r'), std::string::npos) << "a progress bar drawn into a file";
     const relief::maps::LoadedImage n = relief::maps::load_image(out("n.png"));
     // Row 8 lies on the -Z side of the ridge, where the surface falls towards -Z = +v: the (smoothed)
     // normal tilts towards +v, so green (+v) rises above 128 (about 40% of the face's 10-code tilt
@@ -130,8 +133,10 @@ TEST(BakeCli, EachModeAcceptsOnlyItsOwnFlags) {
     const CliRun wrong = run_relief("bake height " + data("quad_high.obj") + " --samples 4 --out " + out("x.png"));
     EXPECT_EQ(wrong.exit_code, 2);
     const std::string first = wrong.stderr_text.substr(0, wrong.stderr_text.find('\n'));
-    EXPECT_EQ(first, "relief bake: --samples: not a flag of 'bake height' (its flags: --out, --direction, --allow-outside-files, --resolution, --method, "
-                     "--bits, --ray-distance, --neutral)");
+    EXPECT_EQ(
+        first,
+        "relief bake: --samples: not a flag of 'bake height' (its flags: --out, --direction, --allow-outside-files, --progress, --resolution, --method, "
+        "--bits, --ray-distance, --neutral)");
     EXPECT_FALSE(std::filesystem::exists(out("x.png")));
     EXPECT_EQ(run_relief("bake normals --low a --high b --resolution 32 --out " + out("x.png")).exit_code, 2);
     EXPECT_EQ(run_relief("bake terrain x.png --size 16 --out " + out("x.obj")).exit_code, 2);

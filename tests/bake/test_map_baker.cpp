@@ -7,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <vector>
 
 using namespace relief;
 using namespace relief::bake;
@@ -431,4 +433,73 @@ TEST(MapBaker, SkewedCageIsWarnedWithTheShareOfTexels) {
     EXPECT_EQ(bake_with({0.3f * std::tan(glm::radians(50.0f)), 0.3f, 0.0f}).cage_divergent_texels, 0u);
     EXPECT_EQ(bake_with({0.0f, -0.3f, 0.0f}).cage_divergent_texels, skewed.texels_covered)
         << "a cage inside the low-poly";
+}
+
+// The gutter holds copies of the nearest island texel, never means: where the dilation fronts of two islands
+// meet, a mean would draw a line of a third value (the "ghost line" a mipmapped sample shows).
+TEST(MapBaker, DilationCopiesTheNearestIslandTexelWithoutGhostLines) {
+    const int w = 48, h = 24;
+    maps::ImageF img(w, h, 1, 0.0f);
+    maps::Image8 valid(w, h, 1, 0);
+    // Two disc islands with distinct values per texel (so "nearest" is checkable), far apart.
+    const auto in_disc = [](int x, int y, int cx, int cy, int r) {
+        return (x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r;
+    };
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x)
+            if (in_disc(x, y, 10, 12, 7) || in_disc(x, y, 37, 11, 6)) {
+                valid.at(x, y) = 255;
+                img.at(x, y) = float(x < 24 ? 1000 : 2000) + float(y * w + x);
+            }
+    const maps::ImageF before = img;
+    const maps::Image8 islands = valid;
+    bake::dilate(img, valid, 64);
+    int checked = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            if (islands.at(x, y)) {
+                ASSERT_EQ(img.at(x, y), before.at(x, y)) << "an island texel changed";
+                continue;
+            }
+            long long best = -1;
+            std::vector<float> nearest;
+            for (int sy = 0; sy < h; ++sy)
+                for (int sx = 0; sx < w; ++sx) {
+                    if (!islands.at(sx, sy)) continue;
+                    const long long d = (sx - x) * (sx - x) + (sy - y) * (sy - y);
+                    if (best < 0 || d < best) best = d, nearest.clear();
+                    if (d == best) nearest.push_back(before.at(sx, sy));
+                }
+            EXPECT_NE(std::find(nearest.begin(), nearest.end(), img.at(x, y)), nearest.end())
+                << "gutter texel " << x << "," << y << " = " << img.at(x, y)
+                << " is not the value of its nearest island texel";
+            ++checked;
+        }
+    EXPECT_GT(checked, w * h / 2);
+}
+
+// A cage that dips under the high-poly loses the detail above it: the share of such texels is warned about.
+TEST(MapBaker, CageCrossingTheHighPolyIsWarnedWithTheShareOfTexels) {
+    const mesh::Mesh low = mesh::make_plane(2.0f, 2);
+    // The high-poly: y = 0.4 over x < 0, 0.1 over x > 0 (a step).
+    const mesh::Mesh high = test::displaced_plane(
+        64, [](float x, float) { return x < 0.0f ? 0.4f : 0.1f; }, [](float, float) { return glm::vec2(0.0f); });
+    MapBakeSettings s = small(32);
+    s.back_distance = 0.5f;
+    const auto bake_with_cage_at = [&](float y) {
+        mesh::Mesh cage = low;
+        for (mesh::Vertex& v : cage.vertices) v.position.y += y;
+        s.cage = &cage;
+        return bake_maps(low, high, s).report;
+    };
+    const MapBakeReport above = bake_with_cage_at(0.5f);
+    EXPECT_EQ(above.cage_crossing_texels, 0u);
+    for (const std::string& w : above.warnings) EXPECT_EQ(w.find("start inside the high-poly"), std::string::npos) << w;
+    const MapBakeReport crossing = bake_with_cage_at(0.3f);  // under the left half's surface
+    const double share = double(crossing.cage_crossing_texels) / double(crossing.texels_covered);
+    EXPECT_NEAR(share, 0.5, 0.05) << crossing.summary();
+    bool warned = false;
+    for (const std::string& w : crossing.warnings)
+        warned |= w.find("% of the UV area) have cage rays that start inside the high-poly") != std::string::npos;
+    EXPECT_TRUE(warned) << crossing.summary();
 }
