@@ -135,6 +135,8 @@ void run_job(const Job& job, const std::vector<maps::PipelineStep>& steps, int c
         Json params = Json::object();
         for (const auto& [k, v] : step.params) params[k] = v;
         run["steps"].push_back({{"operation", step.operation}, {"params", params}, {"seconds", s}, {"report", lines}});
+        // The height goes on with a normal map only where a later step may read it.
+        if (done < operations) maps::keep_source_height(out, std::move(current));
         current = {std::move(out)};
         last_operation = step.operation;
     }

@@ -223,11 +223,13 @@ std::vector<OperationSpec> build_table() {
                        const std::string& edge = v.get_choice("edge");
                        o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
                        o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
-                       auto h = std::make_shared<const ImageF>(as_height(in[0]));
-                       ImageF n = height_to_normals(*h, o, pr);
-                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, *h);
+                       // A height map is read in place (no 64 MB copy at 4096^2); anything else is converted.
+                       ImageF converted;
+                       const bool plain = in[0].kind != MapKind::Normal && in[0].image.channels == 1;
+                       const ImageF& h = plain ? in[0].image : (converted = as_height(in[0]));
+                       ImageF n = height_to_normals(h, o, pr);
+                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
                        Map m = make(std::move(n), MapKind::Normal);
-                       m.source_height = std::move(h);
                        m.green = o.green;
                        m.tileable = in[0].tileable && o.edge == Edge::Wrap;
                        return m;
@@ -385,6 +387,18 @@ PipelineStep parse_step(const std::string& text) {
         start = comma + 1;
     }
     return step;
+}
+
+void keep_source_height(Map& result, std::vector<Map>&& inputs) {
+    if (result.kind != MapKind::Normal || result.source_height || result.image.channels >= 4 || inputs.size() != 1) return;
+    Map& in = inputs[0];
+    if (in.kind == MapKind::Normal) {
+        result.source_height = in.source_height;
+    } else if (in.image.channels == 1) {
+        result.source_height = std::make_shared<const ImageF>(std::move(in.image));  // moved: no copy
+    } else {
+        result.source_height = std::make_shared<const ImageF>(as_height(in));  // a photo fed straight to `normal`
+    }
 }
 
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,

@@ -34,9 +34,9 @@ struct Map {
     /// The map tiles (a tileable generator made it, or its file says so: "Relief.Tileable"); `normal` then
     /// wraps at the border unless told otherwise. Filters that keep the image pass it on.
     bool tileable = false;
-    /// A normal map made by the `normal` step keeps the heights it came from, so later height steps (ao, cone,
-    /// curvature, cavity, ...) read them: `height-from-photo normal save:n.png ao save:ao.png` needs no
-    /// second height step. Shared, not copied, between the steps' maps.
+    /// A normal map made from a height keeps that height (keep_source_height), so later height steps (ao, cone,
+    /// curvature, cavity, ...) read it: `height-from-photo normal save:n.png ao save:ao.png` needs no second
+    /// height step. Shared, not copied, between the steps' maps.
     std::shared_ptr<const ImageF> source_height;
 };
 
@@ -76,6 +76,11 @@ PipelineStep parse_step(const std::string& text);
 /// Cancelled when `progress` returns false.
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
                   const ProgressFn& progress = {}, std::vector<std::string>* report = nullptr);
+
+/// A pipeline's bookkeeping after a step: when `result` is a normal map (without a height channel) made from
+/// one input, the height it was made from goes with it as Map::source_height: the input's image moved in (a
+/// height map), shared (a normal map's own), or converted (a photo). `inputs` are the step's inputs, no longer needed.
+void keep_source_height(Map& result, std::vector<Map>&& inputs);
 
 /// The --list text: every operation with its parameters, types, ranges and defaults.
 std::string describe_operations(const std::vector<OperationSpec>& ops);
