@@ -390,7 +390,8 @@ PipelineStep parse_step(const std::string& text) {
 }
 
 void keep_source_height(Map& result, std::vector<Map>&& inputs) {
-    if (result.kind != MapKind::Normal || result.source_height || result.image.channels >= 4 || inputs.size() != 1) return;
+    if (result.kind != MapKind::Normal || result.source_height || result.image.channels >= 4 || inputs.size() != 1)
+        return;
     Map& in = inputs[0];
     if (in.kind == MapKind::Normal) {
         result.source_height = in.source_height;

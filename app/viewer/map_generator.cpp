@@ -31,9 +31,11 @@ MapStackOutput evaluate_recipe(const MapRecipe& recipe, const maps::ProgressFn& 
         if (!step.enabled || step.operation == maps::kSaveStep) {
             out.after_step.push_back(*current);
         } else {
-            maps::Map result = maps::run_operation(step.operation, {*current}, step.params,
-                                                   maps::sub_progress(progress, done / parts, (done + 1.0f) / parts), &out.report);
-            if (result.kind == maps::MapKind::Normal && !result.source_height) maps::keep_source_height(result, {*current});
+            maps::Map result =
+                maps::run_operation(step.operation, {*current}, step.params,
+                                    maps::sub_progress(progress, done / parts, (done + 1.0f) / parts), &out.report);
+            if (result.kind == maps::MapKind::Normal && !result.source_height)
+                maps::keep_source_height(result, {*current});
             out.after_step.push_back(std::move(result));
             done += 1.0f;
         }
