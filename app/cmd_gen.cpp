@@ -95,7 +95,38 @@ void run_job(const Job& job, const std::vector<maps::PipelineStep>& steps, int c
         steps.begin(), steps.end(), [](const maps::PipelineStep& s) { return s.enabled && !maps::is_save_step(s); }));
     size_t done = 0, saved = 0;
     std::string last_operation = "input";
-    for (const maps::PipelineStep& step : steps) {
+    for (size_t index = 0; index < steps.size(); ++index) {
+        const maps::PipelineStep& step = steps[index];
+        // `normal` as the last operation, saved once to PNG: computed inside the PNG writer's bands, never held
+        // as float normals (maps::save_normal_step_png; the same bytes as computing, then saving).
+        if (step.enabled && step.operation == "normal" && index + 2 == steps.size() && maps::is_save_step(steps[index + 1]) &&
+            current.size() == 1) {
+            const std::string& path = job.outputs[saved];
+            const int step_bits = maps::save_step_bits(steps[index + 1]);
+            const int bits = step_bits ? step_bits : cli_bits ? cli_bits : 8;  // default_save_bits of a normal map
+            const auto t = Clock::now();
+            progress.begin("[" + std::to_string(done + 1) + "/" + std::to_string(operations) + "] normal + save " + path);
+            if (maps::save_normal_step_png(path, current[0], step.params, bits)) {
+                progress.end();
+                ++done, ++saved;
+                const double s = seconds_since(t);
+                const maps::ImageF& in = current[0].image;
+                if (verbose) std::printf("compute normal + save %s (one pass): %.3f s\n", path.c_str(), s);
+                if (chatty) std::printf("wrote %s (%dx%d, %d bits)\n", path.c_str(), in.width, in.height, bits);
+                Json params = Json::object();
+                for (const auto& [k, v] : step.params) params[k] = v;
+                run["steps"].push_back({{"operation", step.operation}, {"params", params}, {"seconds", s}, {"report", Json::array()}});
+                run["outputs"].push_back({{"path", path},
+                                          {"after", step.operation},
+                                          {"width", in.width},
+                                          {"height", in.height},
+                                          {"channels", 3},
+                                          {"bits", bits},
+                                          {"bytes", file_bytes(path)},
+                                          {"seconds", s}});
+                return;
+            }
+        }
         if (maps::is_save_step(step)) {
             const std::string& path = job.outputs[saved++];
             if (current.size() != 1)

@@ -178,6 +178,45 @@ ImageF height_to_normals(const ImageF& height, const NormalOptions& o, const Pro
     return out;
 }
 
+void normal_row_codes(const float* h, int w, int hh, int y, const NormalOptions& o, int bits, void* out) {
+    const Kernel k = kernel_for(o.method);
+    const float ka = -o.strength * k.ka, kb = -o.strength * k.kb;
+    const float sy = o.green == GreenAxis::OpenGL ? 1.0f : -1.0f;
+    const float* t = h + size_t(edge_index(y - 1, hh, o.edge)) * size_t(w);
+    const float* m = h + size_t(y) * size_t(w);
+    const float* b = h + size_t(edge_index(y + 1, hh, o.edge)) * size_t(w);
+    const auto put = [&](int x, float nx, float ny, float nz) {
+        if (bits == 16) {
+            std::uint16_t* d = static_cast<std::uint16_t*>(out) + 3 * x;
+            d[0] = encode_normal_component16(nx), d[1] = encode_normal_component16(ny), d[2] = encode_normal_component16(nz);
+        } else {
+            std::uint8_t* d = static_cast<std::uint8_t*>(out) + 3 * x;
+            d[0] = encode_normal_component(nx), d[1] = encode_normal_component(ny), d[2] = encode_normal_component(nz);
+        }
+    };
+    for (int x : {0, w - 1}) {
+        float nx, ny, nz;
+        normal_at(t, m, b, w, x, o.edge, ka, kb, sy, nx, ny, nz);
+        put(x, nx, ny, nz);
+    }
+    // The interior without edge handling, in blocks of planar floats that GCC vectorises: the same operations in
+    // the same order as normal_at (no contraction, no reassociation), so the same codes, bit for bit.
+    constexpr int kBlock = 256;
+    float px[kBlock], py[kBlock], pz[kBlock];
+    for (int start = 1; start < w - 1; start += kBlock) {
+        const int n = std::min(kBlock, w - 1 - start);
+        for (int i = 0; i < n; ++i) {
+            const int x = start + i;
+            const float gx = ka * ((t[x + 1] - t[x - 1]) + (b[x + 1] - b[x - 1])) + kb * (m[x + 1] - m[x - 1]);
+            const float gu = ka * ((t[x - 1] - b[x - 1]) + (t[x + 1] - b[x + 1])) + kb * (t[x] - b[x]);
+            const float nx = gx, ny = sy * gu;
+            const float inv = 1.0f / std::sqrt(nx * nx + ny * ny + 1.0f);
+            px[i] = nx * inv, py[i] = ny * inv, pz[i] = inv;
+        }
+        for (int i = 0; i < n; ++i) put(start + i, px[i], py[i], pz[i]);
+    }
+}
+
 void height_to_normal_map8(const ImageF& height, const NormalOptions& o, Image8& out, const ProgressFn& progress) {
     check_height(height, "normal");
     std::vector<float> storage;

@@ -77,6 +77,17 @@ ImageF as_normals(const Map& m) {
     return decode_normals(m.image, m.bits_per_sample);
 }
 
+// The `normal` step's options from its parameters (the step and save_normal_step_png share them).
+NormalOptions normal_options(const ParamValues& v, const Map& in) {
+    NormalOptions o;
+    o.method = method_of(v.get_choice("method"));
+    o.strength = v.get("depth") > 0 ? float(v.get("depth") * in.image.width) : float(v.get("strength"));
+    const std::string& edge = v.get_choice("edge");
+    o.edge = edge == "wrap" || (edge == "auto" && in.tileable) ? Edge::Wrap : Edge::Clamp;
+    o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+    return o;
+}
+
 std::vector<OperationSpec> build_table() {
     std::vector<OperationSpec> ops;
     using Inputs = std::vector<Map>;
@@ -217,12 +228,7 @@ std::vector<OperationSpec> build_table() {
                     p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
                     p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
                    [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
-                       NormalOptions o;
-                       o.method = method_of(v.get_choice("method"));
-                       o.strength = v.get("depth") > 0 ? float(v.get("depth") * in[0].image.width) : float(v.get("strength"));
-                       const std::string& edge = v.get_choice("edge");
-                       o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
-                       o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+                       const NormalOptions o = normal_options(v, in[0]);
                        // A height map is read in place (no 64 MB copy at 4096^2); anything else is converted.
                        ImageF converted;
                        const bool plain = in[0].kind != MapKind::Normal && in[0].image.channels == 1;
@@ -485,6 +491,18 @@ void encode_row(const float* src, T* dst, size_t n, int channels, bool normal) {
     }
 }
 
+// The text a saved map carries: a normal map's green convention and encoding, and whether it tiles.
+ImageText map_text(const Map& map, bool is_float, int bits) {
+    const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
+    ImageText text;
+    if (map.kind == MapKind::Normal) {
+        text = {{kConventionKey, convention},
+                {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
+    }
+    if (map.tileable) text.emplace_back("Relief.Tileable", "1");
+    return text;
+}
+
 }  // namespace
 
 Map load_map(const std::string& path) {
@@ -553,13 +571,7 @@ void save_map(const std::string& path, const Map& original, int bits, const std:
     const bool is_float = ext == ".exr" || bits == 32;
     // The green convention goes into the file (PNG tEXt, EXR attribute, TIFF description), so readers need not
     // guess from the name.
-    const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
-    ImageText text;
-    if (map.kind == MapKind::Normal) {
-        text = {{kConventionKey, convention},
-                {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
-    }
-    if (map.tileable) text.emplace_back("Relief.Tileable", "1");
+    const ImageText text = map_text(map, is_float, bits);
     if (is_float) {
         ImageF values;
         if (map.kind == MapKind::Normal) {
@@ -596,6 +608,31 @@ void save_map(const std::string& path, const Map& original, int bits, const std:
         const Image8 codes = map.kind == MapKind::Normal ? encode_normals8(map.image) : to_8bit(map.image);
         save_tiff(path, codes, text);
     }
+}
+
+}  // namespace relief::maps
+
+namespace relief::maps {
+
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params, int bits) {
+    if (lower_ext(path) != ".png" || (bits != 8 && bits != 16)) return false;
+    const std::vector<OperationSpec> ops = all_operations();
+    const OperationSpec& spec = *find_operation(ops, "normal");
+    const ParamValues values = resolve_params(spec, params);
+    if (values.get_bool("alpha")) return false;
+    if (input.image.empty()) throw Error("normal: an input image is empty");
+    const NormalOptions o = normal_options(values, input);
+    ImageF converted;
+    const bool plain = input.kind != MapKind::Normal && input.image.channels == 1;
+    const ImageF& h = plain ? input.image : (converted = as_height(input));
+    Map shell;  // what run_operation would return, without its pixels: for the file's text
+    shell.kind = MapKind::Normal;
+    shell.green = o.green;
+    shell.tileable = input.tileable && o.edge == Edge::Wrap;
+    const float* plane = h.pixels.data();
+    save_png_rows(path, h.width, h.height, 3, bits, [&](int y, void* row) { normal_row_codes(plane, h.width, h.height, y, o, bits, row); },
+                  map_text(shell, false, bits));
+    return true;
 }
 
 }  // namespace relief::maps

@@ -77,6 +77,13 @@ PipelineStep parse_step(const std::string& text);
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
                   const ProgressFn& progress = {}, std::vector<std::string>* report = nullptr);
 
+/// The `normal` step and an 8- or 16-bit PNG save of its result in one pass: the normal rows are computed
+/// inside the PNG writer's bands and encoded straight to codes, never held as a float image (at 4096^2 that
+/// is 200 MB not allocated, zeroed and read back). The file is byte-identical to
+/// save_map(path, run_operation("normal", {input}, params), bits). Returns false, doing nothing, where that
+/// does not apply (alpha=on, a float or TIFF output); throws as run_operation and save_map do.
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params, int bits);
+
 /// A pipeline's bookkeeping after a step: when `result` is a normal map (without a height channel) made from
 /// one input, the height it was made from goes with it as Map::source_height: the input's image moved in (a
 /// height map), shared (a normal map's own), or converted (a photo). `inputs` are the step's inputs, no longer needed.

@@ -21,7 +21,7 @@ bool has_cr(const std::string& s) { return s.find('\r') != std::string::npos; }
 
 TEST(Progress, GenWithoutATerminalPrintsNothingByDefaultAndOneLinePerStageWithProgress) {
     const std::string png = out("h.png");
-    // Stages: load, 2 steps, 2 saves.
+    // Stages: load, blur, save b.png, then normal + save n.png (one pass: the last normal is computed into the PNG).
     ASSERT_EQ(test::run_command(kRelief + " gen bricks:size=64 --out " + png + " --quiet").exit_code, 0);
     const std::string cmd =
         kRelief + " gen --in " + png + " blur:r=1 save:" + out("b.png") + " normal --out " + out("n.png");
@@ -31,7 +31,7 @@ TEST(Progress, GenWithoutATerminalPrintsNothingByDefaultAndOneLinePerStageWithPr
     const auto lines = test::run_command(cmd + " --progress");
     ASSERT_EQ(lines.exit_code, 0) << lines.err;
     EXPECT_FALSE(has_cr(lines.err));
-    EXPECT_EQ(test::line_count(lines.err), 5) << lines.err;
+    EXPECT_EQ(test::line_count(lines.err), 4) << lines.err;
     for (const char* stage : {"load ", "[1/2] blur", "[2/2] normal", "save "})
         EXPECT_NE(lines.err.find(stage), std::string::npos) << stage;
     // A big enough map that the bar would be redrawn many times: still one line for that stage.

@@ -97,6 +97,16 @@ TEST(GenPipeline, WholeSetFromOneCommandEqualsTheStepsRunSeparately) {
               0);
     EXPECT_EQ(bytes(dir + "/o_h.png"), bytes(dir + "/h.png"));
     EXPECT_EQ(bytes(dir + "/o_n.png"), bytes(dir + "/n.png"));
+    // A last `normal` saved once to PNG is computed inside the PNG writer (never as float normals): the same
+    // bytes as the normal map computed, then saved (here forced by a step after the save), 8 and 16 bits.
+    for (const char* bits : {"8", "16"}) {
+        const std::string fused = dir + "/fused" + bits + ".png", split = dir + "/split" + bits + ".png";
+        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "--out", fused, "--bits", bits, "--quiet"}), 0);
+        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "save:" + split, "invert", "--out",
+                       dir + "/after" + bits + ".png", "--bits", bits, "--quiet"}),
+                  0);
+        EXPECT_EQ(bytes(fused), bytes(split)) << bits << "-bit";
+    }
     // save:path=...,bits=8 overrides the default depth of that one save.
     ASSERT_EQ(gen({"--in", photo, "height-from-photo", "save:path=" + dir + "/h8.png,bits=8", "--quiet"}), 0);
     EXPECT_EQ(maps::load_image(dir + "/h8.png").bits_per_sample, 8);
