@@ -99,13 +99,14 @@ void run_job(const Job& job, const std::vector<maps::PipelineStep>& steps, int c
         const maps::PipelineStep& step = steps[index];
         // `normal` as the last operation, saved once to PNG: computed inside the PNG writer's bands, never held
         // as float normals (maps::save_normal_step_png; the same bytes as computing, then saving).
-        if (step.enabled && step.operation == "normal" && index + 2 == steps.size() && maps::is_save_step(steps[index + 1]) &&
-            current.size() == 1) {
+        if (step.enabled && step.operation == "normal" && index + 2 == steps.size() &&
+            maps::is_save_step(steps[index + 1]) && current.size() == 1) {
             const std::string& path = job.outputs[saved];
             const int step_bits = maps::save_step_bits(steps[index + 1]);
             const int bits = step_bits ? step_bits : cli_bits ? cli_bits : 8;  // default_save_bits of a normal map
             const auto t = Clock::now();
-            progress.begin("[" + std::to_string(done + 1) + "/" + std::to_string(operations) + "] normal + save " + path);
+            progress.begin("[" + std::to_string(done + 1) + "/" + std::to_string(operations) + "] normal + save " +
+                           path);
             if (maps::save_normal_step_png(path, current[0], step.params, bits)) {
                 progress.end();
                 ++done, ++saved;
@@ -115,7 +116,8 @@ void run_job(const Job& job, const std::vector<maps::PipelineStep>& steps, int c
                 if (chatty) std::printf("wrote %s (%dx%d, %d bits)\n", path.c_str(), in.width, in.height, bits);
                 Json params = Json::object();
                 for (const auto& [k, v] : step.params) params[k] = v;
-                run["steps"].push_back({{"operation", step.operation}, {"params", params}, {"seconds", s}, {"report", Json::array()}});
+                run["steps"].push_back(
+                    {{"operation", step.operation}, {"params", params}, {"seconds", s}, {"report", Json::array()}});
                 run["outputs"].push_back({{"path", path},
                                           {"after", step.operation},
                                           {"width", in.width},

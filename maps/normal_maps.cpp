@@ -188,7 +188,8 @@ void normal_row_codes(const float* h, int w, int hh, int y, const NormalOptions&
     const auto put = [&](int x, float nx, float ny, float nz) {
         if (bits == 16) {
             std::uint16_t* d = static_cast<std::uint16_t*>(out) + 3 * x;
-            d[0] = encode_normal_component16(nx), d[1] = encode_normal_component16(ny), d[2] = encode_normal_component16(nz);
+            d[0] = encode_normal_component16(nx), d[1] = encode_normal_component16(ny),
+            d[2] = encode_normal_component16(nz);
         } else {
             std::uint8_t* d = static_cast<std::uint8_t*>(out) + 3 * x;
             d[0] = encode_normal_component(nx), d[1] = encode_normal_component(ny), d[2] = encode_normal_component(nz);

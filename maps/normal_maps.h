@@ -56,7 +56,8 @@ Image8 height_to_normal_map8(const ImageF& height, const NormalOptions& options,
 /// arithmetic as height_to_normals followed by encode_normals8/16, so the codes are identical. For fused
 /// pipelines that never hold the float normals (relief gen's `normal` step saved straight to PNG). `height` is
 /// one channel of width * rows floats.
-void normal_row_codes(const float* height, int width, int rows, int y, const NormalOptions& options, int bits, void* out);
+void normal_row_codes(const float* height, int width, int rows, int y, const NormalOptions& options, int bits,
+                      void* out);
 
 /// 8-bit encoding of [-1,1] normals (3 channels; a 4th channel is stored as a [0,1] value, e.g. height).
 Image8 encode_normals8(const ImageF& normals);

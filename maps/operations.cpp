@@ -218,28 +218,33 @@ std::vector<OperationSpec> build_table() {
                    }});
 
     // ---- normal maps --------------------------------------------------------------------------------------
-    ops.push_back({"normal", "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)", 1,
-                   {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "derivative filter (gradient and sobel as in the seed)"),
-                    normal_strength_param(),
-                    p_float("depth", 0, 1000, 0,
-                            "resolution-independent strength: the height range over the map's width (> 0 replaces strength: "
-                            "strength = depth x width)"),
-                    p_choice("edge", {"auto", "clamp", "wrap"}, "beyond the border: auto = wrap when the input tiles, else clamp"),
-                    p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
-                    p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
-                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
-                       const NormalOptions o = normal_options(v, in[0]);
-                       // A height map is read in place (no 64 MB copy at 4096^2); anything else is converted.
-                       ImageF converted;
-                       const bool plain = in[0].kind != MapKind::Normal && in[0].image.channels == 1;
-                       const ImageF& h = plain ? in[0].image : (converted = as_height(in[0]));
-                       ImageF n = height_to_normals(h, o, pr);
-                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
-                       Map m = make(std::move(n), MapKind::Normal);
-                       m.green = o.green;
-                       m.tileable = in[0].tileable && o.edge == Edge::Wrap;
-                       return m;
-                   }});
+    ops.push_back(
+        {"normal",
+         "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)",
+         1,
+         {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"},
+                   "derivative filter (gradient and sobel as in the seed)"),
+          normal_strength_param(),
+          p_float("depth", 0, 1000, 0,
+                  "resolution-independent strength: the height range over the map's width (> 0 replaces strength: "
+                  "strength = depth x width)"),
+          p_choice("edge", {"auto", "clamp", "wrap"},
+                   "beyond the border: auto = wrap when the input tiles, else clamp"),
+          p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
+          p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
+         [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+             const NormalOptions o = normal_options(v, in[0]);
+             // A height map is read in place (no 64 MB copy at 4096^2); anything else is converted.
+             ImageF converted;
+             const bool plain = in[0].kind != MapKind::Normal && in[0].image.channels == 1;
+             const ImageF& h = plain ? in[0].image : (converted = as_height(in[0]));
+             ImageF n = height_to_normals(h, o, pr);
+             if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
+             Map m = make(std::move(n), MapKind::Normal);
+             m.green = o.green;
+             m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+             return m;
+         }});
     ops.push_back({"height", "normal map -> height by Frankot-Chellappa integration (FFT; tileable)", 1,
                    {p_float("strength", 0.001, 1000, 2, "the strength the normals were made with"),
                     p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "the filter they were made with"),
@@ -497,7 +502,9 @@ ImageText map_text(const Map& map, bool is_float, int bits) {
     ImageText text;
     if (map.kind == MapKind::Normal) {
         text = {{kConventionKey, convention},
-                {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
+                {kEncodingKey, is_float     ? kFloatEncoded
+                               : bits == 16 ? "n = (code - 32768) / 32767"
+                                            : "n = (code - 128) / 127"}};
     }
     if (map.tileable) text.emplace_back("Relief.Tileable", "1");
     return text;
@@ -614,7 +621,8 @@ void save_map(const std::string& path, const Map& original, int bits, const std:
 
 namespace relief::maps {
 
-bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params, int bits) {
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params,
+                          int bits) {
     if (lower_ext(path) != ".png" || (bits != 8 && bits != 16)) return false;
     const std::vector<OperationSpec> ops = all_operations();
     const OperationSpec& spec = *find_operation(ops, "normal");
@@ -630,8 +638,10 @@ bool save_normal_step_png(const std::string& path, const Map& input, const std::
     shell.green = o.green;
     shell.tileable = input.tileable && o.edge == Edge::Wrap;
     const float* plane = h.pixels.data();
-    save_png_rows(path, h.width, h.height, 3, bits, [&](int y, void* row) { normal_row_codes(plane, h.width, h.height, y, o, bits, row); },
-                  map_text(shell, false, bits));
+    save_png_rows(
+        path, h.width, h.height, 3, bits,
+        [&](int y, void* row) { normal_row_codes(plane, h.width, h.height, y, o, bits, row); },
+        map_text(shell, false, bits));
     return true;
 }
 

@@ -82,7 +82,8 @@ Map run_operation(std::string_view name, const std::vector<Map>& inputs, const s
 /// is 200 MB not allocated, zeroed and read back). The file is byte-identical to
 /// save_map(path, run_operation("normal", {input}, params), bits). Returns false, doing nothing, where that
 /// does not apply (alpha=on, a float or TIFF output); throws as run_operation and save_map do.
-bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params, int bits);
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params,
+                          int bits);
 
 /// A pipeline's bookkeeping after a step: when `result` is a normal map (without a height channel) made from
 /// one input, the height it was made from goes with it as Map::source_height: the input's image moved in (a

@@ -101,9 +101,11 @@ TEST(GenPipeline, WholeSetFromOneCommandEqualsTheStepsRunSeparately) {
     // bytes as the normal map computed, then saved (here forced by a step after the save), 8 and 16 bits.
     for (const char* bits : {"8", "16"}) {
         const std::string fused = dir + "/fused" + bits + ".png", split = dir + "/split" + bits + ".png";
-        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "--out", fused, "--bits", bits, "--quiet"}), 0);
-        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "save:" + split, "invert", "--out",
-                       dir + "/after" + bits + ".png", "--bits", bits, "--quiet"}),
+        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "--out", fused,
+                       "--bits", bits, "--quiet"}),
+                  0);
+        ASSERT_EQ(gen({"perlin:size=67,octaves=5", "normal:strength=9,green=directx,edge=wrap", "save:" + split,
+                       "invert", "--out", dir + "/after" + bits + ".png", "--bits", bits, "--quiet"}),
                   0);
         EXPECT_EQ(bytes(fused), bytes(split)) << bits << "-bit";
     }
