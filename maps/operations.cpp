@@ -60,6 +60,7 @@ Map make(ImageF img, MapKind kind) {
 // map's 4th channel (its height) when it has one.
 ImageF as_height(const Map& m) {
     if (m.kind == MapKind::Normal) {
+        if (m.source_height) return *m.source_height;
         if (m.image.channels < 4) throw Error("the input is a normal map without height; integrate it with 'height' first");
         ImageF h(m.image.width, m.image.height, 1);
         for (size_t i = 0; i < h.pixels.size(); ++i) h.pixels[i] = m.image.pixels[i * 4 + 3];
@@ -74,6 +75,17 @@ ImageF as_normals(const Map& m) {
     if (m.kind == MapKind::Normal) return m.image;
     if (m.image.channels < 3) throw Error("the input is not a normal map (it has " + std::to_string(m.image.channels) + " channel(s))");
     return decode_normals(m.image, m.bits_per_sample);
+}
+
+// The `normal` step's options from its parameters (the step and save_normal_step_png share them).
+NormalOptions normal_options(const ParamValues& v, const Map& in) {
+    NormalOptions o;
+    o.method = method_of(v.get_choice("method"));
+    o.strength = v.get("depth") > 0 ? float(v.get("depth") * in.image.width) : float(v.get("strength"));
+    const std::string& edge = v.get_choice("edge");
+    o.edge = edge == "wrap" || (edge == "auto" && in.tileable) ? Edge::Wrap : Edge::Clamp;
+    o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
+    return o;
 }
 
 std::vector<OperationSpec> build_table() {
@@ -206,30 +218,33 @@ std::vector<OperationSpec> build_table() {
                    }});
 
     // ---- normal maps --------------------------------------------------------------------------------------
-    ops.push_back({"normal", "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)", 1,
-                   {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "derivative filter (gradient and sobel as in the seed)"),
-                    normal_strength_param(),
-                    p_float("depth", 0, 1000, 0,
-                            "resolution-independent strength: the height range over the map's width (> 0 replaces strength: "
-                            "strength = depth x width)"),
-                    p_choice("edge", {"auto", "clamp", "wrap"}, "beyond the border: auto = wrap when the input tiles, else clamp"),
-                    p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
-                    p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
-                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
-                       NormalOptions o;
-                       o.method = method_of(v.get_choice("method"));
-                       o.strength = v.get("depth") > 0 ? float(v.get("depth") * in[0].image.width) : float(v.get("strength"));
-                       const std::string& edge = v.get_choice("edge");
-                       o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
-                       o.green = v.get_choice("green") == "directx" ? GreenAxis::DirectX : GreenAxis::OpenGL;
-                       const ImageF h = as_height(in[0]);
-                       ImageF n = height_to_normals(h, o, pr);
-                       if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
-                       Map m = make(std::move(n), MapKind::Normal);
-                       m.green = o.green;
-                       m.tileable = in[0].tileable && o.edge == Edge::Wrap;
-                       return m;
-                   }});
+    ops.push_back(
+        {"normal",
+         "height -> tangent-space normal map (seed 5.4.2); flat = exactly (128,128,255)",
+         1,
+         {p_choice("method", {"sobel", "gradient", "scharr", "prewitt"},
+                   "derivative filter (gradient and sobel as in the seed)"),
+          normal_strength_param(),
+          p_float("depth", 0, 1000, 0,
+                  "resolution-independent strength: the height range over the map's width (> 0 replaces strength: "
+                  "strength = depth x width)"),
+          p_choice("edge", {"auto", "clamp", "wrap"},
+                   "beyond the border: auto = wrap when the input tiles, else clamp"),
+          p_choice("green", {"opengl", "directx"}, "+Y green = up (OpenGL) or -Y (DirectX)"),
+          p_bool("alpha", false, "keep the height in a 4th channel (for parallax)")},
+         [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+             const NormalOptions o = normal_options(v, in[0]);
+             // A height map is read in place (no 64 MB copy at 4096^2); anything else is converted.
+             ImageF converted;
+             const bool plain = in[0].kind != MapKind::Normal && in[0].image.channels == 1;
+             const ImageF& h = plain ? in[0].image : (converted = as_height(in[0]));
+             ImageF n = height_to_normals(h, o, pr);
+             if (v.get_bool("alpha")) n = pack_height_in_alpha(n, h);
+             Map m = make(std::move(n), MapKind::Normal);
+             m.green = o.green;
+             m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+             return m;
+         }});
     ops.push_back({"height", "normal map -> height by Frankot-Chellappa integration (FFT; tileable)", 1,
                    {p_float("strength", 0.001, 1000, 2, "the strength the normals were made with"),
                     p_choice("method", {"sobel", "gradient", "scharr", "prewitt"}, "the filter they were made with"),
@@ -275,6 +290,43 @@ std::vector<OperationSpec> build_table() {
                        o.depth = float(v.get("depth"));
                        o.edge = edge_of(v);
                        return make(ambient_occlusion(as_height(in[0]), o, pr), MapKind::Data);
+                   }});
+    ops.push_back(
+        {"curvature",
+         "mean curvature from height: 0.5 flat, brighter convex, darker concave (extra_maps.h)",
+         1,
+         {p_float("depth", 0, 4096, 8, "height range [0,1] in texels"),
+          p_float("radius", 0.01, 100000, 16, "radius of curvature (texels) shown white (convex) or black (concave)"),
+          p_choice("edge", {"auto", "clamp", "wrap"},
+                   "beyond the border: auto = wrap when the input tiles, else clamp")},
+         [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+             CurvatureOptions o;
+             o.depth = float(v.get("depth"));
+             o.radius = float(v.get("radius"));
+             const std::string& edge = v.get_choice("edge");
+             o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
+             Map m = make(curvature_map(as_height(in[0]), o, pr), MapKind::Data);
+             m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+             return m;
+         }});
+    ops.push_back({"cavity",
+                   "cavity from height: 1 level or above the window mean, darker in pits (extra_maps.h)",
+                   1,
+                   {p_int("radius", 1, 256, 4, "half-width of the square window, texels"),
+                    p_float("depth", 0, 4096, 8, "height range [0,1] in texels"),
+                    p_float("range", 0.001, 4096, 1, "depth below the window mean (texels) shown black"),
+                    p_choice("edge", {"auto", "clamp", "wrap"},
+                             "beyond the border: auto = wrap when the input tiles, else clamp")},
+                   [](const Inputs& in, const ParamValues& v, const ProgressFn& pr, Report&) {
+                       CavityOptions o;
+                       o.radius = v.get_int("radius");
+                       o.depth = float(v.get("depth"));
+                       o.range = float(v.get("range"));
+                       const std::string& edge = v.get_choice("edge");
+                       o.edge = edge == "wrap" || (edge == "auto" && in[0].tileable) ? Edge::Wrap : Edge::Clamp;
+                       Map m = make(cavity_map(as_height(in[0]), o, pr), MapKind::Data);
+                       m.tileable = in[0].tileable && o.edge == Edge::Wrap;
+                       return m;
                    }});
     ops.push_back({"cone", "cone map for cone step mapping: R = height, G = cone ratio", 1,
                    {cone_radius_param()},
@@ -328,6 +380,10 @@ PipelineStep parse_step(const std::string& text) {
     if (step.operation.empty()) throw Error("'" + text + "': missing operation name");
     if (colon == std::string::npos) return step;
     std::string rest = text.substr(colon + 1);
+    if (step.operation == "save" && rest.rfind("path=", 0) != 0) {  // save:PATH, the path as it is
+        step.params["path"] = rest;
+        return step;
+    }
     size_t start = 0;
     while (start <= rest.size()) {
         const size_t comma = std::min(rest.find(',', start), rest.size());
@@ -342,6 +398,19 @@ PipelineStep parse_step(const std::string& text) {
         start = comma + 1;
     }
     return step;
+}
+
+void keep_source_height(Map& result, std::vector<Map>&& inputs) {
+    if (result.kind != MapKind::Normal || result.source_height || result.image.channels >= 4 || inputs.size() != 1)
+        return;
+    Map& in = inputs[0];
+    if (in.kind == MapKind::Normal) {
+        result.source_height = in.source_height;
+    } else if (in.image.channels == 1) {
+        result.source_height = std::make_shared<const ImageF>(std::move(in.image));  // moved: no copy
+    } else {
+        result.source_height = std::make_shared<const ImageF>(as_height(in));  // a photo fed straight to `normal`
+    }
 }
 
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
@@ -427,6 +496,20 @@ void encode_row(const float* src, T* dst, size_t n, int channels, bool normal) {
     }
 }
 
+// The text a saved map carries: a normal map's green convention and encoding, and whether it tiles.
+ImageText map_text(const Map& map, bool is_float, int bits) {
+    const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
+    ImageText text;
+    if (map.kind == MapKind::Normal) {
+        text = {{kConventionKey, convention},
+                {kEncodingKey, is_float     ? kFloatEncoded
+                               : bits == 16 ? "n = (code - 32768) / 32767"
+                                            : "n = (code - 128) / 127"}};
+    }
+    if (map.tileable) text.emplace_back("Relief.Tileable", "1");
+    return text;
+}
+
 }  // namespace
 
 Map load_map(const std::string& path) {
@@ -495,13 +578,7 @@ void save_map(const std::string& path, const Map& original, int bits, const std:
     const bool is_float = ext == ".exr" || bits == 32;
     // The green convention goes into the file (PNG tEXt, EXR attribute, TIFF description), so readers need not
     // guess from the name.
-    const std::string convention = map.green == GreenAxis::DirectX ? "directx (-Y green)" : "opengl (+Y green)";
-    ImageText text;
-    if (map.kind == MapKind::Normal) {
-        text = {{kConventionKey, convention},
-                {kEncodingKey, is_float ? kFloatEncoded : bits == 16 ? "n = (code - 32768) / 32767" : "n = (code - 128) / 127"}};
-    }
-    if (map.tileable) text.emplace_back("Relief.Tileable", "1");
+    const ImageText text = map_text(map, is_float, bits);
     if (is_float) {
         ImageF values;
         if (map.kind == MapKind::Normal) {
@@ -538,6 +615,34 @@ void save_map(const std::string& path, const Map& original, int bits, const std:
         const Image8 codes = map.kind == MapKind::Normal ? encode_normals8(map.image) : to_8bit(map.image);
         save_tiff(path, codes, text);
     }
+}
+
+}  // namespace relief::maps
+
+namespace relief::maps {
+
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params,
+                          int bits) {
+    if (lower_ext(path) != ".png" || (bits != 8 && bits != 16)) return false;
+    const std::vector<OperationSpec> ops = all_operations();
+    const OperationSpec& spec = *find_operation(ops, "normal");
+    const ParamValues values = resolve_params(spec, params);
+    if (values.get_bool("alpha")) return false;
+    if (input.image.empty()) throw Error("normal: an input image is empty");
+    const NormalOptions o = normal_options(values, input);
+    ImageF converted;
+    const bool plain = input.kind != MapKind::Normal && input.image.channels == 1;
+    const ImageF& h = plain ? input.image : (converted = as_height(input));
+    Map shell;  // what run_operation would return, without its pixels: for the file's text
+    shell.kind = MapKind::Normal;
+    shell.green = o.green;
+    shell.tileable = input.tileable && o.edge == Edge::Wrap;
+    const float* plane = h.pixels.data();
+    save_png_rows(
+        path, h.width, h.height, 3, bits,
+        [&](int y, void* row) { normal_row_codes(plane, h.width, h.height, y, o, bits, row); },
+        map_text(shell, false, bits));
+    return true;
 }
 
 }  // namespace relief::maps

@@ -11,6 +11,7 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,6 +34,10 @@ struct Map {
     /// The map tiles (a tileable generator made it, or its file says so: "Relief.Tileable"); `normal` then
     /// wraps at the border unless told otherwise. Filters that keep the image pass it on.
     bool tileable = false;
+    /// A normal map made from a height keeps that height (keep_source_height), so later height steps (ao, cone,
+    /// curvature, cavity, ...) read it: `height-from-photo normal save:n.png ao save:ao.png` needs no second
+    /// height step. Shared, not copied, between the steps' maps.
+    std::shared_ptr<const ImageF> source_height;
 };
 
 struct OperationSpec {
@@ -55,12 +60,15 @@ const OperationSpec* find_operation(const std::vector<OperationSpec>& ops, std::
 /// fills defaults. Throws relief::Error "op: key: must be ..., not 'text'" (core/params.h) and the like.
 ParamValues resolve_params(const OperationSpec& spec, const std::map<std::string, std::string>& given);
 
-/// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value".
+/// One step of a pipeline as written on the command line: "name" or "name:key=value,key=value". The step
+/// "save" (maps/pipeline.h) writes the current map: "save:PATH" or "save:path=PATH,bits=16".
 struct PipelineStep {
     std::string operation;
     std::map<std::string, std::string> params;
+    bool enabled = true;  ///< a disabled step (the viewer's checkbox, kept in stack files) passes its input on
 };
 /// Parses a step; throws relief::Error naming the step on bad syntax (no unknown-name check here).
+/// "save:PATH" takes the whole rest as the path (commas and '=' included) unless it starts with "path=".
 PipelineStep parse_step(const std::string& text);
 
 /// Runs one operation by name with parameters given as text: the entry point for the viewer and the CLI.
@@ -68,6 +76,19 @@ PipelineStep parse_step(const std::string& text);
 /// Cancelled when `progress` returns false.
 Map run_operation(std::string_view name, const std::vector<Map>& inputs, const std::map<std::string, std::string>& params,
                   const ProgressFn& progress = {}, std::vector<std::string>* report = nullptr);
+
+/// The `normal` step and an 8- or 16-bit PNG save of its result in one pass: the normal rows are computed
+/// inside the PNG writer's bands and encoded straight to codes, never held as a float image (at 4096^2 that
+/// is 200 MB not allocated, zeroed and read back). The file is byte-identical to
+/// save_map(path, run_operation("normal", {input}, params), bits). Returns false, doing nothing, where that
+/// does not apply (alpha=on, a float or TIFF output); throws as run_operation and save_map do.
+bool save_normal_step_png(const std::string& path, const Map& input, const std::map<std::string, std::string>& params,
+                          int bits);
+
+/// A pipeline's bookkeeping after a step: when `result` is a normal map (without a height channel) made from
+/// one input, the height it was made from goes with it as Map::source_height: the input's image moved in (a
+/// height map), shared (a normal map's own), or converted (a photo). `inputs` are the step's inputs, no longer needed.
+void keep_source_height(Map& result, std::vector<Map>&& inputs);
 
 /// The --list text: every operation with its parameters, types, ranges and defaults.
 std::string describe_operations(const std::vector<OperationSpec>& ops);

@@ -45,9 +45,14 @@ bool MapSlots::set(MapSlot kind, maps::ImageF image, std::string source) {
 
 bool MapSlots::load(MapSlot kind, const std::string& path, MessageLog& messages) {
     try {
-        maps::LoadedImage img =
-            maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
-        set(kind, std::move(img.image), path);
+        maps::GreenAxis green = maps::GreenAxis::OpenGL;
+        if (kind == MapSlot::Normal) {  // the file's green tag honoured as relief gen reads it (map_textures.h)
+            set(kind, load_normal_map_image(path, {}, &green), path);
+        } else {
+            maps::LoadedImage img =
+                maps::load_image(path, kind == MapSlot::Albedo ? maps::ColorSpace::Srgb : maps::ColorSpace::Linear);
+            set(kind, std::move(img.image), path);
+        }
         if (kind == MapSlot::Height) {
             user_height = true;
         } else if (kind == MapSlot::Normal && !user_height) {  // no height of its own: the normals give it
@@ -55,7 +60,8 @@ bool MapSlots::load(MapSlot kind, const std::string& path, MessageLog& messages)
         }
         if (kind != MapSlot::Albedo) normal_from_height = true;
         if (kind != MapSlot::Albedo) user_maps = true;
-        messages.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map");
+        messages.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map" +
+                                             (green == maps::GreenAxis::DirectX ? " (tagged DirectX: green flipped)" : ""));
         return true;
     } catch (const Error& e) {
         messages.add(MessageLevel::Error, e.what());

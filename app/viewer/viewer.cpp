@@ -164,8 +164,9 @@ void Viewer::open_file(const std::string& path) {
     if (is_model_path(path)) scene_.load_mesh(path);
     else if (is_image_path(path)) load_map(guess_map_kind(path), path);
     else
-        messages_.add(MessageLevel::Error,
-                      path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp)");
+        messages_.add(
+            MessageLevel::Error,
+            path + ": not a model (obj, fbx, gltf, glb, ply, dae, stl) or image (png, jpg, tga, bmp, tif, exr)");
 }
 
 renderer::SceneView Viewer::scene_view() const {
