@@ -32,33 +32,45 @@ bool different_uv(glm::vec2 a, glm::vec2 b) {
 }  // namespace
 
 std::vector<std::uint32_t> position_groups(const Mesh& mesh, float tolerance, std::uint32_t* count) {
-    // Cells of the tolerance's size; a vertex joins the first representative within tolerance in the 27
-    // cells around it, so float noise across a cell border does not split a position.
-    const float cell = std::max(tolerance, 1e-30f);
-    std::unordered_map<glm::ivec3, std::vector<std::uint32_t>, CellHash> reps;
+    // Cells 16 tolerances wide, each a list of representatives (head per cell, `next` links). A vertex joins
+    // the lowest-numbered representative within tolerance; only the cells that tolerance reaches are searched
+    // (its own, and a neighbour where it lies within tolerance of that side), so float noise across a cell
+    // border does not split a position and most vertices cost one look-up (the ground truth groups millions).
+    const float tol = std::max(tolerance, 1e-30f);
+    const float cell = 16.0f * tol;
+    std::unordered_map<glm::ivec3, std::uint32_t, CellHash> head;
+    head.reserve(mesh.vertices.size());
     std::vector<std::uint32_t> group(mesh.vertices.size());
     std::vector<glm::vec3> rep_pos;
+    std::vector<std::uint32_t> next;  // per representative: the next one in its cell
+    constexpr std::uint32_t kNone = std::uint32_t(-1);
     for (size_t i = 0; i < mesh.vertices.size(); ++i) {
         const glm::vec3 p = mesh.vertices[i].position;
-        const glm::ivec3 c(glm::floor(p / cell));
-        std::int64_t found = -1;
-        for (int dz = -1; dz <= 1 && found < 0; ++dz)
-            for (int dy = -1; dy <= 1 && found < 0; ++dy)
-                for (int dx = -1; dx <= 1 && found < 0; ++dx) {
-                    const auto it = reps.find(c + glm::ivec3(dx, dy, dz));
-                    if (it == reps.end()) continue;
-                    for (std::uint32_t r : it->second)
-                        if (glm::length(rep_pos[r] - p) <= tolerance) {
-                            found = r;
-                            break;
-                        }
-                }
-        if (found < 0) {
-            found = std::int64_t(rep_pos.size());
-            rep_pos.push_back(p);
-            reps[c].push_back(std::uint32_t(found));
+        const glm::vec3 q = p / cell;
+        const glm::ivec3 c(glm::floor(q));
+        glm::ivec3 lo(0), hi(0);
+        for (int a = 0; a < 3; ++a) {
+            const float f = (q[a] - float(c[a])) * cell;  // distance from the cell's lower side
+            lo[a] = f < tol ? -1 : 0;
+            hi[a] = cell - f < tol ? 1 : 0;
         }
-        group[i] = std::uint32_t(found);
+        std::uint32_t found = kNone;
+        for (int dz = lo.z; dz <= hi.z; ++dz)
+            for (int dy = lo.y; dy <= hi.y; ++dy)
+                for (int dx = lo.x; dx <= hi.x; ++dx) {
+                    const auto it = head.find(c + glm::ivec3(dx, dy, dz));
+                    if (it == head.end()) continue;
+                    for (std::uint32_t r = it->second; r != kNone; r = next[r])
+                        if (r < found && glm::length(rep_pos[r] - p) <= tolerance) found = r;
+                }
+        if (found == kNone) {
+            found = std::uint32_t(rep_pos.size());
+            rep_pos.push_back(p);
+            const auto [it, inserted] = head.try_emplace(c, found);
+            next.push_back(inserted ? kNone : it->second);
+            if (!inserted) it->second = found;
+        }
+        group[i] = found;
     }
     if (count) *count = std::uint32_t(rep_pos.size());
     return group;
@@ -98,6 +110,7 @@ std::vector<DisplacementVertex> displacement_frames(const Mesh& mesh, const std:
     // like a sphere's u = 0 / u = 4 seam) has different heights along it, so both end points are seam
     // positions, even one whose uvs differ only by whole tiles (a cube's corner).
     std::unordered_map<std::uint64_t, std::pair<glm::vec2, glm::vec2>> edge_uvs;
+    edge_uvs.reserve(mesh.indices.size() / 2);  // about 1.5 edges a triangle
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
         for (int k = 0; k < 3; ++k) {
             std::uint32_t a = mesh.indices[t + size_t(k)], b = mesh.indices[t + size_t((k + 1) % 3)];

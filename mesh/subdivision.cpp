@@ -1,15 +1,41 @@
 // SPDX-License-Identifier: MIT
 #include "mesh/subdivision.h"
 
+#include "mesh/displacement.h"
 #include "mesh/tangents.h"
 
 #include <cmath>
 #include <cstdint>
 #include <map>
 #include <tuple>
+#include <unordered_map>
 #include <vector>
 
 namespace relief::mesh {
+
+namespace {
+
+/// The point with barycentric weights (wa, wb, wc) of triangle a, b, c: Phong tessellation (Boubekeur & Alexa
+/// 2008, shape factor 3/4), the linear point pulled towards the corners' tangent planes, so a dense mesh is
+/// curved like the shading normals, not faceted; normal, uv and tangent interpolated.
+Vertex phong_point(const Vertex& a, const Vertex& b, const Vertex& c, float wa, float wb, float wc) {
+    Vertex v;
+    const glm::vec3 p = wa * a.position + wb * b.position + wc * c.position;
+    const auto onto_plane = [&p](const Vertex& q) {
+        const glm::vec3 n = glm::normalize(q.normal);
+        return p - glm::dot(p - q.position, n) * n;
+    };
+    const glm::vec3 projected = wa * onto_plane(a) + wb * onto_plane(b) + wc * onto_plane(c);
+    v.position = 0.25f * p + 0.75f * projected;
+    const glm::vec3 nrm = wa * a.normal + wb * b.normal + wc * c.normal;
+    v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : a.normal;
+    v.uv = wa * a.uv + wb * b.uv + wc * c.uv;
+    const glm::vec3 t = wa * glm::vec3(a.tangent) + wb * glm::vec3(b.tangent) + wc * glm::vec3(c.tangent);
+    v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(a.tangent), a.tangent.w);
+    return v;
+}
+
+}  // namespace
 
 /// Mirrors u on every triangle right of x = 0 (duplicating its vertices), so the right half has tangent.w = -1.
 Mesh mirror_right_half(const Mesh& plane) {
@@ -43,24 +69,7 @@ Mesh subdivide_triangles(const Mesh& in, int n) {
         out.indices = in.indices;
         return out;
     }
-    const auto mix = [](const Vertex& a, const Vertex& b, const Vertex& c, float wa, float wb, float wc) {
-        Vertex v;
-        // Phong tessellation (Boubekeur & Alexa 2008, shape factor 3/4): the linear point pulled towards the
-        // corners' tangent planes, so the dense mesh is curved like the shading normals, not faceted.
-        const glm::vec3 p = wa * a.position + wb * b.position + wc * c.position;
-        const auto onto_plane = [&p](const Vertex& q) {
-            const glm::vec3 n = glm::normalize(q.normal);
-            return p - glm::dot(p - q.position, n) * n;
-        };
-        const glm::vec3 projected = wa * onto_plane(a) + wb * onto_plane(b) + wc * onto_plane(c);
-        v.position = 0.25f * p + 0.75f * projected;
-        const glm::vec3 nrm = wa * a.normal + wb * b.normal + wc * c.normal;
-        v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : a.normal;
-        v.uv = wa * a.uv + wb * b.uv + wc * c.uv;
-        const glm::vec3 t = wa * glm::vec3(a.tangent) + wb * glm::vec3(b.tangent) + wc * glm::vec3(c.tangent);
-        v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(a.tangent), a.tangent.w);
-        return v;
-    };
+    const auto mix = phong_point;
     std::map<std::tuple<std::uint32_t, std::uint32_t, int>, std::uint32_t> edge_points;
     std::vector<std::uint32_t> grid;
     for (size_t t = 0; t + 2 < in.indices.size(); t += 3) {
@@ -102,6 +111,136 @@ Mesh subdivide_triangles(const Mesh& in, int n) {
                     out.indices.insert(out.indices.end(),
                                        {grid[slot(i + 1, j)], grid[slot(i + 1, j + 1)], grid[slot(i, j + 1)]});
             }
+    }
+    return out;
+}
+
+TriangleEdges triangle_edges(const Mesh& m) {
+    const float tolerance = 1e-5f * glm::length(compute_bounds(m).extent());
+    const std::vector<std::uint32_t> group = position_groups(m, tolerance);
+    std::unordered_map<std::uint64_t, std::uint32_t> ids;
+    TriangleEdges e;
+    e.edge_of.resize(m.indices.size() / 3 * 3);
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+        for (size_t k = 0; k < 3; ++k) {
+            std::uint64_t a = group[m.indices[t + k]], b = group[m.indices[t + (k + 1) % 3]];
+            if (a > b) std::swap(a, b);
+            e.edge_of[t + k] = ids.try_emplace((a << 32) | b, std::uint32_t(ids.size())).first->second;
+        }
+    e.edge_count = std::uint32_t(ids.size());
+    return e;
+}
+
+std::vector<int> edge_levels(const TriangleEdges& edges, const std::vector<int>& levels) {
+    std::vector<int> out(edges.edge_count, 1);
+    for (size_t i = 0; i < edges.edge_of.size(); ++i)
+        out[edges.edge_of[i]] = std::max(out[edges.edge_of[i]], levels[i / 3]);
+    return out;
+}
+
+namespace {
+/// Points strictly inside a level-n triangle: a level n - 3 grid for n >= 3, else the centroid alone.
+int inner_grid_level(int n) { return std::max(n - 3, 0); }
+bool stays_whole(int n, const int e[3]) { return n <= 1 && e[0] == 1 && e[1] == 1 && e[2] == 1; }
+}  // namespace
+
+AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels) {
+    const std::vector<int> el = edge_levels(edges, levels);
+    AdaptiveCount c;
+    c.vertices = in.vertices.size();
+    for (int e : el) c.vertices += std::uint64_t(e - 1);
+    for (size_t t = 0; t < levels.size(); ++t) {
+        const int n = std::max(levels[t], 1);
+        const int e[3] = {el[edges.edge_of[3 * t]], el[edges.edge_of[3 * t + 1]], el[edges.edge_of[3 * t + 2]]};
+        if (stays_whole(n, e)) {
+            c.triangles += 1;
+            continue;
+        }
+        const std::uint64_t m = std::uint64_t(inner_grid_level(n));
+        c.triangles += m * m + 3 * m + std::uint64_t(e[0] + e[1] + e[2]);
+        c.vertices += (m + 1) * (m + 2) / 2;
+    }
+    return c;
+}
+
+Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels) {
+    Mesh out;
+    out.name = in.name;
+    out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
+    out.vertices = in.vertices;
+    const std::vector<int> el = edge_levels(edges, levels);
+    const AdaptiveCount count = count_adaptive(in, edges, levels);
+    out.vertices.reserve(size_t(count.vertices));
+    out.indices.reserve(size_t(count.triangles) * 3);
+    // The points inside an edge, made once per vertex pair (the two sides of a seam have their own vertices,
+    // at the same positions because both split the position edge alike): first index, from the lower vertex.
+    std::unordered_map<std::uint64_t, std::uint32_t> edge_first;
+    const auto edge_point = [&](std::uint32_t a, std::uint32_t b, int e, int p) {  // p of e parts from a
+        if (p == 0) return a;
+        if (p == e) return b;
+        if (a > b) std::swap(a, b), p = e - p;
+        const auto [it, inserted] =
+            edge_first.try_emplace((std::uint64_t(a) << 32) | b, std::uint32_t(out.vertices.size()));
+        if (inserted)
+            for (int q = 1; q < e; ++q)
+                out.vertices.push_back(phong_point(in.vertices[a], in.vertices[b], in.vertices[a],
+                                                   float(e - q) / float(e), float(q) / float(e), 0.0f));
+        return it->second + std::uint32_t(p - 1);
+    };
+    std::vector<std::uint32_t> inner, outer;
+    for (size_t t = 0; t < levels.size(); ++t) {
+        const std::uint32_t idx[3] = {in.indices[3 * t], in.indices[3 * t + 1], in.indices[3 * t + 2]};
+        const int n = std::max(levels[t], 1);
+        const int e[3] = {el[edges.edge_of[3 * t]], el[edges.edge_of[3 * t + 1]], el[edges.edge_of[3 * t + 2]]};
+        if (stays_whole(n, e)) {
+            out.indices.insert(out.indices.end(), idx, idx + 3);
+            continue;
+        }
+        const Vertex& v0 = in.vertices[idx[0]];
+        const Vertex& v1 = in.vertices[idx[1]];
+        const Vertex& v2 = in.vertices[idx[2]];
+        // Inner grid of level m: point (i, j) has weights (m - i - j + 1, i + 1, j + 1) / n on (v0, v1, v2).
+        const int m = inner_grid_level(n);
+        const auto slot = [m](int i, int j) { return size_t(j * (m + 1) - j * (j - 1) / 2 + i); };
+        inner.assign(size_t((m + 1) * (m + 2) / 2), 0);
+        for (int j = 0; j <= m; ++j)
+            for (int i = 0; i + j <= m; ++i) {
+                inner[slot(i, j)] = std::uint32_t(out.vertices.size());
+                if (n < 3) out.vertices.push_back(phong_point(v0, v1, v2, 1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f));
+                else
+                    out.vertices.push_back(phong_point(v0, v1, v2, float(m - i - j + 1) / float(n),
+                                                       float(i + 1) / float(n), float(j + 1) / float(n)));
+            }
+        for (int j = 0; j < m; ++j)
+            for (int i = 0; i + j < m; ++i) {
+                out.indices.insert(out.indices.end(),
+                                   {inner[slot(i, j)], inner[slot(i + 1, j)], inner[slot(i, j + 1)]});
+                if (i + j + 1 < m)
+                    out.indices.insert(out.indices.end(),
+                                       {inner[slot(i + 1, j)], inner[slot(i + 1, j + 1)], inner[slot(i, j + 1)]});
+            }
+        // The band between each edge (corner s to s + 1) and the inner grid's side facing it, zipped: always
+        // advance along whichever row's next point comes first along the edge.
+        for (int s = 0; s < 3; ++s) {
+            const int parts = e[s];
+            outer.clear();
+            for (int p = 0; p <= parts; ++p) outer.push_back(edge_point(idx[s], idx[(s + 1) % 3], parts, p));
+            const auto inner_at = [&](int b) {
+                return s == 0 ? inner[slot(b, 0)] : s == 1 ? inner[slot(m - b, b)] : inner[slot(0, m - b)];
+            };
+            const auto inner_t = [&](int b) { return n < 3 ? 0.5 : double(1 + b) / double(n - 1); };
+            int i = 0, j = 0;
+            while (i < parts || j < m) {
+                const bool along_edge = j == m || (i < parts && double(i + 1) / double(parts) <= inner_t(j + 1));
+                if (along_edge) {
+                    out.indices.insert(out.indices.end(), {outer[size_t(i)], outer[size_t(i + 1)], inner_at(j)});
+                    ++i;
+                } else {
+                    out.indices.insert(out.indices.end(), {outer[size_t(i)], inner_at(j + 1), inner_at(j)});
+                    ++j;
+                }
+            }
+        }
     }
     return out;
 }

@@ -4,12 +4,41 @@
 // subdivision that dense meshes and the ground truth displace, the mirrored-UV plane, the world size of a UV unit.
 #include "mesh/mesh.h"
 
+#include <cstdint>
+#include <vector>
+
 namespace relief::mesh {
 
 /// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points
 /// on an original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new
 /// vertices (welded where the input is) and displacement opens no cracks. n <= 1: a copy.
 Mesh subdivide_triangles(const Mesh& in, int n);
+
+/// The edges of a mesh's triangles by position (not by vertex index), so the two sides of a UV seam or a hard
+/// edge are one edge: edge_of[3 * t + k] is the edge from corner k to corner k + 1 of triangle t.
+struct TriangleEdges {
+    std::vector<std::uint32_t> edge_of;
+    std::uint32_t edge_count = 0;
+};
+/// Positions closer than 1e-5 of the bounding-box diagonal count as one (as mesh/displacement.h does).
+TriangleEdges triangle_edges(const Mesh& m);
+
+/// Each edge's level for subdivide_adaptive: the largest of `levels` (one per triangle) over the triangles
+/// that share it, so both sides of every edge are split alike.
+std::vector<int> edge_levels(const TriangleEdges& edges, const std::vector<int>& levels);
+
+/// What subdivide_adaptive makes of these levels, without making it (vertices counted once per position edge).
+struct AdaptiveCount {
+    std::uint64_t triangles = 0, vertices = 0;
+};
+AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels);
+
+/// Triangle t becomes a barycentric grid of level levels[t] inside (positions Phong-tessellated, attributes
+/// interpolated, as subdivide_triangles), stitched to its three edges, each split into edge_levels(...) equal
+/// parts. Neighbours split a shared edge alike whatever their own levels, so the result has no T-junctions and
+/// displacement opens no cracks; a triangle whose level and edge levels are all 1 stays as it is. With equal
+/// levels everywhere it has the same triangle count as subdivide_triangles (n² per triangle).
+Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels);
 
 /// The plane with u mirrored on every triangle right of x = 0 (vertices duplicated), so the right half has
 /// tangent.w = -1 (the built-in "mirrored-plane": a test of mirrored tangent frames).

@@ -83,6 +83,7 @@ struct DrawStats {
     std::uint64_t triangles_submitted = 0;  ///< triangles sent to the GPU (before GS/tessellation amplification)
     std::uint64_t triangles_drawn = 0;      ///< triangles rasterised (after amplification; estimated for
                                             ///< adaptive tessellation: upper bound from the max level)
+    std::string note;  ///< a line for the pane's label about how it drew (the truth: its sampling and budget)
 };
 
 /// Everything one draw reads. `scene` owns the meshes, maps (GPU textures) and the view.

@@ -152,12 +152,14 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
             std::optional<mesh::Mesh> prepared = in.scene.take_prepared_mesh(key);
             own_mesh_ = prepared ? GpuMesh(*prepared) : GpuMesh(config_.make_mesh(in.scene.data(), in.params));
             own_mesh_key_ = key;
+            own_mesh_note_ = config_.mesh_note ? config_.mesh_note(in.scene.data(), in.params) : std::string();
         }
         mesh = &own_mesh_;
     }
 
     const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
     check_pane_budget(config_.info.id, mesh->triangle_count(), amp, pane_triangle_budget());  // before any GL work
+    before_draw(in, *mesh, program);
     in.scene.bind_uniforms(in.width, in.height);
     in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
     uniforms_.at(index).apply(program, in.params);
@@ -182,6 +184,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     DrawStats stats;
     stats.triangles_submitted = mesh->triangle_count();
     stats.triangles_drawn = std::uint64_t(double(stats.triangles_submitted) * amp + 0.5);
+    if (config_.make_mesh) stats.note = own_mesh_note_;
     return stats;
 }
 

@@ -63,6 +63,9 @@ public:
         /// For MeshForm::Patches: the largest tessellation level any edge may get with these values (so
         /// draws can be split under the driver's per-draw vertex limit, GlInfo::max_tess_vertices_per_draw).
         std::function<double(const ParamValues&)> max_patch_level;
+        /// For make_mesh techniques: a line for the label about the mesh these values make (DrawStats::note),
+        /// worked out when the mesh is (re)made.
+        std::function<std::string(const TechniqueSceneData&, const ParamValues&)> mesh_note;
     };
 
     /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared
@@ -80,6 +83,14 @@ public:
     /// uniform the shaders never read). The shader test requires none.
     std::vector<std::string> inactive_uniforms() const;
 
+protected:
+    /// Called by draw() after the mesh is ready and within budget, before the scene's uniforms and maps are
+    /// bound and the pipeline state is applied: a pre-pass (the truth's shadow map) may draw elsewhere here if it
+    /// restores the framebuffer and viewport it found. `program` is the one draw() will use.
+    virtual void before_draw(const DrawInputs& inputs, const GpuMesh& mesh, GLuint program) {
+        (void)inputs, (void)mesh, (void)program;
+    }
+
 private:
     size_t program_index(const ParamValues& values) const;
     std::string define_of(const std::string& key) const;  ///< "" when `key` is not a define
@@ -92,6 +103,7 @@ private:
     std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
+    std::string own_mesh_note_;
     std::uint64_t tess_vertex_limit_ = 0;  ///< GlInfo::max_tess_vertices_per_draw at build()
 };
 

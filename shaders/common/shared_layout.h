@@ -30,6 +30,7 @@ using vec4 = glm::vec4;
 #define RELIEF_TEX_ALBEDO 2
 #define RELIEF_TEX_OBJECT_NORMAL 3
 #define RELIEF_TEX_CONE 4  // cone ratios: Dummer's or the relaxed ones, whichever the technique needs
+#define RELIEF_TEX_SHADOW 5  // the ground truth's shadow map (renderer/techniques/truth/truth.cpp)
 
 RELIEF_BLOCK(FrameUniforms, RELIEF_UBO_FRAME) {
     mat4 view;

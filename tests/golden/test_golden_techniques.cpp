@@ -42,7 +42,10 @@ const std::vector<TechniqueCase>& cases() {
         {"relief_plane", "relief", "plane", {}},
         {"cone_plane", "cone", "plane", {}},
         {"rcone_plane", "rcone", "plane", {}},
-        {"rcone_shadows_silhouette_sphere", "rcone", "sphere", {"rcone.shadows=on", "rcone.silhouette=on", "scene.height_scale=0.12"}},
+        {"rcone_shadows_silhouette_sphere",
+         "rcone",
+         "sphere",
+         {"rcone.shadows=on", "rcone.silhouette=on", "scene.height_scale=0.12"}},
         {"vs_plane", "vs", "plane", {"vs.density=3"}},
         {"gs_plane", "gs", "plane", {"gs.level=3"}},
         {"tess_plane", "tess", "plane", {"tess.level=4"}},
@@ -50,8 +53,8 @@ const std::vector<TechniqueCase>& cases() {
         // patches before draws were split; issue 11 item 4). ~0.8M triangles: the slowest case here.
         {"tess_level32_plane", "tess", "plane", {"tess.level=32"}},
         {"tess_adaptive_torus", "tess", "torus", {"tess.mode=adaptive", "tess.max_level=6"}},
-        {"truth_plane", "truth", "plane", {"truth.density=6"}},
-        {"truth_sphere", "truth", "sphere", {"truth.density=4"}},
+        {"truth_plane", "truth", "plane", {"truth.texels_per_vertex=4"}},
+        {"truth_sphere", "truth", "sphere", {"truth.texels_per_vertex=4"}},
     };
     return kCases;
 }
@@ -77,7 +80,7 @@ class GoldenComparison : public test::GlTest {};
 // The grid and the heat map as `relief render` composes them (labels off: they carry timings).
 TEST_F(GoldenComparison, GridAndHeatMapMatchReference) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments({"truth.density=6", "tess.level=4"}, values);
+    renderer::apply_set_arguments({"truth.texels_per_vertex=4", "tess.level=4"}, values);
     const renderer::TechniqueScene scene("plane", values.at("scene"));
     const std::vector<std::string> ids = {"phong", "normal", "pom", "tess"};
     renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);

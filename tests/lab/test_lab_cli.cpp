@@ -57,7 +57,9 @@ void write_text(const std::string& path, const std::string& text) { std::ofstrea
 
 TEST(LabCli, DeterministicLabelledRendersAreByteStable) {
     const std::string a = dir() + "/det_a.png", b = dir() + "/det_b.png";
-    const std::string cmd = kRelief + " render --techniques phong,pom --size 192x96 --set truth.density=2 --deterministic --out ";
+    const std::string cmd =
+        kRelief +
+        " render --techniques phong,pom --size 192x96 --set truth.texels_per_vertex=256 --deterministic --out ";
     const auto ra = test::run_command(cmd + a);
     ASSERT_EQ(ra.exit_code, 0) << ra.err;
     const auto rb = test::run_command(cmd + b);
@@ -175,7 +177,8 @@ TEST(LabCli, SweepStepsEqualSingleBenchesAtThoseAngles) {
     const std::string out = dir() + "/sweep", single = dir() + "/sweep_single";
     fs::remove_all(out);
     fs::remove_all(single);
-    const std::string common = " --techniques normal,pom --size 96x54 --warmup 0 --frames 1 --set truth.density=2";
+    const std::string common =
+        " --techniques normal,pom --size 96x54 --warmup 0 --frames 1 --set truth.texels_per_vertex=256";
     const auto r =
         test::run_command(kRelief + " bench" + common + " --sweep light.elevation=20:60:40 --out-dir " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -7,6 +7,7 @@
 #include "renderer/technique_scene.h"
 #include "renderer/techniques/registry.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,9 +44,27 @@ inline maps::Image8 render_technique(const std::string& id, const PaneRequest& r
     return render_technique(id, scene, values, r.width, r.height);
 }
 
+/// The truth pane for `r`, rendered once per scene, camera and size within a test process (a truth at one vertex
+/// per height texel takes seconds; the technique's own settings do not change it).
+inline const maps::Image8& truth_for(const PaneRequest& r) {
+    static std::map<std::string, maps::Image8> made;
+    std::string key = r.mesh + "|" + std::to_string(r.width) + "x" + std::to_string(r.height);
+    for (const std::string& s : r.sets)
+        if (s.rfind("scene.", 0) == 0 || s.rfind("truth.", 0) == 0) key += "|" + s;
+    if (r.camera) {
+        const renderer::Camera& c = *r.camera;
+        for (float f : {c.position.x, c.position.y, c.position.z, c.target.x, c.target.y, c.target.z, c.up.x, c.up.y,
+                        c.up.z, c.fov_y_degrees, c.ortho_half_height, c.orthographic ? 1.0f : 0.0f})
+            key += "|" + std::to_string(f);
+    }
+    auto it = made.find(key);
+    if (it == made.end()) it = made.emplace(key, render_technique("truth", r)).first;
+    return it->second;
+}
+
 /// Mean |a - b| (linear RGB) over pixels covered by either, against the ground truth rendered the same way.
 inline double error_vs_truth(const std::string& id, const PaneRequest& r, double threshold = 0.05) {
-    return renderer::measure_error(render_technique(id, r), render_technique("truth", r), threshold).mean_abs_linear;
+    return renderer::measure_error(render_technique(id, r), truth_for(r), threshold).mean_abs_linear;
 }
 
 /// A low camera over the default plane: the grazing view where parallax methods matter.

@@ -19,8 +19,9 @@ const std::string kRelief = test::relief_binary();
 TEST(CliTechniques, RendersALabelledGridWithNumbers) {
     const std::string out = test::output_dir("cli_techniques") + "/grid.png";
     fs::remove(out);
-    const auto r = test::run_command("env -u DISPLAY " + kRelief +
-                                     " render --techniques phong,pom --layout grid --size 192x96 --set truth.density=4 --out " + out);
+    const auto r = test::run_command(
+        "env -u DISPLAY " + kRelief +
+        " render --techniques phong,pom --layout grid --size 192x96 --set truth.texels_per_vertex=64 --out " + out);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_NE(r.out.find("cpu-glfinish"), std::string::npos) << "llvmpipe timings say where they came from: " << r.out;
     EXPECT_NE(r.out.find("pom"), std::string::npos);
@@ -50,8 +51,10 @@ TEST(CliTechniques, BadTechniqueOrParameterIsOneLineListingTheValidOnes) {
 TEST(CliTechniques, BenchWritesJsonCsvAndChart) {
     const std::string dir = test::output_dir("cli_bench");
     for (const char* f : {"bench.json", "bench.csv", "bench_chart.png"}) fs::remove(dir + "/" + f);
-    const auto r = test::run_command("env -u DISPLAY " + kRelief + " bench --techniques flat,bump --size 64x48 --warmup 0 --frames 2 "
-                                     "--set truth.density=2 --out-dir " + dir);
+    const auto r = test::run_command("env -u DISPLAY " + kRelief +
+                                     " bench --techniques flat,bump --size 64x48 --warmup 0 --frames 2 "
+                                     "--set truth.texels_per_vertex=256 --out-dir " +
+                                     dir);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     std::ifstream csv(dir + "/bench.csv");
     std::string header, line;

@@ -77,7 +77,7 @@ TEST_F(ComparisonTrust, TessellationDrawsEveryPatchAtEveryLevel) {
 // quad plane keeps level 64 at 200k triangles.
 TEST_F(ComparisonTrust, TessellationErrorDoesNotRiseWithTheLevel) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    values.at("truth").set("density", 32);  // 128 x 128 quads
+    values.at("truth").set("texels_per_vertex", 4);  // 500k triangles: finer than tessellation at 64 (196k)
     const renderer::TechniqueScene scene = small_plane_scene(4, values);
     const maps::Image8 truth = test::render_technique("truth", scene, values, 128, 96);
     double previous = 1e9;
@@ -185,8 +185,9 @@ mesh::Mesh inside_out(mesh::Mesh m) {
 // keeps them together.
 TEST_F(ComparisonTrust, DisplacedBoxCornerHasNoCracks) {
     const mesh::Mesh corner = inside_out(facing_part(mesh::make_builtin("cube", 1), glm::vec3(-1.0f), "box-corner"));
-    expect_no_cracks(corner, {glm::vec3(0.6f), glm::vec3(0.7f, 0.3f, 0.5f), glm::vec3(0.3f, 0.6f, 0.7f)},
-                     {"scene.height_scale=0.2", "vs.density=3", "gs.level=3", "tess.level=6", "truth.density=4"});
+    expect_no_cracks(
+        corner, {glm::vec3(0.6f), glm::vec3(0.7f, 0.3f, 0.5f), glm::vec3(0.3f, 0.6f, 0.7f)},
+        {"scene.height_scale=0.2", "vs.density=3", "gs.level=3", "tess.level=6", "truth.texels_per_vertex=64"});
 }
 
 // A UV seam whose two sides sample different heights: every copy of a seam vertex must land on the same
@@ -226,16 +227,17 @@ TEST_F(ComparisonTrust, SeamVerticesDisplaceToOnePoint) {
 
 // The same seamed sphere's front half drawn by every displacement technique: nothing opens inside it.
 TEST_F(ComparisonTrust, SeamedSphereShowsNoHoles) {
-    expect_no_cracks(facing_part(seamed_sphere(), glm::vec3(0.0f, 0.0f, 1.0f), "seamed-hemisphere"),
-                     {glm::vec3(0.0f, 0.0f, 3.4f), glm::vec3(2.9f, 0.3f, 1.7f), glm::vec3(-2.9f, 0.3f, 1.7f)},
-                     {"scene.height_scale=0.2", "vs.density=2", "gs.level=3", "tess.level=6", "truth.density=2"});
+    expect_no_cracks(
+        facing_part(seamed_sphere(), glm::vec3(0.0f, 0.0f, 1.0f), "seamed-hemisphere"),
+        {glm::vec3(0.0f, 0.0f, 3.4f), glm::vec3(2.9f, 0.3f, 1.7f), glm::vec3(-2.9f, 0.3f, 1.7f)},
+        {"scene.height_scale=0.2", "vs.density=2", "gs.level=3", "tess.level=6", "truth.texels_per_vertex=256"});
 }
 
 // The cube's six faces share one UV square, so an object-space map cannot hold their six directions: the pane
 // rendered nearly black with an error of 0.27 and no word why. Now it says so and reports no error.
 TEST_F(ComparisonTrust, InvalidPanesSayWhyAndHaveNoError) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments({"truth.density=2"}, values);
+    renderer::apply_set_arguments({"truth.texels_per_vertex=256"}, values);
     renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, {"objnormal", "normal"});
     renderer::PaneRenderOptions o;
     o.width = 64, o.height = 48;
@@ -259,7 +261,8 @@ TEST_F(ComparisonTrust, InvalidPanesSayWhyAndHaveNoError) {
 // tessellator turns a level-4 triangle patch into 24 triangles (3n^2/2), not the n^2 = 16 the estimate said.
 TEST_F(ComparisonTrust, PrimitivesGeneratedCountsWhatTheGpuAssembled) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    renderer::apply_set_arguments({"truth.density=2", "tess.level=4", "gs.level=3", "vs.density=2"}, values);
+    renderer::apply_set_arguments({"truth.texels_per_vertex=256", "tess.level=4", "gs.level=3", "vs.density=2"},
+                                  values);
     const renderer::TechniqueScene scene("plane", values.at("scene"));
     const std::vector<std::string> ids = {"phong", "tess", "gs", "vs"};
     renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
@@ -274,4 +277,79 @@ TEST_F(ComparisonTrust, PrimitivesGeneratedCountsWhatTheGpuAssembled) {
     EXPECT_EQ(panes.panes[3].primitives_generated, base * 4);
     EXPECT_EQ(renderer::triangle_patch_triangle_count(1), 1u);
     EXPECT_EQ(renderer::triangle_patch_triangle_count(3), 13u);
+}
+
+namespace {
+
+/// Hills along u, h = 0.5 + 0.5 sin(2 pi u), one per uv unit: slopes of at most atan(pi s) (11 degrees at the
+/// default s on the plane, one world unit per uv unit), far under the built-in light's 27 degree elevation, so
+/// the relief casts no shadow anywhere.
+maps::ImageF hills(int size) {
+    maps::ImageF h(size, size, 1);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x)
+            h.at(x, y) = 0.5f + 0.5f * std::sin(6.2831853f * (float(x) + 0.5f) / float(size));
+    return h;
+}
+
+/// Share of the pixels both images cover that `shadowed` shows darker than `lit` by more than 0.02 (linear).
+double darkened_share(const maps::Image8& lit, const maps::Image8& shadowed) {
+    size_t both = 0, darker = 0;
+    for (int y = 0; y < lit.height; ++y)
+        for (int x = 0; x < lit.width; ++x) {
+            if (lit.at(x, y, 3) == 0 || shadowed.at(x, y, 3) == 0) continue;
+            ++both;
+            double drop = 0;
+            for (int c = 0; c < 3; ++c)
+                drop = std::max(drop, double(maps::srgb_to_linear(float(lit.at(x, y, c)) / 255.0f)) -
+                                          double(maps::srgb_to_linear(float(shadowed.at(x, y, c)) / 255.0f)));
+            darker += drop > 0.02;
+        }
+    return both ? double(darker) / double(both) : 1.0;
+}
+
+}  // namespace
+
+// Self-shadowing on a relief that casts no shadow must change nothing. Steep parallax with shadows put lit slopes
+// in shadow in bands (issue 11 item 7: error 0.0925 against 0.0302 without): its shadow ray started where the
+// layer search stopped, up to a layer under the surface, inside the relief. The truth's shadow map must not
+// shadow the lit surface either (no shadow acne from depth precision).
+TEST_F(ComparisonTrust, SelfShadowingLeavesUnshadowedSlopesLit) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"truth.texels_per_vertex=4"}, values);
+    const renderer::TechniqueScene scene("plane", values.at("scene"), {hills(256), {}});
+    for (const char* id : {"steep", "pom", "relief", "truth"}) {
+        values.at(id).set("shadows", 0);
+        const maps::Image8 lit = test::render_technique(id, scene, values, 160, 120);
+        values.at(id).set("shadows", 1);
+        const maps::Image8 shadowed = test::render_technique(id, scene, values, 160, 120);
+        EXPECT_LT(darkened_share(lit, shadowed), 0.005) << id;
+    }
+}
+
+// The truth has self-shadowing too (issue 11 item 2): with pom.shadows on, POM's error rose (0.043 -> 0.054)
+// because the truth had none, so the more correct image scored worse. Against the shadowed truth, POM with
+// shadows beats POM without, and steep parallax with shadows is within 1.25x of its unshadowed error against the
+// unshadowed truth (it was 3x: 0.0925 vs 0.0302, the acne above).
+TEST_F(ComparisonTrust, ShadowedTechniquesMatchTheShadowedTruth) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"truth.texels_per_vertex=2"}, values);
+    const renderer::TechniqueScene scene("plane", values.at("scene"));
+    const auto render = [&](const char* id, bool shadows) {
+        values.at(id).set("shadows", shadows ? 1 : 0);
+        return test::render_technique(id, scene, values, 192, 128);
+    };
+    const maps::Image8 truth = render("truth", false), shadowed_truth = render("truth", true);
+    const auto error = [](const maps::Image8& a, const maps::Image8& b) {
+        return renderer::measure_error(a, b, 0.05).mean_abs_linear;
+    };
+    EXPECT_GT(error(truth, shadowed_truth), 0.005) << "the bricks shadow the mortar under the grazing light";
+    const double pom_lit = error(render("pom", false), shadowed_truth),
+                 pom_shadowed = error(render("pom", true), shadowed_truth);
+    EXPECT_LT(pom_shadowed, pom_lit);
+    const double steep_lit = error(render("steep", false), truth),
+                 steep_shadowed = error(render("steep", true), shadowed_truth);
+    EXPECT_LT(steep_shadowed, 1.25 * steep_lit);
+    std::printf("truth vs shadowed %.4f; pom vs shadowed truth: lit %.4f shadowed %.4f; steep lit %.4f shadowed %.4f\n",
+                error(truth, shadowed_truth), pom_lit, pom_shadowed, steep_lit, steep_shadowed);
 }

@@ -66,7 +66,8 @@ TEST_F(CustomScene, GivenHeightMapReachesTheReliefAndTheTruth) {
         EXPECT_GT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), 0.01) << id;
 }
 
-// The truth mesh is the given mesh subdivided (density² triangles each) and displaced by the given heights,
+// The truth mesh is the given mesh subdivided (level 4 at 260 texels per vertex: 16 triangles each) and
+// displaced by the given heights,
 // p' = p + n*s*(h-1); normals and tangents were computed for the hand-made quad (+Z).
 TEST_F(CustomScene, HandMadeQuadTruthFollowsTheGivenHeights) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
@@ -78,7 +79,8 @@ TEST_F(CustomScene, HandMadeQuadTruthFollowsTheGivenHeights) {
     EXPECT_EQ(scene.mesh_info().uv_tiles, glm::vec2(1.0f));
     EXPECT_NEAR(scene.cpu_mesh().vertices[0].normal.z, 1.0f, 1e-6f);
     EXPECT_NEAR(scene.cpu_mesh().vertices[0].tangent.x, 1.0f, 1e-5f);
-    const mesh::Mesh truth = renderer::make_displaced_truth_mesh(scene, 4);
+    values.at("truth").set("texels_per_vertex", 260);  // 2,048 texels a triangle: level 4
+    const mesh::Mesh truth = renderer::make_displaced_truth_mesh(scene, values.at("truth"));
     EXPECT_EQ(truth.triangle_count(), 2u * 16u);
     EXPECT_EQ(truth.vertices.size(), 25u) << "the shared diagonal's points are shared: a welded 5x5 grid";
     const float s = scene.height_scale();
@@ -104,14 +106,15 @@ TEST_F(CustomScene, MeshWithoutUvsIsRefused) {
 // as one made in one step, and the truth's draw takes the prepared mesh instead of making its own.
 TEST_F(CustomScene, PreparedDataAndMeshesDrawLikeAOneStepScene) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
-    values.at("truth").set("density", 3);
+    values.at("truth").set("texels_per_vertex", 256);
     const renderer::TechniqueScene one_step("sphere", values.at("scene"));
     renderer::TechniqueSceneData data = renderer::prepare_technique_scene("sphere", values.at("scene"), {}, renderer::kNeedsObjectNormal);
     EXPECT_TRUE(data.made_maps.count("object_normal")) << "asked for: baked with the rest";
     EXPECT_FALSE(renderer::prepare_technique_scene("sphere", values.at("scene")).made_maps.count("object_normal")) << "lazy";
     std::optional<renderer::Technique::PreparedMesh> truth = renderer::make_technique("truth")->prepare_mesh(data, values.at("truth"));
     ASSERT_TRUE(truth.has_value());
-    EXPECT_EQ(truth->mesh.triangle_count(), renderer::make_displaced_truth_mesh(one_step, 3).triangle_count());
+    EXPECT_EQ(truth->mesh.triangle_count(),
+              renderer::make_displaced_truth_mesh(one_step, values.at("truth")).triangle_count());
     EXPECT_FALSE(renderer::make_technique("phong")->prepare_mesh(data, values.at("phong")).has_value()) << "draws the scene's mesh";
     data.prepared_meshes[truth->key] = std::move(truth->mesh);
     const renderer::TechniqueScene prepared(std::move(data));

@@ -178,7 +178,8 @@ TEST_F(Techniques, ObjectSpaceMapMatchesTangentSpaceMapOnThePlane) {
 TEST_F(Techniques, TruthMeshFollowsTheHeightConvention) {
     std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
     const renderer::TechniqueScene scene("plane", values.at("scene"));
-    const mesh::Mesh m = renderer::make_displaced_truth_mesh(scene, 2);
+    values.at("truth").set("texels_per_vertex", 64);
+    const mesh::Mesh m = renderer::make_displaced_truth_mesh(scene, values.at("truth"));
     const float s = scene.height_scale();
     float lowest = 0.0f;
     for (const mesh::Vertex& v : m.vertices) {

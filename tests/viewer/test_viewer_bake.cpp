@@ -427,7 +427,7 @@ TEST_F(ViewerBake, BakePanelWhileABakeRunsMatchesGolden) {
 // once it draws, it has taken it.
 TEST_F(ViewerBake, PanesOwnMeshesArePreparedWithTheScene) {
     ViewerOptions o = options_for("plane", {"truth"});
-    o.parameter_overrides = {"truth.density=2"};
+    o.parameter_overrides = {"truth.texels_per_vertex=600"};  // level 3 on each of the plane's triangles
     HeadlessHost host(160, 90);
     Viewer viewer(o, library);
     viewer.edit_settings().debug_view = DebugView(1);
@@ -438,39 +438,40 @@ TEST_F(ViewerBake, PanesOwnMeshesArePreparedWithTheScene) {
     viewer.edit_settings().debug_view = DebugView::Off;
     host.render(viewer);
     EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u);
-    EXPECT_EQ(viewer.last_frame_triangles(), mesh::make_builtin("plane", 2).triangle_count());
+    EXPECT_EQ(viewer.last_frame_triangles(), mesh::make_builtin("plane", 3).triangle_count());
 }
 
-// A parameter that changes a pane's own mesh (the ground truth's density) is made in the background: frames go
+// A parameter that changes a pane's own mesh (the ground truth's sampling) is made in the background: frames go
 // on and draw the previous mesh until the new one is in (no frame waits for it).
 TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     JobGate gate("pane mesh");
     ViewerOptions o = options_for("plane", {"truth"});
     o.deterministic = false;  // deterministic runs wait for the job (screenshots stay reproducible)
-    o.parameter_overrides = {"truth.density=2"};
+    o.parameter_overrides = {"truth.texels_per_vertex=600"};  // level 3 per triangle; 350: level 4
     o.job_hook = gate.hook();
     HeadlessHost host(160, 90);
     Viewer viewer(o, library);
     OpenAtEnd open_at_end{gate};
     viewer.edit_settings().ui_visible = false;
     pump(host, viewer, [&] { return viewer.scene_preparing() || !viewer.complete_frame_drawn(); });
-    const size_t at_2 = mesh::make_builtin("plane", 2).triangle_count(), at_3 = mesh::make_builtin("plane", 3).triangle_count();
-    ASSERT_NE(at_2, at_3);
-    EXPECT_EQ(viewer.last_frame_triangles(), at_2);
+    const size_t at_3 = mesh::make_builtin("plane", 3).triangle_count(),
+                 at_4 = mesh::make_builtin("plane", 4).triangle_count();
+    ASSERT_NE(at_3, at_4);
+    EXPECT_EQ(viewer.last_frame_triangles(), at_3);
     EXPECT_EQ(gate.held(), 0) << "the scene job made the first mesh";
 
     gate.close();
-    viewer.edit_values("truth").set("density", 3);
+    viewer.edit_values("truth").set("texels_per_vertex", 350);
     for (int i = 0; i < 3; ++i) {
         host.render(viewer);  // returns although the mesh job is held
         EXPECT_TRUE(viewer.jobs().pane_mesh_preparing());
         EXPECT_TRUE(viewer.busy());
-        EXPECT_EQ(viewer.last_frame_triangles(), at_2) << "the previous mesh is drawn meanwhile";
+        EXPECT_EQ(viewer.last_frame_triangles(), at_3) << "the previous mesh is drawn meanwhile";
     }
     EXPECT_EQ(gate.held(), 1) << "one job, however many frames ask";
     gate.open();
     pump(host, viewer, [&] { return viewer.jobs().pane_mesh_preparing(); });
-    EXPECT_EQ(viewer.last_frame_triangles(), at_3) << "the new mesh is drawn once made";
+    EXPECT_EQ(viewer.last_frame_triangles(), at_4) << "the new mesh is drawn once made";
     EXPECT_EQ(viewer.technique_scene()->prepared_mesh_count(), 0u) << "and was taken by the pane";
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
 }

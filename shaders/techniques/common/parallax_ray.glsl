@@ -64,13 +64,19 @@ void shade_parallax_hit(ParallaxRay r, float depth_hit, vec2 uv) {
     vec3 l = light_direction_at(p_hit);
     float cos_light = dot(l, g_n);
 #if PARALLAX_SHADOWS
-    if (cos_light > 0.0 && depth_hit > 0.0) {
+    // The shadow ray starts on the surface under the hit. The layer searches stop up to one layer below it
+    // (steep parallax has no refinement), and a ray started there begins inside the relief: lit slopes came
+    // out shadowed in bands, one per layer (acne). kShadowBias (units of s) is what the ray may dip under a
+    // sample before it counts as blocked: the bilinear height field is not straight between two samples.
+    const float kShadowBias = 0.01;
+    float d0 = min(depth_hit, 1.0 - height_at(uv));
+    if (cos_light > 0.0 && d0 > 0.0) {
         vec2 uv_per_rise = uv_of(l) * (r.s / cos_light);  // uv travelled per unit of depth climbed
         int n_steps = max(u_shadow_steps, 1);
         for (int i = 1; i <= n_steps; ++i) {
-            float dd = depth_hit * (1.0 - float(i) / float(n_steps));  // ray depth climbing to the polygon
-            float occluder = 1.0 - height_at(uv + uv_per_rise * (depth_hit - dd));
-            shadow = min(shadow, clamp(1.0 - (dd - occluder) * 12.0, 0.0, 1.0));
+            float dd = d0 * (1.0 - float(i) / float(n_steps));  // ray depth climbing to the polygon
+            float occluder = 1.0 - height_at(uv + uv_per_rise * (d0 - dd));
+            shadow = min(shadow, clamp(1.0 - (dd - occluder - kShadowBias) * 12.0, 0.0, 1.0));
         }
     }
 #endif

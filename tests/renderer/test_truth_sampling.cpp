@@ -1,0 +1,117 @@
+// SPDX-License-Identifier: MIT
+// Issue 11 item 1: the ground truth samples the height map, not the input mesh's triangles (CPU only).
+#include "mesh/displacement.h"
+#include "mesh/primitives.h"
+#include "mesh/subdivision.h"
+#include "renderer/techniques/registry.h"
+#include "renderer/techniques/truth/truth.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <tuple>
+
+using namespace relief;
+
+namespace {
+
+/// A 12-triangle box, as BoxTextured.gltf: each face one quad with the whole uv square.
+mesh::Mesh box12() {
+    mesh::Mesh m = mesh::make_cube(1.4f, 1, glm::vec2(1.0f));
+    m.name = "box12";
+    return m;
+}
+
+std::map<std::string, renderer::ParamValues> values_with(const std::vector<std::string>& sets) {
+    std::map<std::string, renderer::ParamValues> v = renderer::default_param_values();
+    renderer::apply_set_arguments(sets, v);
+    return v;
+}
+
+}  // namespace
+
+// Neighbours with different levels split their shared edge alike: every edge of the result (by position) is used
+// by exactly two triangles, once in each direction, on the closed box whatever the levels (no T-junction, so
+// displacement cannot open a crack), and the count matches count_adaptive. Equal levels give n² per triangle.
+TEST(AdaptiveSubdivision, MixedLevelsStayWatertight) {
+    const mesh::Mesh box = box12();
+    const mesh::TriangleEdges edges = mesh::triangle_edges(box);
+    EXPECT_EQ(edges.edge_count, 18u) << "12 triangles of a closed box: 18 edges by position";
+    const std::vector<int> levels = {1, 2, 3, 4, 5, 7, 1, 9, 2, 6, 3, 1};
+    const mesh::Mesh out = mesh::subdivide_adaptive(box, edges, levels);
+    const mesh::AdaptiveCount count = mesh::count_adaptive(box, edges, levels);
+    EXPECT_EQ(out.triangle_count(), count.triangles);
+    std::uint32_t positions = 0;
+    const std::vector<std::uint32_t> group = mesh::position_groups(out, 1e-5f, &positions);
+    EXPECT_EQ(positions, count.vertices - 24u + 8u)
+        << "counted once per position: the box's 24 corners are 8 positions";
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (size_t t = 0; t < out.indices.size(); t += 3)
+        for (size_t k = 0; k < 3; ++k) {
+            const std::uint32_t a = group[out.indices[t + k]], b = group[out.indices[t + (k + 1) % 3]];
+            ASSERT_NE(a, b) << "no degenerate triangle";
+            ++directed[{a, b}];
+        }
+    for (const auto& [edge, uses] : directed) {
+        EXPECT_EQ(uses, 1) << "edge used twice in one direction";
+        EXPECT_EQ(directed.count({edge.second, edge.first}), 1u)
+            << "an edge with one side only: a T-junction or a hole";
+    }
+    for (int n : {1, 3, 4, 8})
+        EXPECT_EQ(mesh::subdivide_adaptive(box, edges, std::vector<int>(12, n)).triangle_count(), 12u * size_t(n * n))
+            << n;
+}
+
+// The truth of a 12-triangle box had 12 x density² triangles (1,728 at the default 12): now at least one vertex
+// per height texel over the box's uv area (6 faces x 128² texels), and about as many whatever the box's own
+// triangle count (768 triangles: within 10%).
+TEST(TruthSampling, TwelveTriangleBoxGetsAVertexPerTexel) {
+    const auto values = values_with({"scene.map_size=128"});
+    const renderer::TechniqueSceneData box = renderer::prepare_technique_scene(box12(), values.at("scene"));
+    const renderer::TruthSampling plan = renderer::plan_truth_sampling(box, values.at("truth"));
+    EXPECT_DOUBLE_EQ(plan.texels, 6.0 * 128.0 * 128.0);
+    EXPECT_TRUE(plan.bound.empty()) << plan.bound;
+    const mesh::Mesh truth = renderer::make_displaced_truth_mesh(box, values.at("truth"));
+    EXPECT_GE(double(truth.vertices.size()), plan.texels);
+    EXPECT_LE(plan.texels_per_vertex, 1.0);
+    EXPECT_EQ(truth.triangle_count(), plan.triangles);
+
+    mesh::Mesh fine = mesh::make_cube(1.4f, 8, glm::vec2(1.0f));
+    fine.name = "box768";
+    const renderer::TechniqueSceneData fine_box = renderer::prepare_technique_scene(fine, values.at("scene"));
+    const renderer::TruthSampling fine_plan = renderer::plan_truth_sampling(fine_box, values.at("truth"));
+    EXPECT_NEAR(double(fine_plan.vertices), double(plan.vertices), 0.1 * double(plan.vertices));
+    const std::string note = renderer::truth_sampling_note(plan);
+    EXPECT_NE(note.find("tris"), std::string::npos) << note;
+    EXPECT_NE(note.find("texel/vertex"), std::string::npos) << note;
+    EXPECT_EQ(note.find("binds"), std::string::npos) << note;
+}
+
+// A comparison's finest displacement pane raises the truth to at least its triangle count.
+TEST(TruthSampling, MinTrianglesMakesItAtLeastAsFine) {
+    const auto values = values_with({"scene.map_size=128"});
+    const renderer::TechniqueSceneData plane = renderer::prepare_technique_scene("plane", values.at("scene"));
+    const renderer::TruthSampling plain = renderer::plan_truth_sampling(plane, values.at("truth"));
+    const std::uint64_t tess_at_64 = 512u * 6144u;  // the plane's 512 patches at level 64
+    ASSERT_LT(plain.triangles, tess_at_64);
+    const renderer::ParamValues raised = renderer::truth_values_at_least(values.at("truth"), tess_at_64);
+    const renderer::TruthSampling plan = renderer::plan_truth_sampling(plane, raised);
+    EXPECT_GE(plan.triangles, tess_at_64);
+    EXPECT_LT(plan.triangles, 2 * tess_at_64) << "not much finer than asked";
+    EXPECT_TRUE(plan.bound.empty()) << plan.bound;
+    EXPECT_EQ(renderer::truth_values_at_least(raised, 10).get("min_triangles"), double(tess_at_64)) << "never lowered";
+}
+
+// Past the memory budget the truth gets coarser until it fits, and its label says the budget binds.
+TEST(TruthSampling, MemoryBudgetBindsAndSaysSo) {
+    const auto values = values_with({"truth.memory_mb=8"});
+    const renderer::TechniqueSceneData plane = renderer::prepare_technique_scene("plane", values.at("scene"));
+    const renderer::TruthSampling plan = renderer::plan_truth_sampling(plane, values.at("truth"));
+    EXPECT_LE(plan.bytes, 8u << 20);
+    EXPECT_GT(plan.bytes, 4u << 20) << "not far under it";
+    EXPECT_GT(plan.texels_per_vertex, 1.0);
+    EXPECT_EQ(plan.bound, "memory budget 8 MB");
+    const std::string note = renderer::truth_sampling_note(plan);
+    EXPECT_NE(note.find("memory budget 8 MB binds"), std::string::npos) << note;
+    EXPECT_EQ(renderer::make_displaced_truth_mesh(plane, values.at("truth")).triangle_count(), plan.triangles);
+}
