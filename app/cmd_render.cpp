@@ -57,6 +57,7 @@ int render_techniques(const ParsedArgs& args) {
     compose.labels = !args.has("no-labels");
     compose.heat_map = args.has("heat-map");
     compose.wipe_position = args.get_double("wipe", 0.5, 0.0, 1.0);
+    compose.shadowed_truth = &set.shadowed_truth;  // heat maps of shadowed panes against the shadowed truth
     const maps::Image8 img = renderer::compose_layout(layout, set.panes, &set.truth, w, h, compose);
     maps::save_png(args.get("out"), img);
     std::printf("wrote %s (%dx%d, mesh %s, %s)\n", args.get("out").c_str(), w, h, mesh_name.c_str(),

@@ -6,6 +6,7 @@
 #include "renderer/basic_scene.h"
 #include "renderer/gl_context.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/techniques/truth/truth.h"
 
 #include <algorithm>
 #include <cmath>
@@ -165,7 +166,23 @@ PaneSet render_panes(TechniqueSet& techniques, const TechniqueScene& scene,
     return render_pane_jobs(jobs, truth, options);
 }
 
-PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth, const PaneRenderOptions& options) {
+namespace {
+bool shadows_on(const ParamValues& v) { return v.find("shadows") && v.get_bool("shadows"); }
+}  // namespace
+
+PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& given_truth,
+                         const PaneRenderOptions& options) {
+    // The truth is never coarser than the finest pane beside it (issue 11 item 1): its min_triangles is raised
+    // to the largest triangle estimate of the other panes, in the reference and in every truth pane alike.
+    std::uint64_t finest = 0;
+    for (const PaneJob& j : given_jobs)
+        if (!j.technique->info().is_ground_truth)
+            finest = std::max(finest, j.technique->triangles_estimate(*j.scene, j.values));
+    std::vector<PaneJob> jobs = given_jobs;
+    for (PaneJob& j : jobs)
+        if (j.technique->info().is_ground_truth) j.values = truth_values_at_least(j.values, finest);
+    PaneJob truth = given_truth;
+    if (truth.technique) truth.values = truth_values_at_least(truth.values, finest);
     const bool trustworthy = query_gl_info().timer_queries_trustworthy;
     RenderTarget target(options.width, options.height, "comparison.pane", true);
     // Round-robin: frame f of every technique before frame f + 1 of any, so a load spike on a shared machine
@@ -217,13 +234,30 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& jobs, const PaneJob& truth,
         set.truth = target.read_rgba8();
         set.truth_uv = target.read_surface_uv();
     }
+    // A self-shadowing pane is measured against a second, shadowed truth (issue 11 item 2): against the plain one
+    // the more correct image scored worse.
+    bool any_shadows = false;
+    for (size_t i = 0; i < n; ++i) {
+        set.panes[i].shadowed_reference = !truth_pane[i] && shadows_on(jobs[i].values);
+        any_shadows = any_shadows || set.panes[i].shadowed_reference;
+    }
+    if (any_shadows && truth.technique && truth.values.find("shadows")) {
+        PaneJob shadowed = truth;
+        shadowed.values.set("shadows", 1);
+        draw(shadowed);
+        set.shadowed_truth = target.read_rgba8();
+        set.shadowed_truth_uv = target.read_surface_uv();
+    }
     if (!set.truth.empty())
         for (size_t i = 0; i < n; ++i) {
             Pane& p = set.panes[i];
             if (truth_pane[i] || !p.invalid_reason.empty()) continue;
+            p.shadowed_reference = p.shadowed_reference && !set.shadowed_truth.empty();
+            const maps::Image8& reference = p.shadowed_reference ? set.shadowed_truth : set.truth;
+            const maps::ImageF& reference_uv = p.shadowed_reference ? set.shadowed_truth_uv : set.truth_uv;
             const maps::ImageF& heights = jobs[i].scene->heights();
-            p.error = measure_error(p.image, set.truth, options.error_threshold);
-            measure_uv_error(p.error, p.image, set.truth, p.surface_uv, set.truth_uv,
+            p.error = measure_error(p.image, reference, options.error_threshold);
+            measure_uv_error(p.error, p.image, reference, p.surface_uv, reference_uv,
                              glm::vec2(float(heights.width), float(heights.height)));
         }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -96,6 +96,9 @@ struct PaneSet {
     std::vector<Pane> panes;  ///< in the order of `ids`
     maps::Image8 truth;       ///< the ground-truth pane's image (empty when no technique is the ground truth)
     maps::ImageF truth_uv;    ///< its surface uvs
+    /// The truth with self-shadowing, drawn when a pane has shadows on (Pane::shadowed_reference); else empty.
+    maps::Image8 shadowed_truth;
+    maps::ImageF shadowed_truth_uv;
 };
 
 /// Renders each of `ids` (and the ground truth, for the errors) into its own pane. Warm-up and timed frames go

@@ -5,6 +5,7 @@
 #include "renderer/text_overlay.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -47,6 +48,32 @@ void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>&
 }
 }  // namespace
 
+std::pair<int, int> draw_heat_map_legend(maps::Image8& img, int right, int bottom, int scale) {
+    const std::string title = "max |error| per pixel, linear";
+    const int bar_w = std::max(measure_text(title, scale).first, 96 * scale), bar_h = 8 * scale, line_h = 10 * scale;
+    const int pad = 4, w = bar_w + 2 * pad, h = bar_h + 2 * line_h + 2 * pad + 2 * scale;
+    const int x0 = right - w, y0 = bottom - h;
+    fill_rect(img, x0, y0, w, h, {0, 0, 0, 200});
+    draw_text(img, x0 + pad, y0 + pad, title, {235, 235, 235, 255}, scale);
+    const int bar_y = y0 + pad + line_h;
+    for (int x = 0; x < bar_w; ++x) {
+        const std::array<std::uint8_t, 3> c = heat_colour(double(x) / double(std::max(bar_w - 1, 1)));
+        fill_rect(img, x0 + pad + x, bar_y, 1, bar_h, {c[0], c[1], c[2], 255});
+    }
+    // Ticks at 0, 1/2 and 1 of the scale; the last is "or more" (the ramp saturates).
+    const double ticks[] = {0.0, 0.5, 1.0};
+    for (double t : ticks) {
+        const std::string text =
+            t == 0.0 ? std::string("0") : format(t < 1.0 ? "%.3g" : "%.3g+", t * kHeatMapFullScale);
+        const int tx = x0 + pad + int(std::lround(t * double(bar_w - 1)));
+        fill_rect(img, tx, bar_y + bar_h, 1, 2 * scale, {235, 235, 235, 255});
+        const int text_w = measure_text(text, scale).first;
+        const int at = std::clamp(tx - text_w / 2, x0 + pad, x0 + pad + bar_w - text_w);
+        draw_text(img, at, bar_y + bar_h + 3 * scale, text, {235, 235, 235, 255}, scale);
+    }
+    return {w, h};
+}
+
 std::vector<std::string> pane_label_lines(const Pane& p) {
     std::vector<std::string> lines;
     lines.push_back(p.label);
@@ -61,9 +88,11 @@ std::vector<std::string> pane_label_lines(const Pane& p) {
         std::string kinds = format("shade %.4f", p.error.shading_error);
         if (p.error.uv_measured) kinds += format(" uv %.2f tx", p.error.uv_error_texels);
         lines.push_back(kinds);
+        if (p.shadowed_reference) lines.back() += " vs shadowed truth";
     } else {
         lines.push_back("reference (ground truth)");
     }
+    if (!p.stats.note.empty()) lines.push_back(p.stats.note);
     // The GPU's count where there is one (labelled as such), else the technique's estimate.
     const std::string cpu = p.timings_hidden ? std::string("  cpu -- ms") : format("  cpu %.2f ms", p.cpu_submit_ms);
     if (p.primitives_generated > 0) lines.push_back(count_text(p.primitives_generated) + " prims generated" + cpu);
@@ -78,7 +107,9 @@ maps::Image8 compose_layout(PaneLayout layout, const std::vector<Pane>& panes, c
     const std::uint8_t bg = std::uint8_t(std::lround(kBackgroundSrgb * 255.0f));
     for (size_t i = 0; i < out.pixels.size(); ++i) out.pixels[i] = (i % 4 == 3) ? 255 : bg;
     auto image_of = [&](const Pane& p) {
-        if (options.heat_map && truth) return error_heat_map(p.image, *truth);
+        const bool shadowed = p.shadowed_reference && options.shadowed_truth && !options.shadowed_truth->empty();
+        if (options.heat_map && truth)
+            return error_heat_map(p.image, shadowed ? *options.shadowed_truth : *truth, kHeatMapFullScale);
         return p.image;
     };
     if (layout == PaneLayout::Wipe) {
@@ -95,6 +126,7 @@ maps::Image8 compose_layout(PaneLayout layout, const std::vector<Pane>& panes, c
             for (const std::string& l : right) w = std::max(w, measure_text(l, scale).first);
             draw_label(out, width - w - 12, 4, right, scale);
         }
+        if (options.heat_map && truth) draw_heat_map_legend(out, width - 4, height - 4, scale);
         return out;
     }
     const LayoutGeometry g = layout_geometry(layout, int(panes.size()), width, height);
@@ -110,6 +142,7 @@ maps::Image8 compose_layout(PaneLayout layout, const std::vector<Pane>& panes, c
         }
         if (layout == PaneLayout::Single) break;
     }
+    if (options.heat_map && truth) draw_heat_map_legend(out, width - 4, height - 4, scale);
     return out;
 }
 

@@ -38,13 +38,25 @@ struct Pane {
     /// shared)" for an object-space map on the cube); empty when it can. Such a pane's error is "n/a".
     std::string invalid_reason;
     bool timings_hidden = false;  ///< labels show "--" for times (deterministic renders: byte-stable images)
+    /// Measured against the self-shadowed truth (PaneSet::shadowed_truth): the pane has shadows on.
+    bool shadowed_reference = false;
 };
 
 struct ComposeOptions {
     bool labels = true;
     bool heat_map = false;       ///< draw each pane's error heat map instead of its image
     double wipe_position = 0.5;  ///< wipe: divider position, 0..1 of the width
+    /// Heat maps of panes measured against the shadowed truth (Pane::shadowed_reference) compare with this one
+    /// (PaneSet::shadowed_truth); null or empty: with `truth`.
+    const maps::Image8* shadowed_truth = nullptr;
 };
+
+/// The heat map's scale: the error (max |a - b| over RGB, linear) that error_heat_map draws white.
+inline constexpr double kHeatMapFullScale = 0.25;
+
+/// Draws the heat map's legend into `img` with its lower right corner at (right, bottom): the colour ramp from
+/// 0 to kHeatMapFullScale with its values under it and what it measures above. Returns its width and height.
+std::pair<int, int> draw_heat_map_legend(maps::Image8& img, int right, int bottom, int scale);
 
 /// Lays the panes out into one RGBA8 image (alpha 255) with labels, on layout_geometry()'s grid. `truth` is
 /// needed for heat maps.

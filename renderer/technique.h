@@ -127,6 +127,13 @@ public:
         (void)values;
         return std::nullopt;
     }
+    /// Triangles a draw of `scene` with `values` rasterises (DrawStats::triangles_drawn), without drawing; a mesh
+    /// of its own is made and filed as a prepared mesh for the draw to take. 0: not known.
+    virtual std::uint64_t triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const {
+        (void)scene;
+        (void)values;
+        return 0;
+    }
 };
 
 }  // namespace relief::renderer

@@ -101,6 +101,20 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
     return own_mesh_key(scene.cache_key, values);
 }
 
+std::uint64_t ShaderTechnique::triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const {
+    std::uint64_t triangles = scene.gpu_mesh().triangle_count();
+    if (config_.make_mesh) {
+        const std::string key = own_mesh_key(scene.cache_key(), values);
+        if (own_mesh_ && key == own_mesh_key_) triangles = own_mesh_.triangle_count();
+        else {
+            if (!scene.has_prepared_mesh(key)) scene.add_prepared_mesh(key, config_.make_mesh(scene.data(), values));
+            triangles = scene.data().prepared_meshes.at(key).triangle_count();
+        }
+    }
+    const double amp = config_.amplification ? config_.amplification(values) : 1.0;
+    return std::uint64_t(double(triangles) * amp + 0.5);
+}
+
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     uniforms_.clear();

@@ -78,6 +78,7 @@ public:
     DrawStats draw(const DrawInputs& inputs) override;
     std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const override;
     std::optional<std::string> prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const override;
+    std::uint64_t triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const override;
 
     /// After build(): the bound uniforms that are active in no program variant (a misspelt name, or a
     /// uniform the shaders never read). The shader test requires none.

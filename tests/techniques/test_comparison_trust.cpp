@@ -353,3 +353,47 @@ TEST_F(ComparisonTrust, ShadowedTechniquesMatchTheShadowedTruth) {
     std::printf("truth vs shadowed %.4f; pom vs shadowed truth: lit %.4f shadowed %.4f; steep lit %.4f shadowed %.4f\n",
                 error(truth, shadowed_truth), pom_lit, pom_shadowed, steep_lit, steep_shadowed);
 }
+
+// The truth was coarser than tessellation at high levels and than dense VS meshes (issue 11 item 1: 1,728
+// triangles on a 12-triangle box). In a comparison its min_triangles is raised to the finest pane's estimate:
+// at the tessellation slider's top level on a 4 x 4-quad plane (196,608 triangles) the truth has at least as
+// many, and its label says what it used.
+TEST_F(ComparisonTrust, TruthIsAtLeastAsFineAsTessellationAtItsMaxLevel) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    const double top = renderer::technique_info("tess").find_param("level")->max;
+    values.at("tess").set("level", top);
+    values.at("scene").set("map_size", 128);
+    const renderer::TechniqueScene scene = small_plane_scene(4, values);
+    const std::vector<std::string> ids = {"tess", "truth"};
+    renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
+    renderer::PaneRenderOptions o;
+    o.width = 64, o.height = 48;
+    const renderer::PaneSet panes = renderer::render_panes(set, scene, values, ids, o);
+    EXPECT_EQ(panes.panes[0].primitives_generated, 32u * renderer::triangle_patch_triangle_count(top));
+    EXPECT_GE(panes.panes[1].primitives_generated, panes.panes[0].primitives_generated);
+    bool says = false;
+    for (const std::string& l : renderer::pane_label_lines(panes.panes[1]))
+        says |= l.find("texel/vertex") != std::string::npos;
+    EXPECT_TRUE(says) << "the label says how finely the truth sampled";
+}
+
+// A pane with shadows on is measured against a second, shadowed truth, and says so; the others against the plain
+// one.
+TEST_F(ComparisonTrust, ShadowedPanesAreMeasuredAgainstTheShadowedTruth) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"truth.texels_per_vertex=4", "pom.shadows=on"}, values);
+    const renderer::TechniqueScene scene("plane", values.at("scene"));
+    const std::vector<std::string> ids = {"pom", "normal"};
+    renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
+    renderer::PaneRenderOptions o;
+    o.width = 128, o.height = 96;
+    const renderer::PaneSet panes = renderer::render_panes(set, scene, values, ids, o);
+    ASSERT_FALSE(panes.shadowed_truth.empty());
+    const renderer::Pane& pom = panes.panes[0];
+    EXPECT_TRUE(pom.shadowed_reference);
+    EXPECT_FALSE(panes.panes[1].shadowed_reference);
+    EXPECT_LT(pom.error.mean_abs_linear, renderer::measure_error(pom.image, panes.truth, 0.05).mean_abs_linear);
+    bool says = false;
+    for (const std::string& l : renderer::pane_label_lines(pom)) says |= l.find("shadowed truth") != std::string::npos;
+    EXPECT_TRUE(says);
+}
