@@ -15,7 +15,10 @@ TechniqueInfo pom_info() {
         "the hit is refined by intersecting the ray with the straight line between the last two samples. "
         "The result shows occlusion and parallax close to real geometry, optionally with self-shadowing, at the "
         "cost of tens of height reads per pixel; the silhouette stays the polygon's unless silhouette clipping is "
-        "on.";
+        "on, which is most of the error at grazing views (80 degrees and beyond). The march assumes the texture "
+        "coordinates change linearly along the polygon over the ray's length: at a UV sphere's poles, where every u "
+        "meets and each thin triangle turns the uv frame, the ray reads the wrong texels and the mortar lines "
+        "jitter; that is the method's, not a bug (a parametrisation without poles avoids it).";
     i.params = {
         {.key = "min_steps", .label = "Min steps", .type = ParamType::Int, .default_value = 8, .min = 1, .max = 256, .step = 1,
          .help = "samples when looking straight at the surface"},

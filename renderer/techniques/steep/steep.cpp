@@ -12,8 +12,9 @@ TechniqueInfo steep_info() {
     i.explanation =
         "The view ray is marched down through the relief in equal depth layers and stops at the first layer "
         "under the height field. It shows occlusion (bricks hide the mortar behind them) but without refinement "
-        "the result snaps to the layers: at grazing angles the relief looks sliced into steps. Cost grows with "
-        "the number of layers, one height read each.";
+        "the result snaps to the layers: at grazing angles the relief looks sliced into steps. Self-shadowing "
+        "marches from the surface under the hit (not from the layer, which lies up to a layer under it and would "
+        "shadow lit slopes in bands). Cost grows with the number of layers, one height read each.";
     i.params = {{.key = "steps", .label = "Layers", .type = ParamType::Int, .default_value = 32, .min = 2, .max = 256, .step = 1,
                  .help = "depth layers of the linear search"}};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
