@@ -83,6 +83,9 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
     mesh::AdaptiveCount count;
     const auto recount = [&] {
         plan.levels = levels_for(texels, spacing);
+        // The built-in meshes are uniform in uv and are rebuilt at one level (make_displaced_truth_mesh).
+        if (scene.builtin && !plan.levels.empty())
+            std::fill(plan.levels.begin(), plan.levels.end(), *std::max_element(plan.levels.begin(), plan.levels.end()));
         count = mesh::count_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
     };
     const auto bytes = [&] { return count.vertices * kTruthBytesPerVertex + count.triangles * kTruthBytesPerTriangle; };
@@ -117,8 +120,15 @@ std::string truth_sampling_note(const TruthSampling& plan) {
 
 mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& values) {
     const TruthSampling plan = plan_truth_sampling(scene, values);
-    mesh::Mesh m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
-    m.displacement = scene.displacement_frames(m);
+    mesh::Mesh m;
+    if (scene.builtin && !plan.levels.empty()) {
+        // Parametric and uniform in uv: rebuilt at the plan's level it is the exact surface (a sphere, not the
+        // Phong-curved subdivision of its 64 x 32 facets), with the same n² triangles per base triangle.
+        m = scene.make_mesh(plan.levels.front());  // with its displacement data
+    } else {
+        m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
+        m.displacement = scene.displacement_frames(m);
+    }
     const float s = scene.height_scale();
     // Along the shared displacement normal by the seam-consistent height (mesh/displacement.h), as the
     // displacement techniques do: the copies of a split vertex stay together.
