@@ -85,7 +85,8 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
         plan.levels = levels_for(texels, spacing);
         // The built-in meshes are uniform in uv and are rebuilt at one level (make_displaced_truth_mesh).
         if (scene.builtin && !plan.levels.empty())
-            std::fill(plan.levels.begin(), plan.levels.end(), *std::max_element(plan.levels.begin(), plan.levels.end()));
+            std::fill(plan.levels.begin(), plan.levels.end(),
+                      *std::max_element(plan.levels.begin(), plan.levels.end()));
         count = mesh::count_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
     };
     const auto bytes = [&] { return count.vertices * kTruthBytesPerVertex + count.triangles * kTruthBytesPerTriangle; };
