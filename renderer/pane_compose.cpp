@@ -92,7 +92,13 @@ std::vector<std::string> pane_label_lines(const Pane& p) {
     } else {
         lines.push_back("reference (ground truth)");
     }
-    if (!p.stats.note.empty()) lines.push_back(p.stats.note);
+    // The technique's note ("5.76M tris, 1.09 texel/vertex; memory budget 256 MB binds"), a line per part: a
+    // narrow pane clips long lines.
+    for (size_t start = 0; start < p.stats.note.size();) {
+        const size_t end = std::min(p.stats.note.find("; ", start), p.stats.note.size());
+        lines.push_back(p.stats.note.substr(start, end - start));
+        start = end + 2;
+    }
     // The GPU's count where there is one (labelled as such), else the technique's estimate.
     const std::string cpu = p.timings_hidden ? std::string("  cpu -- ms") : format("  cpu %.2f ms", p.cpu_submit_ms);
     if (p.primitives_generated > 0) lines.push_back(count_text(p.primitives_generated) + " prims generated" + cpu);

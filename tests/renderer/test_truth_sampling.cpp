@@ -3,11 +3,13 @@
 #include "mesh/displacement.h"
 #include "mesh/primitives.h"
 #include "mesh/subdivision.h"
+#include "renderer/pane_compose.h"
 #include "renderer/techniques/registry.h"
 #include "renderer/techniques/truth/truth.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <tuple>
 
@@ -114,4 +116,9 @@ TEST(TruthSampling, MemoryBudgetBindsAndSaysSo) {
     const std::string note = renderer::truth_sampling_note(plan);
     EXPECT_NE(note.find("memory budget 8 MB binds"), std::string::npos) << note;
     EXPECT_EQ(renderer::make_displaced_truth_mesh(plane, values.at("truth")).triangle_count(), plan.triangles);
+    renderer::Pane pane;
+    pane.stats.note = note;
+    const std::vector<std::string> lines = renderer::pane_label_lines(pane);
+    EXPECT_NE(std::find(lines.begin(), lines.end(), "memory budget 8 MB binds"), lines.end())
+        << "its own line: narrow panes clip long ones";
 }

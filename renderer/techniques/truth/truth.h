@@ -32,7 +32,8 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
 inline constexpr std::uint64_t kTruthBytesPerVertex = sizeof(mesh::Vertex) + sizeof(mesh::DisplacementVertex);
 inline constexpr std::uint64_t kTruthBytesPerTriangle = 3 * sizeof(std::uint32_t);
 
-/// The label line: "truth 2.10M tris, 1.00 texel/vertex", plus "; memory budget 256 MB binds" when one does.
+/// The label note: "2.10M tris, 1.00 texel/vertex", plus "; memory budget 256 MB binds" when one does (the
+/// label shows each "; " part on a line of its own).
 std::string truth_sampling_note(const TruthSampling& plan);
 
 /// The scene mesh subdivided as `truth_values` plan (plan_truth_sampling), every vertex moved by the height
