@@ -101,6 +101,20 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
     return own_mesh_key(scene.cache_key, values);
 }
 
+std::uint64_t ShaderTechnique::triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const {
+    std::uint64_t triangles = scene.gpu_mesh().triangle_count();
+    if (config_.make_mesh) {
+        const std::string key = own_mesh_key(scene.cache_key(), values);
+        if (own_mesh_ && key == own_mesh_key_) triangles = own_mesh_.triangle_count();
+        else {
+            if (!scene.has_prepared_mesh(key)) scene.add_prepared_mesh(key, config_.make_mesh(scene.data(), values));
+            triangles = scene.data().prepared_meshes.at(key).triangle_count();
+        }
+    }
+    const double amp = config_.amplification ? config_.amplification(values) : 1.0;
+    return std::uint64_t(double(triangles) * amp + 0.5);
+}
+
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
     built_.clear();
     uniforms_.clear();
@@ -152,6 +166,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
             std::optional<mesh::Mesh> prepared = in.scene.take_prepared_mesh(key);
             own_mesh_ = prepared ? GpuMesh(*prepared) : GpuMesh(config_.make_mesh(in.scene.data(), in.params));
             own_mesh_key_ = key;
+            own_mesh_note_ = config_.mesh_note ? config_.mesh_note(in.scene.data(), in.params) : std::string();
         }
         mesh = &own_mesh_;
     }
@@ -162,6 +177,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
         check_pane_fetches(config_.info.id,
                            std::uint64_t(std::max(in.width, 0)) * std::uint64_t(std::max(in.height, 0)),
                            config_.fetches_per_pixel(in.params), pane_fetch_budget());
+    before_draw(in, *mesh, program);
     in.scene.bind_uniforms(in.width, in.height);
     in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
     uniforms_.at(index).apply(program, in.params);
@@ -186,6 +202,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     DrawStats stats;
     stats.triangles_submitted = mesh->triangle_count();
     stats.triangles_drawn = std::uint64_t(double(stats.triangles_submitted) * amp + 0.5);
+    if (config_.make_mesh) stats.note = own_mesh_note_;
     return stats;
 }
 

@@ -66,6 +66,9 @@ public:
         /// Height/cone-map reads per covered pixel at worst (a march at its step limit), for the pane's fetch
         /// budget (renderer/pane_budget.h); unset: a few reads a pixel, not estimated.
         std::function<double(const ParamValues&)> fetches_per_pixel;
+        /// For make_mesh techniques: a line for the label about the mesh these values make (DrawStats::note),
+        /// worked out when the mesh is (re)made.
+        std::function<std::string(const TechniqueSceneData&, const ParamValues&)> mesh_note;
     };
 
     /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared
@@ -78,10 +81,19 @@ public:
     DrawStats draw(const DrawInputs& inputs) override;
     std::optional<PreparedMesh> prepare_mesh(const TechniqueSceneData& scene, const ParamValues& values) const override;
     std::optional<std::string> prepared_mesh_key(const TechniqueSceneData& scene, const ParamValues& values) const override;
+    std::uint64_t triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const override;
 
     /// After build(): the bound uniforms that are active in no program variant (a misspelt name, or a
     /// uniform the shaders never read). The shader test requires none.
     std::vector<std::string> inactive_uniforms() const;
+
+protected:
+    /// Called by draw() after the mesh is ready and within budget, before the scene's uniforms and maps are
+    /// bound and the pipeline state is applied: a pre-pass (the truth's shadow map) may draw elsewhere here if it
+    /// restores the framebuffer and viewport it found. `program` is the one draw() will use.
+    virtual void before_draw(const DrawInputs& inputs, const GpuMesh& mesh, GLuint program) {
+        (void)inputs, (void)mesh, (void)program;
+    }
 
 private:
     size_t program_index(const ParamValues& values) const;
@@ -95,6 +107,7 @@ private:
     std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
     GpuMesh own_mesh_;
     std::string own_mesh_key_;
+    std::string own_mesh_note_;
     std::uint64_t tess_vertex_limit_ = 0;  ///< GlInfo::max_tess_vertices_per_draw at build()
 };
 
