@@ -184,8 +184,8 @@ std::string percent_text(double share) {
 
 int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (!args.has("low") || !args.has("high")) throw UsageError("--low and --high are required");
-    if (!args.has("out") && !args.has("height-out") && !args.has("ao-out"))
-        throw UsageError("--out (normal map), --height-out or --ao-out is required");
+    if (!args.has("out") && !args.has("height-out") && !args.has("ao-out") && !args.has("curvature-out"))
+        throw UsageError("--out (normal map), --height-out, --ao-out or --curvature-out is required");
     bake::MapBakeSettings s;
     bake::apply_map_bake_values(v, s);
     bake::MapOutputSettings o;
@@ -195,7 +195,8 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     s.bake_normals = args.has("out");
     s.bake_height = args.has("height-out");
     s.bake_ambient_occlusion = args.has("ao-out");
-    const std::vector<std::string> map_flags = {"out", "height-out", "ao-out", "mask-out"};
+    s.bake_curvature = args.has("curvature-out");
+    const std::vector<std::string> map_flags = {"out", "height-out", "ao-out", "curvature-out", "mask-out"};
     std::vector<OutputFlag> output_flags;
     for (const std::string& f : map_flags) output_flags.push_back({f, kMapExtensions});
     check_outputs(args, output_flags, {args.get("low"), args.get("high"), args.get("cage")});
@@ -247,6 +248,8 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     }
     if (args.has("ao-out"))
         add_map_output(outputs, args.get("ao-out"), gray_map(r.ambient_occlusion, maps::MapKind::Data), o.bits);
+    if (args.has("curvature-out"))
+        add_map_output(outputs, args.get("curvature-out"), bake::baked_curvature_map(r, o.curvature_radius), o.bits);
     if (args.has("mask-out"))
         add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
                        o.bits);
@@ -311,6 +314,8 @@ std::vector<BakeMode> bake_modes() {
           {"out", "PATH", "the normal map"},
           {"height-out", "PATH", "also bake height (auto: 16-bit PNG/TIFF, float EXR)"},
           {"ao-out", "PATH", "also bake ambient occlusion"},
+          {"curvature-out", "PATH",
+           "also bake the high-poly's mean curvature (0.5 flat, brighter convex; --curvature-radius)"},
           {"mask-out", "PATH", "write the miss mask (white = missed; written even when the bake fails --max-miss)"},
           allow_outside,
           progress},

@@ -286,6 +286,14 @@ std::vector<ParamSpec> map_output_params() {
          .max = 100,
          .help = "share of the UV area (percent) whose rays may miss the high-poly; above it the bake fails (exit 1) "
                  "and writes only --mask-out"},
+        {.key = "curvature-radius",
+         .label = "Curvature radius",
+         .type = ParamType::Float,
+         .default_value = d.curvature_radius,
+         .min = 0,
+         .max = 1e9,
+         .help = "--curvature-out: the radius of curvature (world units) shown white (convex) or black (concave); 0 = "
+                 "the map's largest curvature is full scale"},
         {.key = "keep-partial",
          .label = "Keep partial",
          .type = ParamType::Bool,
@@ -299,6 +307,40 @@ void apply_map_output_values(const ParamValues& v, MapOutputSettings& s) {
     s.green = v.get_choice("green") == "directx" ? maps::GreenAxis::DirectX : maps::GreenAxis::OpenGL;
     s.max_miss_percent = v.get("max-miss");
     s.keep_partial = v.get_bool("keep-partial");
+    s.curvature_radius = v.get_float("curvature-radius");
+}
+
+std::vector<float> high_poly_vertex_curvature(const mesh::Mesh& mesh) {
+    std::vector<double> sum(mesh.vertices.size(), 0.0);
+    std::vector<int> count(mesh.vertices.size(), 0);
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (int e = 0; e < 3; ++e) {
+            const std::uint32_t i = mesh.indices[t + size_t(e)], j = mesh.indices[t + size_t((e + 1) % 3)];
+            const glm::vec3 dp = mesh.vertices[j].position - mesh.vertices[i].position;
+            const float len2 = glm::dot(dp, dp);
+            if (!(len2 > 0.0f)) continue;
+            const double k = double(glm::dot(mesh.vertices[j].normal - mesh.vertices[i].normal, dp)) / double(len2);
+            sum[i] += k, sum[j] += k;
+            ++count[i], ++count[j];
+        }
+    std::vector<float> out(mesh.vertices.size(), 0.0f);
+    for (size_t v = 0; v < out.size(); ++v) out[v] = count[v] ? float(sum[v] / count[v]) : 0.0f;
+    return out;
+}
+
+maps::Map baked_curvature_map(const MapBakeResult& result, float radius) {
+    float scale = radius;
+    if (!(scale > 0.0f)) {
+        float largest = 0.0f;
+        for (float k : result.curvature.pixels) largest = std::max(largest, std::abs(k));
+        scale = largest > 0.0f ? 1.0f / largest : 1.0f;
+    }
+    maps::Map m;
+    m.kind = maps::MapKind::Data;
+    m.bits_per_sample = 8;
+    m.image = result.curvature;
+    for (float& c : m.image.pixels) c = 0.5f + 0.5f * std::clamp(c * scale, -1.0f, 1.0f);
+    return m;
 }
 
 maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green) {
@@ -463,6 +505,7 @@ struct BandScratch {
     std::vector<glm::vec3> normal_sum;
     std::vector<float> height_sum, ao_sum;
     std::vector<int> hits, ao_count;
+    std::vector<float> curvature_sum;
     std::vector<std::uint8_t> cage_diverged;  ///< per band texel: a cage ray left the low-poly normal's cone
     std::vector<std::uint8_t> cage_crossed;   ///< per band texel: a cage ray started inside the high-poly
 };
@@ -476,10 +519,20 @@ struct BandScratch {
 /// Distinct bands may be traced on different threads at once (each writes only its own rows).
 class BandTracer {
 public:
-    BandTracer(const BakeLayout& layout, const RayScene& scene, const MapBakeSettings& settings, const RayReach& reach, int W, int H,
-               MapBakeResult& result, maps::Image8& hit_mask)
-        : layout_(layout), scene_(scene), settings_(settings), reach_(reach), W_(W), H_(H), result_(result), hit_mask_(hit_mask),
-          grid_(settings.samples_per_texel == 16 ? 4 : settings.samples_per_texel == 4 ? 2 : 1),
+    BandTracer(const BakeLayout& layout, const RayScene& scene, const MapBakeSettings& settings, const RayReach& reach,
+               int W, int H, MapBakeResult& result, maps::Image8& hit_mask, const std::vector<float>& vertex_curvature)
+        : layout_(layout),
+          scene_(scene),
+          settings_(settings),
+          reach_(reach),
+          W_(W),
+          H_(H),
+          result_(result),
+          hit_mask_(hit_mask),
+          vertex_curvature_(vertex_curvature),
+          grid_(settings.samples_per_texel == 16  ? 4
+                : settings.samples_per_texel == 4 ? 2
+                                                  : 1),
           ao_per_sample_(std::max(1, settings.ao_rays / (grid_ * grid_))) {}
 
     int band_rows() const { return 4 / grid_; }
@@ -606,6 +659,8 @@ private:
         s.ao_sum.assign(band_texels, 0.0f);
         s.hits.assign(band_texels, 0);
         s.ao_count.assign(band_texels, 0);
+        const bool want_curvature = !vertex_curvature_.empty();
+        if (want_curvature) s.curvature_sum.assign(band_texels, 0.0f);
         for (const Batch* batch : {&s.first, &s.nearest})
             for (size_t k = 0; k < batch->samples.size(); ++k) {
                 const RayHit& hit = batch->hits[k];
@@ -629,6 +684,12 @@ private:
                 if (want_normals)
                     s.normal_sum[x] += settings_.normal_space == NormalSpace::Tangent ? to_tangent_space(nh, smp.N, smp.T, smp.w) : nh;
                 s.height_sum[x] += smp.base + smp.sign * hit.t;
+                if (want_curvature) {
+                    const std::uint32_t* tri = &scene_.mesh().indices[size_t(hit.triangle) * 3];
+                    s.curvature_sum[x] += hit.barycentric.x * vertex_curvature_[tri[0]] +
+                                          hit.barycentric.y * vertex_curvature_[tri[1]] +
+                                          hit.barycentric.z * vertex_curvature_[tri[2]];
+                }
                 if (want_ao) {
                     const glm::vec3 hp = scene_.position_at(hit);
                     const glm::vec3 origin = hp + nh * (1e-4f * reach_.low_diag);
@@ -668,6 +729,7 @@ private:
             for (int k = 0; k < 3; ++k) result_.normal.at(x, y, k) = n[k];
             if (want_height) result_.height.at(x, y) = s.height_sum[xi] / float(s.hits[xi]);
             if (s.ao_count[xi]) result_.ambient_occlusion.at(x, y) = s.ao_sum[xi] / float(s.ao_count[xi]);
+            if (want_curvature) result_.curvature.at(x, y) = s.curvature_sum[xi] / float(s.hits[xi]);
         }
         return ao_rays;
     }
@@ -679,6 +741,7 @@ private:
     const int W_, H_;
     MapBakeResult& result_;
     maps::Image8& hit_mask_;
+    const std::vector<float>& vertex_curvature_;  ///< per high-poly vertex; empty unless bake_curvature
     const int grid_, ao_per_sample_;
 };
 
@@ -720,6 +783,7 @@ void dilate_results(MapBakeResult& result, const maps::Image8& hit_mask, const M
     }
     if (want_height) run(result.height);
     if (want_ao) run(result.ambient_occlusion);
+    if (settings.bake_curvature) run(result.curvature);
 }
 
 }  // namespace
@@ -754,11 +818,14 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     // Only the requested maps are allocated (at 1024^2 and up, zero-filling memory is a visible cost).
     if (settings.bake_height) result.height = maps::ImageF(W, H, 1, 0.0f);
     if (settings.bake_ambient_occlusion) result.ambient_occlusion = maps::ImageF(W, H, 1, 1.0f);
+    if (settings.bake_curvature) result.curvature = maps::ImageF(W, H, 1, 0.0f);
+    const std::vector<float> vertex_curvature =
+        settings.bake_curvature ? high_poly_vertex_curvature(high) : std::vector<float>{};
     result.coverage = maps::Image8(W, H, 1, 0);
     result.miss_mask = maps::Image8(W, H, 1, 0);
     maps::Image8 hit_mask(W, H, 1, 0);
 
-    const BandTracer tracer(layout, scene, settings, reach, W, H, result, hit_mask);
+    const BandTracer tracer(layout, scene, settings, reach, W, H, result, hit_mask, vertex_curvature);
     tbb::enumerable_thread_specific<BandScratch> scratch;
     std::atomic<size_t> rays{0}, rows_done{0}, missed{0}, cage_diverged{0}, cage_crossed{0};
     std::mutex progress_mutex;

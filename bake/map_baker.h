@@ -44,6 +44,7 @@ struct MapBakeSettings {
     bool bake_normals = true;
     bool bake_height = false;
     bool bake_ambient_occlusion = false;
+    bool bake_curvature = false;  ///< the high-poly's mean curvature at the hits (MapBakeResult::curvature)
     int ao_rays = 16;            ///< per texel, cosine-distributed around the high-poly normal
     float ao_distance = 0.0f;    ///< <= 0: 10% of the high-poly's bounds' diagonal
     int dilation = 4;            ///< texels of gutter filled around each UV island
@@ -82,6 +83,8 @@ struct MapOutputSettings {
     maps::GreenAxis green = maps::GreenAxis::OpenGL;
     double max_miss_percent = 1.0;
     bool keep_partial = false;
+    float curvature_radius =
+        0.0f;  ///< --curvature-out's full scale (world units); <= 0: the map's own largest curvature
 };
 std::vector<ParamSpec> map_output_params();
 void apply_map_output_values(const ParamValues& values, MapOutputSettings& settings);
@@ -119,6 +122,9 @@ struct MapBakeResult {
     maps::ImageF normal;     ///< 3 channels in [-1,1]; flat (0,0,1) (tangent) or the low-poly normal (object) where missed
     maps::ImageF height;     ///< 1 channel: signed distance from the low-poly to the hit along the ray (+ = outside); empty unless bake_height
     maps::ImageF ambient_occlusion;  ///< 1 channel: 1 = open, 0 = fully occluded; empty unless bake_ambient_occlusion
+    /// 1 channel: the high-poly's mean curvature at the hit (1/world units; + convex, - concave, 0 where missed),
+    /// from its vertex curvatures (high_poly_vertex_curvature) interpolated; empty unless bake_curvature.
+    maps::ImageF curvature;
     maps::Image8 coverage;   ///< 255 where the texel is part of the UV layout
     maps::Image8 miss_mask;  ///< 255 where a covered texel missed the high-poly
     MapBakeReport report;
@@ -127,6 +133,13 @@ struct MapBakeResult {
 /// The baked normals as a map to save (maps::save_map): [-1,1] with green flipped for DirectX, tagged with
 /// its convention, so the file says how to read it.
 maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green);
+/// Per vertex of `mesh`, its mean curvature estimated from the normals along its triangles' edges: the mean of
+/// (n_j - n_i).(p_j - p_i) / |p_j - p_i|^2 over the edges at vertex i (zero-length edges skipped). Exact for a
+/// sphere of radius R with its true normals (1/R at every vertex), 0 for a plane; + convex (normals spreading).
+std::vector<float> high_poly_vertex_curvature(const mesh::Mesh& mesh);
+/// The baked curvature as a map to save: c = 0.5 + 0.5 * clamp(curvature * radius, -1, 1) (0.5 flat, brighter
+/// convex, as `relief gen curvature`); radius <= 0: the largest |curvature| in the map is full scale.
+maps::Map baked_curvature_map(const MapBakeResult& result, float radius);
 /// True when the bake missed more of the UV area than `max_miss_percent` allows.
 bool missed_too_much(const MapBakeReport& report, double max_miss_percent);
 

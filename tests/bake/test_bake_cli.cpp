@@ -388,3 +388,18 @@ TEST(BakeCli, BakeThatMissesFailsAfterWritingTheMask) {
     EXPECT_EQ(run_relief(bake + " --max-miss 100").exit_code, 0);
     EXPECT_TRUE(std::filesystem::exists(out("far_n.png")));
 }
+
+// --curvature-out writes the high-poly's curvature as a one-channel map (0.5 flat); alone it is enough output.
+TEST(BakeCli, CurvatureOutAlone) {
+    const CliRun r =
+        run_relief("bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") +
+                   " --size 16 --front 0.5 --back 0.5 --max-miss 100 --curvature-out " + out("k.png") + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+    const relief::maps::LoadedImage k = relief::maps::load_image(out("k.png"));
+    EXPECT_EQ(k.image.width, 16);
+    EXPECT_EQ(k.image.channels, 1);
+    EXPECT_EQ(run_relief("bake normals --low " + data("quad_low.obj") + " --high " + data("quad_high.obj") +
+                         " --curvature-radius -1 --curvature-out " + out("k2.png"))
+                  .exit_code,
+              2);
+}

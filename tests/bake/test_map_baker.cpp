@@ -503,3 +503,31 @@ TEST(MapBaker, CageCrossingTheHighPolyIsWarnedWithTheShareOfTexels) {
         warned |= w.find("% of the UV area) have cage rays that start inside the high-poly") != std::string::npos;
     EXPECT_TRUE(warned) << crossing.summary();
 }
+
+// Curvature baked from the high-poly: a sphere of radius R with its true normals has mean curvature 1/R at every
+// hit (the vertex estimate is exact there), a plane 0; the map to save shows 1/R at radius R/2 as 0.75.
+TEST(MapBaker, CurvatureOfASphereIsOneOverItsRadius) {
+    const mesh::Mesh low = mesh::make_uv_sphere(0.95f, 48, 24), high = mesh::make_uv_sphere(1.0f, 96, 48);
+    const mesh::Mesh big = mesh::make_uv_sphere(2.0f, 32, 16);
+    const std::vector<float> k2 = high_poly_vertex_curvature(big);
+    for (std::uint32_t v : big.indices) ASSERT_NEAR(k2[v], 0.5f, 1e-4f) << "vertex " << v;  // (unused vertices: 0)
+    MapBakeSettings s = small(32);
+    s.front_distance = s.back_distance = 0.2f;
+    s.bake_normals = false;
+    s.bake_curvature = true;
+    const MapBakeResult r = bake_maps(low, high, s);
+    ASSERT_EQ(r.curvature.width, 32);
+    size_t hits = 0;
+    for (size_t i = 0; i < r.curvature.pixels.size(); ++i) {
+        if (!r.coverage.pixels[i] || r.miss_mask.pixels[i]) continue;
+        EXPECT_NEAR(r.curvature.pixels[i], 1.0f, 1e-3f) << i;
+        ++hits;
+    }
+    EXPECT_GT(hits, 500u);
+    EXPECT_NEAR(baked_curvature_map(r, 0.5f).image.at(16, 16), 0.75f, 1e-3f);
+    // A plane is flat: 0, and 0.5 in the map whatever the radius.
+    const mesh::Mesh plane = mesh::make_plane(2.0f, 2);
+    const MapBakeResult flat = bake_maps(plane, plane, s);
+    EXPECT_EQ(flat.curvature.at(16, 16), 0.0f);
+    EXPECT_EQ(baked_curvature_map(flat, 3.0f).image.at(16, 16), 0.5f);
+}
