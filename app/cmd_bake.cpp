@@ -402,7 +402,7 @@ CommandSpec bake_command() {
     c.synopsis =
         "relief bake height MODEL --out H.png|H.tif|H.exr [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits auto|8|16|32]\n"
         "       relief bake normals --low LOW --high HIGH --out N.png|N.tif|N.exr [--cage CAGE] [--size N|WxH] [--samples 1|4|16]\n"
-        "           [--green opengl|directx] [--max-miss PERCENT] [--keep-partial] ...\n"
+        "           [--green opengl|directx] [--max-miss PERCENT] [--keep-partial] [--curvature-out K.png] [--progress] ...\n"
         "       relief bake terrain HEIGHT.png --out T.obj|T.gltf|T.glb [--max-error E]";
     c.description =
         "height: the seed's Height Maker, orthographic from --direction (default from above, 0,-1,0), auto-fitted to the "
