@@ -60,8 +60,9 @@ bool MapSlots::load(MapSlot kind, const std::string& path, MessageLog& messages)
         }
         if (kind != MapSlot::Albedo) normal_from_height = true;
         if (kind != MapSlot::Albedo) user_maps = true;
-        messages.add(MessageLevel::Info, "loaded " + path + " as the " + to_string(kind) + " map" +
-                                             (green == maps::GreenAxis::DirectX ? " (tagged DirectX: green flipped)" : ""));
+        messages.add(MessageLevel::Info,
+                     "loaded " + path + " as the " + to_string(kind) + " map" +
+                         (green == maps::GreenAxis::DirectX ? " (tagged DirectX: green flipped)" : ""));
         return true;
     } catch (const Error& e) {
         messages.add(MessageLevel::Error, e.what());
