@@ -146,14 +146,24 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     truth_target_.bind();
     const auto drawn = frame.drawn_values.find(truth->id());
     if (drawn == frame.drawn_values.end()) return;  // its mesh is still being made
-    truth->draw(*frame.scene, drawn->second, rect.width, rect.height);
+    // A pane with self-shadowing on is compared with a self-shadowed truth (as in relief render): the more
+    // correct image must not score worse.
+    ParamValues truth_values = drawn->second;
+    const auto pane_values = frame.drawn_values.find(pane.source->id());
+    const bool shadowed = pane_values != frame.drawn_values.end() && pane_values->second.find("shadows") &&
+                          pane_values->second.get_bool("shadows") && truth_values.find("shadows");
+    if (shadowed) truth_values.set("shadows", 1.0);
+    truth->draw(*frame.scene, truth_values, rect.width, rect.height);
     const maps::Image8 truth_image = truth_target_.read_rgba8();
     const maps::Image8 pane_image = pane.target.read_rgba8();
     pane.error = renderer::measure_error(pane_image, truth_image, 0.05);
+    pane.error_against_shadowed_truth = shadowed;
     const maps::ImageF& heights = frame.scene->heights();
     renderer::measure_uv_error(pane.error, pane_image, truth_image, pane.target.read_surface_uv(),
                                truth_target_.read_surface_uv(), glm::vec2(float(heights.width), float(heights.height)));
-    const maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image);
+    maps::Image8 heat = renderer::error_heat_map(pane_image, truth_image, renderer::kHeatMapFullScale);
+    // The legend (the colour ramp with its values) in the pane's lower right corner, as relief render draws it.
+    renderer::draw_heat_map_legend(heat, heat.width - 4, heat.height - 4, heat.width >= 600 ? 2 : 1);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int y = 0; y < heat.height; ++y) {
         glTextureSubImage2D(pane.target.color_texture(), 0, 0, heat.height - 1 - y, heat.width, 1, GL_RGBA,

@@ -35,6 +35,7 @@ struct Pane {
     renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
     std::uint64_t triangles = 0;
     renderer::PaneError error;
+    bool error_against_shadowed_truth = false;  ///< measured against the self-shadowed truth (its shadows are on)
 };
 
 /// What one frame's panes are drawn from: the viewer's state, by reference (valid for the call).

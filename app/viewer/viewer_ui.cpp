@@ -396,6 +396,7 @@ void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes,
                 std::snprintf(line, sizeof line, ", position %.2f texels", p.error.uv_error_texels);
                 text += line;
             }
+            if (p.error_against_shadowed_truth) text += "\nvs the shadowed truth";
         }
         if (scene.jobs().model_loading()) text += "\nloading " + scene.jobs().model_path() + "...";
         else if (!scene.ready() || scene.preparing()) text += "\npreparing the scene (maps, programs)...";

@@ -436,3 +436,32 @@ TEST_F(ViewerHeadless, HeatMapReportsEveryErrorKind) {
     EXPECT_GT(phong.pixels_both, 1000u);
     EXPECT_GE(phong.shading_error, 0.0);
 }
+
+// Issue 11 item 2 in the viewer: a pane with self-shadowing on is measured against the self-shadowed truth
+// (before: always against the unshadowed truth), and the heat map carries its legend (the colour ramp, red at
+// a third of the scale) in the pane's lower right corner.
+TEST_F(ViewerHeadless, ShadowedPanesMeetTheShadowedTruthAndHeatMapsHaveALegend) {
+    HeadlessHost host(256, 160);
+    ViewerOptions o = deterministic_options();
+    o.panes = {"pom"};
+    o.parameter_overrides = {"pom.shadows=true"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().error_heat_map = true;
+    maps::Image8 img;
+    for (int i = 0; i < 3; ++i) img = host.render(viewer);
+    ASSERT_EQ(viewer.panes().size(), 1u);
+    ASSERT_TRUE(viewer.panes()[0].error.measured);
+    EXPECT_TRUE(viewer.panes()[0].error_against_shadowed_truth);
+    bool red = false;
+    for (int y = img.height - 24; y < img.height; ++y)
+        for (int x = img.width / 3; x < img.width; ++x)
+            red |= img.at(x, y, 0) > 240 && img.at(x, y, 1) < 20 && img.at(x, y, 2) < 20;
+    EXPECT_TRUE(red) << "the legend's ramp in the lower right corner";
+    viewer.edit_values("pom").set("shadows", 0.0);
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    EXPECT_FALSE(viewer.panes()[0].error_against_shadowed_truth);
+    // Which of the two scores better depends on the view; ComparisonTrust.ShadowedTechniquesMatchTheShadowedTruth
+    // checks it on the plane.
+    EXPECT_TRUE(viewer.panes()[0].error.measured);
+}
