@@ -10,9 +10,11 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/params.h"
+#include "maps/extra_maps.h"
 #include "maps/image_io.h"
 #include "mesh/gltf_write.h"
 #include "mesh/mesh_io.h"
+#include "mesh/subdivision.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/gl_context.h"
 
@@ -184,8 +186,9 @@ std::string percent_text(double share) {
 
 int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (!args.has("low") || !args.has("high")) throw UsageError("--low and --high are required");
-    if (!args.has("out") && !args.has("height-out") && !args.has("ao-out") && !args.has("curvature-out"))
-        throw UsageError("--out (normal map), --height-out, --ao-out or --curvature-out is required");
+    if (!args.has("out") && !args.has("height-out") && !args.has("ao-out") && !args.has("curvature-out") &&
+        !args.has("cavity-out"))
+        throw UsageError("--out (normal map), --height-out, --ao-out, --curvature-out or --cavity-out is required");
     bake::MapBakeSettings s;
     bake::apply_map_bake_values(v, s);
     bake::MapOutputSettings o;
@@ -193,10 +196,11 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (const std::string size = args.get("size"); size.find('x') != std::string::npos)
         s.height = std::stoi(size.substr(size.find('x') + 1));  // --size WxH (both sides checked by run_mode)
     s.bake_normals = args.has("out");
-    s.bake_height = args.has("height-out");
+    s.bake_height = args.has("height-out") || args.has("cavity-out");  // cavity is measured on the baked height
     s.bake_ambient_occlusion = args.has("ao-out");
     s.bake_curvature = args.has("curvature-out");
-    const std::vector<std::string> map_flags = {"out", "height-out", "ao-out", "curvature-out", "mask-out"};
+    const std::vector<std::string> map_flags = {"out",           "height-out", "ao-out",
+                                                "curvature-out", "cavity-out", "mask-out"};
     std::vector<OutputFlag> output_flags;
     for (const std::string& f : map_flags) output_flags.push_back({f, kMapExtensions});
     check_outputs(args, output_flags, {args.get("low"), args.get("high"), args.get("cage")});
@@ -250,6 +254,17 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
         add_map_output(outputs, args.get("ao-out"), gray_map(r.ambient_occlusion, maps::MapKind::Data), o.bits);
     if (args.has("curvature-out"))
         add_map_output(outputs, args.get("curvature-out"), bake::baked_curvature_map(r, o.curvature_radius), o.bits);
+    if (args.has("cavity-out")) {
+        // The high-poly's cavity: maps::cavity_map on the baked height (the high-poly's relief over the low-poly),
+        // its depth in texels from the bake's distance range and the low-poly's texels per world unit, so a pit
+        // one texel deep (in the map's own units) shows black, as `relief gen cavity` measures a height map.
+        maps::ImageF hn = r.height;
+        const float front = r.report.front_distance, back = r.report.back_distance;
+        for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
+        maps::CavityOptions c;
+        c.depth = (front + back) * float(hn.width) / std::max(mesh::uv_world_scale(low.mesh), 1e-6f);
+        add_map_output(outputs, args.get("cavity-out"), gray_map(maps::cavity_map(hn, c), maps::MapKind::Data), o.bits);
+    }
     if (args.has("mask-out"))
         add_map_output(outputs, args.get("mask-out"), gray_map(maps::to_float(r.miss_mask), maps::MapKind::Data),
                        o.bits);
@@ -316,6 +331,8 @@ std::vector<BakeMode> bake_modes() {
           {"ao-out", "PATH", "also bake ambient occlusion"},
           {"curvature-out", "PATH",
            "also bake the high-poly's mean curvature (0.5 flat, brighter convex; --curvature-radius)"},
+          {"cavity-out", "PATH",
+           "also bake the high-poly's cavity (1 level or above its surroundings, darker in pits; from the baked height)"},
           {"mask-out", "PATH", "write the miss mask (white = missed; written even when the bake fails --max-miss)"},
           allow_outside,
           progress},
@@ -402,7 +419,7 @@ CommandSpec bake_command() {
     c.synopsis =
         "relief bake height MODEL --out H.png|H.tif|H.exr [--method depth|rays] [--resolution N] [--direction X,Y,Z] [--bits auto|8|16|32]\n"
         "       relief bake normals --low LOW --high HIGH --out N.png|N.tif|N.exr [--cage CAGE] [--size N|WxH] [--samples 1|4|16]\n"
-        "           [--green opengl|directx] [--max-miss PERCENT] [--keep-partial] [--curvature-out K.png] [--progress] ...\n"
+        "           [--green opengl|directx] [--max-miss PERCENT] [--keep-partial] [--curvature-out K.png] [--cavity-out C.png] [--progress] ...\n"
         "       relief bake terrain HEIGHT.png --out T.obj|T.gltf|T.glb [--max-error E]";
     c.description =
         "height: the seed's Height Maker, orthographic from --direction (default from above, 0,-1,0), auto-fitted to the "

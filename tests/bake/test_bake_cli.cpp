@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 
 namespace {
@@ -402,4 +403,35 @@ TEST(BakeCli, CurvatureOutAlone) {
                          " --curvature-radius -1 --curvature-out " + out("k2.png"))
                   .exit_code,
               2);
+}
+
+// Issue 13 item 5: cavity baked from the high-poly. A plane 0.1 above the low-poly quad with a small pit
+// (0.08 deep, 0.12 wide: about 4 texels of a 64-texel map) bakes dark in the pit and white on the flat.
+TEST(BakeCli, CavityOutIsDarkInTheHighPolysPit) {
+    const std::string high = out("pit_high.obj");
+    {
+        std::ofstream f(high);
+        const int n = 81;
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) {
+                const double x = -1.0 + 2.0 * i / (n - 1), z = -1.0 + 2.0 * j / (n - 1);
+                const bool pit = std::abs(x - 0.5) < 0.06 && std::abs(z - 0.5) < 0.06;
+                f << "v " << x << ' ' << (pit ? 0.02 : 0.1) << ' ' << z << '\n';
+            }
+        for (int j = 0; j + 1 < n; ++j)
+            for (int i = 0; i + 1 < n; ++i) {
+                const int a = j * n + i + 1, b = a + 1, c = a + n, d = c + 1;
+                f << "f " << a << ' ' << c << ' ' << b << "\nf " << b << ' ' << c << ' ' << d << '\n';
+            }
+    }
+    const CliRun r = run_relief("bake normals --low " + data("quad_low.obj") + " --high " + high +
+                                " --size 64 --front 0.5 --back 0.5 --cavity-out " + out("cavity.png") + " --quiet");
+    ASSERT_EQ(r.exit_code, 0) << r.stderr_text;
+    const relief::maps::ImageF c = relief::maps::load_image(out("cavity.png")).image;
+    ASSERT_EQ(c.width, 64);
+    ASSERT_EQ(c.channels, 1);
+    // x = 0.5 is u = 0.75; z = 0.5 is v = 0.25, image row (1 - v) * 64 from the top.
+    EXPECT_LT(c.at(48, 48, 0), 0.2f) << "the pit";
+    EXPECT_GT(c.at(16, 16, 0), 0.99f) << "the flat, far from the pit";
+    EXPECT_GT(c.at(48, 16, 0), 0.99f);
 }
