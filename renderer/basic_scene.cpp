@@ -17,8 +17,11 @@ BasicShading parse_basic_shading(const std::string& name) {
 
 std::vector<ProgramDesc> basic_scene_programs() {
     return {
-        {"scene.flat", "scene/mesh.vert", "", "", "", "scene/shaded.frag", {"SHADING_FLAT"}},
-        {"scene.smooth", "scene/mesh.vert", "", "", "", "scene/shaded.frag", {}},
+        {.label = "scene.flat",
+         .vertex = "scene/mesh.vert",
+         .fragment = "scene/shaded.frag",
+         .defines = {"SHADING_FLAT"}},
+        {.label = "scene.smooth", .vertex = "scene/mesh.vert", .fragment = "scene/shaded.frag"},
     };
 }
 

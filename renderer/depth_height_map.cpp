@@ -10,7 +10,7 @@
 namespace relief::renderer {
 
 std::vector<ProgramDesc> depth_height_programs() {
-    return {{"bake.depth_height", "bake/depth_height.vert", "", "", "", "bake/depth_height.frag", {}}};
+    return {{.label = "bake.depth_height", .vertex = "bake/depth_height.vert", .fragment = "bake/depth_height.frag"}};
 }
 
 bake::HeightMap render_depth_height_map(const ShaderLibrary& shaders, const mesh::Mesh& mesh, const bake::HeightView& view) {

@@ -13,16 +13,21 @@ namespace relief::viewer {
 inline std::vector<renderer::ProgramDesc> debug_surface_programs() {
     std::vector<renderer::ProgramDesc> out;
     for (const char* variant : {"UV_CHECKER", "WORLD_NORMAL", "TANGENT", "BITANGENT", "TBN_BASE", "HEIGHT_MAP", "NORMAL_MAP", "HEIGHT_COLOR"}) {
-        out.push_back({std::string("viewer.debug.") + variant, "scene/mesh.vert", "", "", "", "viewer/debug_surface.frag",
-                       {std::string("DEBUG_") + variant}});
+        out.push_back({.label = std::string("viewer.debug.") + variant,
+                       .vertex = "scene/mesh.vert",
+                       .fragment = "viewer/debug_surface.frag",
+                       .defines = {std::string("DEBUG_") + variant}});
     }
     return out;
 }
 inline renderer::ProgramDesc debug_lines_program() {
-    return {"viewer.debug_lines", "viewer/debug_lines.vert", "", "", "viewer/debug_lines.geom", "viewer/debug_lines.frag", {}};
+    return {.label = "viewer.debug_lines",
+            .vertex = "viewer/debug_lines.vert",
+            .geometry = "viewer/debug_lines.geom",
+            .fragment = "viewer/debug_lines.frag"};
 }
 inline renderer::ProgramDesc wireframe_program() {
-    return {"viewer.wireframe", "scene/mesh.vert", "", "", "", "viewer/solid.frag", {}};
+    return {.label = "viewer.wireframe", .vertex = "scene/mesh.vert", .fragment = "viewer/solid.frag"};
 }
 
 inline std::vector<renderer::ProgramDesc> viewer_programs() {

@@ -171,8 +171,9 @@ TEST_F(BakeRender, LowPolyWithBakedMapShadesLikeTheHighPoly) {
     // The renderer's low-poly: the same mesh with compute_tangents, as every Relief mesh gets.
     mesh::Mesh low = low_input;
     mesh::compute_tangents(low);
-    const renderer::gl::Program program =
-        shaders.build({"test.normal_mapped", "tests/bake/shaders/normal_mapped.vert", "", "", "", "tests/bake/shaders/normal_mapped.frag", {}});
+    const renderer::gl::Program program = shaders.build({.label = "test.normal_mapped",
+                                                         .vertex = "tests/bake/shaders/normal_mapped.vert",
+                                                         .fragment = "tests/bake/shaders/normal_mapped.frag"});
     const renderer::gl::Texture texture = upload(map), texture_flipped = upload(flipped);
 
     const glm::vec3 eyes[] = {{0, 0.3f, 4}, {3, 1.5f, -2}, {-2.5f, -1.5f, 2.5f}, {0.5f, 3.8f, 0.8f}};

@@ -74,7 +74,7 @@ TEST_F(ShaderLoader, CompileErrorsNameTheIncludedFileAndLine) {
           "#version 450 core\n#include \"common/helpers.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n");
     const renderer::ShaderLibrary lib{root.string()};
     try {
-        lib.build({"broken", "", "", "", "", "t/broken.frag", {}});
+        lib.build({.label = "broken", .fragment = "t/broken.frag"});
         FAIL() << "a broken shader compiled";
     } catch (const renderer::ShaderError& e) {
         EXPECT_NE(std::string(e.what()).find("common/helpers.glsl:3"), std::string::npos) << e.what();
@@ -87,7 +87,7 @@ TEST_F(ShaderLoader, LinesAfterAnIncludeMapToTheIncludingFile) {
           "#version 450 core\n#include \"common/ok.glsl\"\nout vec4 c;\nvoid main() {\n  c = vec4(ok()) + nope;\n}\n");
     const renderer::ShaderLibrary lib{root.string()};
     try {
-        lib.build({"after", "", "", "", "", "t/after.frag", {"SOME_VARIANT 1"}});
+        lib.build({.label = "after", .fragment = "t/after.frag", .defines = {"SOME_VARIANT 1"}});
         FAIL();
     } catch (const renderer::ShaderError& e) {
         EXPECT_NE(std::string(e.what()).find("t/after.frag:5"), std::string::npos) << e.what();
