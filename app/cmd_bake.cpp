@@ -245,9 +245,8 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
     if (args.has("height-out")) {
         // h = (d + back)/(front + back): 0 at the back distance, 1 at the front distance.
         const float front = r.report.front_distance, back = r.report.back_distance;
-        maps::ImageF hn = r.height;
-        for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
-        add_map_output(outputs, args.get("height-out"), gray_map(std::move(hn), maps::MapKind::Height), o.bits);
+        add_map_output(outputs, args.get("height-out"),
+                       gray_map(bake::normalised_bake_height(r), maps::MapKind::Height), o.bits);
         std::printf("height: h = (d + %.4g)/%.4g, d = signed distance from the low-poly along the ray\n", double(back), double(front + back));
     }
     if (args.has("ao-out"))
@@ -258,11 +257,10 @@ int run_normals(const ParsedArgs& args, const ParamValues& v) {
         // The high-poly's cavity: maps::cavity_map on the baked height (the high-poly's relief over the low-poly),
         // its depth in texels from the bake's distance range and the low-poly's texels per world unit, so a pit
         // one texel deep (in the map's own units) shows black, as `relief gen cavity` measures a height map.
-        maps::ImageF hn = r.height;
-        const float front = r.report.front_distance, back = r.report.back_distance;
-        for (float& x : hn.pixels) x = std::clamp((x + back) / (front + back), 0.0f, 1.0f);
+        const maps::ImageF hn = bake::normalised_bake_height(r);
+        const float range = r.report.front_distance + r.report.back_distance;
         maps::CavityOptions c;
-        c.depth = (front + back) * float(hn.width) / std::max(mesh::uv_world_scale(low.mesh), 1e-6f);
+        c.depth = range * float(hn.width) / std::max(mesh::uv_world_scale(low.mesh), 1e-6f);
         add_map_output(outputs, args.get("cavity-out"), gray_map(maps::cavity_map(hn, c), maps::MapKind::Data), o.bits);
     }
     if (args.has("mask-out"))

@@ -888,4 +888,11 @@ MapBakeResult bake_maps(const mesh::Mesh& low_in, const mesh::Mesh& high, const 
     return result;
 }
 
+maps::ImageF normalised_bake_height(const MapBakeResult& result) {
+    maps::ImageF h = result.height;
+    const float front = result.report.front_distance, back = result.report.back_distance;
+    for (float& v : h.pixels) v = std::clamp((v + back) / std::max(front + back, 1e-30f), 0.0f, 1.0f);
+    return h;
+}
+
 }  // namespace relief::bake

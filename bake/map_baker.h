@@ -133,6 +133,10 @@ struct MapBakeResult {
 /// The baked normals as a map to save (maps::save_map): [-1,1] with green flipped for DirectX, tagged with
 /// its convention, so the file says how to read it.
 maps::Map baked_normal_map(const MapBakeResult& result, maps::GreenAxis green);
+/// A baked height (signed distance along the ray) in [0,1], as `relief bake --height-out` and the viewer save it:
+/// h = (d + back) / (front + back).
+maps::ImageF normalised_bake_height(const MapBakeResult& result);
+
 /// Per vertex of `mesh`, its mean curvature estimated from the normals along its triangles' edges: the mean of
 /// (n_j - n_i).(p_j - p_i) / |p_j - p_i|^2 over the edges at vertex i (zero-length edges skipped). Exact for a
 /// sphere of radius R with its true normals (1/R at every vertex), 0 for a plane; + convex (normals spreading).

@@ -21,12 +21,6 @@ std::string format(const char* fmt, double a) {
     std::snprintf(buf, sizeof buf, fmt, a);
     return buf;
 }
-std::string count_text(std::uint64_t n) {
-    if (n >= 1000000) return format("%.2fM", double(n) / 1e6);
-    if (n >= 1000) return format("%.1fk", double(n) / 1e3);
-    return std::to_string(n);
-}
-
 void blit(maps::Image8& dst, const maps::Image8& src, int dx, int dy, int src_x0 = 0, int src_x1 = -1) {
     if (src_x1 < 0) src_x1 = src.width;
     for (int y = 0; y < src.height && dy + y < dst.height; ++y)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 namespace relief::renderer {
@@ -46,6 +47,14 @@ void draw_text(maps::Image8& image, int x, int y, const std::string& text, Rgba8
         fill_rect(image, x + int(qx0) * scale, y + int(qy0) * scale, int(qx1 - qx0) * scale, int(qy1 - qy0) * scale,
                   {color[0], color[1], color[2], 255});
     }
+}
+
+std::string count_text(std::uint64_t n) {
+    char buf[32];
+    if (n >= 1000000) std::snprintf(buf, sizeof buf, "%.2fM", double(n) / 1e6);
+    else if (n >= 1000) std::snprintf(buf, sizeof buf, "%.1fk", double(n) / 1e3);
+    else std::snprintf(buf, sizeof buf, "%llu", static_cast<unsigned long long>(n));
+    return buf;
 }
 
 }  // namespace relief::renderer

@@ -18,4 +18,7 @@ void draw_text(maps::Image8& image, int x, int y, const std::string& text, Rgba8
 /// Blends a filled rectangle with `color` (alpha = opacity) into the image. Clipped.
 void fill_rect(maps::Image8& image, int x, int y, int width, int height, Rgba8 color);
 
+/// A count for labels: "512", "8.2k", "2.10M".
+std::string count_text(std::uint64_t n);
+
 }  // namespace relief::renderer

@@ -83,13 +83,6 @@ maps::Image8 encoded_normals8(const maps::ImageF& normals) {
     return out;
 }
 
-maps::ImageF normalised_bake_height(const bake::MapBakeResult& result) {
-    maps::ImageF h = result.height;
-    const float front = result.report.front_distance, back = result.report.back_distance;
-    for (float& v : h.pixels) v = std::clamp((v + back) / std::max(front + back, 1e-30f), 0.0f, 1.0f);
-    return h;
-}
-
 maps::ImageF height_with_neutral_misses(const bake::HeightMap& map) {
     maps::ImageF h = map.height;
     const float neutral = float(bake::neutral_level(16)) / 65535.0f;

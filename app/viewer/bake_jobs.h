@@ -58,7 +58,7 @@ BakeOutput run_bake(const BakeRequest& request, const mesh::Mesh& low, JobContro
 maps::ImageF encoded_normals(const maps::ImageF& normals);
 maps::Image8 encoded_normals8(const maps::ImageF& normals);
 /// A baked height (signed distance along the ray) in [0,1] as the CLI saves it: (d + back)/(front + back).
-maps::ImageF normalised_bake_height(const bake::MapBakeResult& result);
+using bake::normalised_bake_height;
 /// A Height Maker map with misses at the seed's neutral level (as `relief bake height --method rays`).
 maps::ImageF height_with_neutral_misses(const bake::HeightMap& map);
 

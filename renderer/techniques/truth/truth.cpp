@@ -3,6 +3,8 @@
 // (displaced) normals, optionally self-shadowed by a shadow map of the same displaced mesh.
 #include "renderer/techniques/truth/truth.h"
 
+#include "renderer/text_overlay.h"
+
 #include "mesh/subdivision.h"
 #include "mesh/tangents.h"
 #include "renderer/pane_budget.h"
@@ -59,12 +61,6 @@ std::string format(const char* fmt, double a) {
     char buf[96];
     std::snprintf(buf, sizeof buf, fmt, a);
     return buf;
-}
-
-std::string count_text(std::uint64_t n) {
-    if (n >= 1000000) return format("%.2fM", double(n) / 1e6);
-    if (n >= 1000) return format("%.1fk", double(n) / 1e3);
-    return std::to_string(n);
 }
 
 }  // namespace
