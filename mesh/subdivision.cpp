@@ -15,24 +15,34 @@ namespace relief::mesh {
 
 namespace {
 
-/// The point with barycentric weights (wa, wb, wc) of triangle a, b, c: Phong tessellation (Boubekeur & Alexa
-/// 2008, shape factor 3/4), the linear point pulled towards the corners' tangent planes, so a dense mesh is
-/// curved like the shading normals, not faceted; normal, uv and tangent interpolated.
-Vertex phong_point(const Vertex& a, const Vertex& b, const Vertex& c, float wa, float wb, float wc) {
+/// The point with barycentric weights (wa, wb, wc) of triangle a, b, c of `in`, appended to `out`: position,
+/// normal, uv and tangent interpolated linearly, and the displacement data when `in` has it. Linear as the
+/// tessellator and the geometry shader interpolate the patch (techniques/tess/tess.tese), so the dense meshes
+/// (VS displacement, the ground truth) displace the same surface as they do: the base mesh's facets, moved
+/// along its interpolated displacement normals. (A Phong-curved subdivision ballooned a 6-triangle pyramid
+/// away from the panes it judged, and opened cracks along hard edges, whose two sides curve differently.)
+std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                        float wb, float wc) {
+    const Vertex &va = in.vertices[a], &vb = in.vertices[b], &vc = in.vertices[c];
     Vertex v;
-    const glm::vec3 p = wa * a.position + wb * b.position + wc * c.position;
-    const auto onto_plane = [&p](const Vertex& q) {
-        const glm::vec3 n = glm::normalize(q.normal);
-        return p - glm::dot(p - q.position, n) * n;
-    };
-    const glm::vec3 projected = wa * onto_plane(a) + wb * onto_plane(b) + wc * onto_plane(c);
-    v.position = 0.25f * p + 0.75f * projected;
-    const glm::vec3 nrm = wa * a.normal + wb * b.normal + wc * c.normal;
-    v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : a.normal;
-    v.uv = wa * a.uv + wb * b.uv + wc * c.uv;
-    const glm::vec3 t = wa * glm::vec3(a.tangent) + wb * glm::vec3(b.tangent) + wc * glm::vec3(c.tangent);
-    v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(a.tangent), a.tangent.w);
-    return v;
+    v.position = wa * va.position + wb * vb.position + wc * vc.position;
+    const glm::vec3 nrm = wa * va.normal + wb * vb.normal + wc * vc.normal;
+    v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : va.normal;
+    v.uv = wa * va.uv + wb * vb.uv + wc * vc.uv;
+    const glm::vec3 t = wa * glm::vec3(va.tangent) + wb * glm::vec3(vb.tangent) + wc * glm::vec3(vc.tangent);
+    v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(va.tangent), va.tangent.w);
+    out.vertices.push_back(v);
+    if (!in.displacement.empty()) {
+        const DisplacementVertex &da = in.displacement[a], &db = in.displacement[b], &dc = in.displacement[c];
+        DisplacementVertex d;
+        // Zero stays zero ("use the vertex normal"), as the shaders' displacement_direction reads it.
+        d.normal = wa * da.normal + wb * db.normal + wc * dc.normal;
+        if (glm::length(d.normal) > 0.0f) d.normal = glm::normalize(d.normal);
+        d.seam_weight = wa * da.seam_weight + wb * db.seam_weight + wc * dc.seam_weight;
+        d.seam_height = wa * da.seam_height + wb * db.seam_height + wc * dc.seam_height;
+        out.displacement.push_back(d);
+    }
+    return std::uint32_t(out.vertices.size() - 1);
 }
 
 }  // namespace
@@ -65,11 +75,11 @@ Mesh subdivide_triangles(const Mesh& in, int n) {
     out.name = in.name;
     out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
     out.vertices = in.vertices;
+    out.displacement = in.displacement;
     if (n <= 1) {
         out.indices = in.indices;
         return out;
     }
-    const auto mix = phong_point;
     std::map<std::tuple<std::uint32_t, std::uint32_t, int>, std::uint32_t> edge_points;
     std::vector<std::uint32_t> grid;
     for (size_t t = 0; t + 2 < in.indices.size(); t += 3) {
@@ -93,14 +103,11 @@ Mesh subdivide_triangles(const Mesh& in, int n) {
                     int wb = w[(zero + 2) % 3];
                     if (a > b) std::swap(a, b), wb = n - wb;
                     const auto [it, inserted] = edge_points.try_emplace({a, b, wb}, std::uint32_t(out.vertices.size()));
-                    if (inserted)
-                        out.vertices.push_back(mix(in.vertices[a], in.vertices[b], in.vertices[a],
-                                                   float(n - wb) / float(n), float(wb) / float(n), 0.0f));
+                    if (inserted) add_point(in, out, a, b, a, float(n - wb) / float(n), float(wb) / float(n), 0.0f);
                     id = it->second;
                 } else {
-                    id = std::uint32_t(out.vertices.size());
-                    out.vertices.push_back(mix(in.vertices[idx[0]], in.vertices[idx[1]], in.vertices[idx[2]],
-                                               float(k) / float(n), float(i) / float(n), float(j) / float(n)));
+                    id = add_point(in, out, idx[0], idx[1], idx[2], float(k) / float(n), float(i) / float(n),
+                                   float(j) / float(n));
                 }
                 grid[slot(i, j)] = id;
             }
@@ -168,9 +175,11 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
     out.name = in.name;
     out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
     out.vertices = in.vertices;
+    out.displacement = in.displacement;
     const std::vector<int> el = edge_levels(edges, levels);
     const AdaptiveCount count = count_adaptive(in, edges, levels);
     out.vertices.reserve(size_t(count.vertices));
+    if (!in.displacement.empty()) out.displacement.reserve(size_t(count.vertices));
     out.indices.reserve(size_t(count.triangles) * 3);
     // The points inside an edge, made once per vertex pair (the two sides of a seam have their own vertices,
     // at the same positions because both split the position edge alike): first index, from the lower vertex.
@@ -182,9 +191,7 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
         const auto [it, inserted] =
             edge_first.try_emplace((std::uint64_t(a) << 32) | b, std::uint32_t(out.vertices.size()));
         if (inserted)
-            for (int q = 1; q < e; ++q)
-                out.vertices.push_back(phong_point(in.vertices[a], in.vertices[b], in.vertices[a],
-                                                   float(e - q) / float(e), float(q) / float(e), 0.0f));
+            for (int q = 1; q < e; ++q) add_point(in, out, a, b, a, float(e - q) / float(e), float(q) / float(e), 0.0f);
         return it->second + std::uint32_t(p - 1);
     };
     std::vector<std::uint32_t> inner, outer;
@@ -196,20 +203,16 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
             out.indices.insert(out.indices.end(), idx, idx + 3);
             continue;
         }
-        const Vertex& v0 = in.vertices[idx[0]];
-        const Vertex& v1 = in.vertices[idx[1]];
-        const Vertex& v2 = in.vertices[idx[2]];
         // Inner grid of level m: point (i, j) has weights (m - i - j + 1, i + 1, j + 1) / n on (v0, v1, v2).
         const int m = inner_grid_level(n);
         const auto slot = [m](int i, int j) { return size_t(j * (m + 1) - j * (j - 1) / 2 + i); };
         inner.assign(size_t((m + 1) * (m + 2) / 2), 0);
         for (int j = 0; j <= m; ++j)
             for (int i = 0; i + j <= m; ++i) {
-                inner[slot(i, j)] = std::uint32_t(out.vertices.size());
-                if (n < 3) out.vertices.push_back(phong_point(v0, v1, v2, 1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f));
-                else
-                    out.vertices.push_back(phong_point(v0, v1, v2, float(m - i - j + 1) / float(n),
-                                                       float(i + 1) / float(n), float(j + 1) / float(n)));
+                inner[slot(i, j)] =
+                    n < 3 ? add_point(in, out, idx[0], idx[1], idx[2], 1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f)
+                          : add_point(in, out, idx[0], idx[1], idx[2], float(m - i - j + 1) / float(n),
+                                      float(i + 1) / float(n), float(j + 1) / float(n));
             }
         for (int j = 0; j < m; ++j)
             for (int i = 0; i + j < m; ++i) {

@@ -24,13 +24,20 @@ inline constexpr float kBackgroundSrgb = 40.0f / 255.0f;
 ///   mesh's outline);
 /// - position: uv_error_texels, where both cover, how far (in height-map texels) the surface point the pane
 ///   shows is from the one the truth shows (parallax, POM, displacement move it; bump/normal/Phong do not);
-/// - shading: shading_error, mean |a - b| where both cover (lighting and normals alone, no coverage).
+/// - shading: shading_error, the pane's colour against the truth's colour at the same surface point (the truth
+///   pixel that shows the uv the pane shows, found near the pixel), so lighting and normals are judged apart
+///   from where they are drawn: bump and normal mapping get the bricks' shading right and beat Phong here even
+///   where they draw it in the wrong place. Without surface uvs (`relief compare` of two files) it is the
+///   same-pixel |a - b| where both cover.
 struct PaneError {
     bool measured = false;           ///< false for the truth pane itself and for panes whose inputs are invalid
     double mean_abs_linear = 0;      ///< mean |a - b| over RGB in linear [0,1], over pixels covered by either
     double share_over = 0;           ///< share (0..1) of those pixels whose largest channel error exceeds the threshold
     double silhouette_mismatch = 0;  ///< share (0..1) of those pixels covered by exactly one of the two
-    double shading_error = 0;        ///< mean |a - b| (linear RGB) over pixels covered by both
+    double shading_error = 0;        ///< mean |a - b| (linear RGB): at the same surface point when shading_matched,
+                                     ///< else at the same pixel, over pixels covered by both
+    bool shading_matched = false;    ///< shading_error compares the same surface points (measure_uv_error)
+    double shading_unmatched = 0;    ///< share (0..1) of both-covered pixels whose surface point the truth hides
     bool uv_measured = false;        ///< both panes had a surface-uv target
     double uv_error_texels = 0;      ///< mean distance in texels between the uv shown and the truth's, where both cover
     size_t pixels_compared = 0;
@@ -42,7 +49,13 @@ struct PaneError {
 PaneError measure_error(const maps::Image8& pane, const maps::Image8& truth, double threshold);
 /// Adds the position error: `pane_uv` / `truth_uv` are the surface uvs each pixel shows (2 channels, from
 /// RenderTarget::read_surface_uv), `texels_per_uv` the height map's texels per uv unit. Differences are taken
-/// modulo whole tiles (the maps repeat), so a seam between u = 0 and u = 4 is no error.
+/// modulo whole tiles (the maps repeat), so a seam between u = 0 and u = 4 is no error. Also measures the
+/// shading error at the same surface point: for each pixel both cover, the truth pixel within kMatchRadius
+/// pixels whose uv is that of the pane's pixel (Newton steps on the truth's uv field), accepted when it is
+/// within kMatchTexels texels or half a pixel's footprint; pixels with no such truth pixel (the truth hides
+/// the point the pane shows, or draws it farther away) are left out and counted in shading_unmatched.
+inline constexpr int kMatchRadius = 24;
+inline constexpr float kMatchTexels = 0.75f;
 void measure_uv_error(PaneError& error, const maps::Image8& pane, const maps::Image8& truth,
                       const maps::ImageF& pane_uv, const maps::ImageF& truth_uv, glm::vec2 texels_per_uv);
 /// Per-pixel error as a heat map (black 0, red, yellow, white at `full_scale` linear error); uncovered-by-both

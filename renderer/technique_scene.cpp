@@ -396,16 +396,26 @@ TechniqueScene::TechniqueScene(mesh::Mesh mesh, const ParamValues& scene_params,
 
 
 mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
-    mesh::Mesh m;
-    if (builtin) {
-        m = build_mesh(mesh_info.name, density).mesh;
-    } else {
-        const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
-        const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
-        m = mesh::subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));
-    }
-    m.displacement = displacement_frames(m);
+    // Every mesh, built-in or given, is subdivided the same way: linearly, with the base mesh's displacement
+    // data interpolated (mesh/subdivision.h), so VS displacement and the ground truth move the very surface
+    // the tessellation and geometry-shader panes make from the base mesh, and converge to it as they refine.
+    const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
+    const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
+    mesh::Mesh m = mesh::subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));
+    if (density > 1) agree_seams(m);
     return m;
+}
+
+void TechniqueSceneData::agree_seams(mesh::Mesh& dense) const {
+    const std::vector<mesh::DisplacementVertex> own = displacement_frames(dense);
+    if (dense.displacement.size() != own.size()) {
+        dense.displacement = own;
+        return;
+    }
+    for (size_t i = 0; i < own.size(); ++i) {
+        dense.displacement[i].seam_weight = own[i].seam_weight;
+        dense.displacement[i].seam_height = own[i].seam_height;
+    }
 }
 
 std::vector<mesh::DisplacementVertex> TechniqueSceneData::displacement_frames(const mesh::Mesh& m) const {

@@ -112,6 +112,11 @@ struct TechniqueSceneData {
     mesh::Mesh make_mesh(int density) const;
     /// One displacement normal per position and agreed heights on UV seams, for these heights.
     std::vector<mesh::DisplacementVertex> displacement_frames(const mesh::Mesh& m) const;
+    /// A subdivision of cpu_mesh (its displacement normals interpolated) made ready to displace: the seam
+    /// heights are agreed again at the subdivision's own seam positions, so the relief fades to them within
+    /// one of its triangles of a seam, not within one base triangle (which would flatten a 12-triangle box,
+    /// every triangle of which touches a seam). The limit as it refines: the height map's relief everywhere.
+    void agree_seams(mesh::Mesh& dense) const;
     /// The height a vertex is displaced by: the map's, or on a seam the agreed one (as the shaders do).
     float displacement_height(const mesh::Vertex& v, const mesh::DisplacementVertex& d) const;
     /// Bilinear sample of `heights` with GL_REPEAT/GL_LINEAR semantics (the GPU's sampling of the height map).

@@ -46,10 +46,10 @@ TEST_F(CustomScene, TorusWithFlatGivenMapEqualsPhongEverywhere) {
     EXPECT_EQ(scene.mesh_info().uv_tiles, glm::vec2(6.0f, 2.0f)) << "the torus's UVs span [0,6]x[0,2]";
     const maps::Image8 phong = test::render_technique("phong", scene, values, 160, 120);
     for (const std::string& id : kDetailIds) {
-        // The truth draws a given mesh's dense form: its Phong tessellation with normals recomputed from the
-        // triangles, a little off the interpolated shading normals (measured 0.0045; linear subdivision, i.e.
-        // faceted, gave 0.0085).
-        const double tolerance = id == "truth" ? 0.006 : 0.004;
+        // The truth displaces the given mesh's linear subdivision and shades it with the base's smooth normals
+        // turned by what displacement turned its facets by: with a flat map that is Phong's image (its
+        // triangles' own normals would be faceted: measured 0.0085 here).
+        const double tolerance = 0.004;
         EXPECT_LT(mean_diff(test::render_technique(id, scene, values, 160, 120), phong), tolerance) << id;
     }
 }

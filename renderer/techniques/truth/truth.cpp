@@ -79,7 +79,7 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
     mesh::AdaptiveCount count;
     const auto recount = [&] {
         plan.levels = levels_for(texels, spacing);
-        // The built-in meshes are uniform in uv and are rebuilt at one level (make_displaced_truth_mesh).
+        // The built-in meshes are uniform in uv: one level everywhere (n² per triangle, as their VS mesh).
         if (scene.builtin && !plan.levels.empty())
             std::fill(plan.levels.begin(), plan.levels.end(),
                       *std::max_element(plan.levels.begin(), plan.levels.end()));
@@ -115,29 +115,48 @@ std::string truth_sampling_note(const TruthSampling& plan) {
     return note;
 }
 
+namespace {
+/// v turned by the rotation that takes unit a to unit b (Rodrigues; v unchanged when a and b are opposite,
+/// which only a broken mesh gives: a facet facing away from its own shading normals).
+glm::vec3 rotate_as(glm::vec3 a, glm::vec3 b, glm::vec3 v) {
+    const glm::vec3 c = glm::cross(a, b);
+    const float d = glm::dot(a, b);
+    if (d <= -0.999f) return v;
+    return v * d + glm::cross(c, v) + c * (glm::dot(c, v) / (1.0f + d));
+}
+}  // namespace
+
 mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& values) {
     const TruthSampling plan = plan_truth_sampling(scene, values);
-    mesh::Mesh m;
-    if (scene.builtin && !plan.levels.empty()) {
-        // Parametric and uniform in uv: rebuilt at the plan's level it is the exact surface (a sphere, not the
-        // Phong-curved subdivision of its 64 x 32 facets), with the same n² triangles per base triangle.
-        m = scene.make_mesh(plan.levels.front());  // with its displacement data
-    } else {
-        m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
-        m.displacement = scene.displacement_frames(m);
-    }
+    // Subdivided as the dense meshes are (TechniqueSceneData::make_mesh: linear, the base's displacement data
+    // interpolated), so the truth is the surface tessellation converges to.
+    mesh::Mesh m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
+    scene.agree_seams(m);
+    // The shading normals before displacement (the base's, interpolated) and the facets' own.
+    const std::vector<mesh::Vertex> base = m.vertices;
+    mesh::compute_vertex_normals(m);
+    std::vector<glm::vec3> base_facet_normal(m.vertices.size());
+    for (size_t i = 0; i < m.vertices.size(); ++i) base_facet_normal[i] = m.vertices[i].normal;
     const float s = scene.height_scale();
     // Along the shared displacement normal by the seam-consistent height (mesh/displacement.h), as the
     // displacement techniques do: the copies of a split vertex stay together.
     for (size_t i = 0; i < m.vertices.size(); ++i) {
         mesh::Vertex& vtx = m.vertices[i];
         const mesh::DisplacementVertex& d = m.displacement[i];
-        const glm::vec3 n = glm::length(d.normal) > 0.0f ? d.normal : glm::normalize(vtx.normal);
-        vtx.position = shader::displace_point(vtx.position, n, scene.displacement_height(vtx, d), s);
+        const glm::vec3 n = glm::length(d.normal) > 0.0f ? d.normal : glm::normalize(base[i].normal);
+        vtx.position = shader::displace_point(base[i].position, n, scene.displacement_height(base[i], d), s);
     }
     m.displacement.clear();  // displaced already
     m.displacement.shrink_to_fit();
+    // Shading normals: what displacement turned the facets by, applied to the base's smooth normals. The base
+    // mesh's facets stand for the smooth surface its normals describe, and every pane shades with those; the
+    // triangles' own normals alone would add the facets' shading to every pane's error (a flat height map
+    // would not give the truth Phong's image).
     mesh::compute_vertex_normals(m);
+    for (size_t i = 0; i < m.vertices.size(); ++i) {
+        const glm::vec3 smooth = glm::normalize(base[i].normal);
+        m.vertices[i].normal = glm::normalize(rotate_as(base_facet_normal[i], smooth, m.vertices[i].normal));
+    }
     m.name = scene.mesh_info.name + ".truth";
     return m;
 }
