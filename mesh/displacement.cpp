@@ -29,7 +29,50 @@ bool different_uv(glm::vec2 a, glm::vec2 b) {
     return std::abs(d.x - std::round(d.x)) > 1e-5f || std::abs(d.y - std::round(d.y)) > 1e-5f;
 }
 
+/// Per triangle corner 3t + k: whether the edge from corner k to k + 1 is mapped differently by another
+/// triangle sharing it (by position), other than by one common whole-tile shift.
+std::vector<char> seam_edge_flags(const Mesh& mesh, const std::vector<std::uint32_t>& group) {
+    struct Edge {
+        glm::vec2 uv_low, uv_high;  // as the first triangle maps the edge's lower and higher group
+        bool seam = false;
+    };
+    std::unordered_map<std::uint64_t, Edge> edges;
+    edges.reserve(mesh.indices.size() / 2);  // about 1.5 edges a triangle
+    std::vector<std::uint64_t> key_of(mesh.indices.size() / 3 * 3, std::uint64_t(-1));
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
+        for (size_t k = 0; k < 3; ++k) {
+            std::uint32_t a = mesh.indices[t + k], b = mesh.indices[t + (k + 1) % 3];
+            if (group[a] > group[b]) std::swap(a, b);
+            if (group[a] == group[b]) continue;
+            const std::uint64_t key = (std::uint64_t(group[a]) << 32) | group[b];
+            key_of[t + k] = key;
+            const auto [it, inserted] = edges.try_emplace(key, Edge{mesh.vertices[a].uv, mesh.vertices[b].uv});
+            if (inserted) continue;
+            const glm::vec2 da = mesh.vertices[a].uv - it->second.uv_low, db = mesh.vertices[b].uv - it->second.uv_high;
+            if (different_uv(da, glm::vec2(0.0f)) || different_uv(db, glm::vec2(0.0f)) || glm::length(da - db) > 1e-5f)
+                it->second.seam = true;
+        }
+    std::vector<char> flags(key_of.size(), 0);
+    for (size_t c = 0; c < key_of.size(); ++c)
+        if (key_of[c] != std::uint64_t(-1)) flags[c] = edges.at(key_of[c]).seam ? 1 : 0;
+    return flags;
+}
+
+std::vector<std::uint32_t> groups_of(const Mesh& mesh) {
+    const Bounds b = compute_bounds(mesh);
+    return position_groups(mesh, 1e-5f * std::max(glm::length(b.extent()), 1e-20f));
+}
+
 }  // namespace
+
+std::vector<std::uint32_t> seam_edge_masks(const Mesh& mesh) {
+    std::vector<std::uint32_t> masks(mesh.indices.size() / 3, 0);
+    if (mesh.vertices.empty()) return masks;
+    const std::vector<char> on_seam = seam_edge_flags(mesh, groups_of(mesh));
+    for (size_t c = 0; c < on_seam.size(); ++c)
+        if (on_seam[c]) masks[c / 3] |= 1u << (c % 3);
+    return masks;
+}
 
 std::vector<std::uint32_t> position_groups(const Mesh& mesh, float tolerance, std::uint32_t* count) {
     // Cells 16 tolerances wide, each a list of representatives (head per cell, `next` links). A vertex joins
@@ -109,19 +152,11 @@ std::vector<DisplacementVertex> displacement_frames(const Mesh& mesh, const std:
     // Seam edges: an edge whose two triangles map it differently (other than by one common whole-tile shift,
     // like a sphere's u = 0 / u = 4 seam) has different heights along it, so both end points are seam
     // positions, even one whose uvs differ only by whole tiles (a cube's corner).
-    std::unordered_map<std::uint64_t, std::pair<glm::vec2, glm::vec2>> edge_uvs;
-    edge_uvs.reserve(mesh.indices.size() / 2);  // about 1.5 edges a triangle
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3)
-        for (int k = 0; k < 3; ++k) {
-            std::uint32_t a = mesh.indices[t + size_t(k)], b = mesh.indices[t + size_t((k + 1) % 3)];
-            if (group[a] > group[b]) std::swap(a, b);
-            if (group[a] == group[b]) continue;
-            const std::uint64_t key = (std::uint64_t(group[a]) << 32) | group[b];
-            const auto [it, inserted] = edge_uvs.try_emplace(key, mesh.vertices[a].uv, mesh.vertices[b].uv);
-            if (inserted) continue;
-            const glm::vec2 da = mesh.vertices[a].uv - it->second.first, db = mesh.vertices[b].uv - it->second.second;
-            if (different_uv(da, glm::vec2(0.0f)) || different_uv(db, glm::vec2(0.0f)) || glm::length(da - db) > 1e-5f)
-                seam[group[a]] = seam[group[b]] = 1;
+    const std::vector<char> on_seam = seam_edge_flags(mesh, group);
+    for (size_t c = 0; c < on_seam.size(); ++c)
+        if (on_seam[c]) {
+            const size_t t = c / 3 * 3, k = c % 3;
+            seam[group[mesh.indices[t + k]]] = seam[group[mesh.indices[t + (k + 1) % 3]]] = 1;
         }
     for (size_t i = 0; i < mesh.vertices.size(); ++i)
         if (seam[group[i]]) {

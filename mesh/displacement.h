@@ -23,4 +23,11 @@ std::vector<std::uint32_t> position_groups(const Mesh& mesh, float tolerance, st
 /// Positions closer than 1e-5 of the mesh's bounding-box diagonal count as one.
 std::vector<DisplacementVertex> displacement_frames(const Mesh& mesh, const std::function<float(glm::vec2)>& height);
 
+/// Per triangle, bit k: the edge from corner k to corner k + 1 is a UV seam (its two triangles map it
+/// differently, other than by one whole-tile shift), the edges on which displacement_frames' seam heights
+/// hold. A subdivision made on the GPU uses them there and the height map everywhere else, as the dense
+/// meshes made on the CPU do (their seam vertices lie on these edges only); interpolating the seam weights
+/// over the whole triangle instead would flatten every triangle that touches a seam.
+std::vector<std::uint32_t> seam_edge_masks(const Mesh& mesh);
+
 }  // namespace relief::mesh

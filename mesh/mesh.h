@@ -26,15 +26,20 @@ struct DisplacementVertex {
     glm::vec3 normal{0.0f};    ///< unit displacement normal shared by every vertex at the position; 0: use Vertex::normal
     float seam_weight = 0.0f;  ///< 1 at a UV-seam position: displace by seam_height instead of the height map
     float seam_height = 0.0f;  ///< the height every vertex at that seam position agrees on
+    /// Only in a patch mesh (one vertex per triangle corner, TechniqueSceneData::make_patch_mesh): its
+    /// triangle's mesh::seam_edge_masks bits as a float, read by the GPU's own subdivision (geometry shader,
+    /// tessellation); 0 elsewhere.
+    float seam_edges = 0.0f;
 };
-static_assert(sizeof(DisplacementVertex) == 20, "uploaded as-is by renderer/gpu_mesh.cpp");
+static_assert(sizeof(DisplacementVertex) == 24, "uploaded as-is by renderer/gpu_mesh.cpp");
 
 struct Mesh {
     std::string name;
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  ///< triangle list
-    /// Empty, or one per vertex (displacement techniques; mesh::displacement_frames). Meshes made from this
-    /// one drop it: it depends on the positions and on the height map.
+    /// Empty, or one per vertex (displacement techniques; mesh::displacement_frames). It depends on the
+    /// positions and on the height map: subdivision interpolates it (mesh/subdivision.h), other meshes made
+    /// from this one drop it.
     std::vector<DisplacementVertex> displacement;
     bool has_normals = false;
     bool has_uvs = false;

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
-// Mesh refinement and measures the technique scenes build on (CPU only): the welded, Phong-curved
-// subdivision that dense meshes and the ground truth displace, the mirrored-UV plane, the world size of a UV unit.
+// Mesh refinement and measures the technique scenes build on (CPU only): the welded, linear subdivision
+// that dense meshes and the ground truth displace (displacement data interpolated, as the GPU's own), the mirrored-UV
+// plane, the world size of a UV unit.
 #include "mesh/mesh.h"
 
 #include <cstdint>
@@ -9,8 +10,8 @@
 
 namespace relief::mesh {
 
-/// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points
-/// on an original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new
+/// Each triangle becomes n² on a barycentric grid (positions and attributes interpolated linearly, displacement data
+/// too). Points on an original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new
 /// vertices (welded where the input is) and displacement opens no cracks. n <= 1: a copy.
 Mesh subdivide_triangles(const Mesh& in, int n);
 
@@ -33,11 +34,11 @@ struct AdaptiveCount {
 };
 AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels);
 
-/// Triangle t becomes a barycentric grid of level levels[t] inside (positions Phong-tessellated, attributes
-/// interpolated, as subdivide_triangles), stitched to its three edges, each split into edge_levels(...) equal
-/// parts. Neighbours split a shared edge alike whatever their own levels, so the result has no T-junctions and
-/// displacement opens no cracks; a triangle whose level and edge levels are all 1 stays as it is. With equal
-/// levels everywhere it has the same triangle count as subdivide_triangles (n² per triangle).
+/// Triangle t becomes a barycentric grid of level levels[t] inside (as subdivide_triangles), stitched to its three
+/// edges, each split into edge_levels(...) equal parts. Neighbours split a shared edge alike whatever their own levels,
+/// so the result has no T-junctions and displacement opens no cracks; a triangle whose level and edge levels are all 1
+/// stays as it is. With equal levels everywhere it has the same triangle count as subdivide_triangles (n² per
+/// triangle).
 Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels);
 
 /// The plane with u mirrored on every triangle right of x = 0 (vertices duplicated), so the right half has

@@ -37,7 +37,7 @@ GpuMesh::GpuMesh(const mesh::Mesh& mesh)
                              mesh.displacement.data(), 0);
         glVertexArrayVertexBuffer(vao_.id(), 1, displacement_.id(), 0, sizeof(mesh::DisplacementVertex));
         const Attr extra[] = {{RELIEF_ATTR_DISPLACEMENT_NORMAL, 3, offsetof(mesh::DisplacementVertex, normal)},
-                              {RELIEF_ATTR_SEAM_HEIGHT, 2, offsetof(mesh::DisplacementVertex, seam_weight)}};
+                              {RELIEF_ATTR_SEAM_HEIGHT, 3, offsetof(mesh::DisplacementVertex, seam_weight)}};
         for (const Attr& a : extra) {
             glEnableVertexArrayAttrib(vao_.id(), a.location);
             glVertexArrayAttribFormat(vao_.id(), a.location, a.size, GL_FLOAT, GL_FALSE, a.offset);

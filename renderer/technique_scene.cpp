@@ -406,6 +406,26 @@ mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
     return m;
 }
 
+mesh::Mesh TechniqueSceneData::make_patch_mesh() const {
+    const std::vector<std::uint32_t> masks = mesh::seam_edge_masks(cpu_mesh);
+    mesh::Mesh m;
+    m.name = cpu_mesh.name + ".patches";
+    m.has_normals = cpu_mesh.has_normals, m.has_uvs = cpu_mesh.has_uvs, m.has_tangents = cpu_mesh.has_tangents;
+    m.vertices.reserve(cpu_mesh.indices.size());
+    m.displacement.reserve(cpu_mesh.indices.size());
+    m.indices.reserve(cpu_mesh.indices.size());
+    for (size_t c = 0; c < cpu_mesh.indices.size(); ++c) {
+        const std::uint32_t i = cpu_mesh.indices[c];
+        m.indices.push_back(std::uint32_t(m.vertices.size()));
+        m.vertices.push_back(cpu_mesh.vertices[i]);
+        mesh::DisplacementVertex d =
+            cpu_mesh.displacement.empty() ? mesh::DisplacementVertex{} : cpu_mesh.displacement[i];
+        d.seam_edges = float(masks[c / 3]);
+        m.displacement.push_back(d);
+    }
+    return m;
+}
+
 void TechniqueSceneData::agree_seams(mesh::Mesh& dense) const {
     const std::vector<mesh::DisplacementVertex> own = displacement_frames(dense);
     if (dense.displacement.size() != own.size()) {

@@ -117,6 +117,12 @@ struct TechniqueSceneData {
     /// one of its triangles of a seam, not within one base triangle (which would flatten a 12-triangle box,
     /// every triangle of which touches a seam). The limit as it refines: the height map's relief everywhere.
     void agree_seams(mesh::Mesh& dense) const;
+    /// cpu_mesh with one vertex per triangle corner, each carrying its triangle's seam edges
+    /// (DisplacementVertex::seam_edges), for the geometry-shader and tessellation panes. A per-triangle
+    /// buffer read by gl_PrimitiveID would need no copy, but llvmpipe's tessellation stages see wrong
+    /// primitive ids once its draw module splits a draw (pinholes along brick edges; the geometry shader's
+    /// were right).
+    mesh::Mesh make_patch_mesh() const;
     /// The height a vertex is displaced by: the map's, or on a seam the agreed one (as the shaders do).
     float displacement_height(const mesh::Vertex& v, const mesh::DisplacementVertex& d) const;
     /// Bilinear sample of `heights` with GL_REPEAT/GL_LINEAR semantics (the GPU's sampling of the height map).

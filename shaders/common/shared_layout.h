@@ -20,7 +20,7 @@ using vec4 = glm::vec4;
 #define RELIEF_ATTR_UV 2
 #define RELIEF_ATTR_TANGENT 3
 #define RELIEF_ATTR_DISPLACEMENT_NORMAL 4  // mesh::DisplacementVertex, a second buffer; (0,0,0) when absent
-#define RELIEF_ATTR_SEAM_HEIGHT 5          // (seam weight, seam height); (0,0) when absent
+#define RELIEF_ATTR_SEAM_HEIGHT 5  // (seam weight, seam height, patch meshes: the triangle's seam edges); 0 when absent
 
 #define RELIEF_UBO_FRAME 0
 #define RELIEF_UBO_OBJECT 1

@@ -26,6 +26,8 @@ std::unique_ptr<Technique> make_gs() {
     c.info = gs_info();
     c.programs = {{.label = "technique.gs", .vertex = "techniques/common/patch.vert", .geometry = "techniques/gs/subdivide.geom",
                    .fragment = "techniques/common/height_normal.frag"}};
+    // One vertex per corner, with its triangle's seam edges (TechniqueSceneData::make_patch_mesh).
+    c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues&) { return scene.make_patch_mesh(); };
     c.bindings = {{.key = "level", .uniform = "u_gs_level"}};
     c.amplification = [](const ParamValues& v) { return double(v.get_int("level") * v.get_int("level")); };
     return std::make_unique<ShaderTechnique>(std::move(c));

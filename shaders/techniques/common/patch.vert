@@ -7,14 +7,14 @@ layout(location = RELIEF_ATTR_POSITION) in vec3 in_position;
 layout(location = RELIEF_ATTR_NORMAL) in vec3 in_normal;
 layout(location = RELIEF_ATTR_UV) in vec2 in_uv;
 layout(location = RELIEF_ATTR_DISPLACEMENT_NORMAL) in vec3 in_displacement_normal;
-layout(location = RELIEF_ATTR_SEAM_HEIGHT) in vec2 in_seam;
+layout(location = RELIEF_ATTR_SEAM_HEIGHT) in vec3 in_seam;
 
 out PatchData {
     vec3 world_position;
     vec3 normal;
     vec3 displacement_normal;  // zero: the mesh has none (use normal)
     vec2 uv;
-    vec2 seam;                 // (weight, agreed height)
+    vec3 seam;                 // (weight, agreed height, the triangle's seam edges: make_patch_mesh)
 } vs_out;
 
 void main() {

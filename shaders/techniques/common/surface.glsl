@@ -46,6 +46,33 @@ float displacement_height(vec2 uv, vec2 seam) {
     return seam.x > 0.0 ? mix(height_at(uv), seam.y, seam.x) : height_at(uv);
 }
 
+// The height a point of the GPU's own subdivision (geometry shader, tessellation of a patch mesh) moves by:
+// the agreed seam heights on a seam edge of the base triangle and at a seam corner, the height map everywhere
+// else. bary: the point's weights on corners 0, 1, 2; seam[i]: corner i's (weight, agreed height, the
+// triangle's seam edges as a float, bit k for the edge from corner k to k + 1: every corner of a patch mesh
+// has them). Points on a base edge have one weight 0 (two at a corner; "0" within 1e-5: the tessellator may
+// make the third weight as 1 - u - v, and its nonzero weights are at least 1/64), so both triangles of an
+// edge choose alike and the surface stays closed; the relief fades to the seam heights within one of the
+// subdivision's own triangles, as on the dense meshes made on the CPU. (Interpolating the seam weights over
+// the base triangle instead flattened every triangle that touches a seam: all 12 of a textured box's.)
+float subdivision_height(vec2 uv, vec3 bary, vec3 seam[3]) {
+    bvec3 zero = lessThan(abs(bary), vec3(1e-5));
+    int zeros = int(zero.x) + int(zero.y) + int(zero.z);
+    if (zeros >= 2) {  // a corner: its own agreed height, which every triangle at the position shares
+        int c = !zero.x ? 0 : !zero.y ? 1 : 2;
+        return seam[c].x > 0.0 ? seam[c].y : height_at(uv);
+    }
+    if (zeros == 1) {  // on the edge opposite the corner whose weight is 0: edge k runs from k to k + 1
+        int opposite = zero.x ? 0 : zero.y ? 1 : 2;
+        uint k = uint((opposite + 1) % 3);
+        if ((uint(seam[0].z + 0.5) & (1u << k)) != 0u) {
+            precise float agreed = bary.x * seam[0].y + bary.y * seam[1].y + bary.z * seam[2].y;
+            return agreed;
+        }
+    }
+    return height_at(uv);
+}
+
 // (dh/du, dh/dv) per uv unit, central differences one texel apart (as the CPU normal map generator).
 vec2 height_gradient(vec2 uv) {
     vec2 d = 1.0 / u_height_size;

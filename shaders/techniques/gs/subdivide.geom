@@ -14,7 +14,7 @@ in PatchData {
     vec3 normal;
     vec3 displacement_normal;
     vec2 uv;
-    vec2 seam;
+    vec3 seam;
 } gs_in[];
 
 out DisplacedData {
@@ -36,8 +36,9 @@ void emit_point(vec3 bary) {
     precise vec3 shared_normal = bary.x * gs_in[0].displacement_normal + bary.y * gs_in[1].displacement_normal +
                                  bary.z * gs_in[2].displacement_normal;
     vec3 d = displacement_direction(n, shared_normal);
-    precise vec2 seam = bary.x * gs_in[0].seam + bary.y * gs_in[1].seam + bary.z * gs_in[2].seam;
-    precise vec3 displaced = displace_point(base, d, displacement_height(uv, seam), u_height_scale);
+    vec3 seam[3] = vec3[3](gs_in[0].seam, gs_in[1].seam, gs_in[2].seam);
+    float h = subdivision_height(uv, bary, seam);
+    precise vec3 displaced = displace_point(base, d, h, u_height_scale);
     gs_out.world_position = displaced;
     gs_out.base_position = base;
     gs_out.normal = n;

@@ -10,7 +10,7 @@ in PatchData {
     vec3 normal;
     vec3 displacement_normal;
     vec2 uv;
-    vec2 seam;
+    vec3 seam;
 } tc_in[];
 
 out PatchVertex {
@@ -18,7 +18,7 @@ out PatchVertex {
     vec3 normal;
     vec3 displacement_normal;
     vec2 uv;
-    vec2 seam;
+    vec3 seam;
 } tc_out[];
 
 #ifndef TESS_ADAPTIVE
