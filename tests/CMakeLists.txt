@@ -80,3 +80,6 @@ relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_rend
 add_test(NAME install_find_package
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 300)
+# The ray-march inspector (issue 12 item 4): the CPU port of the parallax family against the GPU's hits.
+relief_add_test(test_inspect SOURCES lab/test_inspect.cpp DEPS relief_renderer LABELS "renderer;gl")
+relief_add_test(test_inspect_port SOURCES lab/test_inspect_port.cpp DEPS relief_renderer LABELS "renderer;cpu")

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+// The inspector's CPU port on its own (renderer/parallax_march.h): the true hit lies on the bilinear height
+// field with no earlier crossing, a converged relief search finds it, the samples are the ones each method
+// takes (counts from its parameters), and the pixel reconstruction misses the background.
+#include "renderer/parallax_march.h"
+#include "renderer/technique_scene.h"
+#include "renderer/techniques/registry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace relief;
+
+namespace {
+
+struct PlaneScene {
+    renderer::TechniqueSceneData data =
+        renderer::prepare_technique_scene("plane", renderer::default_param_values().at("scene"));
+    shader::FrameUniforms frame = renderer::make_frame_uniforms(data.view, 96, 72);
+    renderer::MarchMaps maps{.heights = &data.heights, .height_scale = data.view.height_scale};
+    std::optional<renderer::MarchFragment> at(int x, int y) const {
+        return renderer::fragment_at_pixel(data.cpu_mesh, data.view.model, frame.view_projection, 96, 72, x, y,
+                                           frame.camera_position, frame.light_vector);
+    }
+};
+
+}  // namespace
+
+TEST(InspectPort, TrueHitIsOnTheHeightFieldWithNoEarlierCrossing) {
+    const PlaneScene s;
+    const auto values = renderer::default_param_values();
+    int checked = 0;
+    for (int y = 4; y < 72; y += 9)
+        for (int x = 4; x < 96; x += 9) {
+            const auto f = s.at(x, y);
+            if (!f) continue;
+            const renderer::MarchResult r = renderer::march_pixel("pom", values.at("pom"), *f, s.maps);
+            ASSERT_TRUE(r.true_found) << x << "," << y << ": the bricks' mortar is at h > 0, every ray meets them";
+            const auto gap = [&](float d) {
+                return 1.0f - renderer::bilinear_repeat(*s.maps.heights, r.ray.uv0 + r.ray.uv_per_depth * d) - d;
+            };
+            EXPECT_NEAR(gap(r.true_depth), 0.0f, 1e-4f) << x << "," << y << ": on the surface";
+            EXPECT_NEAR(1.0f - renderer::bilinear_repeat(*s.maps.heights, r.true_uv), r.true_depth, 1e-4f);
+            for (int i = 0; i < 4000; ++i) {
+                const float d = r.true_depth * float(i) / 4000.0f;
+                ASSERT_GT(gap(d), -1e-5f) << x << "," << y << ": under the surface at depth " << d << " before the hit";
+            }
+            ++checked;
+        }
+    EXPECT_GT(checked, 40);
+}
+
+TEST(InspectPort, ConvergedReliefSearchFindsTheTrueHitAndCoarseStepsMissIt) {
+    const PlaneScene s;
+    auto fine = renderer::default_param_values().at("relief");
+    fine.set("steps", 256), fine.set("refine_steps", 16);
+    auto coarse = renderer::default_param_values().at("steep");
+    coarse.set("steps", 2);
+    int n = 0, close = 0;
+    double coarse_error = 0.0;
+    for (int y = 4; y < 72; y += 9)
+        for (int x = 4; x < 96; x += 9)
+            if (const auto f = s.at(x, y)) {
+                const renderer::MarchResult r = renderer::march_pixel("relief", fine, *f, s.maps);
+                ++n;
+                close += r.error_texels < 0.05;
+                coarse_error += renderer::march_pixel("steep", coarse, *f, s.maps).error_texels;
+            }
+    EXPECT_GE(close, n - 1) << "256 layers and 16 halvings land within 0.05 texels of the true hit";
+    EXPECT_GT(coarse_error / n, 1.0) << "two layers miss it by texels";
+}
+
+TEST(InspectPort, SamplesAreTheMethodsStepsAndFetchesCountThem) {
+    const PlaneScene s;
+    const auto f = s.at(48, 36);
+    ASSERT_TRUE(f);
+    auto values = renderer::default_param_values();
+    // Relief: a first sample at the polygon, linear layers until under, then exactly refine_steps halvings.
+    const renderer::MarchResult relief = renderer::march_pixel("relief", values.at("relief"), *f, s.maps);
+    int linear = 0, binary = 0;
+    for (const renderer::MarchSample& m : relief.samples)
+        (m.phase == renderer::MarchPhase::Linear ? linear : binary) += 1;
+    EXPECT_EQ(binary, 6);
+    EXPECT_GE(linear, 2);
+    EXPECT_LE(linear, 17) << "16 layers plus the sample at the polygon";
+    EXPECT_EQ(relief.fetches, linear + binary + 4) << "each sample one read, plus the shading's four gradient reads";
+    EXPECT_TRUE(relief.crossed);
+    // Shadows on: the shadow ray's shadow_steps reads and one at the hit join the count.
+    values.at("relief").set("shadows", 1);
+    const renderer::MarchResult shadowed = renderer::march_pixel("relief", values.at("relief"), *f, s.maps);
+    if (!shadowed.shadow_samples.empty()) {
+        EXPECT_EQ(int(shadowed.shadow_samples.size()), 16);
+        EXPECT_EQ(shadowed.fetches, relief.fetches + 1 + 16);
+    }
+    // Offset limiting: one read, one sample.
+    const renderer::MarchResult offset = renderer::march_pixel("parallax", values.at("parallax"), *f, s.maps);
+    EXPECT_EQ(offset.samples.size(), 1u);
+    EXPECT_EQ(offset.fetches, 5);
+    // Above the plane's far edge there is nothing: the background.
+    EXPECT_FALSE(s.at(48, 0));
+    EXPECT_FALSE(s.at(96, 36)) << "outside the target";
+}
