@@ -19,6 +19,7 @@ relief_add_library(relief_app_lib
     cmd_bake.cpp
     cmd_mesh.cpp
     cmd_bench.cpp
+    cmd_inspect.cpp
     bench_sweep.cpp
     cmd_view.cpp
     scene_flags.cpp

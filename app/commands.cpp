@@ -14,6 +14,7 @@ std::vector<CommandSpec> all_commands() {
         bake_command(),
         mesh_command(),
         bench_command(),
+        inspect_command(),
         info_command(),
     };
     // clang-format on

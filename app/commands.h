@@ -15,6 +15,7 @@ CommandSpec bake_command();
 CommandSpec mesh_command();
 CommandSpec bench_command();
 CommandSpec view_command();
+CommandSpec inspect_command();
 
 /// Every command, in the order `relief --help` lists them.
 std::vector<CommandSpec> all_commands();

@@ -2,6 +2,7 @@
 #include "renderer/parallax_march.h"
 
 #include "core/error.h"
+#include "renderer/plot.h"
 
 #include <algorithm>
 #include <cassert>
@@ -353,6 +354,7 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
                                                  : glm::normalize(glm::vec3(fragment.light) - p_hit);
     const float cos_light = glm::dot(l, g.n);
     const float d0 = std::min(depth_hit, 1.0f - read.height(hit_uv));
+    r.shadow_start = d0;
     if (cos_light > 0.0f && d0 > 0.0f) {
         r.uv_per_rise = g.uv_of(l) * (g.s / cos_light);
         const int n_steps = std::max(param("shadow_steps"), 1);
@@ -374,6 +376,89 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
     const glm::vec2 texel_size(float(maps.heights->width), float(maps.heights->height));
     r.error_texels = glm::length((r.hit_uv - r.true_uv) * texel_size);
     return r;
+}
+
+CrossSection cross_section(const MarchResult& r, const MarchMaps& maps, int points) {
+    const glm::dvec2 size(maps.heights->width, maps.heights->height);
+    CrossSection c;
+    // Texel space: the ray's direction there (along +u when it looks straight down and barely moves).
+    const glm::dvec2 per_depth = glm::dvec2(r.ray.uv_per_depth) * size;
+    c.ray_texels = glm::length(per_depth);
+    const glm::dvec2 along = c.ray_texels > 1e-9 ? per_depth / c.ray_texels : glm::dvec2(1.0, 0.0);
+    const auto x_of = [&](glm::vec2 uv) { return glm::dot(glm::dvec2(uv - r.ray.uv0) * size, along); };
+    const double span = std::max(c.ray_texels, 2.0);
+    points = std::max(points, 2);
+    for (int i = 0; i < points; ++i) {
+        const double x = -0.1 * span + 1.2 * span * i / (points - 1);
+        c.profile.x.push_back(x);
+        c.profile.y.push_back(bilinear_repeat(*maps.heights, r.ray.uv0 + glm::vec2(along * x / size)));
+    }
+    c.ray.x = {0.0, c.ray_texels};
+    c.ray.y = {1.0, 0.0};
+    for (const MarchSample& m : r.samples) c.samples.push_back({m.phase, {x_of(m.uv), 1.0 - m.depth}});
+    c.hit = {x_of(r.hit_uv), 1.0 - r.hit_depth};
+    c.true_hit = {x_of(r.true_uv), 1.0 - r.true_depth};
+    if (!r.shadow_samples.empty()) {
+        const glm::dvec2 per_rise = glm::dvec2(r.uv_per_rise) * size;
+        const double rise_texels = glm::length(per_rise);
+        const glm::dvec2 to_light = rise_texels > 1e-9 ? per_rise / rise_texels : glm::dvec2(1.0, 0.0);
+        const double d0 = r.shadow_start;
+        const double length = rise_texels * d0, shadow_span = std::max(length, 2.0);
+        for (int i = 0; i < points; ++i) {
+            const double x = -0.1 * shadow_span + 1.2 * shadow_span * i / (points - 1);
+            c.shadow_profile.x.push_back(x);
+            c.shadow_profile.y.push_back(bilinear_repeat(*maps.heights, r.hit_uv + glm::vec2(to_light * x / size)));
+        }
+        c.shadow_ray.x = {0.0, length};
+        c.shadow_ray.y = {1.0 - d0, 1.0};
+        for (const MarchSample& m : r.shadow_samples)
+            c.shadow_samples.push_back({glm::dot(glm::dvec2(m.uv - r.hit_uv) * size, to_light), 1.0 - m.depth});
+    }
+    return c;
+}
+
+maps::Image8 cross_section_plot(const MarchResult& r, const CrossSection& c, const std::string& title, int cell_width,
+                                int cell_height) {
+    // One series list for both plots, so the legend (the first plot's names) holds for both and a series keeps
+    // its colour; what does not apply to a plot is empty there.
+    const MarchPhase phases[] = {MarchPhase::Offset, MarchPhase::Linear, MarchPhase::Refine, MarchPhase::Binary,
+                                 MarchPhase::Cone};
+    const auto series = [](std::string name, std::vector<double> x, std::vector<double> y, PlotStyle style) {
+        return PlotSeries{.name = std::move(name), .y = std::move(y), .x = std::move(x), .style = style};
+    };
+    LinePlot view, shadow;
+    view.title =
+        "view ray: " + std::to_string(r.samples.size()) + " samples, " + std::to_string(r.fetches) + " fetches";
+    view.x_label = "texels along the view ray's projection";
+    shadow.title = r.shadow_samples.empty() ? std::string("shadow ray: none (light under the horizon)")
+                                            : "shadow ray: " + std::to_string(r.shadow_samples.size()) + " samples" +
+                                                  (r.shadows ? "" : " (shadows off in this pane)");
+    shadow.x_label = "texels along the light's projection from the hit";
+    view.y_label = shadow.y_label = "height";
+    view.x = {c.profile.x.front(), c.profile.x.back()};
+    shadow.x = c.shadow_profile.x.empty() ? std::vector<double>{0.0, 1.0}
+                                          : std::vector<double>{c.shadow_profile.x.front(), c.shadow_profile.x.back()};
+    view.series.push_back(series("height profile", c.profile.x, c.profile.y, PlotStyle::Line));
+    shadow.series.push_back(series("height profile", c.shadow_profile.x, c.shadow_profile.y, PlotStyle::Line));
+    view.series.push_back(series("ray", c.ray.x, c.ray.y, PlotStyle::Line));
+    shadow.series.push_back(series("ray", c.shadow_ray.x, c.shadow_ray.y, PlotStyle::Line));
+    for (MarchPhase phase : phases) {
+        std::vector<double> x, y;
+        for (const auto& [p, at] : c.samples)
+            if (p == phase) x.push_back(at.x), y.push_back(at.y);
+        if (x.empty()) continue;
+        view.series.push_back(series(std::string(march_phase_name(phase)) + " samples", x, y, PlotStyle::Markers));
+        shadow.series.push_back(series(view.series.back().name, {}, {}, PlotStyle::Markers));
+    }
+    view.series.push_back(series("hit", {c.hit.x}, {c.hit.y}, PlotStyle::Markers));
+    view.series.push_back(series("true hit", {c.true_hit.x}, {c.true_hit.y}, PlotStyle::Markers));
+    shadow.series.push_back(series("hit", {0.0}, {c.hit.y}, PlotStyle::Markers));
+    shadow.series.push_back(series("true hit", {}, {}, PlotStyle::Markers));
+    std::vector<double> sx, sy;
+    for (const glm::dvec2& p : c.shadow_samples) sx.push_back(p.x), sy.push_back(p.y);
+    view.series.push_back(series("shadow samples", {}, {}, PlotStyle::Markers));
+    shadow.series.push_back(series("shadow samples", sx, sy, PlotStyle::Markers));
+    return plot_sheet(title, {view, shadow}, 2, cell_width, cell_height);
 }
 
 }  // namespace relief::renderer

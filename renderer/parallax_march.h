@@ -105,6 +105,7 @@ struct MarchResult {
     int fetches = 0;
     bool shadows = false;  ///< the pane has self-shadowing on (the shadow ray below is traced either way)
     std::vector<MarchSample> shadow_samples;  ///< Shadow phase; depth climbs towards 0
+    float shadow_start = 0.0f;                ///< the shadow ray's start depth (the surface under the hit, or the hit)
     glm::vec2 uv_per_rise{0.0f};              ///< the shadow ray's uv per unit of depth climbed
     float shadow = 1.0f;                      ///< the shader's shadow factor (1 lit)
 };
@@ -113,6 +114,28 @@ struct MarchResult {
 /// params: min_steps, max_steps, steps, refine_steps, shadows, shadow_steps, silhouette) at `fragment`.
 MarchResult march_pixel(const std::string& technique_id, const ParamValues& values, const MarchFragment& fragment,
                         const MarchMaps& maps);
+
+/// The cross-section the inspector draws, in height-map texels along the view ray's projection from the
+/// pixel's uv (x) and height h (y; the ray at depth d is at h = 1 - d): the height profile under the ray, the
+/// ray, every sample where the ray was when it was taken, the hit and the true hit; and the same along the
+/// light's projection from the hit for the shadow ray.
+struct CrossSection {
+    struct Curve {
+        std::vector<double> x, y;
+    };
+    double ray_texels = 0.0;  ///< the ray's length over the relief layer (depth 0 to 1), texels
+    Curve profile, ray;
+    std::vector<std::pair<MarchPhase, glm::dvec2>> samples;
+    glm::dvec2 hit{0.0}, true_hit{0.0};
+    Curve shadow_profile, shadow_ray;  ///< empty when no shadow ray was traced (light under the horizon)
+    std::vector<glm::dvec2> shadow_samples;
+};
+CrossSection cross_section(const MarchResult& result, const MarchMaps& maps, int profile_points = 400);
+
+/// The plot of `section`: the view ray's cross-section and the shadow ray's side by side (renderer/plot.h), a
+/// legend on top, `title` above it.
+maps::Image8 cross_section_plot(const MarchResult& result, const CrossSection& section, const std::string& title,
+                                int cell_width = 420, int cell_height = 300);
 
 /// The first crossing of the ray with the relief (surface_depth(d) <= d) for depth in [0, 1]: a march 1/32
 /// texel apart along the ray, then 40 halvings of the crossing step; nullopt when the ray leaves the layer.

@@ -108,15 +108,22 @@ void draw_line_plot(maps::Image8& img, int x, int y, int width, int height, cons
 
     for (size_t s = 0; s < plot.series.size(); ++s) {
         const Rgba8 c = plot_color(s);
-        const std::vector<double>& v = plot.series[s].y;
+        const PlotSeries& series = plot.series[s];
+        const std::vector<double>& v = series.y;
+        const std::vector<double>& xs = series.x.empty() ? plot.x : series.x;
         const auto drawable = [&](size_t i) {
-            return i < v.size() && std::isfinite(v[i]) && (!plot.log_y || v[i] > 0.0);
+            return i < v.size() && std::isfinite(v[i]) && std::isfinite(xs[i]) && (!plot.log_y || v[i] > 0.0);
         };
-        for (size_t i = 0; i < plot.x.size(); ++i) {
+        for (size_t i = 0; i < xs.size(); ++i) {
             if (!drawable(i)) continue;
-            fill_rect(img, px(plot.x[i]) - 2, py(v[i]) - 2, 5, 5, c);
-            if (i + 1 < plot.x.size() && drawable(i + 1))
-                draw_line(img, px(plot.x[i]), py(v[i]), px(plot.x[i + 1]), py(v[i + 1]), c);
+            if (series.style == PlotStyle::Markers) {  // a ring, so a marker on a line stays visible
+                fill_rect(img, px(xs[i]) - 3, py(v[i]) - 3, 7, 7, c);
+                fill_rect(img, px(xs[i]) - 1, py(v[i]) - 1, 3, 3, kBackground);
+                continue;
+            }
+            if (series.style == PlotStyle::LineAndDots) fill_rect(img, px(xs[i]) - 2, py(v[i]) - 2, 5, 5, c);
+            if (i + 1 < xs.size() && drawable(i + 1))
+                draw_line(img, px(xs[i]), py(v[i]), px(xs[i + 1]), py(v[i + 1]), c);
         }
     }
 }

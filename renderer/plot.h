@@ -11,9 +11,16 @@
 
 namespace relief::renderer {
 
+/// How a series is drawn: a line with a dot at each value (the sweeps), a line alone (a dense profile), or
+/// markers alone (samples).
+enum class PlotStyle { LineAndDots, Line, Markers };
+
 struct PlotSeries {
     std::string name;
     std::vector<double> y;  ///< one per x; NaN: no value there (not applicable), the line breaks
+    /// Its own x values, one per y (within the plot's x range); empty: the plot's x.
+    std::vector<double> x{};
+    PlotStyle style = PlotStyle::LineAndDots;
 };
 
 struct LinePlot {
