@@ -9,11 +9,13 @@
 #include "core/error.h"
 #include "maps/image_io.h"
 #include "renderer/comparison.h"
+#include "renderer/fetch_view.h"
 #include "renderer/gl_context.h"
 #include "renderer/parallax_march.h"
 #include "renderer/render_target.h"
 #include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/text_overlay.h"
 
 #include <nlohmann/json.hpp>
 
@@ -70,7 +72,7 @@ int run_inspect(const ParsedArgs& args) {
     std::vector<std::string> inputs;
     for (const std::string* f : {&scene_flags.height, &scene_flags.normal, &scene_flags.albedo}) inputs.push_back(*f);
     if (scene_flags.mesh_is_file) inputs.push_back(scene_flags.mesh);
-    check_outputs(args, {{"out", {".png"}}, {"json", {".json"}}}, inputs);
+    check_outputs(args, {{"out", {".png"}}, {"json", {".json"}}, {"fetches", {".png"}}}, inputs);
 
     // The pane's scene on the CPU, with the camera and light of the flags, and the fragment at the pixel.
     renderer::TechniqueSceneData data = prepare_scene(scene_flags, spec.scene_values);
@@ -101,6 +103,8 @@ int run_inspect(const ParsedArgs& args) {
 
     // The GPU's hit for the same pixel: the pane drawn headless, its surface-uv target read there.
     std::optional<glm::vec2> gpu_uv;
+    std::optional<int> gpu_fetches;
+    maps::Image8 fetch_image;
     {
         auto ctx = renderer::create_headless_context({});
         const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
@@ -113,6 +117,21 @@ int run_inspect(const ParsedArgs& args) {
         renderer::draw_pane(*technique, scene, spec.values, w, h);
         const maps::ImageF uv = target.read_surface_uv();
         if (target.read_rgba8().at(px, py, 3) > 0) gpu_uv = glm::vec2(uv.at(px, py, 0), uv.at(px, py, 1));
+        // The fetch-count view: the same program counting its reads (renderer/fetch_view.h).
+        std::unique_ptr<renderer::Technique> counting = renderer::make_fetch_view_technique(id);
+        counting->build(shaders);
+        const renderer::FetchView fetches = renderer::render_fetch_view(*counting, scene, spec.values, w, h);
+        if (fetches.counts.at(px, py) >= 0) gpu_fetches = int(std::lround(fetches.counts.at(px, py)));
+        if (args.has("fetches")) {
+            fetch_image = fetches.image;
+            for (size_t i = 3; i < fetch_image.pixels.size(); i += 4) fetch_image.pixels[i] = 255;  // background shows
+            const renderer::Rgba8 mark{255, 255, 255, 255};  // the inspected pixel: a cross with a gap at its centre
+            renderer::fill_rect(fetch_image, px - 8, py, 6, 1, mark),
+                renderer::fill_rect(fetch_image, px + 3, py, 6, 1, mark);
+            renderer::fill_rect(fetch_image, px, py - 8, 1, 6, mark),
+                renderer::fill_rect(fetch_image, px, py + 3, 1, 6, mark);
+            renderer::draw_fetch_legend(fetch_image, w - 4, h - 4, fetches, w >= 480 ? 2 : 1);
+        }
     }
 
     const glm::vec2 texels(float(data.heights.width), float(data.heights.height));
@@ -144,17 +163,21 @@ int run_inspect(const ParsedArgs& args) {
                                         {"difference_texels", glm::length((*gpu_uv - r.hit_uv) * texels)}}
                        : nlohmann::json{{"hit_uv", nullptr}, {"difference_texels", nullptr}}},
     };
+    j["gpu"]["fetches"] = gpu_fetches ? nlohmann::json(*gpu_fetches) : nlohmann::json(nullptr);
     AtomicFileSet files;
     files.add_bytes(args.get("out"), maps::encode_png(plot));
     if (args.has("json")) files.add_text(args.get("json"), j.dump(2) + "\n");
+    if (args.has("fetches")) files.add_bytes(args.get("fetches"), maps::encode_png(fetch_image));
     files.commit();
     if (!args.has("quiet")) {
         std::printf("%s at %d,%d: %zu samples, %d fetches, hit uv %.5f,%.5f, true hit %.5f,%.5f (%.3f texels off)",
                     label.c_str(), px, py, r.samples.size(), r.fetches, r.hit_uv.x, r.hit_uv.y, r.true_uv.x,
                     r.true_uv.y, r.error_texels);
         if (gpu_uv) std::printf("; GPU hit %.3f texels from the port's", glm::length((*gpu_uv - r.hit_uv) * texels));
-        std::printf("\nwrote %s%s%s\n", args.get("out").c_str(), args.has("json") ? " and " : "",
-                    args.get("json").c_str());
+        std::printf("\nwrote %s", args.get("out").c_str());
+        for (const char* flag : {"json", "fetches"})
+            if (args.has(flag)) std::printf(", %s", args.get(flag).c_str());
+        std::printf("\n");
     }
     return 0;
 }
@@ -168,14 +191,15 @@ CommandSpec inspect_command() {
         "the ray-march inspector: one pixel of a parallax-family pane, its samples, hit and true hit (plot + JSON)";
     c.synopsis =
         "relief inspect --pane ID[:KEY=V,...] --pixel X,Y [--size WxH] [--mesh NAME|PATH] [--height IMG] [--view Y,P[,D]]\n"
-        "               [--ortho] [--light AZ,EL] [--set id.key=value]... --out PLOT.png [--json OUT.json]";
+        "               [--ortho] [--light AZ,EL] [--set id.key=value]... --out PLOT.png [--json OUT.json] [--fetches VIEW.png]";
     c.description =
         "Marches the view ray of pixel X,Y (row 0 at the top) of the pane as `relief render --pane ... --size WxH` draws it, "
         "with a CPU port of the pane's shader (parallax, steep, pom, relief, cone, rcone): every sample it takes (linear "
         "layers, POM's refinement, binary halvings, cone steps), the hit it returns, the true intersection with the bilinear "
         "height field, and the shadow ray from the hit with its samples. The plot shows the cross-section along the view "
         "ray's projection and along the light's; --json writes the numbers (samples, hit, true hit, error in texels, height "
-        "fetches) and the hit uv the GPU wrote for the same pixel. A pixel outside the image or on the background, or a "
+        "fetches) and the hit uv and fetch count the GPU gave the same pixel; --fetches writes the pane's fetch-count view (the "
+        "shader counting its own reads) with a legend and the pixel marked. A pixel outside the image or on the background, or a "
         "pane outside the parallax family, is a usage error.";
     c.flags = {{"pane", "ID[:KEY=V,...]",
                 "the pane: a parallax-family technique with its own parameters (its or the scene's keys)"},
@@ -183,9 +207,11 @@ CommandSpec inspect_command() {
                {"size", "WxH", "the pane's size, 16..4096 per side (default 256)"},
                {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.max_steps=32", true},
                {"json", "OUT.json", "also write the numbers as JSON"},
+               {"fetches", "VIEW.png",
+                "also write the fetch-count view: each pixel coloured by its height and cone reads, with a legend"},
                {"out", "PLOT.png", "where to write the cross-section plot (required)"}};
     for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()})
-        c.flags.insert(c.flags.end() - 2, more.begin(), more.end());
+        c.flags.insert(c.flags.end() - 3, more.begin(), more.end());
     c.run = run_inspect;
     return c;
 }

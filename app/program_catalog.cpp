@@ -4,6 +4,7 @@
 #include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
 #include "renderer/depth_height_map.h"
+#include "renderer/fetch_view.h"
 #include "renderer/techniques/registry.h"
 
 namespace relief::app {
@@ -15,6 +16,7 @@ std::vector<renderer::ProgramDesc> all_programs() {
     add(basic_scene_programs());
     add(depth_height_programs());
     add(technique_programs());
+    add(fetch_view_programs());
     add(viewer::viewer_programs());
     return all;
 }

@@ -31,7 +31,7 @@ GLint ParamUniforms::location(const std::string& key) const {
     return -1;
 }
 
-ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
+ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)), base_programs_(config_.programs) {
     const std::string& id = config_.info.id;
     for (const ParamBinding& b : config_.bindings) {
         const ParamSpec* p = config_.info.find_param(b.key);
@@ -63,6 +63,14 @@ ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)) {
         }
     }
     config_.programs = std::move(expanded);
+}
+
+std::unique_ptr<ShaderTechnique> ShaderTechnique::with_define(const std::string& define,
+                                                              const std::string& label_suffix) const {
+    Config c = config_;
+    c.programs = base_programs_;
+    for (ProgramDesc& p : c.programs) p.defines.push_back(define), p.label += label_suffix;
+    return std::make_unique<ShaderTechnique>(std::move(c));
 }
 
 std::string ShaderTechnique::define_of(const std::string& key) const {

@@ -74,6 +74,9 @@ public:
     /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared
     /// parameter, or a define on a Float/Int parameter, is a logic error (throws relief::Error naming it).
     explicit ShaderTechnique(Config config);
+    /// The same technique with `define` added to every program and `label_suffix` to its label: a debug
+    /// variant drawn exactly like it (the fetch-count view's PARALLAX_FETCH_VIEW, renderer/fetch_view.h).
+    std::unique_ptr<ShaderTechnique> with_define(const std::string& define, const std::string& label_suffix) const;
     const TechniqueInfo& info() const override { return config_.info; }
     std::vector<ProgramDesc> programs() const override { return config_.programs; }
     const std::vector<ParamBinding>& bindings() const { return config_.bindings; }
@@ -100,6 +103,7 @@ private:
     std::string define_of(const std::string& key) const;  ///< "" when `key` is not a define
     std::string own_mesh_key(const std::string& scene_key, const ParamValues& values) const;
     Config config_;
+    std::vector<ProgramDesc> base_programs_;        ///< config_.programs before the variants were expanded
     std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order
     size_t variant_count_ = 1;                      ///< product of their value counts
     std::vector<gl::Program> built_;

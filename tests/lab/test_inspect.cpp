@@ -3,6 +3,7 @@
 // each parallax-family shader writes to the surface-uv target agrees with the port's at the same pixel, on the
 // plane and the sphere; the true hit lies on the height field and no earlier point of the ray is under it.
 #include "renderer/comparison.h"
+#include "renderer/fetch_view.h"
 #include "renderer/parallax_march.h"
 #include "renderer/render_target.h"
 #include "renderer/shader_loader.h"
@@ -22,7 +23,8 @@ struct Agreement {
     int pixels = 0;  // covered on the GPU and hit by the port's ray
     int close = 0;   // within kTolerance texels
     int coverage_mismatch = 0;
-    std::vector<int> fetches;  // the port's count per pixel
+    int fetches_worst = 0;
+    int fetches_equal = 0;  // the shader's count of height and cone reads is the port's
     double worst = 0.0;
     std::vector<double> errors;
 };
@@ -48,6 +50,10 @@ Agreement measure(const std::string& mesh_name, const std::string& id, const ren
     const maps::Image8 gpu_rgba = target.read_rgba8();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
+    auto fetch_technique = renderer::make_fetch_view_technique(id);
+    fetch_technique->build(shaders);
+    const renderer::FetchView fetch = renderer::render_fetch_view(*fetch_technique, scene, values, w, h);
+
     const shader::FrameUniforms frame = renderer::make_frame_uniforms(scene.view(), w, h);
     renderer::MarchMaps maps{.heights = &scene.heights(), .height_scale = scene.height_scale()};
     if (id == "cone" || id == "rcone") maps.cone_ratios = &scene.cone_ratios(id == "rcone");
@@ -64,7 +70,9 @@ Agreement measure(const std::string& mesh_name, const std::string& id, const ren
                 continue;
             }
             if (!covered) continue;
-            a.fetches.push_back(r->fetches);
+            const int gpu_fetches = int(std::lround(fetch.counts.at(x, y)));
+            a.fetches_equal += gpu_fetches == r->fetches;
+            a.fetches_worst = std::max(a.fetches_worst, std::abs(gpu_fetches - r->fetches));
             const glm::vec2 g(gpu_uv.at(x, y, 0), gpu_uv.at(x, y, 1));
             const double texels =
                 glm::length((g - r->hit_uv) * glm::vec2(float(scene.heights().width), float(scene.heights().height)));
@@ -91,6 +99,12 @@ TEST_F(Inspect, GpuHitUvAgreesWithTheCpuPort) {
             EXPECT_GE(a.close, int(0.97 * a.pixels))
                 << a.close << " of " << a.pixels << " within " << kToleranceTexels << " texels";
             EXPECT_LT(a.worst, kWorstTexels);
+            // Dummer's cones close in on the surface from above and never quite reach it, so the march ends where
+            // a gap of a few ulps turns <= 0, on one side and not the other: the hit stays (creeping moves it
+            // by 1e-4 texels), the count differs by the steps left (measured: 80 % equal on the sphere).
+            const double share = std::string(id) == "cone" || std::string(id) == "rcone" ? 0.75 : 0.97;
+            EXPECT_GE(a.fetches_equal, int(share * a.pixels))
+                << a.fetches_equal << " of " << a.pixels << " count the same reads, worst " << a.fetches_worst;
         }
 }
 
@@ -107,6 +121,8 @@ TEST_F(Inspect, AgreementHoldsWithShadowsSilhouettesAndFewSteps) {
         SCOPED_TRACE(id);
         EXPECT_GE(a.close, int(0.97 * a.pixels)) << a.close << " of " << a.pixels;
         EXPECT_LT(a.worst, kWorstTexels);
+        EXPECT_GE(a.fetches_equal, int((std::string(id) == "rcone" ? 0.75 : 0.97) * a.pixels))
+            << a.fetches_equal << " of " << a.pixels << " count the same reads";
     }
     auto sil = renderer::default_param_values().at("pom");
     sil.set("silhouette", 1);

@@ -25,11 +25,11 @@ int lines(const std::string& text) { return int(std::count(text.begin(), text.en
 }  // namespace
 
 TEST(InspectCli, WritesThePlotAndTheNumbers) {
-    const std::string png = dir() + "/relief.png", json = dir() + "/relief.json";
-    fs::remove(png), fs::remove(json);
+    const std::string png = dir() + "/relief.png", json = dir() + "/relief.json", fetches = dir() + "/fetches.png";
+    fs::remove(png), fs::remove(json), fs::remove(fetches);
     const auto r =
         test::run_command(kRelief + " inspect --pane relief:steps=8 --pixel 80,60 --size 160x120 --mesh sphere --out " +
-                          png + " --json " + json);
+                          png + " --json " + json + " --fetches " + fetches);
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const maps::Image8 plot = maps::to_8bit(maps::load_image(png).image);
     EXPECT_GT(plot.width, 400);
@@ -53,6 +53,14 @@ TEST(InspectCli, WritesThePlotAndTheNumbers) {
     EXPECT_LT(j["error_texels"].get<double>(), 0.5) << "6 halvings of an 8-layer step land close to the true hit";
     ASSERT_FALSE(j["gpu"]["difference_texels"].is_null()) << "the GPU covers the pixel too";
     EXPECT_LT(j["gpu"]["difference_texels"].get<double>(), 0.05) << "the GPU's hit uv agrees with the port's";
+    EXPECT_EQ(j["gpu"]["fetches"], j["fetches"]) << "the shader counted the reads the port counts";
+    // The fetch-count view: the pane's size, the inspected pixel marked white beside it.
+    const maps::Image8 view = maps::to_8bit(maps::load_image(fetches).image);
+    ASSERT_EQ(view.width, 160);
+    ASSERT_EQ(view.height, 120);
+    EXPECT_EQ(view.at(80 + 4, 60, 0), 255);
+    EXPECT_EQ(view.at(80 + 4, 60, 1), 255);
+    EXPECT_NE(view.at(80 + 20, 60, 1), 255) << "the ramp there, not the mark";
 }
 
 TEST(InspectCli, BadPixelsAndPanesAreOneLineUsageErrors) {

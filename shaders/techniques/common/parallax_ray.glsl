@@ -9,6 +9,12 @@
 #ifndef PARALLAX_SILHOUETTE
 #define PARALLAX_SILHOUETTE 0
 #endif
+// The fetch-count view (renderer/fetch_view.h): the pixel shows how many height and cone-map reads it made
+// instead of its shading, and the surface-uv target carries the count. Counting changes no result.
+#ifndef PARALLAX_FETCH_VIEW
+#define PARALLAX_FETCH_VIEW 0
+#endif
+#include "techniques/common/fetch_view.h"
 
 uniform int u_shadow_steps;
 
@@ -16,11 +22,20 @@ vec3 g_n = vec3(0.0, 0.0, 1.0), g_dpdu = vec3(1.0, 0.0, 0.0), g_dpdv = vec3(0.0,
 mat2 g_inv_gram = mat2(1.0);
 float g_bend = 0.0;  // depth (in units of s) the curved surface drops below the tangent plane per unit depth^2 marched
 
+int g_fetches = 0;  // height and cone-map reads of this fragment (renderer/parallax_march.cpp counts alike)
+float counted_height(vec2 uv) {
+    g_fetches += 1;
+    return height_at(uv);
+}
+
+// The fetch-count view's colour (linear, for write_color) of n reads.
+vec3 fetch_view_color(int n) { return srgb_to_linear(fetch_ramp_srgb(float(n))); }
+
 // A world direction's tangential part in uv units.
 vec2 uv_of(vec3 d) { return g_inv_gram * vec2(dot(g_dpdu, d), dot(g_dpdv, d)); }
 
 // Depth (units of s, 0 = polygon) of the relief under uv, at ray depth d (for the curvature term).
-float surface_depth(vec2 uv, float d) { return 1.0 - height_at(uv) + g_bend * d * d; }
+float surface_depth(vec2 uv, float d) { return 1.0 - counted_height(uv) + g_bend * d * d; }
 
 struct ParallaxRay {
     vec3 p;             // the fragment on the polygon (world)
@@ -59,6 +74,7 @@ ParallaxRay parallax_ray() {
 void shade_parallax_hit(ParallaxRay r, float depth_hit, vec2 uv) {
     vec3 p_hit = r.p + r.dir * (depth_hit * r.s / r.cos_view);
     vec3 m = displaced_normal(g_n, r.dpdu, r.dpdv, height_gradient(uv));
+    g_fetches += 4;  // height_gradient's central differences
 
     float shadow = 1.0;
     vec3 l = light_direction_at(p_hit);
@@ -69,16 +85,20 @@ void shade_parallax_hit(ParallaxRay r, float depth_hit, vec2 uv) {
     // out shadowed in bands, one per layer (acne). kShadowBias (units of s) is what the ray may dip under a
     // sample before it counts as blocked: the bilinear height field is not straight between two samples.
     const float kShadowBias = 0.01;
-    float d0 = min(depth_hit, 1.0 - height_at(uv));
+    float d0 = min(depth_hit, 1.0 - counted_height(uv));
     if (cos_light > 0.0 && d0 > 0.0) {
         vec2 uv_per_rise = uv_of(l) * (r.s / cos_light);  // uv travelled per unit of depth climbed
         int n_steps = max(u_shadow_steps, 1);
         for (int i = 1; i <= n_steps; ++i) {
             float dd = d0 * (1.0 - float(i) / float(n_steps));  // ray depth climbing to the polygon
-            float occluder = 1.0 - height_at(uv + uv_per_rise * (d0 - dd));
+            float occluder = 1.0 - counted_height(uv + uv_per_rise * (d0 - dd));
             shadow = min(shadow, clamp(1.0 - (dd - occluder - kShadowBias) * 12.0, 0.0, 1.0));
         }
     }
 #endif
+#if PARALLAX_FETCH_VIEW
+    write_color(fetch_view_color(g_fetches), vec2(float(g_fetches), 0.0));
+#else
     write_color(shade(m, p_hit, surface_albedo(uv), shadow), uv);
+#endif
 }

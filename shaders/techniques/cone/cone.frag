@@ -36,6 +36,7 @@ void main() {
             break;
         }
         float c = texture(cone_map, uv).r;
+        g_fetches += 1;
         prev_d = d;
         d = min(d + c * gap / (c + ray_ratio), 1.0);
         uv = fs_in.uv + ray.uv_per_depth * d;

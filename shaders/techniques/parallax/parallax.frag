@@ -34,7 +34,7 @@ void main() {
     vec2 uv = fs_in.uv;
     float depth_hit = 0.0;
 #if PARALLAX_METHOD == 0
-    float h0 = height_at(uv);
+    float h0 = counted_height(uv);
     uv += (1.0 - h0) * s * uv_of(dir);  // offset limiting: no 1/cos, so the offset never exceeds s
     depth_hit = 1.0 - h0;
 #else
