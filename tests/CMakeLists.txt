@@ -85,3 +85,4 @@ relief_add_test(test_inspect SOURCES lab/test_inspect.cpp DEPS relief_renderer L
 relief_add_test(test_inspect_port SOURCES lab/test_inspect_port.cpp DEPS relief_renderer LABELS "renderer;cpu")
 relief_add_test(test_inspect_cli SOURCES lab/test_inspect_cli.cpp DEPS relief_maps nlohmann_json::nlohmann_json LABELS "app;cli")
 add_dependencies(test_inspect_cli relief)
+relief_add_test(test_inspect_viewer SOURCES lab/test_inspect_viewer.cpp DEPS relief_viewer LABELS "app;gl")

@@ -288,6 +288,7 @@ void Viewer::frame(const FrameInput& in) {
     if (clock_seconds_ >= next_reload_check_) check_shaders_now();
     if (settings_.ui_visible) side_panel_.draw(float(scene_area.x), float(in.framebuffer_height));
     generator_.draw(&settings_.generator_open);
+    inspector_.draw();
     if (!first_frame) scene_.update(shown_techniques());  // a change made in the panels (deterministic: shown at once)
     std::vector<TechniquePane*> meshes_for = shown_techniques();
     if (settings_.error_heat_map)
@@ -341,7 +342,38 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
             mouse = false;
         }
     }
+    // Inspect mode: a click inspects the pixel under it, and no left drag turns the view.
+    if (keys && in.pressed(Key::I)) inspector_.toggle_mode();
+    const bool clicked = in.mouse_left && !mouse_left_before_;
+    mouse_left_before_ = in.mouse_left;
+    if (inspector_.mode() && mouse && in.mouse_left) {
+        if (clicked) inspect_click(in.mouse, scene_area);
+        mouse = false;
+    }
     cameras_.handle_input(in, scene_area, settings_.camera_mode, keys, mouse);
+}
+
+void Viewer::inspect_click(glm::vec2 mouse, Rect scene_area) {
+    const std::vector<Pane>& panes = pane_renderer_.panes();
+    const renderer::TechniqueScene* scene = scene_.technique_scene();
+    const auto placed = place_panes(settings_.layout, int(panes.size()), scene_area, settings_.wipe_position);
+    for (size_t i = 0; i < placed.size() && i < panes.size(); ++i) {
+        if (!placed[i].visible.contains(mouse.x, mouse.y) || !scene || !panes[i].source) continue;
+        const Rect& r = placed[i].render;
+        const int x = std::clamp(int(mouse.x) - r.x, 0, r.width - 1),
+                  y = std::clamp(int(mouse.y) - r.y, 0, r.height - 1);
+        const std::string& id = panes[i].source->id();
+        const auto drawn = scene_.drawn_values().find(id);
+        std::optional<glm::vec2> gpu_uv;
+        if (panes[i].target.has_surface_uv() && panes[i].target.width() == r.width &&
+            panes[i].target.height() == r.height) {
+            const maps::ImageF uv = panes[i].target.read_surface_uv();
+            gpu_uv = glm::vec2(uv.at(x, y, 0), uv.at(x, y, 1));
+        }
+        inspector_.inspect(id, drawn != scene_.drawn_values().end() ? drawn->second : values_.at(id), *scene,
+                           scene_view(), r.width, r.height, x, y, gpu_uv);
+        return;
+    }
 }
 
 }  // namespace relief::viewer

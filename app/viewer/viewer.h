@@ -12,6 +12,7 @@
 #include "app/viewer/frame_input.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
+#include "app/viewer/inspector_panel.h"
 #include "app/viewer/layout.h"
 #include "app/viewer/map_generator.h"
 #include "app/viewer/map_slots.h"
@@ -133,6 +134,8 @@ public:
     ViewCameras& cameras() { return cameras_; }
     /// The pane ids currently shown.
     std::vector<std::string> pane_ids() const;
+    /// The ray-march inspector (key I toggles its mode; a click on a parallax-family pane inspects a pixel).
+    InspectorPanel& inspector() { return inspector_; }
 
 private:
     std::vector<TechniquePane*> shown_techniques() const;  ///< the panes' techniques, in pane order
@@ -141,6 +144,7 @@ private:
 
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
+    void inspect_click(glm::vec2 mouse, Rect scene_area);  ///< inspect mode: the pixel under the mouse
     void rebuild_panes();
 
     ViewerOptions options_;
@@ -157,6 +161,8 @@ private:
     ViewCameras cameras_;
     ViewerScene scene_;  ///< after what its context refers to
     bool dragging_wipe_ = false;
+    InspectorPanel inspector_{messages_};
+    bool mouse_left_before_ = false;  ///< last frame's left button (a click is its press)
 
     double next_reload_check_ = 0.0;
 
