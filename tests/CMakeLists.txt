@@ -82,7 +82,7 @@ add_test(NAME install_find_package
 set_tests_properties(install_find_package PROPERTIES LABELS install TIMEOUT 300)
 # The ray-march inspector (issue 12 item 4): the CPU port of the parallax family against the GPU's hits.
 relief_add_test(test_inspect SOURCES lab/test_inspect.cpp DEPS relief_renderer LABELS "renderer;gl")
-relief_add_test(test_inspect_port SOURCES lab/test_inspect_port.cpp DEPS relief_renderer LABELS "renderer;cpu")
+relief_add_test(test_inspect_port SOURCES lab/test_inspect_port.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;cpu;golden")
 relief_add_test(test_inspect_cli SOURCES lab/test_inspect_cli.cpp DEPS relief_maps nlohmann_json::nlohmann_json LABELS "app;cli")
 add_dependencies(test_inspect_cli relief)
 relief_add_test(test_inspect_viewer SOURCES lab/test_inspect_viewer.cpp DEPS relief_viewer LABELS "app;gl")

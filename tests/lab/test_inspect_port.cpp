@@ -5,6 +5,7 @@
 #include "renderer/parallax_march.h"
 #include "renderer/technique_scene.h"
 #include "renderer/techniques/registry.h"
+#include "tests/support/golden.h"
 
 #include <gtest/gtest.h>
 
@@ -100,4 +101,19 @@ TEST(InspectPort, SamplesAreTheMethodsStepsAndFetchesCountThem) {
     // Above the plane's far edge there is nothing: the background.
     EXPECT_FALSE(s.at(48, 0));
     EXPECT_FALSE(s.at(96, 36)) << "outside the target";
+}
+
+TEST(InspectPort, CrossSectionPlotMatchesGolden) {
+    // POM with few layers at a pixel where the ray crosses a brick's bevel: linear samples, the refinement, the
+    // hit beside the true hit, and a shadow ray that rises over the next brick. CPU only: byte-stable here; the
+    // default tolerance covers a marker moving a pixel with another compiler's float rounding.
+    const PlaneScene s;
+    auto values = renderer::default_param_values().at("pom");
+    values.set("min_steps", 6), values.set("max_steps", 10), values.set("shadows", 1);
+    const auto f = s.at(10, 60);
+    ASSERT_TRUE(f);
+    const renderer::MarchResult r = renderer::march_pixel("pom", values, *f, s.maps);
+    const maps::Image8 img = renderer::cross_section_plot(r, renderer::cross_section(r, s.maps),
+                                                          "POM min_steps=6 max_steps=10 at 10,60", 320, 220);
+    EXPECT_TRUE(test::matches_golden("lab", "inspect_pom_plane", img, {}));
 }
