@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "app/viewer/inspector_panel.h"
 
+#include "shaders/techniques/common/fetch_view.h"
+
 #include <imgui.h>
 
 #include <algorithm>
@@ -46,6 +48,35 @@ void plot(const char* id, const renderer::CrossSection::Curve& profile, const re
 }
 
 }  // namespace
+
+void InspectorPanel::draw_fetch_legend(float right, float bottom) {
+    ImDrawList* dl = ImGui::GetBackgroundDrawList();
+    const char* title = "height + cone reads per pixel";
+    const float pad = 6.0f, bar_w = std::max(ImGui::CalcTextSize(title).x, 160.0f), bar_h = 10.0f;
+    const float line = ImGui::GetTextLineHeight(), w = bar_w + 2 * pad, h = 2 * line + bar_h + 3 * pad;
+    const ImVec2 lo(right - w - 4, bottom - h - 4);
+    dl->AddRectFilled(lo, ImVec2(lo.x + w, lo.y + h), IM_COL32(0, 0, 0, 200));
+    dl->AddText(ImVec2(lo.x + pad, lo.y + pad), IM_COL32(235, 235, 235, 255), title);
+    const float bar_y = lo.y + pad + line + 2;
+    const auto color = [](float count) {
+        const glm::vec3 c = shader::fetch_ramp_srgb(count);
+        return IM_COL32(int(c.r * 255.0f + 0.5f), int(c.g * 255.0f + 0.5f), int(c.b * 255.0f + 0.5f), 255);
+    };
+    for (int i = 0; i < 4; ++i) {  // the ramp is linear between its five stops
+        const float x0 = lo.x + pad + bar_w * float(i) / 4, x1 = lo.x + pad + bar_w * float(i + 1) / 4;
+        const ImU32 a = color(float(RELIEF_FETCH_FULL_SCALE * i) / 4),
+                    b = color(float(RELIEF_FETCH_FULL_SCALE * (i + 1)) / 4);
+        dl->AddRectFilledMultiColor(ImVec2(x0, bar_y), ImVec2(x1, bar_y + bar_h), a, b, b, a);
+    }
+    for (int i = 0; i <= 4; ++i) {
+        const std::string text = std::to_string(RELIEF_FETCH_FULL_SCALE * i / 4) + (i == 4 ? "+" : "");
+        const float tx = lo.x + pad + bar_w * float(i) / 4 -
+                         (i == 0   ? 0.0f
+                          : i == 4 ? ImGui::CalcTextSize(text.c_str()).x
+                                   : 0.5f * ImGui::CalcTextSize(text.c_str()).x);
+        dl->AddText(ImVec2(tx, bar_y + bar_h + 2), IM_COL32(235, 235, 235, 255), text.c_str());
+    }
+}
 
 void InspectorPanel::toggle_mode() {
     mode_ = !mode_;

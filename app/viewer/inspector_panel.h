@@ -32,6 +32,9 @@ public:
 
     /// Draws the window while it is open (call between ImGui::NewFrame and ImGui::Render).
     void draw();
+    /// The fetch-count debug view's legend (the ramp of renderer/fetch_view.h, 0 to its full scale and more) in
+    /// the lower right corner of (right, bottom), on ImGui's background list.
+    static void draw_fetch_legend(float right, float bottom);
     bool open() const { return open_ && result_.has_value(); }
     void close() { open_ = false; }  ///< as the window's close button
     /// The last inspected pixel's march, and its cross-section.

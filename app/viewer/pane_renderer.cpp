@@ -96,12 +96,16 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         pane.target = renderer::RenderTarget(rect.width, rect.height, "viewer.pane." + pane.source->id(), want_uv);
     }
     pane.target.bind();
-    const bool technique = settings.debug_view == DebugView::Off && frame.scene && pane.source->ensure_built();
+    const bool fetches = settings.debug_view == DebugView::Fetches;  // technique panes, the parallax family counting
+    const bool technique =
+        (settings.debug_view == DebugView::Off || fetches) && frame.scene && pane.source->ensure_built();
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
     const auto drawn = frame.drawn_values.find(pane.source->id());
     if (technique && drawn != frame.drawn_values.end()) {
-        pane.triangles = pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height).triangles_drawn;
+        pane.triangles = (fetches ? pane.source->draw_fetch_view(*frame.scene, drawn->second, rect.width, rect.height)
+                                  : pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height))
+                             .triangles_drawn;
         if (std::optional<std::string> refused = pane.source->take_new_budget_error())
             frame.messages.add(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
@@ -112,7 +116,7 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         bind_own_uniforms(view, rect.width, rect.height, frame);
-        if (settings.debug_view != DebugView::Off) {
+        if (settings.debug_view != DebugView::Off && !fetches) {
             draw_debug_view(frame);
         } else if (fallback_program_.ensure_built()) {  // plain smooth shading
             renderer::apply(renderer::PipelineState{});

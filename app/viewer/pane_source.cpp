@@ -4,7 +4,9 @@
 #include "app/viewer/hot_program.h"
 #include "renderer/basic_scene.h"
 #include "renderer/comparison.h"
+#include "renderer/fetch_view.h"
 #include "renderer/pane_budget.h"
+#include "renderer/parallax_march.h"
 #include "renderer/techniques/registry.h"
 
 #include <algorithm>
@@ -41,6 +43,7 @@ void TechniquePane::rebuild() {
         std::unique_ptr<renderer::Technique> fresh = renderer::make_technique(info_.id);
         fresh->build(library_);
         technique_ = std::move(fresh);
+        fetch_view_.reset();  // remade from the changed files on its next draw
         error_.clear();
     } catch (const renderer::ShaderError& e) {
         error_ = e.what();  // technique_ keeps the last good build
@@ -72,6 +75,26 @@ renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, c
         return stats;
     } catch (const renderer::PaneOverBudget& e) {
         budget_error_ = e.what();  // the pane stays empty (cleared by draw_pane) and shows why
+        return {};
+    }
+}
+
+renderer::DrawStats TechniquePane::draw_fetch_view(const renderer::TechniqueScene& scene, const ParamValues& values,
+                                                   int width, int height) {
+    if (!fetch_view_ && technique_ && renderer::is_parallax_technique(info_.id)) {
+        try {
+            std::unique_ptr<renderer::Technique> t = renderer::make_fetch_view_technique(info_.id);
+            t->build(library_);
+            fetch_view_ = std::move(t);
+        } catch (const renderer::ShaderError& e) {
+            error_ = e.what();
+        }
+    }
+    if (!fetch_view_) return draw(scene, values, width, height);
+    try {
+        return renderer::draw_pane(*fetch_view_, scene, values, width, height);
+    } catch (const renderer::PaneOverBudget& e) {
+        budget_error_ = e.what();
         return {};
     }
 }

@@ -38,6 +38,10 @@ public:
 
     /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
     renderer::DrawStats draw(const renderer::TechniqueScene& scene, const ParamValues& values, int width, int height);
+    /// The fetch-count debug view (renderer/fetch_view.h) of a parallax-family technique: its program counting
+    /// its height reads, built on first use; anything else (or a failed build) draws as draw() does.
+    renderer::DrawStats draw_fetch_view(const renderer::TechniqueScene& scene, const ParamValues& values, int width,
+                                        int height);
     /// The technique's Technique::prepared_mesh_key (nullopt before it is built or when it draws the scene's mesh).
     std::optional<std::string> prepared_mesh_key(const renderer::TechniqueScene& scene, const ParamValues& values) const {
         return technique_ ? technique_->prepared_mesh_key(scene.data(), values) : std::nullopt;
@@ -53,6 +57,7 @@ private:
     bool built_ = false;
     renderer::TechniqueInfo info_;
     std::unique_ptr<renderer::Technique> technique_;
+    std::unique_ptr<renderer::Technique> fetch_view_;  ///< made by the first draw_fetch_view, dropped by rebuild()
     std::string error_;
     std::string budget_error_, reported_budget_error_;  ///< renderer::PaneOverBudget of the last draw
     std::vector<std::string> files_;

@@ -18,7 +18,20 @@ using renderer::PaneLayout;  // the one layout rule, shared with `relief render`
 enum class CameraMode { Orbit, Fly, Arcball };
 /// What the panes show: the technique's shading or one of the debug views.
 /// HeightColor is the seed's RecolorFromY (Height Maker): grey by (y - min y) / (max y - min y) of the mesh.
-enum class DebugView { Off, UvChecker, WorldNormal, Tangent, Bitangent, TbnBasis, HeightMap, NormalMap, HeightColor };
+/// Fetches (last: it has no debug-surface program) draws the parallax family's panes with their fetch-count
+/// view (renderer/fetch_view.h) and every other pane with its technique.
+enum class DebugView {
+    Off,
+    UvChecker,
+    WorldNormal,
+    Tangent,
+    Bitangent,
+    TbnBasis,
+    HeightMap,
+    NormalMap,
+    HeightColor,
+    Fetches
+};
 
 const char* to_string(PaneLayout v);
 const char* to_string(CameraMode v);

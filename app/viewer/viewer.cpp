@@ -313,6 +313,9 @@ void Viewer::frame(const FrameInput& in) {
                                                    scene_area, scene_view(), shown);
     draw_pane_labels(settings_, pane_renderer_, scene_, options_.deterministic, scene_area);  // this frame's costs
     draw_toasts(messages_, clock_seconds_, pane_renderer_, techniques_, scene_area);
+    if (settings_.debug_view == DebugView::Fetches)
+        InspectorPanel::draw_fetch_legend(float(scene_area.x + scene_area.width),
+                                          float(scene_area.y + scene_area.height));
     // CPU time of the frame: everything but the panes' measured GPU waits (glFinish on llvmpipe).
     double gpu_wait_ms = 0.0;
     for (const Pane& p : pane_renderer_.panes())

@@ -6,6 +6,7 @@
 #include "app/viewer/hosts.h"
 #include "app/viewer/viewer.h"
 #include "maps/image_io.h"
+#include "shaders/techniques/common/fetch_view.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/test_paths.h"
 
@@ -79,4 +80,45 @@ TEST_F(InspectViewer, ScriptedClickOpensTheInspectorWithThePixelsSamples) {
     drag.mouse_delta = {40, 0};
     host.render(viewer, drag);
     EXPECT_NE(viewer.current_camera().view(), view_before);
+}
+
+TEST_F(InspectViewer, FetchCountViewColoursEachPixelByTheShadersReads) {
+    // The debug view draws the POM pane with its counting program: each pixel's colour is the ramp's at the
+    // number of reads the CPU port counts for that pixel (within 3 codes: the sRGB round trip), on nearly every
+    // pixel (a near tie may change one march by a layer, as in tests/lab/test_inspect.cpp).
+    HeadlessHost host(320, 240);
+    ViewerOptions o;
+    o.deterministic = true;
+    o.panes = {"pom"};
+    o.layout = PaneLayout::Single;
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().debug_view = DebugView::Fetches;
+    host.render(viewer);
+    const maps::Image8 img = host.render(viewer);
+    maps::save_png(test::output_dir("lab") + "/fetch_view.png", img);  // to look at when this fails
+    const renderer::TechniqueScene* scene = viewer.scene().technique_scene();
+    ASSERT_TRUE(scene);
+    renderer::SceneView view = scene->view();
+    view.camera = viewer.current_camera();
+    const shader::FrameUniforms frame = renderer::make_frame_uniforms(view, 320, 240);
+    const renderer::MarchMaps maps{.heights = &scene->heights(), .height_scale = view.height_scale};
+    int checked = 0, matching = 0, distinct = 0, last = -1;
+    for (int y = 50; y < 180; y += 7)  // between the label (top left) and the legend (bottom right)
+        for (int x = 10; x < 310; x += 7) {
+            const auto f = renderer::fragment_at_pixel(scene->cpu_mesh(), view.model, frame.view_projection, 320, 240,
+                                                       x, y, frame.camera_position, frame.light_vector);
+            if (!f) continue;
+            const int n = renderer::march_pixel("pom", viewer.edit_values("pom"), *f, maps).fetches;
+            const glm::vec3 c = shader::fetch_ramp_srgb(float(n)) * 255.0f;
+            bool close = true;
+            for (int k = 0; k < 3; ++k) close &= std::abs(float(img.at(x, y, k)) - c[k]) <= 3.0f;
+            ++checked;
+            matching += close;
+            distinct += n != last;
+            last = n;
+        }
+    ASSERT_GT(checked, 300);
+    EXPECT_GE(matching, int(0.95 * checked)) << matching << " of " << checked << " pixels show the port's count";
+    EXPECT_GT(distinct, 20) << "the count changes across the pane (mortar, bricks, view angle)";
 }
