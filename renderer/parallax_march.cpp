@@ -452,6 +452,7 @@ maps::Image8 cross_section_plot(const MarchResult& r, const CrossSection& c, con
     }
     view.series.push_back(series("hit", {c.hit.x}, {c.hit.y}, PlotStyle::Markers));
     view.series.push_back(series("true hit", {c.true_hit.x}, {c.true_hit.y}, PlotStyle::Markers));
+    view.series.back().marker_radius = 6;  // a wider ring: the hit shows inside it when they meet
     shadow.series.push_back(series("hit", {0.0}, {c.hit.y}, PlotStyle::Markers));
     shadow.series.push_back(series("true hit", {}, {}, PlotStyle::Markers));
     std::vector<double> sx, sy;

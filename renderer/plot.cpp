@@ -116,9 +116,11 @@ void draw_line_plot(maps::Image8& img, int x, int y, int width, int height, cons
         };
         for (size_t i = 0; i < xs.size(); ++i) {
             if (!drawable(i)) continue;
-            if (series.style == PlotStyle::Markers) {  // a ring, so a marker on a line stays visible
-                fill_rect(img, px(xs[i]) - 3, py(v[i]) - 3, 7, 7, c);
-                fill_rect(img, px(xs[i]) - 1, py(v[i]) - 1, 3, 3, kBackground);
+            if (series.style == PlotStyle::Markers) {  // a square ring two pixels wide: what lies inside stays visible
+                const int r = std::max(series.marker_radius, 2), x0 = px(xs[i]) - r, y0 = py(v[i]) - r,
+                          side = 2 * r + 1;
+                fill_rect(img, x0, y0, side, 2, c), fill_rect(img, x0, y0 + side - 2, side, 2, c);
+                fill_rect(img, x0, y0, 2, side, c), fill_rect(img, x0 + side - 2, y0, 2, side, c);
                 continue;
             }
             if (series.style == PlotStyle::LineAndDots) fill_rect(img, px(xs[i]) - 2, py(v[i]) - 2, 5, 5, c);

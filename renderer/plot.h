@@ -21,6 +21,7 @@ struct PlotSeries {
     /// Its own x values, one per y (within the plot's x range); empty: the plot's x.
     std::vector<double> x{};
     PlotStyle style = PlotStyle::LineAndDots;
+    int marker_radius = 3;  ///< Markers: the ring's half size in pixels (a larger ring shows around a smaller one)
 };
 
 struct LinePlot {
