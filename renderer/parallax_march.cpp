@@ -37,6 +37,17 @@ namespace {
 
 int wrap(int i, int n) { return ((i % n) + n) % n; }
 
+/// A uv the texel arithmetic below can take without overflowing an int: a degenerate uv frame (a triangle with
+/// no uv area) makes the ray's uv infinite or NaN, which the GPU samples as something and C++ may not convert.
+/// Only such values are moved (into [0, 1), or to 0): ordinary ones keep the GPU's arithmetic.
+glm::vec2 safe_uv(glm::vec2 uv) {
+    for (int k = 0; k < 2; ++k) {
+        if (!std::isfinite(uv[k])) uv[k] = 0.0f;
+        else if (std::abs(uv[k]) > 1e6f) uv[k] -= std::floor(uv[k]);
+    }
+    return uv;
+}
+
 /// Image texel at GL column x, GL row y (row 0 at the bottom: the image's last row), repeating.
 float gl_texel(const maps::ImageF& image, int x, int y_gl) {
     return image.at(wrap(x, image.width), image.height - 1 - wrap(y_gl, image.height));
@@ -121,6 +132,7 @@ private:
 }  // namespace
 
 float bilinear_repeat(const maps::ImageF& image, glm::vec2 uv) {
+    uv = safe_uv(uv);
     const float x = uv.x * float(image.width) - 0.5f, y = uv.y * float(image.height) - 0.5f;
     const float x0f = std::floor(x), y0f = std::floor(y);
     const float fx = x - x0f, fy = y - y0f;
@@ -131,6 +143,7 @@ float bilinear_repeat(const maps::ImageF& image, glm::vec2 uv) {
 }
 
 float nearest_repeat(const maps::ImageF& image, glm::vec2 uv) {
+    uv = safe_uv(uv);
     return gl_texel(image, int(std::floor(uv.x * float(image.width))), int(std::floor(uv.y * float(image.height))));
 }
 
@@ -197,7 +210,8 @@ std::optional<float> true_intersection(const MarchRay& ray, const MarchMaps& map
     };
     if (gap(0.0f) <= 0.0f) return 0.0f;
     const glm::vec2 texels = ray.uv_per_depth * glm::vec2(float(maps.heights->width), float(maps.heights->height));
-    const int steps = std::clamp(int(std::ceil(glm::length(texels) * 32.0f)), 256, 1 << 20);
+    const double want = std::ceil(double(glm::length(texels)) * 32.0);  // NaN for a degenerate uv frame
+    const int steps = std::isfinite(want) ? int(std::clamp(want, 256.0, double(1 << 20))) : 256;
     float prev = 0.0f;
     for (int i = 1; i <= steps; ++i) {
         const float d = float(double(i) / steps);

@@ -117,3 +117,17 @@ TEST(InspectPort, CrossSectionPlotMatchesGolden) {
                                                           "POM min_steps=6 max_steps=10 at 10,60", 320, 220);
     EXPECT_TRUE(test::matches_golden("lab", "inspect_pom_plane", img, {}));
 }
+
+TEST(InspectPort, DegenerateUvFramesSampleSomewhereInsteadOfOverflowing) {
+    // A triangle with no uv area gives the shader an infinite uv frame; the port must still return (the
+    // sanitizer build fails on an out-of-range float-to-int conversion) and reads a texel of the map.
+    const PlaneScene s;
+    renderer::MarchFragment f;
+    f.dpdu = f.dpdv = glm::vec3(0.0f);
+    f.camera = glm::vec4(0.3f, 1.0f, 0.2f, 1.0f);
+    for (const char* id : {"pom", "relief", "parallax"}) {
+        const renderer::MarchResult r = renderer::march_pixel(id, renderer::default_param_values().at(id), f, s.maps);
+        EXPECT_GT(r.fetches, 0) << id;
+    }
+    EXPECT_TRUE(std::isfinite(renderer::bilinear_repeat(*s.maps.heights, glm::vec2(std::nanf(""), 1e30f))));
+}
