@@ -29,10 +29,11 @@ struct Agreement {
     std::vector<double> errors;
 };
 
-// The port follows the shader's float arithmetic, but the two differ in the last bits: the GPU's bilinear
-// weights (llvmpipe filters R16 in fixed point, 8 fractional bits of the weight) and its derivative-based uv
-// frame against the port's exact one. A one-ulp difference can flip a layer test at a near tie, moving a steep
-// hit by a whole layer; so the tolerance is per pixel and a share of the pixels may exceed it.
+// The port follows the shader's float arithmetic, but the two differ in the last bits: the texture unit's
+// bilinear filtering (its weights' precision is the driver's; measured medians of 0.001-0.004 texels suggest
+// llvmpipe's are coarser than float), its derivative-based uv frame against the port's exact one, and the
+// order of float operations. A last-bit difference can flip a layer test at a near tie, moving a steep hit by a
+// whole layer; so the tolerance is per pixel and a share of the pixels may exceed it.
 constexpr double kToleranceTexels = 0.05;
 constexpr double kWorstTexels = 0.5;  // no pixel's hit jumps further (a whole layer would be 1 to 30 texels)
 
