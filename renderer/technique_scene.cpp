@@ -9,6 +9,7 @@
 #include "mesh/primitives.h"
 #include "mesh/subdivision.h"
 #include "mesh/tangents.h"
+#include "renderer/parallax_march.h"
 #include "renderer/technique_maps.h"
 #include "shaders/common/shared_layout.h"
 
@@ -418,21 +419,7 @@ float TechniqueSceneData::displacement_height(const mesh::Vertex& v, const mesh:
 }
 
 float TechniqueSceneData::sample_height(glm::vec2 uv) const {
-    // GL_LINEAR + GL_REPEAT on a texture whose row 0 (GL) is the image's last row.
-    const int w = heights.width, h = heights.height;
-    const float x = uv.x * float(w) - 0.5f;
-    const float y_gl = uv.y * float(h) - 0.5f;
-    const float x0f = std::floor(x), y0f = std::floor(y_gl);
-    const float fx = x - x0f, fy = y_gl - y0f;
-    auto at = [&](int xi, int yi_gl) {
-        xi = ((xi % w) + w) % w;
-        yi_gl = ((yi_gl % h) + h) % h;
-        return heights.at(xi, h - 1 - yi_gl);
-    };
-    const int x0 = int(x0f), y0 = int(y0f);
-    const float a = at(x0, y0) * (1 - fx) + at(x0 + 1, y0) * fx;
-    const float b = at(x0, y0 + 1) * (1 - fx) + at(x0 + 1, y0 + 1) * fx;
-    return a * (1 - fy) + b * fy;
+    return bilinear_repeat(heights, uv);  // GL_LINEAR + GL_REPEAT, as the GPU samples the height map
 }
 
 void TechniqueScene::bind_maps(GLuint program, unsigned needs, const SceneProgramUniforms& u) const {
