@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Builds Relief with warnings as errors and runs every test (the README's test command; .ci/run calls it),
 # then the sanitizer run (scripts/sanitize.sh: the sanitize preset, its cpu, cli and gl tests less
-# tests/sanitizers/skip.txt; opt-in with RELIEF_CI_SANITIZE=1 until its full pass is measured green) and
-# each fuzz target for 30 s (scripts/fuzz.sh, built in the same sanitize tree: one clang build serves both).
-# Extra arguments go to the main ctest run. RELIEF_CI_QUICK=1 stops after the main tests.
+# tests/sanitizers/skip.txt) and each fuzz target for 30 s (scripts/fuzz.sh, built in the same sanitize
+# tree: one clang build serves both). Extra arguments go to the main ctest run.
+# For developers: RELIEF_CI_QUICK=1 stops after the main tests; RELIEF_CI_NO_SANITIZE=1 skips the sanitizer
+# tests but still fuzzes (CI sets neither).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 phase_start=$SECONDS
@@ -27,7 +28,7 @@ phase "tests (ci preset)"
 if [[ -n "${RELIEF_CI_QUICK:-}" ]]; then exit 0; fi
 # The sanitize preset (clang, ASan + UBSan, every report fatal) builds the libraries, the tests and the
 # libFuzzer targets (RELIEF_BUILD_FUZZERS); its cpu, cli and gl tests run less the written skip list.
-if [[ -n "${RELIEF_CI_SANITIZE:-}" ]]; then
+if [[ -z "${RELIEF_CI_NO_SANITIZE:-}" ]]; then
   bash scripts/sanitize.sh
   phase "sanitize build + tests"
 fi
