@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/input_file.h"
 #include "maps/image_io_internal.h"
+#include "maps/image_limits.h"
 
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
@@ -36,6 +37,7 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -46,12 +48,22 @@
 
 namespace relief::maps {
 
+namespace {
+std::atomic<std::uint64_t> g_max_image_pixels{kDefaultMaxImagePixels};
+}
+
+void set_max_image_pixels(std::uint64_t pixels) { g_max_image_pixels = std::max<std::uint64_t>(pixels, 1); }
+std::uint64_t max_image_pixels() { return g_max_image_pixels; }
+
 void detail::check_dimensions(const std::string& path, long long w, long long h) {
     if (w <= 0 || h <= 0) throw file_error(path, "image has zero size");
     if (w > kMaxImageDimension || h > kMaxImageDimension) {
         throw file_error(path, "image is " + std::to_string(w) + "x" + std::to_string(h) + ", over the limit of " +
                                    std::to_string(kMaxImageDimension) + " per side");
     }
+    if (const std::uint64_t cap = max_image_pixels(); std::uint64_t(w) * std::uint64_t(h) > cap)
+        throw file_error(path, "image is " + std::to_string(w) + "x" + std::to_string(h) +
+                                   ", over this process's limit of " + std::to_string(cap) + " pixels");
 }
 
 std::string find_text(const ImageText& text, const std::string& key) {

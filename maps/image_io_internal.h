@@ -9,7 +9,7 @@
 
 namespace relief::maps::detail {
 
-/// Throws file_error unless 0 < w, h <= kMaxImageDimension.
+/// Throws file_error unless 0 < w, h <= kMaxImageDimension and w * h <= max_image_pixels() (image_limits.h).
 void check_dimensions(const std::string& path, long long w, long long h);
 
 /// Decodes a PNG held in memory with libpng (any bit depth, palette, grey, alpha, interlace); 16-bit files

@@ -3,6 +3,7 @@
 // by libpng, JPEG through libjpeg-turbo, Radiance .hdr, and inputs that used to hang a reader.
 #include "core/error.h"
 #include "maps/image_io.h"
+#include "maps/image_limits.h"
 #include "maps/operations.h"
 #include "tests/support/error_text.h"
 #include "tests/support/test_paths.h"
@@ -172,6 +173,27 @@ TEST(PngCodec, TextChunksAreReadBack) {
     EXPECT_EQ(find_text(l.text, "Relief.NormalConvention"), "directx (-Y green)");
     EXPECT_EQ(find_text(l.text, "Comment"), "a b=c");
     EXPECT_NE(error_of([&] { save_png(path, Image8(2, 2, 1), {{"", "x"}}); }).find("keyword"), std::string::npos);
+}
+
+TEST(ImageInput, APixelCapRefusesLargerImagesAtTheirHeaderInEveryFormat) {
+    // The fuzz targets' cap (maps/image_limits.h): a 32x16 image is refused under a cap of 511 pixels with
+    // one line, whatever its format, and loads under 512; the default accepts kMaxImageDimension squared.
+    EXPECT_EQ(max_image_pixels(), std::uint64_t(kMaxImageDimension) * kMaxImageDimension);
+    const Image8 img = test_pattern<std::uint8_t>(32, 16, 3, 5, 255);
+    const std::string png = out_dir() + "/cap.png", tif = out_dir() + "/cap.tif", exr = out_dir() + "/cap.exr";
+    save_png(png, img);
+    save_tiff(tif, img);
+    save_exr(exr, to_float(img));
+    struct Restore {
+        ~Restore() { set_max_image_pixels(kDefaultMaxImagePixels); }
+    } restore;
+    set_max_image_pixels(511);
+    for (const std::string& path : {png, tif, exr})
+        EXPECT_NE(error_of([&] { load_image(path); }).find("32x16, over this process's limit of 511 pixels"),
+                  std::string::npos)
+            << path;
+    set_max_image_pixels(512);
+    for (const std::string& path : {png, tif, exr}) EXPECT_EQ(load_image(path).image.width, 32) << path;
 }
 
 TEST(JpegCodec, DecodesWithLibjpegTurboAndRefusesTruncation) {
