@@ -18,8 +18,14 @@ add_library(relief_warnings INTERFACE)
 target_compile_options(relief_warnings INTERFACE -Wall -Wextra $<$<BOOL:${RELIEF_WARNINGS_AS_ERRORS}>:-Werror>)
 if(RELIEF_ENABLE_ASAN)
   # Every report stops the run (-fno-sanitize-recover: UBSan's halt_on_error). float-cast-overflow is part of
-  # clang's "undefined" group but not of GCC's, so it is named.
+  # clang's "undefined" group but not of GCC's, so it is named. With clang, unsigned-integer-overflow too
+  # (well-defined, but almost always a size bug here): system headers are ignored by path
+  # (tests/sanitizers/ubsan_ignorelist.txt), Relief's intended wraps marked with RELIEF_INTENDED_WRAP.
   set(relief_sanitizers address,undefined,float-cast-overflow)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    string(APPEND relief_sanitizers ",unsigned-integer-overflow")
+    add_compile_options(-fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/tests/sanitizers/ubsan_ignorelist.txt)
+  endif()
   add_compile_options(-fsanitize=${relief_sanitizers} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${relief_sanitizers})
   # Keeps Mesa's driver mapped until exit so LeakSanitizer can name it (cmake/asan_pin_gl_driver.c); the

@@ -4,6 +4,7 @@
 #include "bake/ray_scene.h"
 #include "bake/uv_layout.h"
 #include "core/error.h"
+#include "core/intended_wrap.h"
 #include "mesh/tangents.h"
 
 #include <glm/gtc/constants.hpp>
@@ -78,13 +79,18 @@ size_t count_hard_edges(const mesh::Mesh& m) {
 float bounds_diagonal(const mesh::Mesh& m) { return glm::length(mesh::compute_bounds(m).extent()); }
 
 /// Small deterministic hash -> [0,1) for AO directions.
-float hash01(std::uint32_t x) {
+RELIEF_INTENDED_WRAP float hash01(std::uint32_t x) {
     x ^= x >> 16;
     x *= 0x7feb352du;
     x ^= x >> 15;
     x *= 0x846ca68bu;
     x ^= x >> 16;
     return float(x >> 8) * (1.0f / 16777216.0f);
+}
+
+/// The AO direction seed of texel `i`, sample `k`, ray `r`: a 32-bit product that wraps on purpose.
+RELIEF_INTENDED_WRAP std::uint32_t ao_seed(size_t i, size_t k, int r) {
+    return std::uint32_t(i * 977u + std::uint32_t(k * 131 + size_t(r)) * 7919u);
 }
 
 glm::vec3 cosine_direction(glm::vec3 n, float r1, float r2) {
@@ -695,7 +701,7 @@ private:
                     const glm::vec3 origin = hp + nh * (1e-4f * reach_.low_diag);
                     const size_t i = size_t(y0) * size_t(W) + x;
                     for (int r = 0; r < ao_per_sample_; ++r) {
-                        const std::uint32_t seed = std::uint32_t(i * 977u + std::uint32_t(k * 131 + size_t(r)) * 7919u);
+                        const std::uint32_t seed = ao_seed(i, k, r);
                         const glm::vec3 d = cosine_direction(nh, hash01(seed), hash01(seed ^ 0x9e3779b9u));
                         s.ao_sum[x] += scene_.occluded(origin, d, 0.0f, reach_.ao_distance) ? 0.0f : 1.0f;
                         ++s.ao_count[x];

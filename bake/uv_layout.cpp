@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "bake/uv_layout.h"
 
+#include "core/intended_wrap.h"
+
 #include <tbb/parallel_for.h>
 
 #include <array>
@@ -20,7 +22,7 @@ namespace {
 std::vector<std::uint8_t> copy_weights(const std::vector<UvTriangle>& tris) {
     using Key = std::array<std::uint32_t, 6>;
     struct KeyHash {
-        size_t operator()(const Key& k) const {
+        RELIEF_INTENDED_WRAP size_t operator()(const Key& k) const {  // FNV-1a
             size_t h = 1469598103934665603ull;
             for (std::uint32_t v : k) h = (h ^ v) * 1099511628211ull;
             return h;
@@ -45,7 +47,8 @@ std::vector<std::uint8_t> copy_weights(const std::vector<UvTriangle>& tris) {
     std::vector<std::uint8_t> weight(tris.size(), 0);
     std::unordered_map<Key, Copies, KeyHash> seen;  // scanning from the end: the first seen is the last copy
     seen.reserve(tris.size());
-    for (size_t f = tris.size(); f-- > 0;) {
+    for (size_t f = tris.size(); f > 0;) {  // --f first: f never wraps below 0 (unsigned-integer-overflow)
+        --f;
         if (tris[f].area2 == 0.0f) continue;
         const auto [it, first] = seen.try_emplace(key(tris[f]), Copies{std::uint32_t(f), 0});
         it->second.count = std::uint8_t(std::min(2, it->second.count + 1));
@@ -128,7 +131,8 @@ TexelOwners rasterise_uv_layout(const std::vector<UvTriangle>& tris, int width, 
         int band_open = width * band_rows;
         size_t band_visits = 0;
         const std::vector<std::uint32_t>& list = band_triangles[size_t(band)];
-        for (size_t k = list.size(); k-- > 0 && band_open > 0;) {
+        for (size_t k = list.size(); k > 0 && band_open > 0;) {  // --k first: k never wraps below 0
+            --k;
             const std::uint32_t f = list[k];
             const UvTriangle& t = tris[f];
             const TexelRect& r = rects[f];

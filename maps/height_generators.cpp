@@ -2,6 +2,7 @@
 #include "maps/height_generators.h"
 
 #include "core/error.h"
+#include "core/intended_wrap.h"
 
 #include <algorithm>
 #include <cmath>
@@ -69,7 +70,7 @@ struct OctavePlan {
     int shift_x, shift_y;  // whole-cell offsets from the seed
 };
 
-std::vector<OctavePlan> plan_octaves(const FbmOptions& o) {
+RELIEF_INTENDED_WRAP std::vector<OctavePlan> plan_octaves(const FbmOptions& o) {  // the seed's product wraps
     std::vector<OctavePlan> plan;
     double f = o.frequency, a = 1;
     for (int i = 0; i < o.octaves; ++i) {
@@ -162,7 +163,7 @@ void check_fbm(const FbmOptions& o) {
 
 }  // namespace
 
-std::uint64_t mix_bits(std::uint64_t x) {
+RELIEF_INTENDED_WRAP std::uint64_t mix_bits(std::uint64_t x) {
     x += 0x9E3779B97F4A7C15ull;
     x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
     x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;

@@ -273,7 +273,8 @@ void huffman_lengths(const std::uint32_t* freq, int n, int limit, std::uint8_t* 
         }
         std::vector<int> depth(2 * m - 1, 0);
         int longest = 0;
-        for (size_t i = 2 * m - 2; i-- > 0;) {
+        for (size_t i = 2 * m - 2; i > 0;) {  // from the root down; --i first: i never wraps below 0
+            --i;
             depth[i] = depth[size_t(parent[i])] + 1;
             if (i < m) longest = std::max(longest, depth[i]);
         }

@@ -8,6 +8,7 @@
 #include "bake/ray_scene.h"
 #include "bake/uv_layout.h"
 #include "core/error.h"
+#include "core/intended_wrap.h"
 #include "mesh/checked_size.h"
 #include "mesh/isolated_load.h"
 #include "mesh/mesh_io.h"
@@ -493,7 +494,7 @@ TEST(BadMeshes, SkippingFinalTexelsKeepsTheOwners) {
     constexpr int W = 24, H = 20;
     std::vector<bake::UvTriangle> tris;
     std::uint32_t seed = 12345;
-    const auto rnd = [&seed] {
+    const auto rnd = [&seed]() RELIEF_INTENDED_WRAP {  // an LCG: wraps on purpose
         seed = seed * 1664525u + 1013904223u;
         return float(seed >> 8) / 16777216.0f;
     };

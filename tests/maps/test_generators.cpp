@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Height generators: Perlin against Ken Perlin's reference, tiling, determinism.
 #include "core/error.h"
+#include "core/intended_wrap.h"
 #include "maps/height_generators.h"
 
 #include <gtest/gtest.h>
@@ -218,7 +219,7 @@ TEST(Generators, SameSeedSameBytesAcrossRunsAndBuilds) {
     // FNV-1a of the float bytes, recorded once (dev and ci builds agree: no fast-math, no FMA contraction
     // in baseline x86-64 code). A change here means saved maps would differ from before: regenerate only
     // on purpose.
-    auto fnv = [](const ImageF& img) {
+    auto fnv = [](const ImageF& img) RELIEF_INTENDED_WRAP {
         std::uint64_t h = 1469598103934665603ull;
         const auto* p = reinterpret_cast<const unsigned char*>(img.pixels.data());
         for (size_t i = 0; i < img.pixels.size() * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;

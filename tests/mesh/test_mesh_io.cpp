@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Mesh loading (tinygltf, Assimp) and saving; what a file lacks is reported; bad files are one-line errors.
 #include "core/error.h"
+#include "core/intended_wrap.h"
 #include "mesh/mesh_io.h"
 #include "mesh/primitives.h"
 #include "mesh/tangents.h"
@@ -74,7 +75,7 @@ LoadedMesh reference_load_obj(const std::string& path) {
         bool operator==(const Corner&) const = default;
     };
     struct CornerHash {
-        size_t operator()(const Corner& c) const {
+        RELIEF_INTENDED_WRAP size_t operator()(const Corner& c) const {
             return size_t(std::uint64_t(c.v) * 0x9E3779B97F4A7C15ull ^ std::uint64_t(c.t) * 0xC2B2AE3D27D4EB4Full ^ std::uint64_t(c.n) * 0x165667B19E3779F9ull);
         }
     };
