@@ -17,6 +17,8 @@
 #include "mesh/mesh.h"
 #include "renderer/program_desc.h"
 
+#include <glm/vec4.hpp>
+
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -91,6 +93,10 @@ struct DrawInputs {
     const TechniqueScene& scene;
     const ParamValues& params;   ///< this technique's values
     int width = 0, height = 0;   ///< target size in pixels (for the aspect ratio and screen-space metrics)
+    /// Alpha > 0: draw the technique's own triangles as lines of this sRGB colour over what the target holds
+    /// (depth-tested against it, nothing else written): the triangles the GPU really made, the displaced ones
+    /// of VS, GS, tessellation and the truth, the base mesh of the others (common/output.glsl).
+    glm::vec4 wire_color{0.0f};
 };
 
 /// A technique ready to draw: programs built, per-technique GPU data (dense or displaced meshes) made on

@@ -99,13 +99,35 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const bool fetches = settings.debug_view == DebugView::Fetches;  // technique panes, the parallax family counting
     const bool technique =
         (settings.debug_view == DebugView::Off || fetches) && frame.scene && pane.source->ensure_built();
+    const bool tessellated = technique && pane.source->info().mesh_form == renderer::MeshForm::Patches;
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
     const auto drawn = frame.drawn_values.find(pane.source->id());
     if (technique && drawn != frame.drawn_values.end()) {
+        // What the GPU assembled (GL_PRIMITIVES_GENERATED), read a frame or more later when it is available, so
+        // the count never waits for the GPU.
+        if (!pane.primitives_query) pane.primitives_query = renderer::gl::create_query(GL_PRIMITIVES_GENERATED);
+        if (pane.primitives_pending) {
+            GLuint available = 0;
+            glGetQueryObjectuiv(pane.primitives_query.id(), GL_QUERY_RESULT_AVAILABLE, &available);
+            if (available) {
+                GLuint64 count = 0;
+                glGetQueryObjectui64v(pane.primitives_query.id(), GL_QUERY_RESULT, &count);
+                pane.primitives_generated = count;
+                pane.primitives_pending = false;
+            }
+        }
+        const bool count_primitives = !pane.primitives_pending;
+        if (count_primitives) glBeginQuery(GL_PRIMITIVES_GENERATED, pane.primitives_query.id());
         pane.triangles = (fetches ? pane.source->draw_fetch_view(*frame.scene, drawn->second, rect.width, rect.height)
                                   : pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height))
                              .triangles_drawn;
+        if (count_primitives) glEndQuery(GL_PRIMITIVES_GENERATED), pane.primitives_pending = true;
+        // The wireframe of what the technique drew: its displaced triangles, not the base mesh. Not yet for
+        // tessellation: llvmpipe rasterises tessellated triangles in line mode as lines across the whole pane
+        // (Mesa 22.3), so its pane keeps the base mesh's lines (below) until a geometry-shader line pass does it.
+        if (settings.wireframe && !tessellated)
+            pane.source->draw_wireframe(*frame.scene, drawn->second, rect.width, rect.height, kWireframeColor);
         if (std::optional<std::string> refused = pane.source->take_new_budget_error())
             frame.messages.add(MessageLevel::Error, *refused);
     } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
@@ -126,11 +148,12 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         }
         pane.triangles = frame.mesh_triangles;
     }
-    if (settings.wireframe || settings.show_normals || settings.show_tangents || settings.show_bitangents ||
+    const bool base_wireframe = settings.wireframe && (!technique || tessellated);  // else drawn above
+    if (base_wireframe || settings.show_normals || settings.show_tangents || settings.show_bitangents ||
         settings.debug_view == DebugView::TbnBasis) {
         pane.target.bind();
         bind_own_uniforms(view, rect.width, rect.height, frame);
-        draw_overlays(frame);
+        draw_overlays(frame, base_wireframe);
     }
     pane.timer->end();
     pane.timing_source = pane.timer->source();
@@ -186,15 +209,15 @@ void PaneRenderer::draw_debug_view(const PaneFrame& frame) {
     glUseProgram(0);
 }
 
-void PaneRenderer::draw_overlays(const PaneFrame& frame) {
+void PaneRenderer::draw_overlays(const PaneFrame& frame, bool base_wireframe) {
     const ViewerSettings& settings = frame.settings;
-    if (settings.wireframe && solid_program_.ensure_built()) {
+    if (base_wireframe && solid_program_.ensure_built()) {
         renderer::apply(renderer::PipelineState{.depth_write = false, .wireframe = true});
         glDepthFunc(GL_LEQUAL);
         glEnable(GL_POLYGON_OFFSET_LINE);
         glPolygonOffset(-1.0f, -1.0f);
         glUseProgram(solid_program_.id());
-        glProgramUniform4f(solid_program_.id(), 0, 0.95f, 0.85f, 0.25f, 1.0f);
+        glProgramUniform4f(solid_program_.id(), 0, kWireframeColor.r, kWireframeColor.g, kWireframeColor.b, 1.0f);
         frame.mesh.draw();
         glDisable(GL_POLYGON_OFFSET_LINE);
         glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);

@@ -27,6 +27,9 @@
 namespace relief::viewer {
 
 /// One shown pane.
+/// The wireframe overlay's colour (sRGB), for the base mesh and for the triangles a technique generated.
+inline constexpr glm::vec3 kWireframeColor{0.95f, 0.85f, 0.25f};
+
 struct Pane {
     TechniquePane* source = nullptr;
     renderer::RenderTarget target;
@@ -34,6 +37,10 @@ struct Pane {
     SmoothedCost cost;
     renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
     std::uint64_t triangles = 0;
+    /// GL_PRIMITIVES_GENERATED of the pane's last counted draw (0 until a result is in), read without waiting.
+    std::uint64_t primitives_generated = 0;
+    renderer::gl::Query primitives_query;
+    bool primitives_pending = false;
     renderer::PaneError error;
     bool error_against_shadowed_truth = false;  ///< measured against the self-shadowed truth (its shadows are on)
 };
@@ -82,7 +89,9 @@ private:
     void apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame& frame);
     void bind_own_uniforms(const renderer::SceneView& view, int width, int height, const PaneFrame& frame);
     void draw_debug_view(const PaneFrame& frame);
-    void draw_overlays(const PaneFrame& frame);
+    /// Normals, tangents, bitangents; the base mesh's wireframe too when `base_wireframe` (panes that are not a
+    /// technique's: technique panes draw their own generated triangles, TechniquePane::draw_wireframe).
+    void draw_overlays(const PaneFrame& frame, bool base_wireframe);
 
     bool timer_queries_trustworthy_ = false;
     std::vector<Pane> panes_;

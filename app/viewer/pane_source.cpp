@@ -79,6 +79,16 @@ renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, c
     }
 }
 
+void TechniquePane::draw_wireframe(const renderer::TechniqueScene& scene, const ParamValues& values, int width,
+                                   int height, glm::vec3 color) {
+    if (!technique_ || !budget_error_.empty()) return;
+    try {
+        technique_->draw(renderer::DrawInputs{
+            .scene = scene, .params = values, .width = width, .height = height, .wire_color = glm::vec4(color, 1.0f)});
+    } catch (const renderer::PaneOverBudget&) {  // draw() has said so already
+    }
+}
+
 renderer::DrawStats TechniquePane::draw_fetch_view(const renderer::TechniqueScene& scene, const ParamValues& values,
                                                    int width, int height) {
     if (!fetch_view_ && technique_ && renderer::is_parallax_technique(info_.id)) {

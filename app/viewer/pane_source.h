@@ -38,6 +38,10 @@ public:
 
     /// Clears the bound framebuffer (alpha 0 = uncovered) and draws. No-op without a built technique.
     renderer::DrawStats draw(const renderer::TechniqueScene& scene, const ParamValues& values, int width, int height);
+    /// Draws the technique's own triangles as lines of `color` (sRGB) over the bound framebuffer, after draw():
+    /// the generated geometry (renderer::DrawInputs::wire_color). No-op without a built technique or over budget.
+    void draw_wireframe(const renderer::TechniqueScene& scene, const ParamValues& values, int width, int height,
+                        glm::vec3 color);
     /// The fetch-count debug view (renderer/fetch_view.h) of a parallax-family technique: its program counting
     /// its height reads, built on first use; anything else (or a failed build) draws as draw() does.
     renderer::DrawStats draw_fetch_view(const renderer::TechniqueScene& scene, const ParamValues& values, int width,

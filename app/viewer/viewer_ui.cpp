@@ -381,11 +381,18 @@ void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes,
         std::string text = p.source->info().short_name;
         if (settings.debug_view != DebugView::Off) text += " | debug: " + std::string(to_string(settings.debug_view));
         char line[160];
+        // The GPU's own count once a GL_PRIMITIVES_GENERATED result is in (labelled as such, as relief render
+        // does), else the technique's estimate.
+        char tris[64];
+        if (p.primitives_generated > 0)
+            std::snprintf(tris, sizeof tris, "%llu prims generated",
+                          static_cast<unsigned long long>(p.primitives_generated));
+        else std::snprintf(tris, sizeof tris, "%llu tris", static_cast<unsigned long long>(p.triangles));
         if (deterministic || !p.cost.valid) {
-            std::snprintf(line, sizeof line, "\n%llu tris", static_cast<unsigned long long>(p.triangles));
+            std::snprintf(line, sizeof line, "\n%s", tris);
         } else {
-            std::snprintf(line, sizeof line, "\n%.2f ms (%s)  %llu tris", p.cost.milliseconds, renderer::timing_source_name(p.timing_source),
-                          static_cast<unsigned long long>(p.triangles));
+            std::snprintf(line, sizeof line, "\n%.2f ms (%s)  %s", p.cost.milliseconds,
+                          renderer::timing_source_name(p.timing_source), tris);
         }
         text += line;
         if (settings.error_heat_map && p.error.measured) {  // every error kind, as `relief render` labels them

@@ -192,8 +192,18 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;
     if (patches) state.patch_vertices = 3;
+    const bool wire = in.wire_color.a > 0.0f;
+    if (wire) state.wireframe = true, state.depth_write = false;
     apply(state);
+    if (wire) {  // over the pane's own picture: its lines win the depth test against its own surface
+        glDepthFunc(GL_LEQUAL);
+        glEnable(GL_POLYGON_OFFSET_LINE);
+        glPolygonOffset(-1.0f, -1.0f);
+    }
     glUseProgram(program);
+    // Set on every draw: a program keeps its uniforms, and the next picture must not come out as lines' colour.
+    glUniform4f(glGetUniformLocation(program, "u_wire_color"), in.wire_color.r, in.wire_color.g, in.wire_color.b,
+                in.wire_color.a);
     if (patches && tess_vertex_limit_ > 0) {
         // Split so no draw generates more vertices than the driver indexes (see GlInfo).
         const double level = config_.max_patch_level ? config_.max_patch_level(in.params) : 64.0;
@@ -206,6 +216,10 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     }
     glUseProgram(0);
     glBindVertexArray(0);
+    if (wire) {
+        glDisable(GL_POLYGON_OFFSET_LINE);
+        glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    }
 
     DrawStats stats;
     stats.triangles_submitted = mesh->triangle_count();

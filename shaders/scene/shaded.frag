@@ -13,6 +13,7 @@ in VertexData {
 
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_surface_uv;  // as techniques/common/output.glsl: the uv this pixel shows
+uniform vec4 u_wire_color;                      // as techniques/common/output.glsl: lines' colour when a > 0
 
 void main() {
 #ifdef SHADING_FLAT
@@ -23,6 +24,6 @@ void main() {
     if (!gl_FrontFacing) n = -n;
 #endif
     vec3 color = shade(n, fs_in.world_position, surface_albedo(fs_in.uv), 1.0);
-    out_color = vec4(linear_to_srgb(color), 1.0);
+    out_color = u_wire_color.a > 0.0 ? vec4(u_wire_color.rgb, 1.0) : vec4(linear_to_srgb(color), 1.0);
     out_surface_uv = vec4(fs_in.uv, 0.0, 1.0);
 }

@@ -4,7 +4,9 @@
 #include "common/color.glsl"
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out vec4 out_surface_uv;
+// Alpha > 0: the pass draws the technique's triangles as lines of this sRGB colour (renderer::DrawInputs).
+uniform vec4 u_wire_color;
 void write_color(vec3 linear_color, vec2 surface_uv) {
-    out_color = vec4(linear_to_srgb(linear_color), 1.0);
+    out_color = u_wire_color.a > 0.0 ? vec4(u_wire_color.rgb, 1.0) : vec4(linear_to_srgb(linear_color), 1.0);
     out_surface_uv = vec4(surface_uv, 0.0, 1.0);
 }

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: MIT
+// The viewer's wireframe shows what the GPU drew (issue 11 item 5): a displacement pane's generated triangles,
+// not the base mesh, and pane labels count what was assembled with GL_PRIMITIVES_GENERATED. Before, every
+// pane's wireframe was the base mesh, so the VS pane showed the same 512 plane triangles as Phong.
+#include "app/viewer/hosts.h"
+#include "app/viewer/viewer.h"
+#include "tests/support/gl_test.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace relief;
+using namespace relief::viewer;
+
+namespace {
+
+class ViewerWireframe : public test::GlTest {
+protected:
+    renderer::ShaderLibrary library{renderer::default_shader_root()};
+};
+
+/// Pixels of `image` inside [x0, x1) with the wireframe colour (within 2 codes per channel).
+int wire_pixels(const maps::Image8& image, int x0, int x1) {
+    const int r = int(std::lround(kWireframeColor.r * 255.0f)), g = int(std::lround(kWireframeColor.g * 255.0f)),
+              b = int(std::lround(kWireframeColor.b * 255.0f));
+    int n = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = x0; x < x1; ++x)
+            n += std::abs(image.at(x, y, 0) - r) <= 2 && std::abs(image.at(x, y, 1) - g) <= 2 &&
+                 std::abs(image.at(x, y, 2) - b) <= 2;
+    return n;
+}
+
+}  // namespace
+
+TEST_F(ViewerWireframe, DisplacementPanesShowTheTrianglesTheyGenerated) {
+    HeadlessHost host(1280, 480);
+    ViewerOptions o;
+    o.deterministic = true;
+    o.mesh = "plane";
+    o.panes = {"phong", "vs"};
+    o.layout = PaneLayout::Grid;
+    o.parameter_overrides = {"vs.density=3"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().wireframe = true;
+    maps::Image8 frame;
+    for (int i = 0; i < 4; ++i) frame = host.render(viewer);  // the scene is prepared, then the counts come in
+    ASSERT_EQ(viewer.panes().size(), 2u);
+    // Side by side, phong on the left. The plane is 512 triangles; VS displacement at density 3 draws 9 times
+    // as many, displaced.
+    const int phong = wire_pixels(frame, 0, 640), vs = wire_pixels(frame, 640, 1280);
+    EXPECT_GT(phong, 500) << "the base mesh's lines are drawn";
+    EXPECT_GT(vs, 2 * phong) << "the dense displaced triangles' lines, not the base mesh's";
+    EXPECT_EQ(viewer.panes()[0].primitives_generated, 512u);
+    EXPECT_EQ(viewer.panes()[1].primitives_generated, 512u * 9u);
+}
