@@ -8,6 +8,7 @@
 #include "core/input_file.h"
 #include "mesh/primitives.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/variant_panes.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -30,26 +31,31 @@ CommandSpec view_command() {
     CommandSpec c;
     c.name = "view";
     c.summary = "the interactive viewer: every technique and map generator live, with frame costs (needs a display)";
-    c.synopsis = "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--pane ID]... [--view Y,P[,D]] [--ortho] [--light AZ,EL] [flags]";
+    c.synopsis =
+        "relief view [FILE...] [--mesh NAME|PATH] [--height PNG] [--normal PNG] [--albedo PNG] [--techniques LIST] [--pane ID[:KEY=V,...]]... [--view Y,P[,D]] [--ortho] [--light AZ,EL] [flags]";
     c.description =
         "Opens a window (X11, or Xvfb). FILEs are opened as if dropped on the window: models by extension, images as "
         "height, normal or albedo maps by name. Settings (window size, panes, light, ...) are remembered in a JSON file. "
         "With --frames N the viewer renders N frames, writes --screenshot if given, and exits. The Scene panel shows the "
         "--view/--ortho/--light flags of the current camera and light; `relief render` takes the same.";
-    c.flags = {{"mesh", "NAME|PATH", "built-in mesh (plane, sphere, cube, torus) or a model file"},
-               {"height", "PNG", "height map"},
-               {"normal", "PNG", "tangent-space normal map"},
-               {"albedo", "PNG", "colour map (sRGB)"},
-               {"pane", "ID", "show this technique (in order)", true},
-               {"layout", "NAME", "single, grid or wipe"},
-               {"set", "ID.KEY=VALUE", "set a technique parameter", true},
-               {"size", "WxH", "window size (default: remembered, else 1280x720)"},
-               {"frames", "N", "render N frames, then exit (1..100000)"},
-               {"screenshot", "OUT.png", "with --frames: save the last frame to OUT.png"},
-               {"bake-high", "MODEL", "the high-poly of the Bake panel (baked onto the current mesh with its Bake button)"},
-               {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
-               {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"},
-               {"allow-outside-files", "", "glTF: read buffers and images whose uri is absolute or leaves the model's folder"}};
+    c.flags = {
+        {"mesh", "NAME|PATH", "built-in mesh (plane, sphere, cube, torus) or a model file"},
+        {"height", "PNG", "height map"},
+        {"normal", "PNG", "tangent-space normal map"},
+        {"albedo", "PNG", "colour map (sRGB)"},
+        {"techniques", "LIST", "comma-separated technique ids, or 'all': a pane each (before the --pane panes)"},
+        {"pane", "ID[:KEY=V,...]",
+         "a pane: a technique with its own parameters (its keys; repeat a technique to compare)", true},
+        {"layout", "NAME", "single, grid or wipe"},
+        {"set", "ID.KEY=VALUE", "set a technique parameter", true},
+        {"size", "WxH", "window size (default: remembered, else 1280x720)"},
+        {"frames", "N", "render N frames, then exit (1..100000)"},
+        {"screenshot", "OUT.png", "with --frames: save the last frame to OUT.png"},
+        {"bake-high", "MODEL", "the high-poly of the Bake panel (baked onto the current mesh with its Bake button)"},
+        {"settings", "PATH", "settings file (default: $XDG_CONFIG_HOME/relief/viewer.json)"},
+        {"deterministic", "", "fixed animation clock, timings shown as '--': reproducible screenshots"},
+        {"allow-outside-files", "",
+         "glTF: read buffers and images whose uri is absolute or leaves the model's folder"}};
     for (const FlagSpec& f : camera_flag_specs()) c.flags.push_back(f);
     c.max_positionals = 8;
     c.run = [started](const ParsedArgs& args) {
@@ -88,15 +94,18 @@ CommandSpec view_command() {
             require_file("--bake-high", args.get("bake-high"));
             v.bake_high = args.get("bake-high");
         }
-        v.panes = args.get_all("pane");
-        for (const std::string& id : v.panes) {
-            try {
-                renderer::technique_info(id);
-            } catch (const Error& e) {
-                throw UsageError(std::string("--pane: ") + e.what());
-            }
+        // --techniques then --pane, as relief render takes them; every --set and --pane checked now (exit 2), not
+        // as a message in the window. The viewer has one scene for every pane: scene keys go in --set scene.KEY.
+        const std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
+        if (args.has("techniques")) v.panes = technique_ids_from(args, "");
+        for (const std::string& p : args.get_all("pane")) v.panes.push_back(p);
+        for (const std::string& text : v.panes) {
+            const renderer::PaneSpec spec = as_usage([&] { return renderer::parse_pane_spec(text, values); });
+            if (spec.scene_values.to_string() != values.at("scene").to_string())
+                throw UsageError(
+                    "--pane " + text +
+                    ": scene keys are not per pane in the viewer (one scene for every pane: --set scene.KEY=VALUE); relief render and bench take them");
         }
-        technique_values_from(args);  // every --set checked now (exit 2), not as a message in the window
         if (args.has("layout")) v.layout = layout_flag(args);
         v.parameter_overrides = args.get_all("set");
         if (args.has("view")) {

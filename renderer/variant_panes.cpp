@@ -102,6 +102,17 @@ std::string pane_spec_label(const PaneSpec& spec) {
     return technique_info(spec.technique_id).short_name + (d.empty() ? "" : " " + d);
 }
 
+std::string pane_values_label(const std::string& id, const ParamValues& values) {
+    const std::string d = differing(values, default_param_values().at(id));
+    return technique_info(id).short_name + (d.empty() ? "" : " " + d);
+}
+
+std::string pane_spec_text(const std::string& id, const ParamValues& values, const ParamValues& base) {
+    std::string d = differing(values, base);
+    std::replace(d.begin(), d.end(), ' ', ',');
+    return d.empty() ? id : id + ":" + d;
+}
+
 VariantPaneSet::VariantPaneSet(const ShaderLibrary& shaders, std::vector<PaneSpec> specs, const ParamValues& base_scene_values,
                                const ParamValues& truth_values, const SceneMaker& make_scene)
     : specs_(std::move(specs)), truth_values_(truth_values) {

@@ -36,6 +36,12 @@ std::vector<PaneSpec> parse_pane_specs(const std::vector<std::string>& texts, co
 std::string differing_params_text(const PaneSpec& spec);
 /// The pane label: the technique's short name, then differing_params_text.
 std::string pane_spec_label(const PaneSpec& spec);
+/// The label of a pane of technique `id` drawn with `values` (no scene keys): as pane_spec_label.
+std::string pane_values_label(const std::string& id, const ParamValues& values);
+/// The --pane text that gives `values` over `base` (both of technique `id`): "id" when they are equal, else
+/// "id:key=value,key=value" with the keys that differ, in declaration order. parse_pane_spec of it over `base`
+/// gives `values` back (the viewer's settings file stores its panes so).
+std::string pane_spec_text(const std::string& id, const ParamValues& values, const ParamValues& base);
 
 /// Owns what variant panes draw with: the built techniques (one per id) and one TechniqueScene per distinct
 /// scene value set (made by `make_scene` from those values; camera and light copied from the base scene).

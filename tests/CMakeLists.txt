@@ -72,6 +72,7 @@ relief_add_test(test_lab_cameras SOURCES lab/test_lab_cameras.cpp DEPS relief_ap
 relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps nlohmann_json::nlohmann_json LABELS "app;cli")
 add_dependencies(test_lab_cli relief)
 relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
+relief_add_test(test_lab_variant_viewer SOURCES lab/test_lab_variant_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")
 relief_add_test(test_plot SOURCES lab/test_plot.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;cpu;golden")
 relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")

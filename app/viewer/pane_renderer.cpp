@@ -62,7 +62,7 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
             continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view, frame);
-        complete &= !frame.scene || (pane.source->ready() && frame.drawn_values.count(pane.source->id()));
+        complete &= !frame.scene || (pane.source->ready() && frame.drawn_values.count(pane.values_key));
         if (settings.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r, frame);
         last_triangles_ += size_t(pane.triangles);
         const Rect& vis = placements[i].visible;
@@ -99,7 +99,7 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const bool technique = settings.debug_view == DebugView::Off && frame.scene && pane.source->ensure_built();
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
-    const auto drawn = frame.drawn_values.find(pane.source->id());
+    const auto drawn = frame.drawn_values.find(pane.values_key);
     if (technique && drawn != frame.drawn_values.end()) {
         pane.triangles = pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height).triangles_drawn;
         if (std::optional<std::string> refused = pane.source->take_new_budget_error())
@@ -149,7 +149,7 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     // A pane with self-shadowing on is compared with a self-shadowed truth (as in relief render): the more
     // correct image must not score worse.
     ParamValues truth_values = drawn->second;
-    const auto pane_values = frame.drawn_values.find(pane.source->id());
+    const auto pane_values = frame.drawn_values.find(pane.values_key);
     const bool shadowed = pane_values != frame.drawn_values.end() && pane_values->second.find("shadows") &&
                           pane_values->second.get_bool("shadows") && truth_values.find("shadows");
     if (shadowed) truth_values.set("shadows", 1.0);

@@ -29,6 +29,9 @@ namespace relief::viewer {
 /// One shown pane.
 struct Pane {
     TechniquePane* source = nullptr;
+    /// Its values in PaneFrame::drawn_values: the technique id, "id#2", "id#3" for the copies of a technique.
+    std::string values_key;
+    std::string label;  ///< the technique's short name and the parameters that differ from the defaults
     renderer::RenderTarget target;
     std::unique_ptr<renderer::PaneTimer> timer;
     SmoothedCost cost;
@@ -42,7 +45,7 @@ struct Pane {
 struct PaneFrame {
     const ViewerSettings& settings;                          ///< layout, wipe, debug view, overlays, heat map
     renderer::TechniqueScene* scene;                         ///< null: a mesh without UVs (plain shading)
-    const std::map<std::string, ParamValues>& drawn_values;  ///< per technique id: the values its pane draws with
+    const std::map<std::string, ParamValues>& drawn_values;  ///< per Pane::values_key: the values it draws with
     bool scene_ready;  ///< a scene preparation ended once (before: nothing is drawn)
     bool scene_preparing;
     const renderer::GpuMesh& mesh;

@@ -30,7 +30,7 @@ public:
     /// What the panel shows and edits: the viewer's members, which outlive the panel.
     struct State {
         ViewerSettings& settings;
-        std::map<std::string, ParamValues>& values;  ///< per technique id, and "scene"
+        std::map<std::string, ParamValues>& values;  ///< per technique id, per copy pane ("pom#2"), and "scene"
         const std::vector<std::unique_ptr<TechniquePane>>& techniques;
         const mesh::Mesh& mesh;
         const SceneMap& height;
@@ -53,6 +53,8 @@ public:
         std::function<void(Fit which)> fit;
         std::function<std::string()> view_flags;
         std::function<void()> panes_changed;           ///< settings.panes was edited
+        std::function<void(size_t pane)> duplicate_pane;  ///< a copy of the pane after it, with its own values
+        std::function<void(size_t pane)> remove_pane;
         std::function<void()> scene_params_committed;  ///< an edit of the "scene" values finished
         std::function<void(MapSlot slot, const std::string& path)> load_map;
         std::function<void()> restore_scene_maps;
@@ -72,6 +74,7 @@ private:
     void draw_light_section();
     bool draw_light_gizmo();
     void draw_panes_section();
+    void draw_pane_controls(const TechniquePane& t);
     void draw_maps_section();
     void draw_debug_section();
     void draw_profiler_section();
@@ -81,6 +84,9 @@ private:
     Actions actions_;
     char path_input_[4][512] = {};  ///< height, normal, albedo map paths; the model path
     int selected_technique_ = 0;
+    /// The pane whose values the Techniques section edits (an index of the shown panes), -1: the selected
+    /// technique's (its first pane's).
+    int selected_pane_ = -1;
 };
 
 }  // namespace relief::viewer

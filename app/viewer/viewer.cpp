@@ -10,6 +10,7 @@
 #include "mesh/primitives.h"
 #include "renderer/gl_context.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/variant_panes.h"
 
 #include <imgui.h>
 
@@ -70,6 +71,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                       .fit = [this](Fit which) { cameras_.fit(which, settings_.camera_mode); },
                       .view_flags = [this] { return cameras_.view_flags(settings_); },
                       .panes_changed = [this] { rebuild_panes(); },
+                      .duplicate_pane = [this](size_t index) { duplicate_pane(index); },
+                      .remove_pane = [this](size_t index) { remove_pane(index); },
                       .scene_params_committed = [this] { scene_.invalidate(); },
                       .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
                       .restore_scene_maps =
@@ -93,7 +96,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
 
     // Command-line pane ids and --set values are checked strictly (a typo is a one-line error); the ones
     // remembered in the settings file only produce a message.
-    for (const std::string& id : options_.panes) {
+    for (const std::string& text : options_.panes) {
+        const std::string id = text.substr(0, text.find(':'));
         if (!find_technique(techniques_, id)) {
             std::string valid;
             for (auto& t : techniques_) valid += (valid.empty() ? "" : ", ") + t->id();
@@ -108,6 +112,23 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         }
     }
     renderer::apply_set_arguments(options_.parameter_overrides, values_);
+    // Command-line panes are over the --set values, as in relief render; their keys are their technique's (the
+    // viewer has one scene for every pane; --set scene.KEY sets it). A technique's first pane draws with the
+    // technique's values, so its keys go there; a later pane keeps the keys that differ from those in its text.
+    std::vector<std::string> cli_panes;
+    const std::map<std::string, ParamValues> base = values_;
+    for (const std::string& text : options_.panes) {
+        const renderer::PaneSpec spec = renderer::parse_pane_spec(text, base);
+        if (spec.scene_values.to_string() != base.at("scene").to_string())
+            throw Error(
+                "--pane " + text +
+                ": scene keys are not per pane in the viewer (one scene for every pane: --set scene.KEY=VALUE); relief render and bench take them");
+        const std::string& id = spec.technique_id;
+        const bool first = std::none_of(cli_panes.begin(), cli_panes.end(),
+                                        [&](const std::string& t) { return t.substr(0, t.find(':')) == id; });
+        if (first) values_.insert_or_assign(id, spec.values);
+        cli_panes.push_back(first ? id : renderer::pane_spec_text(id, spec.values, values_.at(id)));
+    }
 
     if (options_.orthographic) settings_.orthographic = true;
     if (options_.light) {
@@ -120,7 +141,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         cameras_.set_initial_view(*options_.view);
         settings_.camera_mode = CameraMode::Orbit;
     }
-    if (!options_.panes.empty()) settings_.panes = options_.panes;
+    if (!cli_panes.empty()) settings_.panes = cli_panes;
     if (settings_.panes.empty()) settings_.panes = default_pane_ids();
     rebuild_panes();
     if (pane_renderer_.panes().empty()) {
@@ -178,21 +199,73 @@ renderer::SceneView Viewer::scene_view() const {
 }
 
 void Viewer::rebuild_panes() {
-    std::vector<std::string> known;
+    // settings.panes holds "ID" or "ID:KEY=VALUE,...": a technique's first pane draws with the technique's
+    // values (its keys go there), each further pane of it with its own, under "id#2", "id#3", ...
     std::vector<TechniquePane*> sources;
-    for (const std::string& id : settings_.panes) {
-        TechniquePane* t = find_technique(techniques_, id);
-        if (!t || std::find(known.begin(), known.end(), id) != known.end()) continue;
+    std::vector<std::string> keys, texts;
+    std::map<std::string, int> count;
+    for (const std::string& text : settings_.panes) {
+        renderer::PaneSpec spec;
+        try {
+            spec = renderer::parse_pane_spec(text, values_);
+        } catch (const Error& e) {
+            messages_.add(MessageLevel::Warning, std::string("settings: ") + e.what());
+            continue;
+        }
+        TechniquePane* t = find_technique(techniques_, spec.technique_id);
+        if (!t) continue;
+        if (spec.scene_values.to_string() != values_.at("scene").to_string())
+            messages_.add(MessageLevel::Warning,
+                          "pane " + text + ": scene keys are not per pane in the viewer (ignored)");
+        const int n = ++count[spec.technique_id];
+        const std::string key = n == 1 ? spec.technique_id : spec.technique_id + "#" + std::to_string(n);
+        values_.insert_or_assign(key, spec.values);
         sources.push_back(t);
-        known.push_back(id);
+        keys.push_back(key);
+        texts.push_back(text);
     }
+    for (auto it = values_.begin(); it != values_.end();)  // the copies that are gone
+        it = it->first.find('#') != std::string::npos && std::find(keys.begin(), keys.end(), it->first) == keys.end()
+                 ? values_.erase(it)
+                 : std::next(it);
     pane_renderer_.set_panes(sources);
-    settings_.panes = known;
+    for (size_t i = 0; i < keys.size(); ++i) pane_renderer_.panes()[i].values_key = keys[i];
+    settings_.panes = texts;
+    sync_pane_texts();
 }
 
-std::vector<TechniquePane*> Viewer::shown_techniques() const {
-    std::vector<TechniquePane*> shown;
-    for (const Pane& p : pane_renderer_.panes()) shown.push_back(p.source);
+void Viewer::sync_pane_texts() {
+    settings_.panes.clear();
+    for (Pane& p : pane_renderer_.panes()) {
+        const std::string& id = p.source->id();
+        const ParamValues& values = values_.at(p.values_key);
+        p.label = renderer::pane_values_label(id, values);
+        settings_.panes.push_back(p.values_key == id ? id : renderer::pane_spec_text(id, values, values_.at(id)));
+    }
+    synced_panes_ = settings_.panes;
+}
+
+void Viewer::duplicate_pane(size_t index) {
+    sync_pane_texts();
+    if (index >= settings_.panes.size()) return;
+    const Pane& p = pane_renderer_.panes()[index];
+    // The copy's text over the technique's values gives the copied pane's values.
+    const std::string text =
+        renderer::pane_spec_text(p.source->id(), values_.at(p.values_key), values_.at(p.source->id()));
+    settings_.panes.insert(settings_.panes.begin() + std::ptrdiff_t(index) + 1, text);
+    rebuild_panes();
+}
+
+void Viewer::remove_pane(size_t index) {
+    sync_pane_texts();
+    if (index >= settings_.panes.size()) return;
+    settings_.panes.erase(settings_.panes.begin() + std::ptrdiff_t(index));
+    rebuild_panes();
+}
+
+std::vector<ShownPane> Viewer::shown_techniques() const {
+    std::vector<ShownPane> shown;
+    for (const Pane& p : pane_renderer_.panes()) shown.push_back({p.source, p.values_key});
     return shown;
 }
 
@@ -223,9 +296,11 @@ void Viewer::report_screenshot(const std::string& path, const std::string& error
 void Viewer::save_settings_now() {
     if (options_.settings_path.empty()) return;
     // Only values that differ from the declared defaults are remembered.
+    sync_pane_texts();  // the copies' values, as text
     settings_.parameters.clear();
     const std::map<std::string, ParamValues> defaults = renderer::default_param_values();
     for (const auto& [id, values] : values_) {
+        if (!defaults.count(id)) continue;  // a copy pane ("pom#2"): its values are in settings.panes
         const auto base = param_texts(defaults.at(id));
         for (const auto& [key, text] : param_texts(values))
             if (base.at(key) != text) settings_.parameters[id + "." + key] = text;
@@ -257,7 +332,8 @@ void Viewer::frame(const FrameInput& in) {
 
     for (const std::string& f : in.dropped_files)
         if (!bake_.take_dropped_file(f)) open_file(f);  // the Bake panel's armed drop target takes a model first
-    if (pane_ids() != settings_.panes) rebuild_panes();
+    if (settings_.panes != synced_panes_) rebuild_panes();  // edited by the host or a test
+    else sync_pane_texts();                                 // labels and texts follow the values
     if (settings_.generator_open || generator_.running()) generator_.update();
     if (generator_.result_serial() != applied_generator_serial_) {
         applied_generator_serial_ = generator_.result_serial();
@@ -288,10 +364,12 @@ void Viewer::frame(const FrameInput& in) {
     if (clock_seconds_ >= next_reload_check_) check_shaders_now();
     if (settings_.ui_visible) side_panel_.draw(float(scene_area.x), float(in.framebuffer_height));
     generator_.draw(&settings_.generator_open);
+    if (settings_.panes != synced_panes_) rebuild_panes();
+    else sync_pane_texts();                               // this frame's labels show the panel's edits
     if (!first_frame) scene_.update(shown_techniques());  // a change made in the panels (deterministic: shown at once)
-    std::vector<TechniquePane*> meshes_for = shown_techniques();
+    std::vector<ShownPane> meshes_for = shown_techniques();
     if (settings_.error_heat_map)
-        if (TechniquePane* truth = find_truth(techniques_)) meshes_for.push_back(truth);
+        if (TechniquePane* truth = find_truth(techniques_)) meshes_for.push_back({truth, truth->id()});
     scene_.update_pane_meshes(meshes_for);
 
     const PaneFrame shown{.settings = settings_,

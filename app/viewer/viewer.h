@@ -46,7 +46,9 @@ struct ViewerOptions {
     std::string settings_path;    ///< where settings are read and written; empty = neither
     std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
     std::optional<std::string> height_map, normal_map, albedo_map;
-    std::vector<std::string> panes;   ///< technique ids (overrides settings)
+    /// --techniques and --pane: "ID" or "ID:KEY=VALUE,..." (renderer/variant_panes.h; technique keys only),
+    /// in order; a technique may appear more than once, each pane with its own values (overrides settings)
+    std::vector<std::string> panes;
     std::optional<PaneLayout> layout;
     std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
     std::optional<std::string> bake_high;  ///< the Bake panel's high-poly model path (--bake-high)
@@ -114,8 +116,13 @@ public:
     /// names it until the new one is in; jobs().pane_mesh_preparing(): a pane's own mesh (ground truth, dense
     /// mesh) for changed parameters is made, the pane draws its previous values meanwhile.
     const ViewerScene& scene() const { return scene_; }
-    /// A technique's (or "scene"'s) parameter values: the UI edits them; tests may too (from the next frame).
-    ParamValues& edit_values(const std::string& id) { return values_.at(id); }
+    /// A pane's (or "scene"'s) parameter values by its values key (Pane::values_key: the technique id for a
+    /// technique's first pane, "id#2", "id#3" for its copies): the UI edits them; tests may too (next frame).
+    ParamValues& edit_values(const std::string& key) { return values_.at(key); }
+    /// Shows a copy of pane `index` right after it, with the same values (from then on its own).
+    void duplicate_pane(size_t index);
+    /// Takes pane `index` away.
+    void remove_pane(size_t index);
     /// True while a background job (map stack, bake, scene preparation, a pane's mesh) runs.
     bool busy() const;
 
@@ -135,19 +142,22 @@ public:
     std::vector<std::string> pane_ids() const;
 
 private:
-    std::vector<TechniquePane*> shown_techniques() const;  ///< the panes' techniques, in pane order
+    std::vector<ShownPane> shown_techniques() const;       ///< the panes' techniques and values keys, in pane order
     void load_map(MapSlot kind, const std::string& path);  ///< into its slot, remembered in the settings
     renderer::SceneView scene_view() const;
 
     // per frame
     void handle_input(const FrameInput& in, Rect scene_area);
     void rebuild_panes();
+    /// settings.panes from the panes' current values (a copy's text holds what differs from its technique's).
+    void sync_pane_texts();
 
     ViewerOptions options_;
     const renderer::ShaderLibrary& library_;
     ViewerSettings settings_;
     MessageLog messages_;                        ///< before the panels that report to it
-    std::map<std::string, ParamValues> values_;  ///< per technique id, and "scene"
+    std::map<std::string, ParamValues> values_;  ///< per technique id, per copy pane ("id#2"), and "scene"
+    std::vector<std::string> synced_panes_;      ///< settings.panes as sync_pane_texts left it (else: edited)
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     PaneRenderer pane_renderer_;  ///< the shown panes, their targets and costs, the viewer's own programs
 

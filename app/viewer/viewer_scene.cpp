@@ -68,7 +68,7 @@ void ViewerScene::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
     dirty_ = true;
 }
 
-void ViewerScene::update(const std::vector<TechniquePane*>& shown) {
+void ViewerScene::update(const std::vector<ShownPane>& shown) {
     // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
     // dropped), so no request ever blocks the UI thread on a join.
     if (jobs_.scene_done()) take_scene_result();
@@ -84,9 +84,9 @@ void ViewerScene::update(const std::vector<TechniquePane*>& shown) {
     // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
     // own meshes (the ground truth's displaced mesh, dense meshes).
     inputs.maps_ahead = renderer::kNeedsNoMaps;
-    for (const TechniquePane* t : shown) {
-        inputs.maps_ahead |= t->info().maps;
-        inputs.pane_values.emplace_back(t->id(), ctx_.values.at(t->id()));
+    for (const ShownPane& p : shown) {
+        inputs.maps_ahead |= p.technique->info().maps;
+        inputs.pane_values.emplace_back(p.technique->id(), ctx_.values.at(p.values_key));
     }
     if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
     inputs.builtin_name = ctx_.mesh_name;
@@ -111,34 +111,38 @@ void ViewerScene::take_scene_result() {
     ctx_.maps.scene_made(*technique_scene_);
 }
 
-void ViewerScene::update_pane_meshes(const std::vector<TechniquePane*>& shown) {
+void ViewerScene::update_pane_meshes(const std::vector<ShownPane>& shown) {
     if (!technique_scene_) return;
     if (jobs_.pane_mesh_done()) {
         std::string error;
         std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
         if (!error.empty()) ctx_.messages.add(MessageLevel::Error, error);
         // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
-        // place of any earlier one of the same technique that was not drawn (values passed over while dragging).
+        // place of any earlier one of the same technique that was not drawn (values passed over while dragging),
+        // unless two panes of the technique are shown: the other's mesh may be one of those.
         std::string prefix = technique_scene_->cache_key();
         prefix += '|';
         if (made && made->key.rfind(prefix, 0) == 0) {
             prefix += made->id;
             prefix += '|';
-            technique_scene_->drop_prepared_meshes(prefix);
+            const auto same = std::count_if(shown.begin(), shown.end(),
+                                            [&](const ShownPane& p) { return p.technique->id() == made->id; });
+            if (same <= 1) technique_scene_->drop_prepared_meshes(prefix);
             technique_scene_->add_prepared_mesh(made->key, std::move(made->mesh));
         }
     }
-    for (TechniquePane* t : shown) {
+    for (const ShownPane& p : shown) {
+        TechniquePane* t = p.technique;
         if (!t->ensure_built()) continue;
         const std::string& id = t->id();
-        const ParamValues& wanted = ctx_.values.at(id);
-        const auto drawn = drawn_values_.find(id);
+        const ParamValues& wanted = ctx_.values.at(p.values_key);
+        const auto drawn = drawn_values_.find(p.values_key);
         if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
         const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
         const bool same_mesh =
             drawn != drawn_values_.end() && key == t->prepared_mesh_key(*technique_scene_, drawn->second);
         if (!key || same_mesh || technique_scene_->has_prepared_mesh(*key)) {
-            drawn_values_.insert_or_assign(id, wanted);  // nothing to make: the change shows at once
+            drawn_values_.insert_or_assign(p.values_key, wanted);  // nothing to make: the change shows at once
             continue;
         }
         if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends

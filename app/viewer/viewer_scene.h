@@ -21,13 +21,19 @@
 
 namespace relief::viewer {
 
+/// A shown pane as the scene sees it: its technique and the key of its values (Context::values).
+struct ShownPane {
+    TechniquePane* technique = nullptr;
+    std::string values_key;  ///< the technique id, or "id#2", ... for a copy with its own values
+};
+
 class ViewerScene {
 public:
     struct Context {
         MessageLog& messages;
         MapSlots& maps;
         ViewCameras& cameras;                              ///< fitted to each new mesh
-        const std::map<std::string, ParamValues>& values;  ///< per technique id, and "scene"
+        const std::map<std::string, ParamValues>& values;  ///< per pane values key (technique id, "id#2"), and "scene"
         std::string& mesh_name;  ///< the settings' mesh: the built-in name or the model path shown
         SceneJobs::Context jobs;
     };
@@ -42,9 +48,9 @@ public:
     void invalidate() { dirty_ = true; }
     /// Takes a finished preparation and starts the next one when something changed; `shown`: the panes'
     /// techniques, whose lazy maps and own meshes are made with the scene.
-    void update(const std::vector<TechniquePane*>& shown);
+    void update(const std::vector<ShownPane>& shown);
     /// Takes a finished pane mesh and starts the next one that `shown` needs for its current values.
-    void update_pane_meshes(const std::vector<TechniquePane*>& shown);
+    void update_pane_meshes(const std::vector<ShownPane>& shown);
 
     const mesh::Mesh& mesh() const { return mesh_; }
     const renderer::GpuMesh& gpu_mesh() const { return gpu_mesh_; }
@@ -58,7 +64,7 @@ public:
     bool ready() const { return ready_; }
     /// From a change that needs a new technique scene until the update that puts it in place.
     bool preparing() const { return dirty_ || jobs_.scene_running() || jobs_.scene_done(); }
-    /// Per technique id, the values its pane draws with (they lag values while the pane's own mesh is made).
+    /// Per pane values key, the values its pane draws with (they lag values while the pane's own mesh is made).
     const std::map<std::string, ParamValues>& drawn_values() const { return drawn_values_; }
     const SceneJobs& jobs() const { return jobs_; }
 

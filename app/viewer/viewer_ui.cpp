@@ -195,19 +195,24 @@ void SidePanel::draw_panes_section() {
     if (ImGui::BeginChild("technique_list", ImVec2(0.0f, 150.0f), true)) {
         for (size_t i = 0; i < state_.techniques.size(); ++i) {
             TechniquePane& t = *state_.techniques[i];
-            bool shown = std::find(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()) !=
-                         state_.settings.panes.end();
+            // settings.panes: "ID" or "ID:KEY=VALUE,..." (a copy with its own values); unticking takes every pane of
+            // it.
+            const auto of_this = [&t](const std::string& text) { return text.substr(0, text.find(':')) == t.id(); };
+            bool shown = std::any_of(state_.settings.panes.begin(), state_.settings.panes.end(), of_this);
             ImGui::PushID(int(i));
             if (ImGui::Checkbox("##shown", &shown)) {
                 if (shown) state_.settings.panes.push_back(t.id());
                 else
                     state_.settings.panes.erase(
-                        std::remove(state_.settings.panes.begin(), state_.settings.panes.end(), t.id()),
+                        std::remove_if(state_.settings.panes.begin(), state_.settings.panes.end(), of_this),
                         state_.settings.panes.end());
                 changed = true;
             }
             ImGui::SameLine();
-            if (ImGui::Selectable(t.info().display_name.c_str(), selected_technique_ == int(i))) selected_technique_ = int(i);
+            if (ImGui::Selectable(t.info().display_name.c_str(), selected_technique_ == int(i))) {
+                selected_technique_ = int(i);
+                selected_pane_ = -1;  // its first pane
+            }
             if (!t.error().empty()) {
                 ImGui::SameLine();
                 ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "shader error");
@@ -220,12 +225,18 @@ void SidePanel::draw_panes_section() {
     if (selected_technique_ >= 0 && selected_technique_ < int(state_.techniques.size())) {
         TechniquePane& t = *state_.techniques[size_t(selected_technique_)];
         ImGui::Text("%s  (%s)", t.info().display_name.c_str(), t.id().c_str());
+        draw_pane_controls(t);
+        const std::vector<Pane>& panes = state_.panes.panes();
+        const Pane* pane =
+            selected_pane_ >= 0 && selected_pane_ < int(panes.size()) && panes[size_t(selected_pane_)].source == &t
+                ? &panes[size_t(selected_pane_)]
+                : nullptr;
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextUnformatted(t.info().explanation.c_str());
         ImGui::PopTextWrapPos();
         if (t.info().params.empty()) ImGui::TextDisabled("no parameters");
         ImGui::PushItemWidth(170.0f);
-        draw_param_controls(state_.values.at(t.id()), set_flag_hint(t.id()));
+        draw_param_controls(state_.values.at(pane ? pane->values_key : t.id()), set_flag_hint(t.id()));
         ImGui::PopItemWidth();
         if (!t.error().empty()) {
             ImGui::PushTextWrapPos(0.0f);
@@ -242,6 +253,38 @@ void SidePanel::draw_panes_section() {
     if (!has_truth) ImGui::EndDisabled();
     help_marker("Each pane shows its per-pixel difference from the ground truth (the really displaced mesh): black = "
                 "equal, then red, yellow, white at 0.25 linear error. Labels give the mean error and silhouette mismatch.");
+}
+
+void SidePanel::draw_pane_controls(const TechniquePane& t) {
+    // Variant panes: "Copy" shows a copy of the selected pane of this technique right after it, with its values
+    // from then on its own; with two or more panes of it, a list picks the one whose values are edited below
+    // (labels show what differs from the defaults). Only then does the panel grow, by one line.
+    const std::vector<Pane>& panes = state_.panes.panes();
+    std::vector<int> of_this;
+    for (size_t i = 0; i < panes.size(); ++i)
+        if (panes[i].source == &t) of_this.push_back(int(i));
+    if (of_this.empty()) return;
+    if (std::find(of_this.begin(), of_this.end(), selected_pane_) == of_this.end()) selected_pane_ = of_this.front();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Copy pane")) {
+        actions_.duplicate_pane(size_t(selected_pane_));
+        ++selected_pane_;  // the copy is the one to edit
+        return;
+    }
+    if (of_this.size() < 2) return;
+    const auto name = [&](int i) { return "pane " + std::to_string(i + 1) + ": " + panes[size_t(i)].label; };
+    ImGui::PushItemWidth(250.0f);
+    if (ImGui::BeginCombo("##pane", name(selected_pane_).c_str())) {
+        for (int i : of_this)
+            if (ImGui::Selectable(name(i).c_str(), i == selected_pane_)) selected_pane_ = i;
+        ImGui::EndCombo();
+    }
+    ImGui::PopItemWidth();
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Remove")) {
+        actions_.remove_pane(size_t(selected_pane_));
+        selected_pane_ = -1;
+    }
 }
 
 void SidePanel::draw_maps_section() {
@@ -378,7 +421,7 @@ void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes,
         const Pane& p = panes.panes()[i];
         const Rect& v = placements[i].visible;
         if (v.width < 40) continue;
-        std::string text = p.source->info().short_name;
+        std::string text = p.label.empty() ? p.source->info().short_name : p.label;
         if (settings.debug_view != DebugView::Off) text += " | debug: " + std::string(to_string(settings.debug_view));
         char line[160];
         if (deterministic || !p.cost.valid) {
