@@ -43,6 +43,27 @@ const TechniqueInfo& scene_param_info() {
             {.key = "specular", .label = "Specular", .type = ParamType::Choice, .default_value = 0,
              .choices = {"blinn-phong", "phong"}, .help = "Blinn-Phong (half vector) or classic Phong (reflected vector)"},
         };
+        // Scene-level diagnostics (issue 12 items 1 and 7): as pane keys, two bases or two encodings side by side.
+        i.params.push_back(
+            {.key = "tangent_basis",
+             .label = "Tangent basis",
+             .type = ParamType::Choice,
+             .default_value = 0,
+             .choices = {"mikk", "per_triangle"},
+             .help =
+                 "the mesh's tangent frames for every pane: mikk (per-vertex, MikkTSpace-compatible, mesh::compute_tangents, "
+                 "what Relief bakes with) or per_triangle (the seed's: each triangle its own tangent, Gram-Schmidt against "
+                 "the vertex normal, mesh::with_per_triangle_tangents; the mesh unwelded)"});
+        i.params.push_back(
+            {.key = "normal_neutral",
+             .label = "Normal map neutral",
+             .type = ParamType::Choice,
+             .default_value = 0,
+             .choices = {"128", "127"},
+             .help =
+                 "the code of n = 0 in the 8-bit normal map the scene makes from its heights: 128 (Relief's encoding, "
+                 "round(128 + 127n), flat = (128,128,255)) or 127 (floor(127.5(n + 1)), as many tools write it, flat = "
+                 "(127,127,255)); the shaders decode (c - 128)/127 either way, so 127 tilts every normal by 0.64 degrees"});
         return i;
     }();
     return info;
@@ -272,7 +293,17 @@ void make_maps(TechniqueSceneData& data, const ParamValues& scene_params, const 
         data.tangent_normals = codes(maps.tangent_normals, "tangent-space");
     } else {
         data.tangent_normals = tangent_normals_from_heights(heights, data.view.height_scale / uv_world_scale);
+        if (scene_params.get_choice("normal_neutral") == "127") {
+            // The "127/128 problem" (maps/normal_encoding.h): the same normals written with floor(127.5(n + 1)).
+            for (std::uint8_t& c : data.tangent_normals.pixels)
+                c = std::uint8_t(std::min(255.0f, std::floor(127.5f * (maps::decode_normal_component(c) + 1.0f))));
+        }
     }
+}
+
+void apply_tangent_basis(TechniqueSceneData& data, const ParamValues& scene_params) {
+    data.per_triangle_tangents = scene_params.get_choice("tangent_basis") == "per_triangle";
+    if (data.per_triangle_tangents) data.cpu_mesh = mesh::with_per_triangle_tangents(data.cpu_mesh);
 }
 
 }  // namespace
@@ -287,6 +318,7 @@ TechniqueSceneData prepare_technique_scene(const std::string& mesh_name, const P
     data.view = builtin_view(mesh_name == "mirrored-plane" ? "plane" : mesh_name);
     data.cache_key = mesh_name + "|" + scene_params.to_string() + maps_key(maps);
     make_maps(data, scene_params, maps, built.uv_world_scale);
+    apply_tangent_basis(data, scene_params);
     data.cpu_mesh.displacement = data.displacement_frames(data.cpu_mesh);
     make_kinds(data, maps_ahead);
     return data;
@@ -330,6 +362,7 @@ TechniqueSceneData prepare_technique_scene(mesh::Mesh mesh, const ParamValues& s
     key += scene_params.to_string();
     key += maps_key(maps);
     make_maps(data, scene_params, maps, mesh::uv_world_scale(m), radius);
+    apply_tangent_basis(data, scene_params);
     data.cpu_mesh.displacement = data.displacement_frames(data.cpu_mesh);
     make_kinds(data, maps_ahead);
     return data;
@@ -399,7 +432,8 @@ mesh::Mesh TechniqueSceneData::make_mesh(int density) const {
     mesh::Mesh m;
     if (builtin) {
         m = build_mesh(mesh_info.name, density).mesh;
-    } else {
+        if (per_triangle_tangents) m = mesh::with_per_triangle_tangents(m);
+    } else {  // cpu_mesh has the scene's tangent basis already
         const size_t tris = std::max<size_t>(cpu_mesh.triangle_count(), 1);
         const int cap = std::max(1, int(std::sqrt(double(TechniqueScene::kMaxDenseTriangles) / double(tris))));
         m = mesh::subdivide_triangles(cpu_mesh, std::clamp(density, 1, cap));

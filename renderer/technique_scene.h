@@ -94,6 +94,9 @@ SceneProgramUniforms prepare_scene_program(GLuint program);
 struct TechniqueSceneData {
     SceneMeshInfo mesh_info;
     bool builtin = true;
+    /// scene.tangent_basis=per_triangle: cpu_mesh and make_mesh's meshes are unwelded with the seed's
+    /// per-triangle tangents (mesh::with_per_triangle_tangents); else MikkTSpace's (mesh::compute_tangents).
+    bool per_triangle_tangents = false;
     mesh::Mesh cpu_mesh;
     SceneView view;
     HeightEncoding encoding;

@@ -73,6 +73,7 @@ relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps nlohm
 add_dependencies(test_lab_cli relief)
 relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_variant_viewer SOURCES lab/test_lab_variant_viewer.cpp DEPS relief_viewer LABELS "app;gl")
+relief_add_test(test_lab_scene_params SOURCES lab/test_lab_scene_params.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")
 relief_add_test(test_plot SOURCES lab/test_plot.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;cpu;golden")
 relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
