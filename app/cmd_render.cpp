@@ -6,6 +6,7 @@
 #include "maps/image_io.h"
 #include "mesh/primitives.h"
 #include "renderer/basic_scene.h"
+#include "renderer/basis_angle.h"
 #include "renderer/comparison.h"
 #include "renderer/gl_context.h"
 #include "renderer/shader_loader.h"
@@ -85,15 +86,51 @@ int render_techniques(const ParsedArgs& args) {
     return 0;
 }
 
+// --debug basis-angle: the angle between the mesh's MikkTSpace frames and the seed's per-triangle frames per
+// pixel (renderer/basis_angle.h), as a heat map with its legend; the mean and max printed are the image's own.
+int render_debug(const ParsedArgs& args) {
+    forbid_with(args, {"techniques", "pane", "scene", "shading", "heat-map", "layout"}, "debug");
+    const std::string what = args.get("debug");
+    if (what != "basis-angle") throw UsageError("--debug: unknown view '" + what + "' (valid: basis-angle)");
+    const auto [w, h] = args.get_size("size", {512, 512}, 16, 4096);
+    const std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
+    if (values.at("scene").get_choice("tangent_basis") != "mikk")
+        throw UsageError(
+            "--debug basis-angle: compares the mesh's MikkTSpace frames with per-triangle ones; leave scene.tangent_basis at mikk");
+    const SceneFlags scene_flags = read_scene_flags(args, "sphere");
+    std::vector<std::string> inputs;
+    for (const std::string* f : {&scene_flags.height, &scene_flags.normal, &scene_flags.albedo}) inputs.push_back(*f);
+    if (scene_flags.mesh_is_file) inputs.push_back(scene_flags.mesh);
+    check_outputs(args, {{"out", {".png"}}}, inputs);
+
+    auto ctx = renderer::create_headless_context({});
+    const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
+    const renderer::TechniqueSceneData data = prepare_scene(scene_flags, values.at("scene"));
+    renderer::SceneView view = data.view;
+    std::vector<glm::vec3> points;
+    for (const mesh::Vertex& v : data.cpu_mesh.vertices) points.push_back(v.position);
+    apply_camera_flags(scene_flags, points, float(w) / float(h), view);
+    renderer::BasisAngleView basis(shaders);
+    basis.set_mesh(data.cpu_mesh);
+    const renderer::BasisAngleImage angles = basis.render(view, w, h);
+    maps::save_png(args.get("out"), renderer::basis_angle_heat_map(angles, w >= 600 ? 2 : 1));
+    if (!args.has("quiet"))
+        std::printf("wrote %s (%dx%d, mesh %s)\n", args.get("out").c_str(), w, h, scene_flags.mesh.c_str());
+    std::printf("basis angle, MikkTSpace vs per-triangle: %s\n", renderer::basis_angle_summary(angles).c_str());
+    return 0;
+}
+
 }  // namespace
 
 CommandSpec render_command() {
     CommandSpec c;
     c.name = "render";
     c.summary = "render a built-in scene or a technique comparison headless (EGL) to a PNG";
-    c.synopsis = "relief render --out OUT.png [--scene NAME] [--shading NAME] [--size WxH] [--view Y,P[,D]] [--ortho] [--light AZ,EL]\n"
-                 "       relief render [--techniques a,b,...] [--pane ID:KEY=V,...]... [--layout grid|wipe|single] [--mesh NAME|PATH] [--height IMG] [--normal IMG]\n"
-                 "                     [--albedo IMG] [--view Y,P[,D]] [--ortho] [--light AZ,EL] [--set id.key=value]... --out OUT.png";
+    c.synopsis =
+        "relief render --out OUT.png [--scene NAME] [--shading NAME] [--size WxH] [--view Y,P[,D]] [--ortho] [--light AZ,EL]\n"
+        "       relief render [--techniques a,b,...] [--pane ID:KEY=V,...]... [--layout grid|wipe|single] [--mesh NAME|PATH] [--height IMG] [--normal IMG]\n"
+        "                     [--albedo IMG] [--view Y,P[,D]] [--ortho] [--light AZ,EL] [--set id.key=value]... --out OUT.png\n"
+        "       relief render --debug basis-angle [--mesh NAME|PATH] [--size WxH] [--view Y,P[,D]] --out OUT.png";
     c.description =
         "Deterministic: fixed camera, light and size. Output is written atomically. With --techniques, each technique "
         "is drawn in its own pane from the same view, labelled with its frame time (and where the time came from), its "
@@ -102,23 +139,28 @@ CommandSpec render_command() {
         "--view, --ortho and --light take the numbers the viewer shows (its Camera section), so a view made there "
         "can be rendered here; --pane pom:max_steps=8 --pane pom:max_steps=64 --pane truth shows one technique with "
         "other parameters side by side (scene keys such as height_bits=8 too; labels show what differs from the defaults); --deterministic shows '--' for the times in the labels, so the image is byte-stable.";
-    c.flags = {{"scene", "NAME", "plane, sphere, cube or torus (default sphere; without --techniques)"},
-               {"shading", "NAME", "flat, blinn-phong or phong (default blinn-phong; without --techniques)"},
-               {"techniques", "LIST", "comma-separated technique ids, or 'all'"},
-               {"pane", "ID[:KEY=V,...]", "a pane: a technique with its own parameters (its or the scene's keys), after --techniques' panes", true},
-               {"layout", "NAME", "grid (default), wipe (two techniques) or single (one)"},
-               {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.max_steps=32, scene.height_bits=8", true},
-               {"heat-map", "", "draw each pane's error against the ground truth as a heat map"},
-               {"wipe", "F", "wipe divider position, 0..1 of the width (default 0.5)"},
-               {"threshold", "T", "linear error counted as 'over' (default 0.05)"},
-               {"no-labels", "", "leave the labels out"},
-               {"deterministic", "", "labels show '--' for the times: the same command gives the same bytes"},
-               {"size", "WxH", "image size, 16..4096 per side (default 256; 1280x720 with --techniques)"},
-               {"out", "OUT.png", "where to write the image (required)"}};
+    c.flags = {
+        {"scene", "NAME", "plane, sphere, cube or torus (default sphere; without --techniques)"},
+        {"shading", "NAME", "flat, blinn-phong or phong (default blinn-phong; without --techniques)"},
+        {"techniques", "LIST", "comma-separated technique ids, or 'all'"},
+        {"pane", "ID[:KEY=V,...]",
+         "a pane: a technique with its own parameters (its or the scene's keys), after --techniques' panes", true},
+        {"layout", "NAME", "grid (default), wipe (two techniques) or single (one)"},
+        {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.max_steps=32, scene.height_bits=8", true},
+        {"heat-map", "", "draw each pane's error against the ground truth as a heat map"},
+        {"wipe", "F", "wipe divider position, 0..1 of the width (default 0.5)"},
+        {"threshold", "T", "linear error counted as 'over' (default 0.05)"},
+        {"no-labels", "", "leave the labels out"},
+        {"deterministic", "", "labels show '--' for the times: the same command gives the same bytes"},
+        {"debug", "VIEW",
+         "basis-angle: per pixel, the angle between the mesh's MikkTSpace and per-triangle tangent frames (heat map, mean/max printed; --mesh, default sphere)"},
+        {"size", "WxH", "image size, 16..4096 per side (default 256; 1280x720 with --techniques)"},
+        {"out", "OUT.png", "where to write the image (required)"}};
     for (const std::vector<FlagSpec>& more : {scene_input_flag_specs(), camera_flag_specs()})
         c.flags.insert(c.flags.end() - 1, more.begin(), more.end());
     c.run = [](const ParsedArgs& args) {
         if (!args.has("out")) throw UsageError("--out is required");
+        if (args.has("debug")) return render_debug(args);
         if (args.has("techniques") || args.has("pane")) return render_techniques(args);
         for (const char* flag : {"mesh", "height", "normal", "albedo"})
             if (args.has(flag)) throw UsageError(std::string("--") + flag + ": needs --techniques (the basic scene is --scene NAME)");

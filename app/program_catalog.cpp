@@ -3,6 +3,7 @@
 
 #include "app/viewer/viewer_programs.h"
 #include "renderer/basic_scene.h"
+#include "renderer/basis_angle.h"
 #include "renderer/depth_height_map.h"
 #include "renderer/techniques/registry.h"
 
@@ -16,6 +17,7 @@ std::vector<renderer::ProgramDesc> all_programs() {
     add(depth_height_programs());
     add(technique_programs());
     add(viewer::viewer_programs());
+    all.push_back(BasisAngleView::program());
     return all;
 }
 

@@ -43,7 +43,11 @@ void draw_label(maps::Image8& img, int x, int y, const std::vector<std::string>&
 }  // namespace
 
 std::pair<int, int> draw_heat_map_legend(maps::Image8& img, int right, int bottom, int scale) {
-    const std::string title = "max |error| per pixel, linear";
+    return draw_heat_legend(img, right, bottom, scale, {.title = "max |error| per pixel, linear"});
+}
+
+std::pair<int, int> draw_heat_legend(maps::Image8& img, int right, int bottom, int scale, const HeatLegend& legend) {
+    const std::string& title = legend.title;
     const int bar_w = std::max(measure_text(title, scale).first, 96 * scale), bar_h = 8 * scale, line_h = 10 * scale;
     const int pad = 4, w = bar_w + 2 * pad, h = bar_h + 2 * line_h + 2 * pad + 2 * scale;
     const int x0 = right - w, y0 = bottom - h;
@@ -57,8 +61,8 @@ std::pair<int, int> draw_heat_map_legend(maps::Image8& img, int right, int botto
     // Ticks at 0, 1/2 and 1 of the scale; the last is "or more" (the ramp saturates).
     const double ticks[] = {0.0, 0.5, 1.0};
     for (double t : ticks) {
-        const std::string text =
-            t == 0.0 ? std::string("0") : format(t < 1.0 ? "%.3g" : "%.3g+", t * kHeatMapFullScale);
+        const std::string text = t == 0.0 ? std::string("0") + legend.unit
+                                          : format("%.3g", t * legend.full_scale) + legend.unit + (t < 1.0 ? "" : "+");
         const int tx = x0 + pad + int(std::lround(t * double(bar_w - 1)));
         fill_rect(img, tx, bar_y + bar_h, 1, 2 * scale, {235, 235, 235, 255});
         const int text_w = measure_text(text, scale).first;

@@ -57,6 +57,13 @@ inline constexpr double kHeatMapFullScale = 0.25;
 /// Draws the heat map's legend into `img` with its lower right corner at (right, bottom): the colour ramp from
 /// 0 to kHeatMapFullScale with its values under it and what it measures above. Returns its width and height.
 std::pair<int, int> draw_heat_map_legend(maps::Image8& img, int right, int bottom, int scale);
+/// A heat-ramp legend for any measure: `title` above, ticks at 0, full_scale/2 and full_scale+ with `unit`.
+struct HeatLegend {
+    std::string title{};
+    double full_scale = kHeatMapFullScale;
+    std::string unit{};  ///< after each tick's number, e.g. " deg"
+};
+std::pair<int, int> draw_heat_legend(maps::Image8& img, int right, int bottom, int scale, const HeatLegend& legend);
 
 /// Lays the panes out into one RGBA8 image (alpha 255) with labels, on layout_geometry()'s grid. `truth` is
 /// needed for heat maps.

@@ -14,7 +14,8 @@ PaneRenderer::PaneRenderer(const renderer::ShaderLibrary& library, bool timer_qu
       // Built on first use: most sessions never open most debug views.
       lines_program_(library, debug_lines_program(), true),
       solid_program_(library, wireframe_program(), true),
-      fallback_program_(library, renderer::basic_scene_programs()[1], true) {
+      fallback_program_(library, renderer::basic_scene_programs()[1], true),
+      basis_angle_(library) {
     for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library, d, true);
 }
 
@@ -112,7 +113,9 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         bind_own_uniforms(view, rect.width, rect.height, frame);
-        if (settings.debug_view != DebugView::Off) {
+        if (settings.debug_view == DebugView::BasisAngle) {
+            basis_angle_.draw(frame.scene, view, pane.target, frame.messages);
+        } else if (settings.debug_view != DebugView::Off) {
             draw_debug_view(frame);
         } else if (fallback_program_.ensure_built()) {  // plain smooth shading
             renderer::apply(renderer::PipelineState{});

@@ -6,6 +6,7 @@
 // tangent, bitangent lines), the optional error heat map against the ground truth — and blitted into the
 // output framebuffer at the layout's rectangles. Owns the viewer's own programs (debug views, lines, wireframe,
 // fallback shading), hot-reloaded with the techniques.
+#include "app/viewer/basis_angle_pane.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
 #include "app/viewer/layout.h"
@@ -91,6 +92,7 @@ private:
     std::vector<Pane> panes_;
     std::vector<HotProgram> debug_programs_;  // indexed by DebugView - 1
     HotProgram lines_program_, solid_program_, fallback_program_;
+    BasisAnglePane basis_angle_;  ///< DebugView::BasisAngle: its own program and target
     renderer::RenderTarget truth_target_;
     renderer::SceneUniforms uniforms_;
     std::size_t last_triangles_ = 0;

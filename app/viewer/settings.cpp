@@ -27,10 +27,16 @@ struct EnumNames {
     const char* name;
 };
 constexpr EnumNames<CameraMode> kCameraModes[] = {{CameraMode::Orbit, "orbit"}, {CameraMode::Fly, "fly"}, {CameraMode::Arcball, "arcball"}};
-constexpr EnumNames<DebugView> kDebugViews[] = {
-    {DebugView::Off, "off"},           {DebugView::UvChecker, "uv-checker"}, {DebugView::WorldNormal, "world-normal"},
-    {DebugView::Tangent, "tangent"},   {DebugView::Bitangent, "bitangent"}, {DebugView::TbnBasis, "tbn"},
-    {DebugView::HeightMap, "height-map"}, {DebugView::NormalMap, "normal-map"}, {DebugView::HeightColor, "height-color"}};
+constexpr EnumNames<DebugView> kDebugViews[] = {{DebugView::Off, "off"},
+                                                {DebugView::UvChecker, "uv-checker"},
+                                                {DebugView::WorldNormal, "world-normal"},
+                                                {DebugView::Tangent, "tangent"},
+                                                {DebugView::Bitangent, "bitangent"},
+                                                {DebugView::TbnBasis, "tbn"},
+                                                {DebugView::HeightMap, "height-map"},
+                                                {DebugView::NormalMap, "normal-map"},
+                                                {DebugView::HeightColor, "height-color"},
+                                                {DebugView::BasisAngle, "basis-angle"}};
 
 template <class E, size_t N>
 const char* name_of(const EnumNames<E> (&table)[N], E v) {
@@ -117,6 +123,7 @@ const char* label(DebugView v) {
         case DebugView::HeightMap: return "Height map on the mesh";
         case DebugView::NormalMap: return "Normal map on the mesh";
         case DebugView::HeightColor: return "Colour by height (RecolorFromY)";
+        case DebugView::BasisAngle: return "Basis angle: MikkTSpace vs per-triangle";
     }
     return "?";
 }

@@ -18,7 +18,19 @@ using renderer::PaneLayout;  // the one layout rule, shared with `relief render`
 enum class CameraMode { Orbit, Fly, Arcball };
 /// What the panes show: the technique's shading or one of the debug views.
 /// HeightColor is the seed's RecolorFromY (Height Maker): grey by (y - min y) / (max y - min y) of the mesh.
-enum class DebugView { Off, UvChecker, WorldNormal, Tangent, Bitangent, TbnBasis, HeightMap, NormalMap, HeightColor };
+/// BasisAngle: the angle between the mesh's MikkTSpace and per-triangle tangent frames (renderer/basis_angle.h).
+enum class DebugView {
+    Off,
+    UvChecker,
+    WorldNormal,
+    Tangent,
+    Bitangent,
+    TbnBasis,
+    HeightMap,
+    NormalMap,
+    HeightColor,
+    BasisAngle
+};
 
 const char* to_string(PaneLayout v);
 const char* to_string(CameraMode v);

@@ -342,7 +342,7 @@ void SidePanel::draw_maps_section() {
 void SidePanel::draw_debug_section() {
     if (!ImGui::CollapsingHeader("Debug views")) return;
     if (ImGui::BeginCombo("Surface", label(state_.settings.debug_view))) {
-        for (int v = 0; v <= int(DebugView::HeightColor); ++v) {
+        for (int v = 0; v <= int(DebugView::BasisAngle); ++v) {
             if (ImGui::Selectable(label(DebugView(v)), int(state_.settings.debug_view) == v))
                 state_.settings.debug_view = DebugView(v);
         }

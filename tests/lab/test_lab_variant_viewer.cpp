@@ -114,3 +114,31 @@ TEST_F(LabVariantViewer, SceneKeysAreRefusedPerPane) {
     }
     EXPECT_THROW(Viewer(options({"pom:bogus=1"}), library), Error);
 }
+
+TEST_F(LabVariantViewer, BasisAngleDebugViewIsBlackOnThePlaneAndWarmOnTheSphere) {
+    // The debug view draws relief render --debug basis-angle's heat map into the pane: 0 degrees is black.
+    HeadlessHost host(320, 240);
+    for (const std::string mesh : {"plane", "sphere"}) {
+        ViewerOptions o = options({"phong"});
+        o.mesh = mesh;
+        o.layout = PaneLayout::Single;
+        Viewer viewer(o, library);
+        viewer.edit_settings().ui_visible = false;
+        viewer.edit_settings().debug_view = DebugView::BasisAngle;
+        for (int i = 0; i < 3; ++i) host.render(viewer);
+        const maps::Image8 img = viewer.panes()[0].target.read_rgba8();
+        long black = 0, warm = 0;
+        for (int y = 30; y < img.height - 40; ++y)  // between the summary line and the legend
+            for (int x = 0; x < img.width; ++x) {
+                const int r = img.at(x, y, 0), g = img.at(x, y, 1), b = img.at(x, y, 2);
+                black += r == 0 && g == 0 && b == 0;
+                warm += r > 40 && r > b + 30;
+            }
+        if (mesh == "plane") {
+            EXPECT_GT(black, 5000) << "the bases agree on the plane";
+            EXPECT_LT(warm, 50);
+        } else {
+            EXPECT_GT(warm, 500) << "the bases part on the sphere";
+        }
+    }
+}
