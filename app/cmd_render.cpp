@@ -9,10 +9,12 @@
 #include "renderer/basis_angle.h"
 #include "renderer/comparison.h"
 #include "renderer/gl_context.h"
+#include "renderer/renderdoc_capture.h"
 #include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 
 #include <cstdio>
+#include <optional>
 
 namespace relief::app {
 
@@ -37,8 +39,14 @@ int render_techniques(const ParsedArgs& args) {
     std::vector<std::string> inputs;
     for (const std::string* f : {&scene_flags.height, &scene_flags.normal, &scene_flags.albedo}) inputs.push_back(*f);
     if (scene_flags.mesh_is_file) inputs.push_back(scene_flags.mesh);
-    check_outputs(args, {{"out", {".png"}}}, inputs);
+    check_outputs(args, {{"out", {".png"}}, {"capture", {".rdc"}}}, inputs);
 
+    // RenderDoc's hooks must be in place before the context is made.
+    std::optional<renderer::RenderDocCapture> capture;
+    if (args.has("capture")) {
+        capture.emplace();
+        if (!capture->available()) throw Error("--capture: " + capture->reason());
+    }
     auto ctx = renderer::create_headless_context({});
     const renderer::ShaderLibrary shaders{renderer::default_shader_root()};
     renderer::VariantPaneSet panes = make_variant_panes(shaders, std::move(specs), values, scene_flags,
@@ -49,6 +57,16 @@ int render_techniques(const ParsedArgs& args) {
     opts.warmup_frames = 1;  // shader compilation and mesh upload happen on the first draw: keep them out of the timing
     opts.error_threshold = args.get_double("threshold", 0.05, 0.0, 1.0);
     renderer::PaneSet set = panes.render(opts);
+    if (capture) {
+        // One more frame of every pane, warm, in the capture: one draw per pane (and the truth's).
+        renderer::PaneRenderOptions once = opts;
+        once.warmup_frames = 0;
+        once.timed_frames = 1;
+        capture->start();
+        panes.render(once);
+        capture->end(args.get("capture"));
+        if (!args.has("quiet")) std::printf("wrote %s (RenderDoc capture)\n", args.get("capture").c_str());
+    }
     for (const bool relaxed : {false, true})
         if (const double ms = panes.base_scene().cone_build_ms(relaxed); ms > 0)
             if (!args.has("quiet"))
@@ -152,6 +170,8 @@ CommandSpec render_command() {
         {"threshold", "T", "linear error counted as 'over' (default 0.05)"},
         {"no-labels", "", "leave the labels out"},
         {"deterministic", "", "labels show '--' for the times: the same command gives the same bytes"},
+        {"capture", "F.rdc",
+         "with --techniques/--pane: capture one frame of the panes with RenderDoc (librenderdoc.so, loaded at run time)"},
         {"debug", "VIEW",
          "basis-angle: per pixel, the angle between the mesh's MikkTSpace and per-triangle tangent frames (heat map, mean/max printed; --mesh, default sphere)"},
         {"size", "WxH", "image size, 16..4096 per side (default 256; 1280x720 with --techniques)"},
@@ -164,7 +184,7 @@ CommandSpec render_command() {
         if (args.has("techniques") || args.has("pane")) return render_techniques(args);
         for (const char* flag : {"mesh", "height", "normal", "albedo"})
             if (args.has(flag)) throw UsageError(std::string("--") + flag + ": needs --techniques (the basic scene is --scene NAME)");
-        require_with(args, {"layout", "set", "heat-map", "wipe", "threshold", "no-labels"}, "techniques");
+        require_with(args, {"layout", "set", "heat-map", "wipe", "threshold", "no-labels", "capture"}, "techniques");
         const std::string scene = args.get("scene", "sphere");
         const renderer::BasicShading shading = as_usage([&] { return renderer::parse_basic_shading(args.get("shading", "blinn-phong")); });
         const auto [w, h] = args.get_size("size", {256, 256}, 16, 4096);

@@ -85,6 +85,10 @@ GlInfo query_gl_info() {
                           info.renderer.find("SWR") != std::string::npos ||
                           info.renderer.find("swrast") != std::string::npos;
     info.timer_queries_trustworthy = info.timer_query_bits > 0 && !software;
+    // RELIEF_TIMING=glfinish times with glFinish + steady clock even where timer queries are trusted, so
+    // scripts/gpu-check.sh can put the two side by side.
+    if (const char* timing = std::getenv("RELIEF_TIMING"); timing && std::string(timing) == "glfinish")
+        info.timer_queries_trustworthy = false;
     const bool mesa_draw_module = info.renderer.find("llvmpipe") != std::string::npos ||
                                   info.renderer.find("softpipe") != std::string::npos;
     if (mesa_draw_module) info.max_tess_vertices_per_draw = 65535;

@@ -10,6 +10,9 @@ PACKAGES=(
   libtiff-dev libopenexr-dev libfftw3-dev libpng-dev libturbojpeg0-dev zlib1g-dev
   glslang-tools xvfb xauth mesa-utils imagemagick xdotool
   clang-14 libclang-rt-14-dev clang-format-14  # the sanitize and fuzz presets, scripts/check-format.sh
+  # relief render --capture (renderdoc_app.h; librenderdoc.so is loaded at run time) and its test's
+  # renderdoc Python module; renderdoccmd, not the Qt UI: about 35 MB, under 4 min on the loaded CI machine
+  librenderdoc-dev python3-renderdoc renderdoccmd
 )
 # Benchmark-only peers (OpenCV, libnoise) are installed with --bench.
 if [[ "${1:-}" == "--bench" ]]; then

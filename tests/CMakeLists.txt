@@ -76,6 +76,8 @@ relief_add_test(test_lab_variant_viewer SOURCES lab/test_lab_variant_viewer.cpp 
 relief_add_test(test_lab_scene_params SOURCES lab/test_lab_scene_params.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_lab_basis_angle SOURCES lab/test_lab_basis_angle.cpp DEPS relief_renderer LABELS "renderer;gl")
 add_dependencies(test_lab_basis_angle relief)
+relief_add_test(test_lab_capture SOURCES lab/test_lab_capture.cpp DEPS relief_core LABELS "app;cli")
+add_dependencies(test_lab_capture relief)
 relief_add_test(test_lab_cones SOURCES lab/test_lab_cones.cpp DEPS relief_maps LABELS "maps;cpu")
 relief_add_test(test_plot SOURCES lab/test_plot.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;cpu;golden")
 relief_add_test(test_lab_render SOURCES lab/test_lab_render.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")
