@@ -14,7 +14,8 @@ PaneRenderer::PaneRenderer(const renderer::ShaderLibrary& library, bool timer_qu
       // Built on first use: most sessions never open most debug views.
       lines_program_(library, debug_lines_program(), true),
       solid_program_(library, wireframe_program(), true),
-      fallback_program_(library, renderer::basic_scene_programs()[1], true) {
+      fallback_program_(library, renderer::basic_scene_programs()[1], true),
+      basis_angle_(library) {
     for (const renderer::ProgramDesc& d : debug_surface_programs()) debug_programs_.emplace_back(library, d, true);
 }
 
@@ -62,7 +63,7 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
             continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view, frame);
-        complete &= !frame.scene || (pane.source->ready() && frame.drawn_values.count(pane.source->id()));
+        complete &= !frame.scene || (pane.source->ready() && frame.drawn_values.count(pane.values_key));
         if (settings.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r, frame);
         last_triangles_ += size_t(pane.triangles);
         const Rect& vis = placements[i].visible;
@@ -102,7 +103,7 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const bool tessellated = technique && pane.source->info().mesh_form == renderer::MeshForm::Patches;
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
-    const auto drawn = frame.drawn_values.find(pane.source->id());
+    const auto drawn = frame.drawn_values.find(pane.values_key);
     if (technique && drawn != frame.drawn_values.end()) {
         // What the GPU assembled (GL_PRIMITIVES_GENERATED), read a frame or more later when it is available, so
         // the count never waits for the GPU.
@@ -138,7 +139,9 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         bind_own_uniforms(view, rect.width, rect.height, frame);
-        if (settings.debug_view != DebugView::Off && !fetches) {
+        if (settings.debug_view == DebugView::BasisAngle) {
+            basis_angle_.draw(frame.scene, view, pane.target, frame.messages);
+        } else if (settings.debug_view != DebugView::Off && !fetches) {
             draw_debug_view(frame);
         } else if (fallback_program_.ensure_built()) {  // plain smooth shading
             renderer::apply(renderer::PipelineState{});
@@ -176,7 +179,7 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     // A pane with self-shadowing on is compared with a self-shadowed truth (as in relief render): the more
     // correct image must not score worse.
     ParamValues truth_values = drawn->second;
-    const auto pane_values = frame.drawn_values.find(pane.source->id());
+    const auto pane_values = frame.drawn_values.find(pane.values_key);
     const bool shadowed = pane_values != frame.drawn_values.end() && pane_values->second.find("shadows") &&
                           pane_values->second.get_bool("shadows") && truth_values.find("shadows");
     if (shadowed) truth_values.set("shadows", 1.0);

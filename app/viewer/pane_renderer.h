@@ -6,6 +6,7 @@
 // tangent, bitangent lines), the optional error heat map against the ground truth — and blitted into the
 // output framebuffer at the layout's rectangles. Owns the viewer's own programs (debug views, lines, wireframe,
 // fallback shading), hot-reloaded with the techniques.
+#include "app/viewer/basis_angle_pane.h"
 #include "app/viewer/frame_stats.h"
 #include "app/viewer/hot_program.h"
 #include "app/viewer/layout.h"
@@ -32,6 +33,9 @@ inline constexpr glm::vec3 kWireframeColor{0.95f, 0.85f, 0.25f};
 
 struct Pane {
     TechniquePane* source = nullptr;
+    /// Its values in PaneFrame::drawn_values: the technique id, "id#2", "id#3" for the copies of a technique.
+    std::string values_key;
+    std::string label;  ///< the technique's short name and the parameters that differ from the defaults
     renderer::RenderTarget target;
     std::unique_ptr<renderer::PaneTimer> timer;
     SmoothedCost cost;
@@ -49,7 +53,7 @@ struct Pane {
 struct PaneFrame {
     const ViewerSettings& settings;                          ///< layout, wipe, debug view, overlays, heat map
     renderer::TechniqueScene* scene;                         ///< null: a mesh without UVs (plain shading)
-    const std::map<std::string, ParamValues>& drawn_values;  ///< per technique id: the values its pane draws with
+    const std::map<std::string, ParamValues>& drawn_values;  ///< per Pane::values_key: the values it draws with
     bool scene_ready;  ///< a scene preparation ended once (before: nothing is drawn)
     bool scene_preparing;
     const renderer::GpuMesh& mesh;
@@ -97,6 +101,7 @@ private:
     std::vector<Pane> panes_;
     std::vector<HotProgram> debug_programs_;  // indexed by DebugView - 1
     HotProgram lines_program_, solid_program_, fallback_program_;
+    BasisAnglePane basis_angle_;  ///< DebugView::BasisAngle: its own program and target
     renderer::RenderTarget truth_target_;
     renderer::SceneUniforms uniforms_;
     std::size_t last_triangles_ = 0;

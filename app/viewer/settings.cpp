@@ -36,7 +36,8 @@ constexpr EnumNames<DebugView> kDebugViews[] = {{DebugView::Off, "off"},
                                                 {DebugView::HeightMap, "height-map"},
                                                 {DebugView::NormalMap, "normal-map"},
                                                 {DebugView::HeightColor, "height-color"},
-                                                {DebugView::Fetches, "fetches"}};
+                                                {DebugView::Fetches, "fetches"},
+                                                {DebugView::BasisAngle, "basis-angle"}};
 
 template <class E, size_t N>
 const char* name_of(const EnumNames<E> (&table)[N], E v) {
@@ -124,6 +125,7 @@ const char* label(DebugView v) {
         case DebugView::NormalMap: return "Normal map on the mesh";
         case DebugView::HeightColor: return "Colour by height (RecolorFromY)";
         case DebugView::Fetches: return "Height fetches per pixel (parallax family)";
+        case DebugView::BasisAngle: return "Basis angle: MikkTSpace vs per-triangle";
     }
     return "?";
 }
