@@ -123,7 +123,16 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         pane.triangles = (fetches ? pane.source->draw_fetch_view(*frame.scene, drawn->second, rect.width, rect.height)
                                   : pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height))
                              .triangles_drawn;
-        if (count_primitives) glEndQuery(GL_PRIMITIVES_GENERATED), pane.primitives_pending = true;
+        if (count_primitives) {
+            glEndQuery(GL_PRIMITIVES_GENERATED);
+            pane.primitives_pending = true;
+            if (frame.deterministic) {  // this frame's count in this frame's label, whatever the host's timing
+                GLuint64 count = 0;
+                glGetQueryObjectui64v(pane.primitives_query.id(), GL_QUERY_RESULT, &count);
+                pane.primitives_generated = count;
+                pane.primitives_pending = false;
+            }
+        }
         // The wireframe of what the technique drew: its displaced triangles, not the base mesh. Not yet for
         // tessellation: llvmpipe rasterises tessellated triangles in line mode as lines across the whole pane
         // (Mesa 22.3), so its pane keeps the base mesh's lines (below) until a geometry-shader line pass does it.

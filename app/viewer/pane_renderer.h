@@ -65,6 +65,8 @@ struct PaneFrame {
     const SceneMap& albedo;
     TechniquePane* truth;  ///< the ground truth (heat map); may be null
     MessageLog& messages;
+    /// Scripted, byte-stable frames: the primitives count is waited for (else read when available, late).
+    bool deterministic = false;
 };
 
 class PaneRenderer {

@@ -18,9 +18,9 @@ using renderer::PaneLayout;  // the one layout rule, shared with `relief render`
 enum class CameraMode { Orbit, Fly, Arcball };
 /// What the panes show: the technique's shading or one of the debug views.
 /// HeightColor is the seed's RecolorFromY (Height Maker): grey by (y - min y) / (max y - min y) of the mesh.
-/// Fetches (after the views with a debug-surface program, as BasisAngle) draws the parallax family's panes with their fetch-count
-/// view (renderer/fetch_view.h) and every other pane with its technique.
-/// BasisAngle: the angle between the mesh's MikkTSpace and per-triangle tangent frames (renderer/basis_angle.h).
+/// Fetches (after the views with a debug-surface program, as BasisAngle) draws the parallax family's panes with their
+/// fetch-count view (renderer/fetch_view.h) and every other pane with its technique. BasisAngle: the angle between the
+/// mesh's MikkTSpace and per-triangle tangent frames (renderer/basis_angle.h).
 enum class DebugView {
     Off,
     UvChecker,

@@ -386,7 +386,8 @@ void Viewer::frame(const FrameInput& in) {
                           .normal = maps_.normal,
                           .albedo = maps_.albedo,
                           .truth = find_truth(techniques_),
-                          .messages = messages_};
+                          .messages = messages_,
+                          .deterministic = options_.deterministic};
     complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height,
                                                    scene_area, scene_view(), shown);
     draw_pane_labels(settings_, pane_renderer_, scene_, options_.deterministic, scene_area);  // this frame's costs

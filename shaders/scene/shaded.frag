@@ -24,6 +24,7 @@ void main() {
     if (!gl_FrontFacing) n = -n;
 #endif
     vec3 color = shade(n, fs_in.world_position, surface_albedo(fs_in.uv), 1.0);
-    out_color = u_wire_color.a > 0.0 ? vec4(u_wire_color.rgb, 1.0) : vec4(linear_to_srgb(color), 1.0);
+    out_color = vec4(linear_to_srgb(color), 1.0);
+    if (u_wire_color.a > 0.0) out_color = vec4(u_wire_color.rgb, 1.0);
     out_surface_uv = vec4(fs_in.uv, 0.0, 1.0);
 }

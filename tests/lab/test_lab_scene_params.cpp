@@ -60,8 +60,21 @@ TEST(LabSceneParamsCpu, PerTriangleBasisUnweldsAndNeutral127ShiftsTheFlatCode) {
     EXPECT_TRUE(tri.per_triangle_tangents);
     EXPECT_LT(mikk.cpu_mesh.vertices.size(), tri.cpu_mesh.vertices.size());
     EXPECT_EQ(tri.cpu_mesh.vertices.size(), 3 * mikk.cpu_mesh.triangle_count()) << "one vertex per triangle corner";
-    EXPECT_EQ(tri.make_mesh(2).vertices.size(), 3 * tri.make_mesh(2).triangle_count())
-        << "dense meshes follow the basis";
+    // Dense meshes follow the basis: subdivision keeps the base's corners and interpolates their frames
+    // (mesh/subdivision.h), so the per-triangle dense mesh starts with the per-triangle corners and its
+    // frames differ from the MikkTSpace dense mesh's.
+    const mesh::Mesh dense = tri.make_mesh(2), dense_mikk = mikk.make_mesh(2);
+    ASSERT_EQ(dense.triangle_count(), 4 * tri.cpu_mesh.triangle_count());
+    float corner_change = 0.0f, basis_difference = 0.0f;
+    for (size_t i = 0; i < tri.cpu_mesh.vertices.size(); ++i)
+        corner_change =
+            std::max(corner_change, glm::length(dense.vertices[i].tangent - tri.cpu_mesh.vertices[i].tangent));
+    for (size_t t = 0; t < dense.triangle_count(); ++t)
+        basis_difference =
+            std::max(basis_difference, glm::length(glm::vec3(dense.vertices[dense.indices[3 * t]].tangent) -
+                                                   glm::vec3(dense_mikk.vertices[dense_mikk.indices[3 * t]].tangent)));
+    EXPECT_EQ(corner_change, 0.0f) << "dense meshes follow the basis";
+    EXPECT_GT(basis_difference, 0.01f) << "dense meshes follow the basis";
     EXPECT_NE(mikk.cache_key, tri.cache_key);
 
     for (const auto& [neutral, code] : {std::pair{"128", 128}, std::pair{"127", 127}}) {
