@@ -165,6 +165,11 @@ LoadedImage load_tiff(const std::string& path) {
     TIFFOpenOptions* options = TIFFOpenOptionsAlloc();
     TIFFOpenOptionsSetErrorHandlerExtR(options, tiff_error_handler, &message);
     TIFFOpenOptionsSetWarningHandlerExtR(options, tiff_warning_handler, nullptr);
+    // No single allocation inside libtiff beyond what the largest accepted image needs uncompressed (4 samples
+    // of 4 bytes a pixel): a strip or tile whose tags declare more is refused, not allocated. fuzz_tiff found a
+    // 274-byte file whose strip made libtiff's RGBA reader ask for 8.4 GB within the pixel limits.
+    TIFFOpenOptionsSetMaxSingleMemAlloc(
+        options, tmsize_t(std::min<std::uint64_t>(max_image_pixels() * 16u, std::uint64_t(1) << 62)));
     std::unique_ptr<TIFF, void (*)(TIFF*)> tif(TIFFOpenExt(path.c_str(), "r", options), TIFFClose);
     TIFFOpenOptionsFree(options);
     if (!tif) throw file_error(path, "not a readable TIFF (" + decoder_reason(message.c_str()) + ")");

@@ -4,6 +4,7 @@
 #include "maps/extra_maps.h"
 #include "maps/filters.h"
 #include "maps/image_io.h"
+#include "maps/image_limits.h"
 #include "maps/operations.h"
 #include "tests/support/test_paths.h"
 
@@ -176,6 +177,7 @@ TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
         {"zero-size.png", "image has zero size"},
         {"truncated.tif", "not a readable TIFF"},
         {"garbage.tif", "TIFF"},
+        {"huge-strip.tif", "TIFF"},
         {"inf.tif", "Inf sample at texel (2, 6)"},
         {"nan.exr", "NaN sample at texel (3, 5)"},
         {"truncated.exr", "cannot read OpenEXR"},
@@ -190,6 +192,20 @@ TEST(BadInput, EveryBadFileGivesAOneLineErrorNamingIt) {
         EXPECT_NE(e.find(problem), std::string::npos) << file << " -> " << e;
         EXPECT_EQ(e.find('\n'), std::string::npos) << e;
     }
+}
+
+// fuzz_tiff's finding: a 274-byte TIFF within the pixel limits whose strip made libtiff's RGBA reader ask for
+// 8.4 GB. No allocation inside libtiff may exceed what the largest accepted image needs uncompressed; under
+// the fuzz targets' 512 x 512 cap that is 4 MB, so the file is refused with one line instead.
+TEST(BadInput, ATiffStripLargerThanAnyAcceptedImageIsRefusedNotAllocated) {
+    const std::uint64_t before = max_image_pixels();
+    set_max_image_pixels(512 * 512);
+    const std::string path = bad("huge-strip.tif");
+    const std::string e = error_of([&] { load_map(path); });
+    set_max_image_pixels(before);
+    EXPECT_EQ(e.rfind(path + ": ", 0), 0u) << e;
+    EXPECT_NE(e.find("TIFF"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
 TEST(BadInput, OversizedAndEmptyGeneratorsAndSavesAreRefused) {
