@@ -26,7 +26,7 @@ void main() {
     precise vec3 own_normal = c.x * te_in[0].normal + c.y * te_in[1].normal + c.z * te_in[2].normal;
     vec3 n = normalize(own_normal);
     precise vec2 uv = c.x * te_in[0].uv + c.y * te_in[1].uv + c.z * te_in[2].uv;
-    // Shared displacement normals and seam heights (seam_edges.glsl): the points on an edge depend only on the edge's two
+    // Shared displacement normals and seam heights (subdivision_height, surface.glsl): the points on an edge depend only on the edge's two
     // vertices' data, which every vertex at a position shares, so patches on both sides of a seam agree.
     // precise: no fused multiply-adds, whose rounding depends on the corner order and so differs between the
     // two patches that share an edge (a sub-pixel crack along it).
