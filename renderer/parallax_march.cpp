@@ -332,10 +332,15 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
             if (d >= 1.0f) break;
         }
         if (id == "rcone") {
-            if (!under) {
+            if (!under) {  // as cone.frag: a ray still above steps to the depth under it
                 const float sd = read.surface_depth(at, d);
                 sample(MarchPhase::Cone, d, at, sd);
-                if (sd - d <= 0.0f) under = true;
+                if (sd - d > 0.0f) {
+                    prev_d = d;
+                    d = std::min(sd, 1.0f);
+                    at = uv0 + ray.uv_per_depth * d;
+                }
+                under = true;
             }
             if (under) {
                 float lo = prev_d, hi = d;

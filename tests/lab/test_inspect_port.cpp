@@ -2,6 +2,7 @@
 // The inspector's CPU port on its own (renderer/parallax_march.h): the true hit lies on the bilinear height
 // field with no earlier crossing, a converged relief search finds it, the samples are the ones each method
 // takes (counts from its parameters), and the pixel reconstruction misses the background.
+#include "maps/extra_maps.h"
 #include "renderer/parallax_march.h"
 #include "renderer/technique_scene.h"
 #include "renderer/techniques/registry.h"
@@ -130,4 +131,43 @@ TEST(InspectPort, DegenerateUvFramesSampleSomewhereInsteadOfOverflowing) {
         EXPECT_GT(r.fetches, 0) << id;
     }
     EXPECT_TRUE(std::isfinite(renderer::bilinear_repeat(*s.maps.heights, glm::vec2(std::nanf(""), 1e30f))));
+}
+
+TEST(InspectPort, RelaxedConeLandsOnAFloorItWouldOnlyCreepTowards) {
+    // A cone step ends above its cone's apex, so over a level floor the ray closes in on it geometrically and
+    // never lands (after 16 steps still ~1e-3 of the depth above it); the relaxed march's last step, straight
+    // down to the depth under the ray (cone.frag), lands there. Rays whose true hit is on a level stretch of
+    // the bricks' mortar or tops must find it within 0.01 texels, with few (8) steps.
+    const PlaneScene s;
+    maps::ConeMapOptions o;
+    o.radius = renderer::TechniqueScene::kConeRadius;
+    o.relaxed = true;
+    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
+    renderer::MarchMaps maps = s.maps;
+    maps.cone_ratios = &cones;
+    ParamValues values = renderer::default_param_values().at("rcone");
+    values.set("steps", 8);
+    const glm::vec2 texel(1.0f / float(s.data.heights.width), 1.0f / float(s.data.heights.height));
+    int level = 0, landed = 0;
+    for (int y = 2; y < 72; y += 3)
+        for (int x = 2; x < 96; x += 3) {
+            const auto f = s.at(x, y);
+            if (!f) continue;
+            const renderer::MarchResult r = renderer::march_pixel("rcone", values, *f, maps);
+            if (!r.true_found || r.discarded) continue;
+            const float h = renderer::bilinear_repeat(*maps.heights, r.true_uv);
+            bool flat = true;
+            for (int dy = -3; dy <= 3; ++dy)
+                for (int dx = -3; dx <= 3; ++dx)
+                    flat = flat &&
+                           std::abs(renderer::bilinear_repeat(*maps.heights, r.true_uv + glm::vec2(dx, dy) * texel) -
+                                    h) < 1e-5f;
+            if (!flat) continue;
+            ++level;
+            landed += r.error_texels < 0.01;
+        }
+    EXPECT_GT(level, 50);
+    // Before the last step 138 of 157 landed; after it all but three, which grazed a bevel and still hang above
+    // it after their 8 steps (cone steps creep along a slope the ray runs beside too).
+    EXPECT_GE(landed, 0.97 * level) << landed << " of the " << level << " rays that meet a level stretch";
 }

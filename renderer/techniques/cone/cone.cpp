@@ -50,12 +50,27 @@ TechniqueInfo rcone_info() {
     i.explanation =
         "Relaxed cones are wider: they may contain relief, as long as a ray entering one crosses the surface at "
         "most once inside it. The ray jumps to the cone boundary as in cone stepping, so it may land under the "
-        "surface, but then the crossing lies within the last jump and a short binary search finds it. Fewer steps "
-        "than cone stepping or POM reach the same hit; the price is the cone map's longer pre-pass.";
+        "surface, but then the crossing lies within the last jump and a short binary search finds it. Like cone "
+        "stepping it only creeps towards a floor or along a slope the ray grazes (each jump ends above its cone's "
+        "tip), so a ray still above the surface after its steps takes one more, straight down to the depth under "
+        "it, which lands on a flat floor exactly. The price is the cone map's longer pre-pass and two reads per "
+        "step (height and cone).";
     i.params = {
-        {.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 10, .min = 1, .max = 256, .step = 1,
+        {.key = "steps",
+         .label = "Cone steps",
+         .type = ParamType::Int,
+         .default_value = 16,
+         .min = 1,
+         .max = 256,
+         .step = 1,
          .help = "relaxed cone steps along the view ray"},
-        {.key = "refine_steps", .label = "Binary steps", .type = ParamType::Int, .default_value = 6, .min = 0, .max = 16, .step = 1,
+        {.key = "refine_steps",
+         .label = "Binary steps",
+         .type = ParamType::Int,
+         .default_value = 6,
+         .min = 0,
+         .max = 16,
+         .step = 1,
          .help = "halvings of the last step"},
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);

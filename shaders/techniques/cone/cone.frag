@@ -43,8 +43,20 @@ void main() {
         if (d >= 1.0) break;
     }
 #if CONE_RELAXED
-    // The last step may have passed under the surface, but only once: halve it towards the crossing.
-    if (!under && surface_depth(uv, d) - d <= 0.0) under = true;
+    // The last step may have passed under the surface, but only once: halve it towards the crossing. A ray
+    // still above it takes one more step, straight to the depth under it: cone steps close in on a flat floor
+    // only geometrically (each ends above its cone's apex, so never below a floor at the apex's level), and
+    // this step lands on such a floor; under a floor that rises ahead it has passed the crossing, which the
+    // halvings find; above one that falls ahead they return its end, short of the hit as POM's layers are.
+    if (!under) {
+        float sd = surface_depth(uv, d);
+        if (sd - d > 0.0) {
+            prev_d = d;
+            d = min(sd, 1.0);
+            uv = fs_in.uv + ray.uv_per_depth * d;
+        }
+        under = true;
+    }
     if (under) {
         float lo = prev_d, hi = d;
         for (int i = 0; i < u_refine_steps; ++i) {
