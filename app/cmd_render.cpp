@@ -36,6 +36,8 @@ int render_techniques(const ParsedArgs& args) {
     const renderer::LayoutGeometry g = renderer::layout_geometry(layout, int(specs.size()), w, h);
     args.get_double("threshold", 0.05, 0.0, 1.0);  // every flag checked before the work
     args.get_double("wipe", 0.5, 0.0, 1.0);
+    // A heat map is the error of the picture: lines over it would read as error.
+    forbid_with(args, {"heat-map"}, "wireframe");
     std::vector<std::string> inputs;
     for (const std::string* f : {&scene_flags.height, &scene_flags.normal, &scene_flags.albedo}) inputs.push_back(*f);
     if (scene_flags.mesh_is_file) inputs.push_back(scene_flags.mesh);
@@ -56,6 +58,8 @@ int render_techniques(const ParsedArgs& args) {
     opts.height = g.pane_height;
     opts.warmup_frames = 1;  // shader compilation and mesh upload happen on the first draw: keep them out of the timing
     opts.error_threshold = args.get_double("threshold", 0.05, 0.0, 1.0);
+    if (args.has("wireframe"))
+        opts.wire_color = glm::vec4(renderer::kPaneWireColor, 1.0f);  // errors stay the picture's
     renderer::PaneSet set = panes.render(opts);
     if (capture) {
         // One more frame of every pane, warm, in the capture: one draw per pane (and the truth's).
@@ -107,7 +111,7 @@ int render_techniques(const ParsedArgs& args) {
 // --debug basis-angle: the angle between the mesh's MikkTSpace frames and the seed's per-triangle frames per
 // pixel (renderer/basis_angle.h), as a heat map with its legend; the mean and max printed are the image's own.
 int render_debug(const ParsedArgs& args) {
-    forbid_with(args, {"techniques", "pane", "scene", "shading", "heat-map", "layout"}, "debug");
+    forbid_with(args, {"techniques", "pane", "scene", "shading", "heat-map", "layout", "wireframe"}, "debug");
     const std::string what = args.get("debug");
     if (what != "basis-angle") throw UsageError("--debug: unknown view '" + what + "' (valid: basis-angle)");
     const auto [w, h] = args.get_size("size", {512, 512}, 16, 4096);
@@ -166,6 +170,9 @@ CommandSpec render_command() {
         {"layout", "NAME", "grid (default), wipe (two techniques) or single (one)"},
         {"set", "ID.KEY=VALUE", "technique or scene parameter, e.g. pom.max_steps=32, scene.height_bits=8", true},
         {"heat-map", "", "draw each pane's error against the ground truth as a heat map"},
+        {"wireframe", "",
+         "draw each pane's triangles over it as lines: the generated (displaced) ones for VS, GS, tessellation and the "
+         "truth; errors are those of the picture without lines (not with --heat-map)"},
         {"wipe", "F", "wipe divider position, 0..1 of the width (default 0.5)"},
         {"threshold", "T", "linear error counted as 'over' (default 0.05)"},
         {"no-labels", "", "leave the labels out"},
@@ -184,7 +191,8 @@ CommandSpec render_command() {
         if (args.has("techniques") || args.has("pane")) return render_techniques(args);
         for (const char* flag : {"mesh", "height", "normal", "albedo"})
             if (args.has(flag)) throw UsageError(std::string("--") + flag + ": needs --techniques (the basic scene is --scene NAME)");
-        require_with(args, {"layout", "set", "heat-map", "wipe", "threshold", "no-labels", "capture"}, "techniques");
+        require_with(args, {"layout", "set", "heat-map", "wipe", "threshold", "no-labels", "capture", "wireframe"},
+                     "techniques");
         const std::string scene = args.get("scene", "sphere");
         const renderer::BasicShading shading = as_usage([&] { return renderer::parse_basic_shading(args.get("shading", "blinn-phong")); });
         const auto [w, h] = args.get_size("size", {256, 256}, 16, 4096);

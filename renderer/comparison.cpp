@@ -214,6 +214,8 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& 
         }
     PaneSet set;
     std::vector<bool> truth_pane(n, false);
+    const bool wire = options.wire_color.a > 0.0f;
+    std::vector<maps::Image8> wired(wire ? n : 0);
     for (size_t i = 0; i < n; ++i) {
         Pane& pane = panes[i];
         pane.timing_source = timers[i].source();
@@ -225,6 +227,15 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& 
         pane.image = target.read_rgba8();
         pane.surface_uv = target.read_surface_uv();
         target.bind();
+        if (wire) {  // over the picture just read; swapped in once the errors are measured on the picture alone
+            jobs[i].technique->draw(DrawInputs{.scene = *jobs[i].scene,
+                                               .params = jobs[i].values,
+                                               .width = options.width,
+                                               .height = options.height,
+                                               .wire_color = options.wire_color});
+            wired[i] = target.read_rgba8();
+            target.bind();
+        }
         truth_pane[i] = is_truth(jobs[i]);
         if (truth_pane[i] && set.truth.empty()) set.truth = pane.image, set.truth_uv = pane.surface_uv;
         set.panes.push_back(std::move(pane));
@@ -260,6 +271,8 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& 
             measure_uv_error(p.error, p.image, reference, p.surface_uv, reference_uv,
                              glm::vec2(float(heights.width), float(heights.height)));
         }
+    if (wire)
+        for (size_t i = 0; i < n; ++i) set.panes[i].image = std::move(wired[i]);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return set;
 }

@@ -14,6 +14,8 @@
 #include "renderer/technique.h"
 #include "renderer/technique_scene.h"
 
+#include <glm/vec3.hpp>
+
 #include <chrono>
 #include <map>
 #include <memory>
@@ -85,11 +87,19 @@ private:
 /// maps need UVs that cover the mesh once (mesh/uv_coverage.h).
 std::optional<std::string> pane_input_problem(const TechniqueInfo& info, const TechniqueSceneData& scene);
 
+/// The colour (sRGB) of a pane's triangles drawn as lines (PaneRenderOptions::wire_color, `render --wireframe`).
+inline constexpr glm::vec3 kPaneWireColor{0.95f, 0.85f, 0.25f};
+
 struct PaneRenderOptions {
     int width = 256, height = 256;  ///< each pane's size
     int warmup_frames = 0;          ///< untimed draws first (shader/pipeline warm-up)
     int timed_frames = 1;
     double error_threshold = 0.05;  ///< linear units, for PaneError::share_over
+    /// Alpha > 0: each pane's image (Pane::image) gets the triangles its technique drew as lines of this sRGB
+    /// colour over it (DrawInputs::wire_color: the generated, displaced ones where it makes them). The errors are
+    /// measured on the picture without the lines, so they equal those of a run without them; the truth images
+    /// (PaneSet::truth, shadowed_truth) have none.
+    glm::vec4 wire_color{0.0f};
 };
 
 struct PaneSet {

@@ -55,6 +55,7 @@ relief_add_test(test_bad_meshes_viewer SOURCES badinput/test_bad_meshes_viewer.c
 add_dependencies(test_bad_meshes_viewer relief)
 relief_add_test(test_techniques SOURCES techniques/test_techniques.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_comparison_trust SOURCES techniques/test_comparison_trust.cpp DEPS relief_renderer LABELS "renderer;gl")
+relief_add_test(test_technique_wireframe SOURCES techniques/test_technique_wireframe.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_error_order SOURCES techniques/test_error_order.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_technique_scene_custom SOURCES techniques/test_technique_scene_custom.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_golden_techniques SOURCES golden/test_golden_techniques.cpp DEPS relief_renderer relief_golden_support LABELS "renderer;gl;golden")

@@ -100,7 +100,6 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const bool fetches = settings.debug_view == DebugView::Fetches;  // technique panes, the parallax family counting
     const bool technique =
         (settings.debug_view == DebugView::Off || fetches) && frame.scene && pane.source->ensure_built();
-    const bool tessellated = technique && pane.source->info().mesh_form == renderer::MeshForm::Patches;
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
     const auto drawn = frame.drawn_values.find(pane.values_key);
@@ -133,10 +132,9 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
                 pane.primitives_pending = false;
             }
         }
-        // The wireframe of what the technique drew: its displaced triangles, not the base mesh. Not yet for
-        // tessellation: llvmpipe rasterises tessellated triangles in line mode as lines across the whole pane
-        // (Mesa 22.3), so its pane keeps the base mesh's lines (below) until a geometry-shader line pass does it.
-        if (settings.wireframe && !tessellated)
+        // The wireframe of what the technique drew: its displaced triangles, not the base mesh (tessellation's
+        // and the GS's through their wire pass, ShaderTechnique::Config::wire_pass).
+        if (settings.wireframe)
             pane.source->draw_wireframe(*frame.scene, drawn->second, rect.width, rect.height, kWireframeColor);
         if (std::optional<std::string> refused = pane.source->take_new_budget_error())
             frame.messages.add(MessageLevel::Error, *refused);
@@ -160,7 +158,7 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         }
         pane.triangles = frame.mesh_triangles;
     }
-    const bool base_wireframe = settings.wireframe && (!technique || tessellated);  // else drawn above
+    const bool base_wireframe = settings.wireframe && !technique;  // else drawn above
     if (base_wireframe || settings.show_normals || settings.show_tangents || settings.show_bitangents ||
         settings.debug_view == DebugView::TbnBasis) {
         pane.target.bind();

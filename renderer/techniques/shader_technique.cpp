@@ -46,6 +46,22 @@ ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)), ba
             variant_params_.push_back(&p);
             variant_count_ *= p.value_count();
         }
+    expand_variants();
+    if (config_.wire_pass) {
+        // Twins after every program and variant: the wire program of program i is at wire_offset_ + i.
+        wire_offset_ = config_.programs.size();
+        for (size_t i = 0; i < wire_offset_; ++i) {
+            ProgramDesc d = config_.programs[i];
+            if (!config_.wire_pass->geometry.empty()) d.geometry = config_.wire_pass->geometry;
+            if (!config_.wire_pass->fragment.empty()) d.fragment = config_.wire_pass->fragment;
+            d.defines.insert(d.defines.end(), config_.wire_pass->defines.begin(), config_.wire_pass->defines.end());
+            d.label += ".wire";
+            config_.programs.push_back(std::move(d));
+        }
+    }
+}
+
+void ShaderTechnique::expand_variants() {
     if (variant_params_.empty()) return;
     std::vector<ProgramDesc> expanded;
     for (const ProgramDesc& base : config_.programs) {
@@ -79,14 +95,14 @@ std::string ShaderTechnique::define_of(const std::string& key) const {
     return "";
 }
 
-size_t ShaderTechnique::program_index(const ParamValues& values) const {
+size_t ShaderTechnique::program_index(const ParamValues& values, bool wire) const {
     const size_t base = config_.choose_program ? config_.choose_program(values) : 0;
     size_t combo = 0, stride = 1;
     for (const ParamSpec* p : variant_params_) {
         combo += size_t(values.get(p->key)) * stride;
         stride *= p->value_count();
     }
-    return base * variant_count_ + combo;
+    return (wire ? wire_offset_ : 0) + base * variant_count_ + combo;
 }
 
 std::string ShaderTechnique::own_mesh_key(const std::string& scene_key, const ParamValues& values) const {
@@ -163,7 +179,9 @@ std::uint64_t patches_per_draw(double max_level, std::uint64_t vertex_limit, std
 
 DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (built_.empty()) throw Error(config_.info.id + ": draw() before build()");
-    const size_t index = program_index(in.params);
+    const bool wire = in.wire_color.a > 0.0f;
+    const bool wire_pass = wire && config_.wire_pass;  // its own program, filled; else polygon line mode
+    const size_t index = program_index(in.params, wire_pass);
     const GLuint program = built_.at(index).id();
 
     const GpuMesh* mesh = &in.scene.gpu_mesh();
@@ -192,13 +210,14 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;
     if (patches) state.patch_vertices = 3;
-    const bool wire = in.wire_color.a > 0.0f;
-    if (wire) state.wireframe = true, state.depth_write = false;
+    if (wire) state.wireframe = !wire_pass, state.depth_write = false;
     apply(state);
     if (wire) {  // over the pane's own picture: its lines win the depth test against its own surface
-        glDepthFunc(GL_LEQUAL);
-        glEnable(GL_POLYGON_OFFSET_LINE);
-        glPolygonOffset(-1.0f, -1.0f);
+        glDepthFunc(GL_LEQUAL);  // the wire pass's triangles are the picture's, at its very depth
+        if (!wire_pass) {
+            glEnable(GL_POLYGON_OFFSET_LINE);
+            glPolygonOffset(-1.0f, -1.0f);
+        }
     }
     glUseProgram(program);
     // Set on every draw: a program keeps its uniforms, and the next picture must not come out as lines' colour.

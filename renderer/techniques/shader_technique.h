@@ -13,6 +13,7 @@
 #include "renderer/technique_scene.h"
 
 #include <functional>
+#include <optional>
 
 namespace relief::renderer {
 
@@ -69,6 +70,15 @@ public:
         /// For make_mesh techniques: a line for the label about the mesh these values make (DrawStats::note),
         /// worked out when the mesh is (re)made.
         std::function<std::string(const TechniqueSceneData&, const ParamValues&)> mesh_note;
+        /// The wire pass (DrawInputs::wire_color) of a pipeline with a geometry or tessellation stage: every
+        /// program gets a twin (label + ".wire") with these stages replaced where given and these defines added,
+        /// drawn filled: it keeps only the pixels on its triangles' edges (techniques/common/wire.glsl, where
+        /// it says why not polygon line mode). Unset: the programs themselves in polygon line mode.
+        struct WirePass {
+            std::string geometry{}, fragment{};
+            std::vector<std::string> defines{};
+        };
+        std::optional<WirePass> wire_pass;
     };
 
     /// Expands config.programs by every combination of the `define` bindings. A binding naming no declared
@@ -99,13 +109,16 @@ protected:
     }
 
 private:
-    size_t program_index(const ParamValues& values) const;
+    /// The program for `values`; `wire`: its wire-pass twin (Config::wire_pass).
+    size_t program_index(const ParamValues& values, bool wire = false) const;
+    void expand_variants();  ///< config_.programs by every combination of the define bindings
     std::string define_of(const std::string& key) const;  ///< "" when `key` is not a define
     std::string own_mesh_key(const std::string& scene_key, const ParamValues& values) const;
     Config config_;
     std::vector<ProgramDesc> base_programs_;        ///< config_.programs before the variants were expanded
     std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order
     size_t variant_count_ = 1;                      ///< product of their value counts
+    size_t wire_offset_ = 0;  ///< with a wire pass: where the wire twins start in config_.programs (0: none)
     std::vector<gl::Program> built_;
     std::vector<ParamUniforms> uniforms_;           ///< per built program
     std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -68,4 +69,60 @@ TEST(CliTechniques, BenchWritesJsonCsvAndChart) {
     EXPECT_NE(json.str().find("\"timing_source\""), std::string::npos);
     EXPECT_NE(json.str().find("\"renderer\""), std::string::npos);
     EXPECT_TRUE(fs::exists(dir + "/bench_chart.png"));
+}
+
+namespace {
+/// The error columns (err, >thr, sil, shade, uv) of pane `id`'s line in a `render --techniques` table.
+std::string error_columns(const std::string& table, const std::string& id) {
+    std::istringstream lines(table);
+    for (std::string line; std::getline(lines, line);) {
+        std::istringstream fields(line);
+        std::string pane, ms, source, columns, f;
+        fields >> pane >> ms >> source;
+        if (pane != id) continue;
+        for (int i = 0; i < 5 && fields >> f; ++i) columns += f + " ";
+        return columns;
+    }
+    return "no line for " + id;
+}
+
+/// Pixels of the wireframe colour (renderer::kPaneWireColor: codes 242, 217, 64, within 2) in columns [x0, x1).
+int wire_pixels(const maps::ImageF& img, int x0, int x1) {
+    const int wire[3] = {242, 217, 64};
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = x0; x < x1; ++x) {
+            bool match = true;
+            for (int c = 0; c < 3; ++c) match = match && std::abs(std::lround(img.at(x, y, c) * 255.0f) - wire[c]) <= 2;
+            n += match;
+        }
+    return n;
+}
+}  // namespace
+
+// --wireframe draws each pane's triangles (tessellation's generated ones) over its picture; the errors are the
+// picture's own, as without it.
+TEST(CliTechniques, WireframeLinesEveryPaneAndKeepsTheErrors) {
+    const std::string dir = test::output_dir("cli_wireframe");
+    const std::string args =
+        " render --techniques phong,tess --set tess.level=2 --set truth.texels_per_vertex=64 "
+        "--size 256x128 --no-labels --deterministic --out ";
+    const auto plain = test::run_command("env -u DISPLAY " + kRelief + args + dir + "/plain.png");
+    const auto lined = test::run_command("env -u DISPLAY " + kRelief + args + dir + "/lined.png --wireframe");
+    ASSERT_EQ(plain.exit_code, 0) << plain.err;
+    ASSERT_EQ(lined.exit_code, 0) << lined.err;
+    for (const char* id : {"phong", "tess"}) {
+        EXPECT_EQ(error_columns(lined.out, id), error_columns(plain.out, id)) << id << ":\n" << lined.out;
+        EXPECT_EQ(error_columns(lined.out, id).find("n/a"), std::string::npos) << id << " is measured";
+    }
+    const maps::ImageF a = maps::load_image(dir + "/plain.png").image, b = maps::load_image(dir + "/lined.png").image;
+    ASSERT_EQ(b.width, 256);
+    for (int pane = 0; pane < 2; ++pane) {  // side by side
+        const int x0 = pane * 128, x1 = x0 + 128;
+        EXPECT_GT(wire_pixels(b, x0, x1), wire_pixels(a, x0, x1) + 500) << "pane " << pane << " has its lines";
+    }
+    // A heat map is the error of the picture: lines over it would read as error.
+    const auto heat = test::run_command(kRelief + args + dir + "/heat.png --wireframe --heat-map");
+    EXPECT_EQ(heat.exit_code, 2);
+    EXPECT_NE(heat.err.find("--heat-map: not with --wireframe"), std::string::npos) << heat.err;
 }

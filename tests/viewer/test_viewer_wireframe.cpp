@@ -56,3 +56,27 @@ TEST_F(ViewerWireframe, DisplacementPanesShowTheTrianglesTheyGenerated) {
     EXPECT_EQ(viewer.panes()[0].primitives_generated, 512u);
     EXPECT_EQ(viewer.panes()[1].primitives_generated, 512u * 9u);
 }
+
+// Tessellation's wireframe is its generated triangles too (its wire pass after the evaluation stage,
+// techniques/common/wire.glsl). Before, its pane kept the base mesh's lines: llvmpipe drew its triangles in
+// polygon line mode as lines across the whole pane.
+TEST_F(ViewerWireframe, TessellationShowsTheTrianglesItGenerated) {
+    HeadlessHost host(1280, 480);
+    ViewerOptions o;
+    o.deterministic = true;
+    o.mesh = "plane";
+    o.panes = {"phong", "tess"};
+    o.layout = PaneLayout::Grid;
+    o.parameter_overrides = {"tess.level=2"};  // low: llvmpipe tessellates on one thread
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().wireframe = true;
+    maps::Image8 frame;
+    for (int i = 0; i < 4; ++i) frame = host.render(viewer);
+    ASSERT_EQ(viewer.panes().size(), 2u);
+    const int phong = wire_pixels(frame, 0, 640), tess = wire_pixels(frame, 640, 1280);
+    EXPECT_GT(phong, 500) << "the base mesh's lines are drawn";
+    // A level-2 patch is 6 triangles (3n^2/2), as many as the label counts: their lines, not the base mesh's.
+    EXPECT_GT(tess, 2 * phong) << "the tessellated triangles' lines, not the base mesh's";
+    EXPECT_EQ(viewer.panes()[1].primitives_generated, 512u * 6u);
+}

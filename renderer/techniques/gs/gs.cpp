@@ -26,6 +26,9 @@ std::unique_ptr<Technique> make_gs() {
     c.info = gs_info();
     c.programs = {{.label = "technique.gs", .vertex = "techniques/common/patch.vert", .geometry = "techniques/gs/subdivide.geom",
                    .fragment = "techniques/common/height_normal.frag"}};
+    // Wireframe: the geometry stage itself numbers its triangles' corners (GS_WIRE, techniques/common/wire.glsl).
+    c.wire_pass =
+        ShaderTechnique::Config::WirePass{.fragment = "techniques/common/wire.frag", .defines = {"GS_WIRE 1"}};
     // One vertex per corner, with its triangle's seam edges (TechniqueSceneData::make_patch_mesh).
     c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues&) { return scene.make_patch_mesh(); };
     c.bindings = {{.key = "level", .uniform = "u_gs_level"}};

@@ -35,6 +35,10 @@ std::unique_ptr<Technique> make_tess() {
     c.info = tess_info();
     c.programs = {{.label = "technique.tess", .vertex = "techniques/common/patch.vert", .tess_control = "techniques/tess/tess.tesc",
                    .tess_eval = "techniques/tess/tess.tese", .fragment = "techniques/common/height_normal.frag"}};
+    // Wireframe: a geometry stage after the evaluation stage hands on the generated triangles with numbered
+    // corners (techniques/common/wire.glsl).
+    c.wire_pass = ShaderTechnique::Config::WirePass{.geometry = "techniques/tess/wire.geom",
+                                                    .fragment = "techniques/common/wire.frag"};
     // One vertex per corner, with its triangle's seam edges (TechniqueSceneData::make_patch_mesh).
     c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues&) { return scene.make_patch_mesh(); };
     c.bindings = {{.key = "mode", .define = "TESS_ADAPTIVE"},

@@ -1,0 +1,88 @@
+// SPDX-License-Identifier: MIT
+// The wireframe of what the GPU drew (issue 11 item 5): tessellation and GS displacement draw the triangles they
+// generated, through their wire pass (ShaderTechnique::Config::wire_pass). Before, their triangles in polygon
+// line mode came out of llvmpipe as lines across the whole pane, over the background too. Seen from above, one
+// flat quad (two patches): a row across it crosses the generated triangles' edges, where the base mesh has
+// only its diagonal.
+#include "mesh/primitives.h"
+#include "renderer/comparison.h"
+#include "renderer/shader_loader.h"
+#include "renderer/techniques/registry.h"
+#include "tests/support/gl_test.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace relief;
+
+namespace {
+
+class TechniqueWireframe : public test::GlTest {};
+
+constexpr int kSize = 128;
+
+bool is_wire(const maps::Image8& img, int x, int y) {
+    for (int c = 0; c < 3; ++c)
+        if (std::abs(int(img.at(x, y, c)) - int(std::lround(renderer::kPaneWireColor[c] * 255.0f))) > 2) return false;
+    return true;
+}
+
+/// Runs of wire pixels along row y strictly inside the covered span (the quad's own border edges left out).
+int inner_wire_runs(const maps::Image8& img, int y) {
+    int first = -1, last = -1;
+    for (int x = 0; x < img.width; ++x)
+        if (img.at(x, y, 3) > 0) first = first < 0 ? x : first, last = x;
+    int runs = 0;
+    bool in_run = true;  // a run touching the span's start is the border edge
+    for (int x = first; x <= last && first >= 0; ++x) {
+        const bool wire = is_wire(img, x, y);
+        if (wire && !in_run) ++runs;
+        in_run = wire;
+    }
+    return std::max(runs - (in_run ? 1 : 0), 0);  // a run reaching the span's end is the other border edge
+}
+
+/// Wire pixels where the picture shows the background (alpha 0).
+int wire_over_background(const maps::Image8& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) n += img.at(x, y, 3) == 0 && is_wire(img, x, y);
+    return n;
+}
+
+}  // namespace
+
+TEST_F(TechniqueWireframe, TessellationAndGsShowTheTrianglesTheyGenerated) {
+    constexpr int kLevel = 4;
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments(
+        {"scene.heightmap=flat", "tess.level=" + std::to_string(kLevel), "gs.level=" + std::to_string(kLevel)}, values);
+    mesh::Mesh quad = mesh::make_plane(2.0f, 1, glm::vec2(1.0f));
+    quad.name = "quad";
+    renderer::TechniqueScene scene(std::move(quad), values.at("scene"));
+    scene.view().camera.position = {0.0f, 3.6f, 0.0f};  // the quad covers the middle ~60%
+    scene.view().camera.target = {0.0f, 0.0f, 0.0f};
+    scene.view().camera.up = {0.0f, 0.0f, -1.0f};
+    const std::vector<std::string> ids = {"phong", "tess", "gs"};
+    renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
+    std::vector<renderer::PaneJob> jobs;
+    for (const std::string& id : ids) jobs.push_back({&set.get(id), &scene, values.at(id), id});
+    renderer::PaneRenderOptions o;
+    o.width = o.height = kSize;
+    o.wire_color = glm::vec4(renderer::kPaneWireColor, 1.0f);
+    const renderer::PaneSet lined = renderer::render_pane_jobs(jobs, renderer::PaneJob{}, o);
+    ASSERT_EQ(lined.panes.size(), 3u);
+    // The generated triangles, counted by the GPU: 24 per level-4 patch (3n^2/2), 16 per GS triangle (n^2).
+    EXPECT_EQ(lined.panes[1].primitives_generated, 2u * 24u);
+    EXPECT_EQ(lined.panes[2].primitives_generated, 2u * 16u);
+    // Rows across both base triangles, off the GS grid's rows (the quad spans pixels 21..107, its rows every 21.5).
+    for (int y : {kSize / 2 - 10, kSize / 2 + 10, kSize / 2 + 30}) {
+        EXPECT_EQ(inner_wire_runs(lined.panes[0].image, y), 1) << "row " << y << ": the base mesh's diagonal only";
+        // Besides the diagonal, at least `level` generated edges (GS: 3 verticals and 4 diagonals at level 4).
+        EXPECT_GE(inner_wire_runs(lined.panes[1].image, y), kLevel + 1) << "tess, row " << y;
+        EXPECT_GE(inner_wire_runs(lined.panes[2].image, y), kLevel + 1) << "gs, row " << y;
+    }
+
+    for (size_t i = 0; i < ids.size(); ++i)
+        EXPECT_EQ(wire_over_background(lined.panes[i].image), 0) << ids[i] << ": lines only on the surface";
+}
