@@ -6,6 +6,7 @@
 // only its diagonal.
 #include "mesh/primitives.h"
 #include "renderer/comparison.h"
+#include "renderer/render_target.h"
 #include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 #include "tests/support/gl_test.h"
@@ -82,7 +83,46 @@ TEST_F(TechniqueWireframe, TessellationAndGsShowTheTrianglesTheyGenerated) {
         EXPECT_GE(inner_wire_runs(lined.panes[1].image, y), kLevel + 1) << "tess, row " << y;
         EXPECT_GE(inner_wire_runs(lined.panes[2].image, y), kLevel + 1) << "gs, row " << y;
     }
-
     for (size_t i = 0; i < ids.size(); ++i)
         EXPECT_EQ(wire_over_background(lined.panes[i].image), 0) << ids[i] << ": lines only on the surface";
+
+    // The wire pass itself assembles as many triangles as the label counts: the same ones, drawn again.
+    renderer::RenderTarget target(kSize, kSize, "test.wire", true);
+    target.bind();
+    for (size_t i = 1; i < ids.size(); ++i) {
+        renderer::draw_pane(*jobs[i].technique, scene, jobs[i].values, kSize, kSize);
+        const renderer::gl::Query query = renderer::gl::create_query(GL_PRIMITIVES_GENERATED);
+        glBeginQuery(GL_PRIMITIVES_GENERATED, query.id());
+        jobs[i].technique->draw(renderer::DrawInputs{
+            .scene = scene, .params = jobs[i].values, .width = kSize, .height = kSize, .wire_color = o.wire_color});
+        glEndQuery(GL_PRIMITIVES_GENERATED);
+        GLuint64 count = 0;
+        glGetQueryObjectui64v(query.id(), GL_QUERY_RESULT, &count);
+        EXPECT_EQ(count, lined.panes[i].primitives_generated) << ids[i];
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+// The lines are those of the displaced triangles: on the bricks at a large height scale the displaced plane's far
+// edge lies well under the base mesh's, so a base-mesh line there would be drawn over the background. (A guard
+// for the wire pass's geometry: polygon line mode, before, also drew displaced triangles here.)
+TEST_F(TechniqueWireframe, LinesLieOnTheDisplacedSurface) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::apply_set_arguments({"scene.height_scale=0.25", "tess.level=2", "gs.level=2"}, values);
+    const renderer::TechniqueScene scene("plane", values.at("scene"));
+    const std::vector<std::string> ids = {"tess", "gs"};
+    renderer::TechniqueSet set(renderer::ShaderLibrary{renderer::default_shader_root()}, ids);
+    std::vector<renderer::PaneJob> jobs;
+    for (const std::string& id : ids) jobs.push_back({&set.get(id), &scene, values.at(id), id});
+    renderer::PaneRenderOptions o;
+    o.width = o.height = kSize;
+    o.wire_color = glm::vec4(renderer::kPaneWireColor, 1.0f);
+    const renderer::PaneSet lined = renderer::render_pane_jobs(jobs, renderer::PaneJob{}, o);
+    for (size_t i = 0; i < ids.size(); ++i) {
+        int wire = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x) wire += is_wire(lined.panes[i].image, x, y);
+        EXPECT_GT(wire, kSize * kSize / 10) << ids[i] << ": its lines are drawn";
+        EXPECT_EQ(wire_over_background(lined.panes[i].image), 0) << ids[i] << ": lines only on the displaced surface";
+    }
 }
