@@ -45,7 +45,8 @@ CommandSpec view_command() {
         {"albedo", "PNG", "colour map (sRGB)"},
         {"techniques", "LIST", "comma-separated technique ids, or 'all': a pane each (before the --pane panes)"},
         {"pane", "ID[:KEY=V,...]",
-         "a pane: a technique with its own parameters (its keys; repeat a technique to compare)", true},
+         "a pane: a technique with its own parameters (its keys, or scene keys: a scene of its own; repeat a technique to compare)",
+         true},
         {"layout", "NAME", "single, grid or wipe"},
         {"set", "ID.KEY=VALUE", "set a technique parameter", true},
         {"size", "WxH", "window size (default: remembered, else 1280x720)"},
@@ -95,17 +96,11 @@ CommandSpec view_command() {
             v.bake_high = args.get("bake-high");
         }
         // --techniques then --pane, as relief render takes them; every --set and --pane checked now (exit 2), not
-        // as a message in the window. The viewer has one scene for every pane: scene keys go in --set scene.KEY.
+        // as a message in the window. A pane's scene keys (height_bits=8) give it a scene of its own.
         const std::map<std::string, renderer::ParamValues> values = technique_values_from(args);
         if (args.has("techniques")) v.panes = technique_ids_from(args, "");
         for (const std::string& p : args.get_all("pane")) v.panes.push_back(p);
-        for (const std::string& text : v.panes) {
-            const renderer::PaneSpec spec = as_usage([&] { return renderer::parse_pane_spec(text, values); });
-            if (spec.scene_values.to_string() != values.at("scene").to_string())
-                throw UsageError(
-                    "--pane " + text +
-                    ": scene keys are not per pane in the viewer (one scene for every pane: --set scene.KEY=VALUE); relief render and bench take them");
-        }
+        for (const std::string& text : v.panes) as_usage([&] { return renderer::parse_pane_spec(text, values); });
         if (args.has("layout")) v.layout = layout_flag(args);
         v.parameter_overrides = args.get_all("set");
         if (args.has("view")) {

@@ -74,6 +74,7 @@ relief_add_test(test_lab_cli SOURCES lab/test_lab_cli.cpp DEPS relief_maps nlohm
 add_dependencies(test_lab_cli relief)
 relief_add_test(test_lab_viewer SOURCES lab/test_lab_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_viewer_wireframe SOURCES viewer/test_viewer_wireframe.cpp DEPS relief_viewer LABELS "app;gl")
+relief_add_test(test_viewer_lab SOURCES viewer/test_viewer_lab.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_variant_viewer SOURCES lab/test_lab_variant_viewer.cpp DEPS relief_viewer LABELS "app;gl")
 relief_add_test(test_lab_scene_params SOURCES lab/test_lab_scene_params.cpp DEPS relief_renderer LABELS "renderer;gl")
 relief_add_test(test_lab_basis_angle SOURCES lab/test_lab_basis_angle.cpp DEPS relief_renderer LABELS "renderer;gl")

@@ -7,14 +7,16 @@ namespace relief::viewer {
 
 void BasisAnglePane::draw(const renderer::TechniqueScene* scene, const renderer::SceneView& view,
                           renderer::RenderTarget& target, MessageLog& messages) {
-    if (!scene || failed_) return;
-    if (!view_) {
+    if (!scene || !program_.ensure_built()) return;  // a build error stays on screen (the viewer's toasts)
+    if (!view_ || program_.id() != view_built_from_) {
+        // program_ built anew (first use, F5, a changed file): the view builds the same files into its own program.
+        view_built_from_ = program_.id();
         try {
             view_ = std::make_unique<renderer::BasisAngleView>(library_);
+            mesh_key_.clear();
         } catch (const Error& e) {
-            failed_ = true;
-            messages.add(MessageLevel::Error, e.what());
-            return;
+            messages.add(MessageLevel::Error, e.what());  // changed again since program_'s build
+            if (!view_) return;
         }
     }
     if (mesh_key_ != scene->cache_key()) {

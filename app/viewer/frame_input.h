@@ -10,7 +10,7 @@
 namespace relief::viewer {
 
 /// Keys the viewer reacts to (the host maps its own key codes to these).
-enum class Key { W, A, S, D, Q, E, F, R, Tab, F12, F5, Shift, I, Count };
+enum class Key { W, A, S, D, Q, E, F, R, Tab, F12, F5, Shift, I, F11, Count };
 
 struct FrameInput {
     int framebuffer_width = 0, framebuffer_height = 0;  ///< 0 x 0 while minimised: nothing is drawn

@@ -30,13 +30,13 @@ void PaneRenderer::set_panes(const std::vector<TechniquePane*>& sources) {
 }
 
 std::vector<HotProgram*> PaneRenderer::own_programs() {
-    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
+    std::vector<HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_, &basis_angle_.program()};
     for (HotProgram& p : debug_programs_) own.push_back(&p);
     return own;
 }
 
 std::vector<const HotProgram*> PaneRenderer::own_programs() const {
-    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_};
+    std::vector<const HotProgram*> own{&lines_program_, &solid_program_, &fallback_program_, &basis_angle_.program()};
     for (const HotProgram& p : debug_programs_) own.push_back(&p);
     return own;
 }
@@ -63,7 +63,8 @@ bool PaneRenderer::render(GLuint framebuffer, int width, int height, Rect scene_
             continue;  // before the first scene: labels say "preparing"
         }
         render_pane(pane, r, view, frame);
-        complete &= !frame.scene || (pane.source->ready() && frame.drawn_values.count(pane.values_key));
+        complete &= !frame.scene ||
+                    (pane.source->ready() && frame.drawn_values.count(pane.drawn_key()) && scene_of(pane, frame));
         if (settings.error_heat_map && !pane.source->info().is_ground_truth) apply_heat_map(pane, r, frame);
         last_triangles_ += size_t(pane.triangles);
         const Rect& vis = placements[i].visible;
@@ -88,6 +89,11 @@ void PaneRenderer::bind_own_uniforms(const renderer::SceneView& view, int width,
     glBindTextureUnit(RELIEF_TEX_ALBEDO, frame.albedo.texture.id());
 }
 
+renderer::TechniqueScene* PaneRenderer::scene_of(const Pane& pane, const PaneFrame& frame) {
+    if (pane.scene_key.empty() || !frame.scene) return frame.scene;
+    return frame.scene_for ? frame.scene_for(pane.scene_key) : nullptr;
+}
+
 void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view, const PaneFrame& frame) {
     const ViewerSettings& settings = frame.settings;
     // With the heat map, each pane also writes the surface uv it shows (for the position error).
@@ -103,8 +109,10 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
     const bool tessellated = technique && pane.source->info().mesh_form == renderer::MeshForm::Patches;
     // PaneTimer: glFinish + steady clock where GL timer queries cannot be trusted (llvmpipe), else GL_TIME_ELAPSED.
     pane.timer->begin();
-    const auto drawn = frame.drawn_values.find(pane.values_key);
-    if (technique && drawn != frame.drawn_values.end()) {
+    // A pane of its own scene values draws in its own scene (null while that is made: the pane stays empty).
+    renderer::TechniqueScene* const scene = scene_of(pane, frame);
+    const auto drawn = frame.drawn_values.find(pane.drawn_key());
+    if (technique && scene && drawn != frame.drawn_values.end()) {
         // What the GPU assembled (GL_PRIMITIVES_GENERATED), read a frame or more later when it is available, so
         // the count never waits for the GPU.
         if (!pane.primitives_query) pane.primitives_query = renderer::gl::create_query(GL_PRIMITIVES_GENERATED);
@@ -120,9 +128,10 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         }
         const bool count_primitives = !pane.primitives_pending;
         if (count_primitives) glBeginQuery(GL_PRIMITIVES_GENERATED, pane.primitives_query.id());
-        pane.triangles = (fetches ? pane.source->draw_fetch_view(*frame.scene, drawn->second, rect.width, rect.height)
-                                  : pane.source->draw(*frame.scene, drawn->second, rect.width, rect.height))
+        pane.triangles = (fetches ? pane.source->draw_fetch_view(*scene, drawn->second, rect.width, rect.height)
+                                  : pane.source->draw(*scene, drawn->second, rect.width, rect.height))
                              .triangles_drawn;
+        if (!fetches) pane.triangles_estimate = pane.source->triangles_estimate(*scene, drawn->second);
         if (count_primitives) {
             glEndQuery(GL_PRIMITIVES_GENERATED);
             pane.primitives_pending = true;
@@ -137,10 +146,10 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
         // tessellation: llvmpipe rasterises tessellated triangles in line mode as lines across the whole pane
         // (Mesa 22.3), so its pane keeps the base mesh's lines (below) until a geometry-shader line pass does it.
         if (settings.wireframe && !tessellated)
-            pane.source->draw_wireframe(*frame.scene, drawn->second, rect.width, rect.height, kWireframeColor);
+            pane.source->draw_wireframe(*scene, drawn->second, rect.width, rect.height, kWireframeColor);
         if (std::optional<std::string> refused = pane.source->take_new_budget_error())
             frame.messages.add(MessageLevel::Error, *refused);
-    } else if (technique) {  // a pane just shown whose own mesh is still being made: empty until it is in
+    } else if (technique) {  // a pane just shown whose own mesh or scene is still being made: empty until it is in
         glClearColor(renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, renderer::kBackgroundSrgb, 0.0f);
         glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
         pane.triangles = 0;
@@ -176,7 +185,8 @@ void PaneRenderer::render_pane(Pane& pane, const Rect& rect, const renderer::Sce
 
 void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame& frame) {
     // The ground truth drawn at this pane's size, then renderer::error_heat_map (the same measure as
-    // `relief render --heat-map`) written over the pane's picture.
+    // `relief render --heat-map`) written over the pane's picture. The truth is the base scene's, for a pane of
+    // its own scene values too (as relief render measures them): a scene choice's own error shows.
     TechniquePane* truth = frame.truth;
     if (!truth || !frame.scene || !truth->ensure_built() || frame.settings.debug_view != DebugView::Off) return;
     if (truth_target_.width() != rect.width || truth_target_.height() != rect.height) {
@@ -188,7 +198,7 @@ void PaneRenderer::apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame&
     // A pane with self-shadowing on is compared with a self-shadowed truth (as in relief render): the more
     // correct image must not score worse.
     ParamValues truth_values = drawn->second;
-    const auto pane_values = frame.drawn_values.find(pane.values_key);
+    const auto pane_values = frame.drawn_values.find(pane.drawn_key());
     const bool shadowed = pane_values != frame.drawn_values.end() && pane_values->second.find("shadows") &&
                           pane_values->second.get_bool("shadows") && truth_values.find("shadows");
     if (shadowed) truth_values.set("shadows", 1.0);

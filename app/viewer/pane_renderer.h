@@ -14,12 +14,14 @@
 #include "app/viewer/messages.h"
 #include "app/viewer/pane_source.h"
 #include "app/viewer/settings.h"
+#include "app/viewer/viewer_scene.h"
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
 #include "renderer/render_target.h"
 #include "renderer/scene.h"
 #include "renderer/technique_scene.h"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -35,12 +37,17 @@ struct Pane {
     TechniquePane* source = nullptr;
     /// Its values in PaneFrame::drawn_values: the technique id, "id#2", "id#3" for the copies of a technique.
     std::string values_key;
+    /// "": it draws in the base scene; else the text of its own scene values (ShownPane::scene_key).
+    std::string scene_key;
+    std::string drawn_key() const { return ShownPane::pane_drawn_key(values_key, scene_key); }
     std::string label;  ///< the technique's short name and the parameters that differ from the defaults
     renderer::RenderTarget target;
     std::unique_ptr<renderer::PaneTimer> timer;
     SmoothedCost cost;
     renderer::TimingSource timing_source = renderer::TimingSource::CpuGlFinish;
     std::uint64_t triangles = 0;
+    /// Technique::triangles_estimate of its last draw (0: not known): the truth is made at least this fine.
+    std::uint64_t triangles_estimate = 0;
     /// GL_PRIMITIVES_GENERATED of the pane's last counted draw (0 until a result is in), read without waiting.
     std::uint64_t primitives_generated = 0;
     renderer::gl::Query primitives_query;
@@ -53,7 +60,9 @@ struct Pane {
 struct PaneFrame {
     const ViewerSettings& settings;                          ///< layout, wipe, debug view, overlays, heat map
     renderer::TechniqueScene* scene;                         ///< null: a mesh without UVs (plain shading)
-    const std::map<std::string, ParamValues>& drawn_values;  ///< per Pane::values_key: the values it draws with
+    /// The scene of a Pane::scene_key that is not empty (null while it is made).
+    std::function<renderer::TechniqueScene*(const std::string& scene_key)> scene_for;
+    const std::map<std::string, ParamValues>& drawn_values;  ///< per Pane::drawn_key(): the values it draws with
     bool scene_ready;  ///< a scene preparation ended once (before: nothing is drawn)
     bool scene_preparing;
     const renderer::GpuMesh& mesh;
@@ -91,6 +100,7 @@ public:
     std::vector<const HotProgram*> own_programs() const;
 
 private:
+    static renderer::TechniqueScene* scene_of(const Pane& pane, const PaneFrame& frame);
     void render_pane(Pane& pane, const Rect& rect, const renderer::SceneView& view, const PaneFrame& frame);
     void apply_heat_map(Pane& pane, const Rect& rect, const PaneFrame& frame);
     void bind_own_uniforms(const renderer::SceneView& view, int width, int height, const PaneFrame& frame);

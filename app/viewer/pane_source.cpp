@@ -43,6 +43,7 @@ void TechniquePane::rebuild() {
         std::unique_ptr<renderer::Technique> fresh = renderer::make_technique(info_.id);
         fresh->build(library_);
         technique_ = std::move(fresh);
+        last_drawn_mesh_key_.reset();  // the fresh technique holds no mesh
         fetch_view_.reset();  // remade from the changed files on its next draw
         error_.clear();
     } catch (const renderer::ShaderError& e) {
@@ -72,6 +73,7 @@ renderer::DrawStats TechniquePane::draw(const renderer::TechniqueScene& scene, c
     try {
         renderer::DrawStats stats = renderer::draw_pane(*technique_, scene, values, width, height);
         budget_error_.clear();
+        last_drawn_mesh_key_ = prepared_mesh_key(scene, values);
         return stats;
     } catch (const renderer::PaneOverBudget& e) {
         budget_error_ = e.what();  // the pane stays empty (cleared by draw_pane) and shows why
@@ -107,6 +109,15 @@ renderer::DrawStats TechniquePane::draw_fetch_view(const renderer::TechniqueScen
         budget_error_ = e.what();
         return {};
     }
+}
+
+std::uint64_t TechniquePane::triangles_estimate(const renderer::TechniqueScene& scene,
+                                                const ParamValues& values) const {
+    if (!technique_) return 0;
+    // Technique::triangles_estimate makes a mesh it does not have: on the UI thread that could take seconds.
+    if (const std::optional<std::string> key = prepared_mesh_key(scene, values))
+        if (!scene.has_prepared_mesh(*key) && key != last_drawn_mesh_key_) return 0;
+    return technique_->triangles_estimate(scene, values);
 }
 
 TechniquePane* find_technique(const std::vector<std::unique_ptr<TechniquePane>>& techniques, const std::string& id) {

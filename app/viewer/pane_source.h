@@ -51,6 +51,11 @@ public:
         return technique_ ? technique_->prepared_mesh_key(scene.data(), values) : std::nullopt;
     }
 
+    /// Technique::triangles_estimate of `values` in `scene` where it is known without making a mesh on this
+    /// thread (the technique draws the scene's mesh, its mesh is prepared, or its last draw was of these values);
+    /// else 0.
+    std::uint64_t triangles_estimate(const renderer::TechniqueScene& scene, const ParamValues& values) const;
+
     /// Rebuilds if a shader file changed. Returns true if it tried; error() tells how it went.
     bool reload_if_changed();
     void rebuild();
@@ -64,6 +69,7 @@ private:
     std::unique_ptr<renderer::Technique> fetch_view_;  ///< made by the first draw_fetch_view, dropped by rebuild()
     std::string error_;
     std::string budget_error_, reported_budget_error_;  ///< renderer::PaneOverBudget of the last draw
+    std::optional<std::string> last_drawn_mesh_key_;    ///< prepared_mesh_key of the last draw that drew
     std::vector<std::string> files_;
     std::vector<std::filesystem::file_time_type> stamps_;
 };

@@ -44,6 +44,23 @@ std::optional<SceneJobs::ModelLoad> SceneJobs::take_model() {
     return load;
 }
 
+namespace {
+
+// A technique scene from `in`, with the shown panes' own meshes (on the job's thread).
+renderer::TechniqueSceneData prepare_scene(const SceneJobs::SceneInputs& in, JobControl& control) {
+    renderer::TechniqueSceneData data =
+        in.model ? renderer::prepare_technique_scene(*in.model, in.scene_params, in.maps, in.maps_ahead)
+                 : renderer::prepare_technique_scene(in.builtin_name, in.scene_params, in.maps, in.maps_ahead);
+    for (const auto& [id, values] : in.pane_values) {
+        if (control.cancelled()) throw Cancelled{};
+        std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
+        if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
+    }
+    return data;
+}
+
+}  // namespace
+
 void SceneJobs::start_scene(SceneInputs inputs) {
     // Everything is copied in: the job (tangents, maps, the object-space bake, the panes' own meshes) runs on its
     // own thread. The panes' meshes are made by a fresh instance of each technique (the viewer's own may be
@@ -52,18 +69,21 @@ void SceneJobs::start_scene(SceneInputs inputs) {
     const std::function<void(const std::string&)> hook = context_.job_hook;
     scene_job_.start("scene", [in, hook](JobControl& control) {
         if (hook) hook("scene");
-        renderer::TechniqueSceneData data =
-            in->model ? renderer::prepare_technique_scene(*in->model, in->scene_params, in->maps, in->maps_ahead)
-                      : renderer::prepare_technique_scene(in->builtin_name, in->scene_params, in->maps, in->maps_ahead);
-        for (const auto& [id, values] : in->pane_values) {
-            if (control.cancelled()) throw Cancelled{};
-            std::optional<renderer::Technique::PreparedMesh> m =
-                renderer::make_technique(id)->prepare_mesh(data, values);
-            if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
-        }
-        return data;
+        return prepare_scene(*in, control);
     });
     if (context_.wait) scene_job_.wait();
+}
+
+void SceneJobs::start_variant_scenes(std::vector<std::pair<std::string, SceneInputs>> inputs) {
+    auto in = std::make_shared<const std::vector<std::pair<std::string, SceneInputs>>>(std::move(inputs));
+    const std::function<void(const std::string&)> hook = context_.job_hook;
+    variant_job_.start("pane scenes", [in, hook](JobControl& control) {
+        if (hook) hook("scene");
+        VariantScenes out;
+        for (const auto& [key, inputs] : *in) out.scenes.emplace_back(key, prepare_scene(inputs, control));
+        return out;
+    });
+    if (context_.wait) variant_job_.wait();
 }
 
 void SceneJobs::start_pane_mesh(const renderer::TechniqueSceneData& scene, const std::string& id,

@@ -35,7 +35,9 @@ public:
     /// True when every job is waited for as it starts: the caller takes its result at once.
     bool waits() const { return context_.wait; }
     /// True while any job runs.
-    bool busy() const { return model_job_.running() || scene_job_.running() || pane_mesh_job_.running(); }
+    bool busy() const {
+        return model_job_.running() || scene_job_.running() || variant_job_.running() || pane_mesh_job_.running();
+    }
 
     // --- model files
     /// Starts loading `path`, or, while another load has not been taken, remembers it to start next (the
@@ -72,6 +74,17 @@ public:
         return scene_job_.take_result(error);
     }
 
+    // --- the panes' own scenes (variant panes with scene values of their own: `--pane pom:height_bits=8`)
+    /// Scenes made from the base scene's inputs with other scene values, keyed by those values' text.
+    struct VariantScenes {
+        std::vector<std::pair<std::string, renderer::TechniqueSceneData>> scenes;
+    };
+    /// Starts preparing one scene per entry (key, inputs), one batch at a time, beside a base preparation.
+    void start_variant_scenes(std::vector<std::pair<std::string, SceneInputs>> inputs);
+    bool variants_running() const { return variant_job_.running(); }
+    bool variants_done() const { return variant_job_.done(); }
+    std::unique_ptr<VariantScenes> take_variant_scenes(std::string* error) { return variant_job_.take_result(error); }
+
     // --- a pane's own mesh (ground truth, dense meshes) for changed parameters
     struct PaneMesh {
         std::string id, key;  ///< the technique, and the scene's key for the mesh (its cache key first)
@@ -94,6 +107,7 @@ private:
     std::string model_path_;
     std::optional<std::string> queued_model_;  ///< asked for while another loaded: loaded next
     BackgroundJob<renderer::TechniqueSceneData> scene_job_;
+    BackgroundJob<VariantScenes> variant_job_;
     BackgroundJob<PaneMesh> pane_mesh_job_;
 };
 

@@ -31,6 +31,7 @@ public:
     struct State {
         ViewerSettings& settings;
         std::map<std::string, ParamValues>& values;  ///< per technique id, per copy pane ("pom#2"), and "scene"
+        std::map<std::string, ParamValues>& pane_scene_values;  ///< per pane values key: the pane's scene values
         const std::vector<std::unique_ptr<TechniquePane>>& techniques;
         const mesh::Mesh& mesh;
         const SceneMap& height;
@@ -56,6 +57,7 @@ public:
         std::function<void(size_t pane)> duplicate_pane;  ///< a copy of the pane after it, with its own values
         std::function<void(size_t pane)> remove_pane;
         std::function<void()> scene_params_committed;  ///< an edit of the "scene" values finished
+        std::function<void()> pane_scene_committed;    ///< an edit of a pane's own scene values finished
         std::function<void(MapSlot slot, const std::string& path)> load_map;
         std::function<void()> restore_scene_maps;
         std::function<void()> screenshot;
@@ -75,6 +77,7 @@ private:
     bool draw_light_gizmo();
     void draw_panes_section();
     void draw_pane_controls(const TechniquePane& t);
+    void draw_pane_scene_controls(const TechniquePane& t, const Pane& pane);
     void draw_maps_section();
     void draw_debug_section();
     void draw_profiler_section();
@@ -87,6 +90,10 @@ private:
     /// The pane whose values the Techniques section edits (an index of the shown panes), -1: the selected
     /// technique's (its first pane's).
     int selected_pane_ = -1;
+    /// The selected pane's scene values while they are edited (written to State::pane_scene_values when an
+    /// edit is committed, so a drag does not make a scene per step), and whose they are.
+    ParamValues pane_scene_edit_;
+    std::string pane_scene_edit_key_;
 };
 
 }  // namespace relief::viewer

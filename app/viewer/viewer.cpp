@@ -10,13 +10,16 @@
 #include "mesh/primitives.h"
 #include "renderer/gl_context.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/techniques/truth/truth.h"
 #include "renderer/variant_panes.h"
 
+#include <dlfcn.h>
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 
 namespace relief::viewer {
@@ -25,6 +28,38 @@ namespace {
 
 constexpr double kReloadCheckSeconds = 0.5;
 constexpr float kPanelWidth = 370.0f;
+
+// RenderDoc hooks a GL context only when it was in the process before the context was made (injected by
+// qrenderdoc / renderdoccmd, or LD_PRELOAD): loading it now could capture nothing, so only a loaded one is used.
+bool renderdoc_in_process() {
+    void* lib = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD);
+    if (lib) dlclose(lib);  // RTLD_NOLOAD counted a reference
+    return lib != nullptr;
+}
+
+std::string timestamped_capture_path() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    localtime_r(&t, &tm);
+    char name[64];
+    std::strftime(name, sizeof name, "relief-%Y%m%d-%H%M%S.rdc", &tm);
+    return name;
+}
+
+// "key=value" of each value of `values` whose text differs from `base`'s (same declarations), in declaration order.
+std::vector<std::string> differing_items(const ParamValues& values, const ParamValues& base) {
+    std::vector<std::string> out;
+    for (const ParamSpec& spec : values.specs())
+        if (values.text(spec.key) != base.text(spec.key)) out.push_back(spec.key + "=" + values.text(spec.key));
+    return out;
+}
+
+// A pane's --pane text with its own scene keys after its technique's: "pom:max_steps=8,scene.height_bits=8".
+std::string with_scene_keys(std::string text, const ParamValues& scene_values, const ParamValues& base_scene) {
+    for (const std::string& item : differing_items(scene_values, base_scene))
+        text += (text.find(':') == std::string::npos ? ":" : ",") + ("scene." + item);
+    return text;
+}
 
 }  // namespace
 
@@ -51,6 +86,7 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                                .job_hook = options_.job_hook}),
       side_panel_(SidePanel::State{.settings = settings_,
                                    .values = values_,
+                                   .pane_scene_values = pane_scene_values_,
                                    .techniques = techniques_,
                                    .mesh = scene_.mesh(),
                                    .height = maps_.height,
@@ -73,7 +109,8 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
                       .panes_changed = [this] { rebuild_panes(); },
                       .duplicate_pane = [this](size_t index) { duplicate_pane(index); },
                       .remove_pane = [this](size_t index) { remove_pane(index); },
-                      .scene_params_committed = [this] { scene_.invalidate(); },
+                      .scene_params_committed = [this] { scene_values_committed(); },
+                      .pane_scene_committed = [this] { sync_pane_texts(); },
                       .load_map = [this](MapSlot slot, const std::string& path) { load_map(slot, path); },
                       .restore_scene_maps =
                           [this] {
@@ -112,23 +149,21 @@ Viewer::Viewer(ViewerOptions options, const renderer::ShaderLibrary& library)
         }
     }
     renderer::apply_set_arguments(options_.parameter_overrides, values_);
-    // Command-line panes are over the --set values, as in relief render; their keys are their technique's (the
-    // viewer has one scene for every pane; --set scene.KEY sets it). A technique's first pane draws with the
-    // technique's values, so its keys go there; a later pane keeps the keys that differ from those in its text.
+    // Command-line panes are over the --set values, as in relief render. A technique's first pane draws with the
+    // technique's values, so its technique keys go there; a later pane keeps the keys that differ from those in
+    // its text. Scene keys stay in the text of every pane (as scene.KEY): the pane draws in a scene of its own.
     std::vector<std::string> cli_panes;
     const std::map<std::string, ParamValues> base = values_;
     for (const std::string& text : options_.panes) {
         const renderer::PaneSpec spec = renderer::parse_pane_spec(text, base);
-        if (spec.scene_values.to_string() != base.at("scene").to_string())
-            throw Error(
-                "--pane " + text +
-                ": scene keys are not per pane in the viewer (one scene for every pane: --set scene.KEY=VALUE); relief render and bench take them");
         const std::string& id = spec.technique_id;
         const bool first = std::none_of(cli_panes.begin(), cli_panes.end(),
                                         [&](const std::string& t) { return t.substr(0, t.find(':')) == id; });
         if (first) values_.insert_or_assign(id, spec.values);
-        cli_panes.push_back(first ? id : renderer::pane_spec_text(id, spec.values, values_.at(id)));
+        cli_panes.push_back(with_scene_keys(first ? id : renderer::pane_spec_text(id, spec.values, values_.at(id)),
+                                            spec.scene_values, base.at("scene")));
     }
+    committed_scene_ = values_.at("scene");
 
     if (options_.orthographic) settings_.orthographic = true;
     if (options_.light) {
@@ -201,25 +236,27 @@ renderer::SceneView Viewer::scene_view() const {
 void Viewer::rebuild_panes() {
     // settings.panes holds "ID" or "ID:KEY=VALUE,...": a technique's first pane draws with the technique's
     // values (its keys go there), each further pane of it with its own, under "id#2", "id#3", ...
+    // A pane's scene keys ("pom:scene.height_bits=8") are over the committed scene values: its own scene.
     std::vector<TechniquePane*> sources;
     std::vector<std::string> keys, texts;
     std::map<std::string, int> count;
+    std::map<std::string, ParamValues> base = values_;
+    base.insert_or_assign("scene", committed_scene_);
+    pane_scene_values_.clear();
     for (const std::string& text : settings_.panes) {
         renderer::PaneSpec spec;
         try {
-            spec = renderer::parse_pane_spec(text, values_);
+            spec = renderer::parse_pane_spec(text, base);
         } catch (const Error& e) {
             messages_.add(MessageLevel::Warning, std::string("settings: ") + e.what());
             continue;
         }
         TechniquePane* t = find_technique(techniques_, spec.technique_id);
         if (!t) continue;
-        if (spec.scene_values.to_string() != values_.at("scene").to_string())
-            messages_.add(MessageLevel::Warning,
-                          "pane " + text + ": scene keys are not per pane in the viewer (ignored)");
         const int n = ++count[spec.technique_id];
         const std::string key = n == 1 ? spec.technique_id : spec.technique_id + "#" + std::to_string(n);
         values_.insert_or_assign(key, spec.values);
+        pane_scene_values_.insert_or_assign(key, spec.scene_values);
         sources.push_back(t);
         keys.push_back(key);
         texts.push_back(text);
@@ -235,23 +272,46 @@ void Viewer::rebuild_panes() {
 }
 
 void Viewer::sync_pane_texts() {
+    // The label shows the technique keys that differ from the defaults, then the pane's own scene keys (those
+    // that differ from the base scene's: the Scene panel shows the base scene).
     settings_.panes.clear();
     for (Pane& p : pane_renderer_.panes()) {
         const std::string& id = p.source->id();
         const ParamValues& values = values_.at(p.values_key);
+        const ParamValues& scene_values = pane_scene_values_.at(p.values_key);
         p.label = renderer::pane_values_label(id, values);
-        settings_.panes.push_back(p.values_key == id ? id : renderer::pane_spec_text(id, values, values_.at(id)));
+        for (const std::string& item : differing_items(scene_values, committed_scene_)) p.label += " " + item;
+        p.scene_key = scene_values.to_string() == committed_scene_.to_string() ? "" : scene_values.to_string();
+        settings_.panes.push_back(
+            with_scene_keys(p.values_key == id ? id : renderer::pane_spec_text(id, values, values_.at(id)),
+                            scene_values, committed_scene_));
     }
     synced_panes_ = settings_.panes;
+}
+
+void Viewer::scene_values_committed() {
+    // Each pane keeps its own scene keys over the new base values.
+    const ParamValues& now = values_.at("scene");
+    for (auto& [key, scene_values] : pane_scene_values_) {
+        ParamValues rebased = now;
+        for (const ParamSpec& spec : scene_values.specs())
+            if (scene_values.text(spec.key) != committed_scene_.text(spec.key))
+                rebased.set_text(spec.key, scene_values.text(spec.key));
+        scene_values = std::move(rebased);
+    }
+    committed_scene_ = now;
+    sync_pane_texts();
+    scene_.invalidate();
 }
 
 void Viewer::duplicate_pane(size_t index) {
     sync_pane_texts();
     if (index >= settings_.panes.size()) return;
     const Pane& p = pane_renderer_.panes()[index];
-    // The copy's text over the technique's values gives the copied pane's values.
+    // The copy's text over the technique's values gives the copied pane's values, and its scene values.
     const std::string text =
-        renderer::pane_spec_text(p.source->id(), values_.at(p.values_key), values_.at(p.source->id()));
+        with_scene_keys(renderer::pane_spec_text(p.source->id(), values_.at(p.values_key), values_.at(p.source->id())),
+                        pane_scene_values_.at(p.values_key), committed_scene_);
     settings_.panes.insert(settings_.panes.begin() + std::ptrdiff_t(index) + 1, text);
     rebuild_panes();
 }
@@ -263,9 +323,36 @@ void Viewer::remove_pane(size_t index) {
     rebuild_panes();
 }
 
+ParamValues Viewer::drawn_values_for(const TechniquePane& t, const std::string& values_key) const {
+    // The truth is never coarser than the finest pane beside it (issue 11 item 1, as renderer::render_pane_jobs
+    // does): its min_triangles is raised to the largest triangle estimate of the other panes' last draws.
+    const ParamValues& values = values_.at(values_key);
+    if (!t.info().is_ground_truth) return values;
+    std::uint64_t finest = 0;
+    for (const Pane& p : pane_renderer_.panes())
+        if (!p.source->info().is_ground_truth) finest = std::max(finest, p.triangles_estimate);
+    return renderer::truth_values_at_least(values, finest);
+}
+
 std::vector<ShownPane> Viewer::shown_techniques() const {
     std::vector<ShownPane> shown;
-    for (const Pane& p : pane_renderer_.panes()) shown.push_back({p.source, p.values_key});
+    for (const Pane& p : pane_renderer_.panes()) {
+        ShownPane s;
+        s.technique = p.source;
+        s.values_key = p.values_key;
+        s.values = drawn_values_for(*p.source, p.values_key);
+        s.scene_key = p.scene_key;
+        if (!p.scene_key.empty()) s.scene_values = pane_scene_values_.at(p.values_key);
+        shown.push_back(std::move(s));
+    }
+    // The heat map's reference: the truth of the base scene.
+    if (TechniquePane* truth = find_truth(techniques_); truth && settings_.error_heat_map) {
+        ShownPane s;
+        s.technique = truth;
+        s.values_key = truth->id();
+        s.values = drawn_values_for(*truth, truth->id());
+        shown.push_back(std::move(s));
+    }
     return shown;
 }
 
@@ -286,6 +373,22 @@ std::optional<std::string> Viewer::take_screenshot_request() {
     std::optional<std::string> r = std::move(screenshot_request_);
     screenshot_request_.reset();
     return r;
+}
+
+bool Viewer::request_capture() {
+    if (!renderdoc_in_process()) {
+        messages_.add(MessageLevel::Warning,
+                      "F11: RenderDoc not loaded: start the viewer under RenderDoc (qrenderdoc, or renderdoccmd "
+                      "capture relief view ...) to capture a frame");
+        return false;
+    }
+    if (!renderdoc_) renderdoc_.emplace();
+    if (!renderdoc_->available()) {
+        messages_.add(MessageLevel::Error, "F11: " + renderdoc_->reason());
+        return false;
+    }
+    capture_next_frame_ = true;
+    return true;
 }
 
 void Viewer::report_screenshot(const std::string& path, const std::string& error) {
@@ -324,6 +427,11 @@ void Viewer::frame(const FrameInput& in) {
     clock_seconds_ += options_.deterministic ? 1.0 / 60.0 : in.dt_seconds;
     messages_.set_clock(clock_seconds_);
     if (in.framebuffer_width <= 0 || in.framebuffer_height <= 0) return;  // minimised: draw nothing
+
+    // F11 last frame: this frame's panes go into a RenderDoc capture (ended at the end of frame()).
+    const bool capturing = capture_next_frame_ && renderdoc_ && renderdoc_->available();
+    capture_next_frame_ = false;
+    if (capturing) renderdoc_->start();
 
     settings_.window_width = in.framebuffer_width;
     settings_.window_height = in.framebuffer_height;
@@ -368,13 +476,13 @@ void Viewer::frame(const FrameInput& in) {
     if (settings_.panes != synced_panes_) rebuild_panes();
     else sync_pane_texts();                               // this frame's labels show the panel's edits
     if (!first_frame) scene_.update(shown_techniques());  // a change made in the panels (deterministic: shown at once)
-    std::vector<ShownPane> meshes_for = shown_techniques();
-    if (settings_.error_heat_map)
-        if (TechniquePane* truth = find_truth(techniques_)) meshes_for.push_back({truth, truth->id()});
-    scene_.update_pane_meshes(meshes_for);
+    scene_.update_pane_meshes(shown_techniques());
 
+    const renderer::SceneView view = scene_view();
+    scene_.share_view(view);  // the panes' own scenes draw from the same camera and light
     const PaneFrame shown{.settings = settings_,
                           .scene = scene_.technique_scene(),
+                          .scene_for = [this](const std::string& key) { return scene_.scene_for(key); },
                           .drawn_values = scene_.drawn_values(),
                           .scene_ready = scene_.ready(),
                           .scene_preparing = scene_.preparing(),
@@ -389,7 +497,7 @@ void Viewer::frame(const FrameInput& in) {
                           .messages = messages_,
                           .deterministic = options_.deterministic};
     complete_frame_drawn_ |= pane_renderer_.render(in.output_framebuffer, in.framebuffer_width, in.framebuffer_height,
-                                                   scene_area, scene_view(), shown);
+                                                   scene_area, view, shown);
     draw_pane_labels(settings_, pane_renderer_, scene_, options_.deterministic, scene_area);  // this frame's costs
     draw_toasts(messages_, clock_seconds_, pane_renderer_, techniques_, scene_area);
     if (settings_.debug_view == DebugView::Fetches)
@@ -401,6 +509,15 @@ void Viewer::frame(const FrameInput& in) {
         if (p.timing_source == renderer::TimingSource::CpuGlFinish && p.cost.valid) gpu_wait_ms += p.cost.milliseconds;
     const double total = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start).count();
     last_cpu_ms_ = float(std::max(0.0, total - gpu_wait_ms));
+    if (capturing) {
+        const std::string path = timestamped_capture_path();
+        try {
+            renderdoc_->end(path);
+            messages_.add(MessageLevel::Info, "saved RenderDoc capture " + path);
+        } catch (const Error& e) {
+            messages_.add(MessageLevel::Error, e.what());
+        }
+    }
 }
 
 void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
@@ -409,6 +526,7 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
     if (keys) {
         if (in.pressed(Key::Tab)) settings_.ui_visible = !settings_.ui_visible;
         if (in.pressed(Key::F12)) screenshot_request_ = "";
+        if (in.pressed(Key::F11)) request_capture();
         if (in.pressed(Key::F)) cameras_.fit(Fit::ThisAngle, settings_.camera_mode);
         if (in.pressed(Key::F5)) reload_all_programs(techniques_, pane_renderer_, messages_);
     }
@@ -437,23 +555,27 @@ void Viewer::handle_input(const FrameInput& in, Rect scene_area) {
 
 void Viewer::inspect_click(glm::vec2 mouse, Rect scene_area) {
     const std::vector<Pane>& panes = pane_renderer_.panes();
-    const renderer::TechniqueScene* scene = scene_.technique_scene();
     const auto placed = place_panes(settings_.layout, int(panes.size()), scene_area, settings_.wipe_position);
     for (size_t i = 0; i < placed.size() && i < panes.size(); ++i) {
+        const renderer::TechniqueScene* scene = scene_.scene_for(panes[i].scene_key);  // the pane's own, if it has one
         if (!placed[i].visible.contains(mouse.x, mouse.y) || !scene || !panes[i].source) continue;
         const Rect& r = placed[i].render;
         const int x = std::clamp(int(mouse.x) - r.x, 0, r.width - 1),
                   y = std::clamp(int(mouse.y) - r.y, 0, r.height - 1);
         const std::string& id = panes[i].source->id();
-        const auto drawn = scene_.drawn_values().find(id);
+        const auto drawn = scene_.drawn_values().find(panes[i].drawn_key());
         std::optional<glm::vec2> gpu_uv;
         if (panes[i].target.has_surface_uv() && panes[i].target.width() == r.width &&
             panes[i].target.height() == r.height) {
             const maps::ImageF uv = panes[i].target.read_surface_uv();
             gpu_uv = glm::vec2(uv.at(x, y, 0), uv.at(x, y, 1));
         }
-        inspector_.inspect(id, drawn != scene_.drawn_values().end() ? drawn->second : values_.at(id), *scene,
-                           scene_view(), r.width, r.height, x, y, gpu_uv);
+        renderer::SceneView view = scene->view();  // its own height scale, this frame's camera and light
+        const renderer::SceneView base = scene_view();
+        view.camera = base.camera;
+        view.light = base.light;
+        inspector_.inspect(id, drawn != scene_.drawn_values().end() ? drawn->second : values_.at(panes[i].values_key),
+                           *scene, view, r.width, r.height, x, y, gpu_uv);
         return;
     }
 }

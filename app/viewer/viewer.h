@@ -28,6 +28,7 @@
 #include "renderer/comparison.h"
 #include "renderer/gpu_mesh.h"
 #include "renderer/render_target.h"
+#include "renderer/renderdoc_capture.h"
 #include "renderer/scene.h"
 #include "renderer/technique_scene.h"
 
@@ -47,8 +48,9 @@ struct ViewerOptions {
     std::string settings_path;    ///< where settings are read and written; empty = neither
     std::optional<std::string> mesh;  ///< a built-in mesh name or a model path (overrides settings)
     std::optional<std::string> height_map, normal_map, albedo_map;
-    /// --techniques and --pane: "ID" or "ID:KEY=VALUE,..." (renderer/variant_panes.h; technique keys only),
-    /// in order; a technique may appear more than once, each pane with its own values (overrides settings)
+    /// --techniques and --pane: "ID" or "ID:KEY=VALUE,..." (renderer/variant_panes.h), in order; a technique may
+    /// appear more than once, each pane with its own values; a scene key (`height_bits=8`, `scene.KEY=V`) gives
+    /// the pane a scene of its own (overrides settings)
     std::vector<std::string> panes;
     std::optional<PaneLayout> layout;
     std::vector<std::string> parameter_overrides;  ///< "technique.key=value" or "scene.key=value", as --set
@@ -88,6 +90,11 @@ public:
 
     /// A screenshot the user asked for this frame (key F12 or the button), to be read after the UI is drawn.
     std::optional<std::string> take_screenshot_request();
+    /// Key F11: captures the next frame's panes with RenderDoc's in-app API (renderer/renderdoc_capture.h) into
+    /// relief-DATE-TIME.rdc in the working directory, when RenderDoc is loaded in this process (the viewer
+    /// started under qrenderdoc or renderdoccmd: its hooks must see the GL context from its creation); else a
+    /// message says how to start it so. Returns whether a capture was armed.
+    bool request_capture();
     /// Called by the host once a screenshot is written (or failed): shows a message.
     void report_screenshot(const std::string& path, const std::string& error);
 
@@ -120,6 +127,13 @@ public:
     /// A pane's (or "scene"'s) parameter values by its values key (Pane::values_key: the technique id for a
     /// technique's first pane, "id#2", "id#3" for its copies): the UI edits them; tests may too (next frame).
     ParamValues& edit_values(const std::string& key) { return values_.at(key); }
+    /// A pane's scene values by its values key: the base scene's ("scene") with the pane's own scene keys over
+    /// them. A pane whose scene values differ from the base scene's draws in a scene of its own (same mesh,
+    /// maps, camera and light). Tests may edit them; call pane_scene_values_changed() after.
+    ParamValues& edit_pane_scene_values(const std::string& key) { return pane_scene_values_.at(key); }
+    /// After an edit of the "scene" values (the Scene panel commits so): the panes' own scene keys stay, every
+    /// other scene value follows the base scene, which is remade.
+    void scene_values_committed();
     /// Shows a copy of pane `index` right after it, with the same values (from then on its own).
     void duplicate_pane(size_t index);
     /// Takes pane `index` away.
@@ -145,7 +159,9 @@ public:
     InspectorPanel& inspector() { return inspector_; }
 
 private:
-    std::vector<ShownPane> shown_techniques() const;       ///< the panes' techniques and values keys, in pane order
+    std::vector<ShownPane> shown_techniques() const;  ///< the panes (in order), then the heat map's truth
+    /// The values `values_key`'s pane of technique `t` draws with: the truth's raised to the finest pane's.
+    ParamValues drawn_values_for(const TechniquePane& t, const std::string& values_key) const;
     void load_map(MapSlot kind, const std::string& path);  ///< into its slot, remembered in the settings
     renderer::SceneView scene_view() const;
 
@@ -162,6 +178,9 @@ private:
     MessageLog messages_;                        ///< before the panels that report to it
     std::map<std::string, ParamValues> values_;  ///< per technique id, per copy pane ("id#2"), and "scene"
     std::vector<std::string> synced_panes_;      ///< settings.panes as sync_pane_texts left it (else: edited)
+    /// Per values key, the pane's scene values (committed_scene_ with the pane's own scene keys over it).
+    std::map<std::string, ParamValues> pane_scene_values_;
+    ParamValues committed_scene_;  ///< the "scene" values as last committed: panes' own scene keys are relative to it
     std::vector<std::unique_ptr<TechniquePane>> techniques_;  ///< every technique of the registry, in its order
     PaneRenderer pane_renderer_;  ///< the shown panes, their targets and costs, the viewer's own programs
 
@@ -189,6 +208,8 @@ private:
     SidePanel side_panel_;  ///< after everything it edits
 
     std::optional<std::string> screenshot_request_;
+    std::optional<renderer::RenderDocCapture> renderdoc_;  ///< made by the first F11 with RenderDoc loaded
+    bool capture_next_frame_ = false;
     bool quit_requested_ = false;
 };
 

@@ -65,33 +65,104 @@ void ViewerScene::set_mesh(mesh::Mesh m, const std::string& name_or_path) {
         for (const mesh::Vertex& v : mesh_.vertices)
             mesh_y_range_ = glm::vec2(std::min(mesh_y_range_.x, v.position.y), std::max(mesh_y_range_.y, v.position.y));
     }
-    dirty_ = true;
+    invalidate();
+}
+
+SceneJobs::SceneInputs ViewerScene::scene_inputs(const ParamValues& scene_values,
+                                                 const std::vector<ShownPane>& panes) const {
+    // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
+    // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
+    // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
+    SceneJobs::SceneInputs inputs;
+    inputs.maps = ctx_.maps.scene_inputs();
+    inputs.scene_params = scene_values;
+    // Lazy maps a pane needs are made with the rest, not later on the UI thread; so are the panes' own meshes
+    // (the ground truth's displaced mesh, dense meshes).
+    inputs.maps_ahead = renderer::kNeedsNoMaps;
+    for (const ShownPane& p : panes) {
+        inputs.maps_ahead |= p.technique->info().maps;
+        inputs.pane_values.emplace_back(p.technique->id(), p.values);
+    }
+    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
+    inputs.builtin_name = ctx_.mesh_name;
+    return inputs;
 }
 
 void ViewerScene::update(const std::vector<ShownPane>& shown) {
     // One preparation at a time: a change while one runs waits for it (its result, stale by then, is
     // dropped), so no request ever blocks the UI thread on a join.
     if (jobs_.scene_done()) take_scene_result();
+    if (jobs_.variants_done()) take_variant_result();
+    start_variant_scenes(shown);
     if (!dirty_ || jobs_.scene_running()) return;
     if (!gpu_mesh_) return;  // the first model is still loading: nothing to prepare a scene for yet
     dirty_ = false;
-    // Built-in meshes keep their own UV tiling and view; a loaded model goes in as it is (it needs UVs: without
-    // them the panes fall back to plain shading, labelled). Loaded or generated height / normal maps replace
-    // the scene's bricks; otherwise the scene makes its own from the scene parameters and shows them.
-    SceneJobs::SceneInputs inputs;
-    inputs.maps = ctx_.maps.scene_inputs();
-    inputs.scene_params = ctx_.values.at("scene");
-    // Lazy maps a shown pane needs are made with the rest, not later on the UI thread; so are the shown panes'
-    // own meshes (the ground truth's displaced mesh, dense meshes).
-    inputs.maps_ahead = renderer::kNeedsNoMaps;
-    for (const ShownPane& p : shown) {
-        inputs.maps_ahead |= p.technique->info().maps;
-        inputs.pane_values.emplace_back(p.technique->id(), ctx_.values.at(p.values_key));
-    }
-    if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
-    inputs.builtin_name = ctx_.mesh_name;
-    jobs_.start_scene(std::move(inputs));
+    std::vector<ShownPane> on_base;
+    for (const ShownPane& p : shown)
+        if (p.scene_key.empty()) on_base.push_back(p);
+    jobs_.start_scene(scene_inputs(ctx_.values.at("scene"), on_base));
     if (jobs_.waits()) take_scene_result();  // screenshots, goldens: the frame that asks draws it
+    if (jobs_.waits()) start_variant_scenes(shown);  // and the panes' own scenes, from the same inputs
+}
+
+void ViewerScene::start_variant_scenes(const std::vector<ShownPane>& shown) {
+    // The panes' own scenes: the ones no pane needs any more go at once (memory); the missing ones, and the
+    // ones made from inputs that changed since, are made in one background batch from the base scene's inputs.
+    std::map<std::string, std::vector<ShownPane>> needed;
+    for (const ShownPane& p : shown)
+        if (!p.scene_key.empty()) needed[p.scene_key].push_back(p);
+    std::erase_if(variants_, [&](const auto& v) { return !needed.count(v.first); });
+    if (jobs_.variants_running() || jobs_.variants_done() || !gpu_mesh_) return;
+    std::vector<std::pair<std::string, SceneJobs::SceneInputs>> batch;
+    for (const auto& [key, panes] : needed) {
+        const auto have = variants_.find(key);
+        if (have != variants_.end() && have->second.generation == generation_) continue;
+        batch.emplace_back(key, scene_inputs(panes.front().scene_values, panes));
+    }
+    if (batch.empty()) return;
+    variant_generation_ = generation_;
+    jobs_.start_variant_scenes(std::move(batch));
+    if (jobs_.waits()) take_variant_result();
+}
+
+void ViewerScene::take_variant_result() {
+    std::string error;
+    std::unique_ptr<SceneJobs::VariantScenes> made = jobs_.take_variant_scenes(&error);
+    if (variant_generation_ != generation_) return;  // made from inputs that changed meanwhile: made again
+    if (!made) {
+        if (!error.empty()) ctx_.messages.add(MessageLevel::Error, "a pane's own scene: " + error);
+        return;
+    }
+    for (auto& [key, data] : made->scenes) {
+        VariantScene v;
+        v.generation = variant_generation_;
+        try {
+            v.scene = std::make_unique<renderer::TechniqueScene>(std::move(data));  // the GL uploads, here
+        } catch (const Error& e) {
+            ctx_.messages.add(MessageLevel::Error, e.what());
+        }
+        variants_.insert_or_assign(key, std::move(v));
+        // The panes' own meshes for their current values came with the scene.
+        const std::string suffix = "@" + key;
+        std::erase_if(drawn_values_, [&](const auto& d) {
+            return d.first.size() > suffix.size() &&
+                   d.first.compare(d.first.size() - suffix.size(), suffix.size(), suffix) == 0;
+        });
+    }
+}
+
+renderer::TechniqueScene* ViewerScene::scene_for(const std::string& scene_key) const {
+    if (scene_key.empty()) return technique_scene_.get();
+    const auto it = variants_.find(scene_key);
+    return it == variants_.end() ? nullptr : it->second.scene.get();
+}
+
+void ViewerScene::share_view(const renderer::SceneView& view) {
+    for (auto& [key, v] : variants_) {
+        if (!v.scene) continue;
+        v.scene->view().camera = view.camera;
+        v.scene->view().light = view.light;
+    }
 }
 
 void ViewerScene::take_scene_result() {
@@ -103,7 +174,8 @@ void ViewerScene::take_scene_result() {
     try {
         if (!data) throw Error(error.empty() ? std::string("scene preparation stopped") : error);
         technique_scene_ = std::make_unique<renderer::TechniqueScene>(std::move(*data));  // the GL uploads, here
-        drawn_values_.clear();  // the panes' own meshes for the current values came with the scene
+        // The panes' own meshes for the current values came with the scene (those of the panes' own scenes stay).
+        std::erase_if(drawn_values_, [](const auto& d) { return d.first.find('@') == std::string::npos; });
     } catch (const Error& e) {
         ctx_.messages.add(MessageLevel::Error, e.what());
         return;
@@ -117,36 +189,44 @@ void ViewerScene::update_pane_meshes(const std::vector<ShownPane>& shown) {
         std::string error;
         std::unique_ptr<SceneJobs::PaneMesh> made = jobs_.take_pane_mesh(&error);
         if (!error.empty()) ctx_.messages.add(MessageLevel::Error, error);
-        // Made for this scene (its key starts with the scene's cache key): filed for the pane's next draw, in
-        // place of any earlier one of the same technique that was not drawn (values passed over while dragging),
-        // unless two panes of the technique are shown: the other's mesh may be one of those.
-        std::string prefix = technique_scene_->cache_key();
-        prefix += '|';
-        if (made && made->key.rfind(prefix, 0) == 0) {
+        // Made for one of the scenes (its key starts with that scene's cache key): filed for the pane's next
+        // draw, in place of any earlier one of the same technique that was not drawn (values passed over while
+        // dragging), unless two panes of the technique draw in that scene: the other's mesh may be one of those.
+        std::vector<std::pair<std::string, renderer::TechniqueScene*>> scenes{{"", technique_scene_.get()}};
+        for (auto& [key, v] : variants_)
+            if (v.scene) scenes.emplace_back(key, v.scene.get());
+        for (auto& [scene_key, scene] : scenes) {
+            std::string prefix = scene->cache_key();
+            prefix += '|';
+            if (!made || made->key.rfind(prefix, 0) != 0) continue;
             prefix += made->id;
             prefix += '|';
-            const auto same = std::count_if(shown.begin(), shown.end(),
-                                            [&](const ShownPane& p) { return p.technique->id() == made->id; });
-            if (same <= 1) technique_scene_->drop_prepared_meshes(prefix);
-            technique_scene_->add_prepared_mesh(made->key, std::move(made->mesh));
+            const auto same = std::count_if(shown.begin(), shown.end(), [&](const ShownPane& p) {
+                return p.technique->id() == made->id && p.scene_key == scene_key;
+            });
+            if (same <= 1) scene->drop_prepared_meshes(prefix);
+            scene->add_prepared_mesh(made->key, std::move(made->mesh));
+            break;
         }
     }
     for (const ShownPane& p : shown) {
         TechniquePane* t = p.technique;
         if (!t->ensure_built()) continue;
+        const renderer::TechniqueScene* scene = scene_for(p.scene_key);
+        if (!scene) continue;  // its own scene is still being made
         const std::string& id = t->id();
-        const ParamValues& wanted = ctx_.values.at(p.values_key);
-        const auto drawn = drawn_values_.find(p.values_key);
+        const ParamValues& wanted = p.values;
+        const std::string drawn_key = p.drawn_key();
+        const auto drawn = drawn_values_.find(drawn_key);
         if (drawn != drawn_values_.end() && drawn->second.to_string() == wanted.to_string()) continue;
-        const std::optional<std::string> key = t->prepared_mesh_key(*technique_scene_, wanted);
-        const bool same_mesh =
-            drawn != drawn_values_.end() && key == t->prepared_mesh_key(*technique_scene_, drawn->second);
-        if (!key || same_mesh || technique_scene_->has_prepared_mesh(*key)) {
-            drawn_values_.insert_or_assign(p.values_key, wanted);  // nothing to make: the change shows at once
+        const std::optional<std::string> key = t->prepared_mesh_key(*scene, wanted);
+        const bool same_mesh = drawn != drawn_values_.end() && key == t->prepared_mesh_key(*scene, drawn->second);
+        if (!key || same_mesh || scene->has_prepared_mesh(*key)) {
+            drawn_values_.insert_or_assign(drawn_key, wanted);  // nothing to make: the change shows at once
             continue;
         }
         if (jobs_.pane_mesh_running()) continue;  // one at a time; this one's turn comes when it ends
-        jobs_.start_pane_mesh(technique_scene_->data(), id, wanted);
+        jobs_.start_pane_mesh(scene->data(), id, wanted);
         if (jobs_.waits()) {  // screenshots, goldens: shown in this frame
             update_pane_meshes(shown);
             return;

@@ -21,10 +21,24 @@
 
 namespace relief::viewer {
 
-/// A shown pane as the scene sees it: its technique and the key of its values (Context::values).
+/// A shown pane as the scene sees it: its technique, the values it is to draw with, and its scene.
 struct ShownPane {
     TechniquePane* technique = nullptr;
     std::string values_key;  ///< the technique id, or "id#2", ... for a copy with its own values
+    /// What it draws with: Context::values at values_key, except that the ground truth's min_triangles is raised
+    /// to the finest displacement pane's triangles (renderer::truth_values_at_least, as relief render does).
+    ParamValues values;
+    /// "": the base scene (the "scene" values). Else the text of the pane's own scene values (`scene_values`):
+    /// it draws in a scene of its own, made from the base scene's mesh and maps, shared by every pane whose scene
+    /// values are the same (as renderer::VariantPaneSet does).
+    std::string scene_key;
+    ParamValues scene_values;
+    /// The key of its drawn values (ViewerScene::drawn_values): values_key, "@scene_key" after it for a pane of
+    /// its own scene.
+    std::string drawn_key() const { return pane_drawn_key(values_key, scene_key); }
+    static std::string pane_drawn_key(const std::string& values_key, const std::string& scene_key) {
+        return scene_key.empty() ? values_key : values_key + "@" + scene_key;
+    }
 };
 
 class ViewerScene {
@@ -44,8 +58,11 @@ public:
     void load_mesh(const std::string& name_or_path);
     /// Takes a model that finished loading (each frame).
     void update_model();
-    /// Marks the technique scene for remaking (new maps, scene parameters).
-    void invalidate() { dirty_ = true; }
+    /// Marks the technique scene for remaking (new maps, scene parameters), and the panes' own scenes with it.
+    void invalidate() {
+        dirty_ = true;
+        ++generation_;
+    }
     /// Takes a finished preparation and starts the next one when something changed; `shown`: the panes'
     /// techniques, whose lazy maps and own meshes are made with the scene.
     void update(const std::vector<ShownPane>& shown);
@@ -60,17 +77,29 @@ public:
     renderer::TechniqueScene* technique_scene() {
         return technique_scene_.get();
     }  ///< the panes draw (and cache) with it
+    /// The scene a pane of ShownPane::scene_key draws in: the base scene for "", else the pane's own (null
+    /// until it is first made, or when it failed).
+    renderer::TechniqueScene* scene_for(const std::string& scene_key) const;
+    /// The panes' own scenes now held (the base scene not counted).
+    size_t variant_scene_count() const { return variants_.size(); }
+    /// A scene of a pane's own is being made.
+    bool variants_preparing() const { return jobs_.variants_running() || jobs_.variants_done(); }
+    /// Gives every scene of a pane's own the base view's camera and light (each keeps its own height scale).
+    void share_view(const renderer::SceneView& view);
     /// A preparation has ended once: the panes draw (before: "preparing").
     bool ready() const { return ready_; }
     /// From a change that needs a new technique scene until the update that puts it in place.
     bool preparing() const { return dirty_ || jobs_.scene_running() || jobs_.scene_done(); }
-    /// Per pane values key, the values its pane draws with (they lag values while the pane's own mesh is made).
+    /// Per ShownPane::drawn_key, the values its pane draws with (they lag values while the pane's own mesh is made).
     const std::map<std::string, ParamValues>& drawn_values() const { return drawn_values_; }
     const SceneJobs& jobs() const { return jobs_; }
 
 private:
     void set_mesh(mesh::Mesh m, const std::string& name_or_path);
     void take_scene_result();
+    void take_variant_result();
+    void start_variant_scenes(const std::vector<ShownPane>& shown);
+    SceneJobs::SceneInputs scene_inputs(const ParamValues& scene_values, const std::vector<ShownPane>& panes) const;
 
     Context ctx_;
     SceneJobs jobs_;
@@ -82,6 +111,14 @@ private:
     bool ready_ = false;
     std::unique_ptr<renderer::TechniqueScene> technique_scene_;
     std::map<std::string, ParamValues> drawn_values_;
+    /// The panes' own scenes by scene values text; `generation`: of the inputs they were made from (generation_).
+    struct VariantScene {
+        std::unique_ptr<renderer::TechniqueScene> scene;  ///< null when its preparation failed
+        int generation = 0;
+    };
+    std::map<std::string, VariantScene> variants_;
+    int generation_ = 0;          ///< counts the changes of the base scene's inputs (mesh, maps, scene values)
+    int variant_generation_ = 0;  ///< of the variant batch being made
 };
 
 }  // namespace relief::viewer

@@ -51,7 +51,9 @@ void SidePanel::draw(float width, float height) {
     ImGui::Begin("Relief", nullptr,
                  ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                      ImGuiWindowFlags_NoBringToFrontOnFocus);
-    ImGui::TextWrapped("Drag: turn  Shift/middle drag: pan  Wheel: zoom  Tab: hide panel  F12: screenshot  F: fit");
+    ImGui::TextWrapped(
+        "Drag: turn  Shift/middle drag: pan  Wheel: zoom  F: fit  Tab: hide panel  I: inspect  F5: reload shaders  "
+        "F12: screenshot  F11: RenderDoc capture");
     if (ImGui::Button("Screenshot")) actions_.screenshot();
     ImGui::SameLine();
     if (ImGui::Button("Save settings")) actions_.save_settings();
@@ -237,6 +239,7 @@ void SidePanel::draw_panes_section() {
         if (t.info().params.empty()) ImGui::TextDisabled("no parameters");
         ImGui::PushItemWidth(170.0f);
         draw_param_controls(state_.values.at(pane ? pane->values_key : t.id()), set_flag_hint(t.id()));
+        if (pane) draw_pane_scene_controls(t, *pane);
         ImGui::PopItemWidth();
         if (!t.error().empty()) {
             ImGui::PushTextWrapPos(0.0f);
@@ -285,6 +288,27 @@ void SidePanel::draw_pane_controls(const TechniquePane& t) {
         actions_.remove_pane(size_t(selected_pane_));
         selected_pane_ = -1;
     }
+}
+
+void SidePanel::draw_pane_scene_controls(const TechniquePane& t, const Pane& pane) {
+    // Scene values of this pane alone (height bits, the tangent basis, the bump formula, ...): a pane whose
+    // values differ from the Scene section's draws in a scene of its own, and its label lists them.
+    if (!ImGui::TreeNode("This pane's scene values")) return;
+    ImGui::TextDisabled("Values that differ from the scene's give this pane a scene of its own.");
+    if (pane.values_key != pane_scene_edit_key_ || !ImGui::IsAnyItemActive()) {
+        pane_scene_edit_ = state_.pane_scene_values.at(pane.values_key);
+        pane_scene_edit_key_ = pane.values_key;
+    }
+    ImGui::PushID(pane.values_key.c_str());
+    const std::string id = t.id();
+    const ParamEdit edit = draw_param_controls(
+        pane_scene_edit_, [id](const ParamSpec& spec) { return "--pane " + id + ":scene." + spec.key + "=..."; });
+    ImGui::PopID();
+    if (edit.committed) {
+        state_.pane_scene_values.at(pane.values_key) = pane_scene_edit_;
+        actions_.pane_scene_committed();
+    }
+    ImGui::TreePop();
 }
 
 void SidePanel::draw_maps_section() {

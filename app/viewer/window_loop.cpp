@@ -31,7 +31,7 @@ void on_drop(GLFWwindow* window, int count, const char** paths) {
 
 constexpr int kGlfwKeys[int(Key::Count)] = {GLFW_KEY_W,  GLFW_KEY_A,          GLFW_KEY_S, GLFW_KEY_D,   GLFW_KEY_Q,
                                             GLFW_KEY_E,  GLFW_KEY_F,          GLFW_KEY_R, GLFW_KEY_TAB, GLFW_KEY_F12,
-                                            GLFW_KEY_F5, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_I};
+                                            GLFW_KEY_F5, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_I, GLFW_KEY_F11};
 
 std::string timestamped_screenshot_path() {
     const std::time_t t = std::time(nullptr);

@@ -103,17 +103,7 @@ TEST_F(LabVariantViewer, PanesOfOneTechniqueHaveTheirOwnValuesLabelsAndSettings)
     EXPECT_EQ(again.edit_values("pom").get_int("max_steps"), 48);
 }
 
-TEST_F(LabVariantViewer, SceneKeysAreRefusedPerPane) {
-    try {
-        Viewer v(options({"pom:height_bits=8"}), library);
-        FAIL() << "the viewer has one scene for every pane";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("--pane pom:height_bits=8: scene keys are not per pane"),
-                  std::string::npos)
-            << e.what();
-    }
-    EXPECT_THROW(Viewer(options({"pom:bogus=1"}), library), Error);
-}
+// Scene keys per pane (`--pane pom:height_bits=8`): tests/viewer/test_viewer_lab.cpp.
 
 TEST_F(LabVariantViewer, BasisAngleDebugViewIsBlackOnThePlaneAndWarmOnTheSphere) {
     // The debug view draws relief render --debug basis-angle's heat map into the pane: 0 degrees is black.

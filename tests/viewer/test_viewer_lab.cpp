@@ -1,0 +1,254 @@
+// SPDX-License-Identifier: MIT
+// The students' lab in the viewer, headless: panes with scene values of their own (issue 12 item 1), the truth
+// at least as fine as the finest pane (issue 11 item 1), the RenderDoc key without RenderDoc (issue 12 item 8)
+// and the basis-angle view's hot reload.
+#include "app/viewer/hosts.h"
+#include "app/viewer/viewer.h"
+#include "core/error.h"
+#include "renderer/techniques/registry.h"
+#include "tests/support/gl_test.h"
+#include "tests/support/test_paths.h"
+
+#include <dlfcn.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+using namespace relief;
+using namespace relief::viewer;
+namespace fs = std::filesystem;
+
+namespace {
+
+class ViewerLab : public test::GlTest {
+protected:
+    renderer::ShaderLibrary library{renderer::default_shader_root()};
+};
+
+ViewerOptions options(std::vector<std::string> panes) {
+    ViewerOptions o;
+    o.deterministic = true;
+    o.panes = std::move(panes);
+    o.mesh = "plane";
+    return o;
+}
+
+std::vector<std::string> labels(const Viewer& v) {
+    std::vector<std::string> out;
+    for (const Pane& p : v.panes()) out.push_back(p.label);
+    return out;
+}
+
+// Share of pixels whose RGB differs by more than 8 codes.
+double differing_share(const maps::Image8& a, const maps::Image8& b) {
+    long n = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x)
+            for (int c = 0; c < 3; ++c)
+                if (std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c))) > 8) {
+                    ++n;
+                    break;
+                }
+    return double(n) / double(a.width * a.height);
+}
+
+bool any_message_contains(const Viewer& v, const std::string& text, MessageLevel level) {
+    for (const Message& m : v.messages())
+        if (m.level == level && m.text.find(text) != std::string::npos) return true;
+    return false;
+}
+
+}  // namespace
+
+// `relief view --pane pom:heightmap=flat`: the pane draws in a scene of its own (the flat height map: POM there
+// is Phong), shared with every pane of the same scene values, labelled with the keys that differ from the base
+// scene, measured against the base scene's truth, remade when the base scene's inputs change, and kept by the
+// settings file. Before: the viewer refused scene keys per pane.
+TEST_F(ViewerLab, PanesTakeSceneValuesOfTheirOwn) {
+    const std::string path = test::output_dir("viewer") + "/lab_scene_panes_settings.json";
+    fs::remove(path);
+    HeadlessHost host(384, 192);
+    ViewerOptions o = options({"pom", "pom:heightmap=flat", "phong", "bump:scene.heightmap=flat"});
+    o.settings_path = path;
+    o.layout = PaneLayout::Grid;
+    o.parameter_overrides = {"scene.map_size=128"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    ASSERT_TRUE(viewer.complete_frame_drawn());
+    ASSERT_EQ(viewer.panes().size(), 4u);
+    EXPECT_EQ(labels(viewer), (std::vector<std::string>{"POM", "POM heightmap=flat", "Phong", "Bump heightmap=flat"}));
+    EXPECT_EQ(viewer.scene().variant_scene_count(), 1u) << "panes with equal scene values share one scene";
+    EXPECT_TRUE(viewer.panes()[0].scene_key.empty());
+    ASSERT_FALSE(viewer.panes()[1].scene_key.empty());
+    EXPECT_EQ(viewer.panes()[1].scene_key, viewer.panes()[3].scene_key);
+    const renderer::TechniqueScene* own = viewer.scene().scene_for(viewer.panes()[1].scene_key);
+    ASSERT_NE(own, nullptr);
+    EXPECT_NE(own, viewer.scene().technique_scene());
+    EXPECT_EQ(viewer.edit_pane_scene_values("pom#2").get_choice("heightmap"), "flat");
+    EXPECT_EQ(viewer.edit_pane_scene_values("pom#2").get_int("map_size"), 128) << "over the base scene's values";
+
+    // On the flat height map POM and bump are Phong; on the bricks POM is not.
+    const maps::Image8 pom = viewer.panes()[0].target.read_rgba8(), pom_flat = viewer.panes()[1].target.read_rgba8(),
+                       phong = viewer.panes()[2].target.read_rgba8(), bump_flat = viewer.panes()[3].target.read_rgba8();
+    EXPECT_LT(differing_share(pom_flat, phong), 0.005);
+    EXPECT_LT(differing_share(bump_flat, phong), 0.005);
+    EXPECT_GT(differing_share(pom, phong), 0.05);
+
+    // Errors against the base scene's truth (the bricks): the flat scene's POM scores like Phong, far worse than
+    // the bricks' POM (against a truth of its own flat scene it would score about 0).
+    viewer.edit_settings().error_heat_map = true;
+    for (int i = 0; i < 2; ++i) host.render(viewer);
+    const renderer::PaneError &e_pom = viewer.panes()[0].error, &e_flat = viewer.panes()[1].error,
+                              &e_phong = viewer.panes()[2].error;
+    ASSERT_TRUE(e_pom.measured && e_flat.measured && e_phong.measured);
+    EXPECT_GT(e_flat.mean_abs_linear, 1.5 * e_pom.mean_abs_linear);
+    EXPECT_NEAR(e_flat.mean_abs_linear, e_phong.mean_abs_linear, 0.15 * e_phong.mean_abs_linear + 1e-4);
+    viewer.edit_settings().error_heat_map = false;
+
+    // A change of the base scene's values reaches the pane's own scene; its own key stays.
+    viewer.edit_values("scene").set("height_scale", 0.12);
+    viewer.scene_values_committed();
+    host.render(viewer);
+    own = viewer.scene().scene_for(viewer.panes()[1].scene_key);
+    ASSERT_NE(own, nullptr);
+    EXPECT_FLOAT_EQ(own->view().height_scale, 0.12f);
+    EXPECT_EQ(viewer.edit_pane_scene_values("pom#2").get_choice("heightmap"), "flat");
+    EXPECT_EQ(labels(viewer)[1], "POM heightmap=flat");
+    EXPECT_EQ(viewer.scene().variant_scene_count(), 1u) << "the scene of the old values is gone";
+
+    // A new mesh remakes it from the same mesh as the base scene.
+    viewer.open_file(test::source_dir() + "/tests/data/bake/quad_low.obj");
+    for (int i = 0; i < 2; ++i) host.render(viewer);
+    own = viewer.scene().scene_for(viewer.panes()[1].scene_key);
+    ASSERT_NE(own, nullptr);
+    ASSERT_NE(viewer.scene().technique_scene(), nullptr);
+    EXPECT_EQ(own->gpu_mesh().triangle_count(), viewer.scene().technique_scene()->gpu_mesh().triangle_count());
+    EXPECT_EQ(own->gpu_mesh().triangle_count(), viewer.scene().mesh().triangle_count());
+
+    // The settings file keeps the panes with their scene keys; a new viewer gives the same panes back.
+    viewer.save_settings_now();
+    const ViewerSettings saved = load_settings(path, nullptr);
+    EXPECT_EQ(saved.panes,
+              (std::vector<std::string>{"pom", "pom:scene.heightmap=flat", "phong", "bump:scene.heightmap=flat"}));
+    ViewerOptions again_options;
+    again_options.settings_path = path;
+    again_options.deterministic = true;
+    again_options.mesh = "plane";
+    Viewer again(again_options, library);
+    again.edit_settings().ui_visible = false;
+    for (int i = 0; i < 3; ++i) host.render(again);
+    EXPECT_EQ(labels(again), labels(viewer));
+    EXPECT_EQ(again.edit_pane_scene_values("pom#2").to_string(), viewer.edit_pane_scene_values("pom#2").to_string());
+    EXPECT_EQ(again.scene().variant_scene_count(), 1u);
+
+    // A copy of a pane takes its scene values along; removing the panes of a scene lets it go.
+    again.duplicate_pane(1);
+    host.render(again);
+    ASSERT_EQ(again.panes().size(), 5u);
+    EXPECT_EQ(labels(again)[2], "POM heightmap=flat");
+    EXPECT_EQ(again.panes()[2].scene_key, again.panes()[1].scene_key);
+    for (const size_t i : {4, 2, 1}) again.remove_pane(i);
+    host.render(again);
+    EXPECT_EQ(labels(again), (std::vector<std::string>{"POM", "Phong"}));
+    EXPECT_EQ(again.scene().variant_scene_count(), 0u);
+
+    EXPECT_THROW(Viewer(options({"pom:bogus=1"}), library), Error);
+}
+
+// Issue 11 item 1 in the viewer: the truth's min_triangles is raised to the finest displacement pane's triangle
+// estimate (renderer::truth_values_at_least, as relief render does), for the truth pane and the heat map's
+// reference alike. Before: the truth kept its own sampling, coarser than VS at density 32 on a 128^2 map.
+TEST_F(ViewerLab, TruthIsAtLeastAsFineAsTheFinestPane) {
+    HeadlessHost host(256, 128);
+    ViewerOptions o = options({"vs:density=32", "truth"});
+    o.parameter_overrides = {"scene.map_size=128"};
+    o.layout = PaneLayout::Grid;
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().error_heat_map = true;
+    for (int i = 0; i < 4; ++i) host.render(viewer);
+    ASSERT_TRUE(viewer.complete_frame_drawn());
+    ASSERT_EQ(viewer.panes().size(), 2u);
+    const Pane &vs = viewer.panes()[0], &truth = viewer.panes()[1];
+    EXPECT_GT(vs.triangles, 500000u) << "VS at density 32 on the plane: 512 x 512 quads";
+    EXPECT_GE(truth.triangles, vs.triangles) << "the truth pane is at least as fine as the VS pane";
+    EXPECT_EQ(truth.label, "Truth") << "the raised min_triangles is the rule's, not the user's value";
+    const auto reference = viewer.scene().drawn_values().find("truth");
+    ASSERT_NE(reference, viewer.scene().drawn_values().end());
+    EXPECT_GE(reference->second.get("min_triangles"), double(vs.triangles_estimate));
+    EXPECT_EQ(viewer.edit_values("truth").get("min_triangles"),
+              renderer::default_param_values().at("truth").get("min_triangles"))
+        << "the user's values stay as they were";
+    ASSERT_TRUE(vs.error.measured) << "the heat map's reference drew with the raised values";
+}
+
+// F11 captures a frame with RenderDoc when RenderDoc is in the process; without it, one message says how to
+// start the viewer so, and nothing else happens.
+TEST_F(ViewerLab, RenderDocKeyWithoutRenderDocSaysHowToStartIt) {
+    if (void* lib = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD)) {
+        dlclose(lib);
+        GTEST_SKIP() << "RenderDoc is loaded in this test process";
+    }
+    HeadlessHost host(160, 90);
+    Viewer viewer(options({"phong"}), library);
+    viewer.edit_settings().ui_visible = false;
+    host.render(viewer);
+    FrameInput press;
+    press.key_down[int(Key::F11)] = press.key_pressed[int(Key::F11)] = true;
+    host.render(viewer, press);
+    host.render(viewer);
+    EXPECT_TRUE(
+        any_message_contains(viewer, "RenderDoc not loaded: start the viewer under RenderDoc", MessageLevel::Warning));
+    for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
+    EXPECT_FALSE(viewer.request_capture());
+}
+
+// The basis-angle debug view is hot-reloaded like the viewer's other programs (before: built once, never again).
+TEST_F(ViewerLab, BasisAngleViewIsHotReloaded) {
+    const fs::path root = fs::path(test::output_dir("viewer")) / "basis_angle_reload_shaders";
+    fs::remove_all(root);
+    fs::copy(renderer::default_shader_root(), root, fs::copy_options::recursive);
+    const renderer::ShaderLibrary copy{root.string()};
+    HeadlessHost host(200, 150);
+    ViewerOptions o = options({"phong"});
+    o.layout = PaneLayout::Single;
+    Viewer viewer(o, copy);
+    viewer.edit_settings().ui_visible = false;
+    viewer.edit_settings().debug_view = DebugView::BasisAngle;
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    const auto bright = [&] {
+        const maps::Image8 img = viewer.panes()[0].target.read_rgba8();
+        long n = 0;
+        for (int y = 30; y < img.height - 40; ++y)  // between the summary line and the legend
+            for (int x = 0; x < img.width; ++x) n += img.at(x, y, 0) > 200 && img.at(x, y, 1) > 200;
+        return n;
+    };
+    EXPECT_LT(bright(), 50) << "the bases agree on the plane: black";
+
+    const fs::path frag = root / "diagnostics" / "basis_angle.frag";
+    std::string text = [&] {
+        std::ifstream in(frag);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }();
+    const std::string marker = "out_angle = vec2(degrees(max(angle_between(ta, tb), angle_between(ba, bb))), 1.0);";
+    ASSERT_NE(text.find(marker), std::string::npos);
+    const auto rewrite = [&](const std::string& t) {
+        const auto stamp = fs::last_write_time(frag);
+        std::ofstream(frag) << t;
+        fs::last_write_time(frag, stamp + std::chrono::seconds(2));  // coarse file systems: make the change visible
+    };
+    rewrite(text + "\nvoid broken() { undeclared_thing = 1; }\n");
+    viewer.check_shaders_now();
+    EXPECT_TRUE(any_message_contains(viewer, "diagnostics/basis_angle.frag:", MessageLevel::Error));
+    host.render(viewer);
+    EXPECT_LT(bright(), 50) << "the last good program stays in use";
+
+    text.replace(text.find(marker), marker.size(), "out_angle = vec2(45.0, 1.0);");  // every pixel 45 degrees: white
+    rewrite(text);
+    viewer.check_shaders_now();
+    EXPECT_TRUE(any_message_contains(viewer, "diagnostics.basis_angle: shaders reloaded", MessageLevel::Info));
+    host.render(viewer);
+    EXPECT_GT(bright(), 2000) << "the rebuilt program draws";
+}
