@@ -6,6 +6,7 @@
 #include <string>
 
 #if defined(__linux__)
+#include <dlfcn.h>
 #include <unistd.h>
 #endif
 
@@ -29,6 +30,12 @@ void restart_with_huge_page_malloc(char** argv) {
     const std::string current = tunables ? tunables : "";
     if (current.find("glibc.malloc.hugetlb") != std::string::npos || std::getenv("RELIEF_NO_HUGE_PAGES")) return;
     if (kernel_thp_mode() != "madvise") return;  // "always": already huge; "never" or unknown: none to have
+    // RenderDoc injected (LD_PRELOAD by renderdoccmd / qrenderdoc) takes itself out of LD_PRELOAD as it loads: the
+    // exec would run without it, and the viewer's F11 and --capture could not hook the GL context.
+    if (void* renderdoc = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD)) {
+        dlclose(renderdoc);
+        return;
+    }
     std::string updated = current;
     if (!updated.empty()) updated += ':';
     updated += "glibc.malloc.hugetlb=1";

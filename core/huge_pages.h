@@ -14,7 +14,8 @@ namespace relief {
 /// re-executes this program (/proc/self/exe, same argv) with glibc.malloc.hugetlb=1 added to
 /// GLIBC_TUNABLES. Returns without doing anything when the tunable is already set (so it runs at most
 /// once), when the kernel's mode is "always" (nothing to gain) or "never", when RELIEF_NO_HUGE_PAGES is
-/// set, off Linux, or when the exec fails (the program then simply runs with 4 KiB pages).
+/// set, when RenderDoc is loaded (the exec would drop it), off Linux, or when the exec fails (the program
+/// then simply runs with 4 KiB pages).
 void restart_with_huge_page_malloc(char** argv);
 
 /// One line for `relief info`: "on (...)" when this process's malloc uses transparent huge pages (the

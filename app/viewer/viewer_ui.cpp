@@ -294,7 +294,9 @@ void SidePanel::draw_pane_scene_controls(const TechniquePane& t, const Pane& pan
     // Scene values of this pane alone (height bits, the tangent basis, the bump formula, ...): a pane whose
     // values differ from the Scene section's draws in a scene of its own, and its label lists them.
     if (!ImGui::TreeNode("This pane's scene values")) return;
-    ImGui::TextDisabled("Values that differ from the scene's give this pane a scene of its own.");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    ImGui::TextWrapped("Values that differ from the scene's (Maps and relief) give this pane a scene of its own.");
+    ImGui::PopStyleColor();
     if (pane.values_key != pane_scene_edit_key_ || !ImGui::IsAnyItemActive()) {
         pane_scene_edit_ = state_.pane_scene_values.at(pane.values_key);
         pane_scene_edit_key_ = pane.values_key;
