@@ -62,10 +62,11 @@ int render_techniques(const ParsedArgs& args) {
         opts.wire_color = glm::vec4(renderer::kPaneWireColor, 1.0f);  // errors stay the picture's
     renderer::PaneSet set = panes.render(opts);
     if (capture) {
-        // One more frame of every pane, warm, in the capture: one draw per pane (and the truth's).
+        // One more frame of every pane, warm, in the capture: one draw per pane (its picture, untimed) and the
+        // truth's.
         renderer::PaneRenderOptions once = opts;
         once.warmup_frames = 0;
-        once.timed_frames = 1;
+        once.timed_frames = 0;
         capture->start();
         panes.render(once);
         capture->end(args.get("capture"));

@@ -206,7 +206,7 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& 
     target.bind();
     for (int f = 0; f < options.warmup_frames; ++f)
         for (size_t i = 0; i < n; ++i) draw(jobs[i]);
-    for (int f = 0; f < std::max(1, options.timed_frames); ++f)
+    for (int f = 0; f < options.timed_frames; ++f)
         for (size_t i = 0; i < n; ++i) {
             timers[i].begin();
             panes[i].stats = draw(jobs[i]);
@@ -223,7 +223,9 @@ PaneSet render_pane_jobs(const std::vector<PaneJob>& given_jobs, const PaneJob& 
         pane.frame_ms = percentile(pane.frame_samples_ms, 0.5);
         pane.frame_p95_ms = percentile(pane.frame_samples_ms, 0.95);
         pane.cpu_submit_ms = percentile(timers[i].cpu_times(), 0.5);
-        draw(jobs[i], &pane.primitives_generated);  // untimed, for the image and the GPU's own primitive count
+        // Untimed, for the image and the GPU's own primitive count (and the stats when no frame was timed).
+        const DrawStats picture = draw(jobs[i], &pane.primitives_generated);
+        if (options.timed_frames < 1) pane.stats = picture;
         pane.image = target.read_rgba8();
         pane.surface_uv = target.read_surface_uv();
         target.bind();

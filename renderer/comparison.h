@@ -93,7 +93,7 @@ inline constexpr glm::vec3 kPaneWireColor{0.95f, 0.85f, 0.25f};
 struct PaneRenderOptions {
     int width = 256, height = 256;  ///< each pane's size
     int warmup_frames = 0;          ///< untimed draws first (shader/pipeline warm-up)
-    int timed_frames = 1;
+    int timed_frames = 1;           ///< 0: none, each pane drawn once for its picture (no frame times)
     double error_threshold = 0.05;  ///< linear units, for PaneError::share_over
     /// Alpha > 0: each pane's image (Pane::image) gets the triangles its technique drew as lines of this sRGB
     /// colour over it (DrawInputs::wire_color: the generated, displaced ones where it makes them). The errors are

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // `relief render --capture F.rdc` (issue 12 item 8): a RenderDoc capture of one frame of the panes, opened with
-// the renderdoc Python module (tests/lab/count_draws.py), one draw per pane. Skipped, with the reason, where
-// RenderDoc is not installed or does not hook the headless EGL context (Mesa's surfaceless platform here).
+// the renderdoc Python module (tests/lab/count_draws.py, which reads the recorded calls: replay needs a display),
+// one draw per pane and the truth's. Skipped, with the reason, where RenderDoc is not installed or does not hook
+// the process.
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
@@ -21,7 +22,9 @@ TEST(LabCapture, RenderDocCaptureHasOneDrawPerPane) {
                                 dir + "/panes.png";
     const test::CommandResult r = test::run_command(command);
     if (r.exit_code != 0) {
-        for (const char* reason : {"RenderDoc is not installed", "did not hook", "no in-app API", "built without"})
+        // The last: a sanitizer build, whose runtime must be the first library loaded, refuses the preload.
+        for (const char* reason : {"RenderDoc is not installed", "did not hook", "no in-app API", "built without",
+                                   "ASan runtime does not come first"})
             if (r.err.find(reason) != std::string::npos) GTEST_SKIP() << "RenderDoc cannot capture here: " << r.err;
         FAIL() << r.err;
     }
@@ -29,5 +32,6 @@ TEST(LabCapture, RenderDocCaptureHasOneDrawPerPane) {
     const test::CommandResult count =
         test::run_command("/usr/bin/python3 " + std::string(RELIEF_SOURCE_DIR) + "/tests/lab/count_draws.py " + rdc);
     ASSERT_EQ(count.exit_code, 0) << count.err;
-    EXPECT_EQ(std::stoi(count.out), 2) << "one draw per pane (Phong, POM)";
+    // One draw per pane (its picture) and the truth's (the errors' reference), each with its own program.
+    EXPECT_EQ(count.out, "technique.phong 1\ntechnique.pom.shadows0.silhouette0 1\ntechnique.truth.shadows0 1\n");
 }
