@@ -13,17 +13,13 @@
 
 namespace relief::mesh {
 
-namespace {
-
-/// The point with barycentric weights (wa, wb, wc) of triangle a, b, c of `in`, appended to `out`: position,
-/// normal, uv and tangent interpolated linearly, and the displacement data when `in` has it. Linear as the
-/// tessellator and the geometry shader interpolate the patch (techniques/tess/tess.tese), so the dense meshes
-/// (VS displacement, the ground truth) displace the same surface as they do: the base mesh's facets, moved
-/// along its interpolated displacement normals. (A Phong-curved subdivision ballooned a 6-triangle pyramid
-/// away from the panes it judged, and opened cracks along hard edges, whose two sides curve differently.)
-std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
-                        float wb, float wc) {
-    const Vertex &va = in.vertices[a], &vb = in.vertices[b], &vc = in.vertices[c];
+// Linear as the tessellator and the geometry shader interpolate the patch (techniques/tess/tess.tese), so the
+// dense meshes (VS displacement, the ground truth) displace the same surface as they do: the base mesh's facets,
+// moved along its interpolated displacement normals. (A Phong-curved subdivision ballooned a 6-triangle pyramid
+// away from the panes it judged, and opened cracks along hard edges, whose two sides curve differently.)
+Vertex interpolate_vertex(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa, float wb,
+                          float wc) {
+    const Vertex &va = m.vertices[a], &vb = m.vertices[b], &vc = m.vertices[c];
     Vertex v;
     v.position = wa * va.position + wb * vb.position + wc * vc.position;
     const glm::vec3 nrm = wa * va.normal + wb * vb.normal + wc * vc.normal;
@@ -31,17 +27,28 @@ std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_
     v.uv = wa * va.uv + wb * vb.uv + wc * vc.uv;
     const glm::vec3 t = wa * glm::vec3(va.tangent) + wb * glm::vec3(vb.tangent) + wc * glm::vec3(vc.tangent);
     v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(va.tangent), va.tangent.w);
-    out.vertices.push_back(v);
-    if (!in.displacement.empty()) {
-        const DisplacementVertex &da = in.displacement[a], &db = in.displacement[b], &dc = in.displacement[c];
-        DisplacementVertex d;
-        // Zero stays zero ("use the vertex normal"), as the shaders' displacement_direction reads it.
-        d.normal = wa * da.normal + wb * db.normal + wc * dc.normal;
-        if (glm::length(d.normal) > 0.0f) d.normal = glm::normalize(d.normal);
-        d.seam_weight = wa * da.seam_weight + wb * db.seam_weight + wc * dc.seam_weight;
-        d.seam_height = wa * da.seam_height + wb * db.seam_height + wc * dc.seam_height;
-        out.displacement.push_back(d);
-    }
+    return v;
+}
+
+DisplacementVertex interpolate_displacement(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                                            float wb, float wc) {
+    const DisplacementVertex &da = m.displacement[a], &db = m.displacement[b], &dc = m.displacement[c];
+    DisplacementVertex d;
+    // Zero stays zero ("use the vertex normal"), as the shaders' displacement_direction reads it.
+    d.normal = wa * da.normal + wb * db.normal + wc * dc.normal;
+    if (glm::length(d.normal) > 0.0f) d.normal = glm::normalize(d.normal);
+    d.seam_weight = wa * da.seam_weight + wb * db.seam_weight + wc * dc.seam_weight;
+    d.seam_height = wa * da.seam_height + wb * db.seam_height + wc * dc.seam_height;
+    return d;
+}
+
+namespace {
+
+/// Appends interpolate_vertex / interpolate_displacement at weights (wa, wb, wc) of `in`'s a, b, c to `out`.
+std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                        float wb, float wc) {
+    out.vertices.push_back(interpolate_vertex(in, a, b, c, wa, wb, wc));
+    if (!in.displacement.empty()) out.displacement.push_back(interpolate_displacement(in, a, b, c, wa, wb, wc));
     return std::uint32_t(out.vertices.size() - 1);
 }
 
@@ -67,7 +74,7 @@ Mesh mirror_right_half(const Mesh& plane) {
     return out;
 }
 
-/// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points on an
+/// Each triangle becomes n² on a barycentric grid (positions and attributes interpolated linearly). Points on an
 /// original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new vertices (the
 /// result is welded where the input is) and displacement opens no cracks.
 Mesh subdivide_triangles(const Mesh& in, int n) {

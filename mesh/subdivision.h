@@ -10,6 +10,15 @@
 
 namespace relief::mesh {
 
+/// The point with barycentric weights (wa, wb, wc) of vertices a, b, c of `m`: position, normal, uv and tangent
+/// interpolated linearly (directions renormalised), as every subdivision here and the GPU's own make their points.
+Vertex interpolate_vertex(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa, float wb,
+                          float wc);
+/// The same point's displacement data (m.displacement must be there): normal interpolated and renormalised (zero
+/// stays zero), seam weight and seam height interpolated linearly.
+DisplacementVertex interpolate_displacement(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                                            float wb, float wc);
+
 /// Each triangle becomes n² on a barycentric grid (positions and attributes interpolated linearly, displacement data
 /// too). Points on an original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new
 /// vertices (welded where the input is) and displacement opens no cracks. n <= 1: a copy.

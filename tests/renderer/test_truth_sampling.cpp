@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <map>
 #include <tuple>
 
@@ -73,10 +75,14 @@ TEST(TruthSampling, TwelveTriangleBoxGetsAVertexPerTexel) {
     const renderer::TruthSampling plan = renderer::plan_truth_sampling(box, values.at("truth"));
     EXPECT_DOUBLE_EQ(plan.texels, 6.0 * 128.0 * 128.0);
     EXPECT_TRUE(plan.bound.empty()) << plan.bound;
-    const mesh::Mesh truth = renderer::make_displaced_truth_mesh(box, values.at("truth"));
+    const renderer::TruthMesh made = renderer::make_truth_mesh(box, values.at("truth"));
+    const mesh::Mesh& truth = made.mesh;
     EXPECT_GE(double(truth.vertices.size()), plan.texels);
     EXPECT_LE(plan.texels_per_vertex, 1.0);
-    EXPECT_EQ(truth.triangle_count(), plan.triangles);
+    EXPECT_EQ(made.sampling.uniform_triangles, plan.triangles) << "the plan counts the uniform part";
+    EXPECT_EQ(truth.triangle_count(), made.sampling.triangles) << "the label counts the mesh made";
+    EXPECT_EQ(truth.vertices.size(), made.sampling.vertices);
+    EXPECT_DOUBLE_EQ(made.sampling.texels_per_vertex, plan.texels / double(truth.vertices.size()));
 
     mesh::Mesh fine = mesh::make_cube(1.4f, 8, glm::vec2(1.0f));
     fine.name = "box768";
@@ -115,10 +121,82 @@ TEST(TruthSampling, MemoryBudgetBindsAndSaysSo) {
     EXPECT_EQ(plan.bound, "memory budget 8 MB");
     const std::string note = renderer::truth_sampling_note(plan);
     EXPECT_NE(note.find("memory budget 8 MB binds"), std::string::npos) << note;
-    EXPECT_EQ(renderer::make_displaced_truth_mesh(plane, values.at("truth")).triangle_count(), plan.triangles);
+    const renderer::TruthMesh made = renderer::make_truth_mesh(plane, values.at("truth"));
+    EXPECT_EQ(made.mesh.triangle_count(), made.sampling.triangles);
+    EXPECT_LE(made.sampling.bytes, 8u << 20) << "the refinement stays within it too";
+    EXPECT_EQ(made.sampling.bound, "memory budget 8 MB");
     renderer::Pane pane;
     pane.stats.note = note;
     const std::vector<std::string> lines = renderer::pane_label_lines(pane);
     EXPECT_NE(std::find(lines.begin(), lines.end(), "memory budget 8 MB binds"), lines.end())
         << "its own line: narrow panes clip long ones";
+}
+
+namespace {
+
+/// The truth's own discretisation error on the plane (its displacement normal is +y everywhere): at each
+/// triangle's centroid (a point the refinement never tests), the mesh's height against the displaced surface's,
+/// s * (h(uv) - 1) with the scene's bilinear h, area weighted, in units of s.
+double centroid_height_error(const renderer::TechniqueSceneData& plane, const mesh::Mesh& truth) {
+    double sum = 0, area = 0;
+    const float s = plane.height_scale();
+    for (size_t t = 0; t < truth.indices.size(); t += 3) {
+        const mesh::Vertex& a = truth.vertices[truth.indices[t]];
+        const mesh::Vertex& b = truth.vertices[truth.indices[t + 1]];
+        const mesh::Vertex& c = truth.vertices[truth.indices[t + 2]];
+        const glm::vec2 e1 = b.uv - a.uv, e2 = c.uv - a.uv;
+        const double w = 0.5 * std::abs(double(e1.x * e2.y - e1.y * e2.x));
+        const double mesh_y = (double(a.position.y) + b.position.y + c.position.y) / 3.0;
+        const double surface_y = s * (plane.sample_height((a.uv + b.uv + c.uv) / 3.0f) - 1.0);
+        sum += w * std::abs(mesh_y - surface_y) / s;
+        area += w;
+    }
+    return sum / area;
+}
+
+}  // namespace
+
+// Issue 11 item 1's "adaptively refined where the height changes": one vertex per texel cuts the bilinear
+// height's kinks and brick edges with straight edges a texel long; the default refinement (one round at
+// tolerance 0.005) cuts the mesh's height error at points it never tested to under a quarter (measured 0.0068 ->
+// 0.00035 of s at 128²), splitting along the bends only (2x the triangles at 128², whose bricks' edges span few
+// texels; +35% at 256², +13% at the default 512²), and the label counts what it added.
+TEST(TruthSampling, RefinementLowersTheTruthsOwnError) {
+    const auto values = values_with({"scene.map_size=128"});
+    const renderer::TechniqueSceneData plane = renderer::prepare_technique_scene("plane", values.at("scene"));
+    renderer::ParamValues unrefined = values.at("truth");
+    unrefined.set("refine_rounds", 0);
+    const renderer::TruthMesh before = renderer::make_truth_mesh(plane, unrefined);
+    const renderer::TruthMesh after = renderer::make_truth_mesh(plane, values.at("truth"));
+    EXPECT_EQ(before.sampling.refine_rounds, 0);
+    EXPECT_EQ(before.mesh.triangle_count(), before.sampling.uniform_triangles);
+    EXPECT_EQ(after.sampling.refine_rounds, 1);
+    EXPECT_GT(after.sampling.refined_edges, 0u);
+    EXPECT_GT(after.mesh.triangle_count(), before.mesh.triangle_count());
+    EXPECT_LT(2 * after.mesh.triangle_count(), 5 * before.mesh.triangle_count())
+        << "along the bends only (splitting everything would give 4x)";
+    const double error_before = centroid_height_error(plane, before.mesh);
+    const double error_after = centroid_height_error(plane, after.mesh);
+    EXPECT_LT(error_after, 0.25 * error_before) << error_before << " -> " << error_after;
+    const std::string note = renderer::truth_sampling_note(after.sampling);
+    EXPECT_NE(note.find("; refined x1: +"), std::string::npos) << note;
+    EXPECT_EQ(renderer::truth_sampling_note(before.sampling).find("refined"), std::string::npos);
+}
+
+// The refinement stops before a round that would pass the pane triangle budget, and the label says that budget
+// stops it (the uniform part fits).
+TEST(TruthSampling, TriangleBudgetStopsRefiningAndSaysSo) {
+    const auto values = values_with({"scene.map_size=64"});
+    const renderer::TechniqueSceneData plane = renderer::prepare_technique_scene("plane", values.at("scene"));
+    const renderer::TruthSampling plan = renderer::plan_truth_sampling(plane, values.at("truth"));
+    const std::string budget = std::to_string(plan.triangles + 10);
+    ASSERT_EQ(setenv("RELIEF_PANE_TRIANGLES", budget.c_str(), 1), 0);
+    const renderer::TruthMesh made = renderer::make_truth_mesh(plane, values.at("truth"));
+    unsetenv("RELIEF_PANE_TRIANGLES");
+    EXPECT_EQ(made.sampling.refine_rounds, 0);
+    EXPECT_EQ(made.mesh.triangle_count(), plan.triangles);
+    EXPECT_TRUE(made.sampling.refinement_bound);
+    const std::string note = renderer::truth_sampling_note(made.sampling);
+    EXPECT_NE(note.find("; pane budget "), std::string::npos) << note;
+    EXPECT_NE(note.find(" tris stops refining"), std::string::npos) << note;
 }

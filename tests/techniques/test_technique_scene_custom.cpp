@@ -80,6 +80,7 @@ TEST_F(CustomScene, HandMadeQuadTruthFollowsTheGivenHeights) {
     EXPECT_NEAR(scene.cpu_mesh().vertices[0].normal.z, 1.0f, 1e-6f);
     EXPECT_NEAR(scene.cpu_mesh().vertices[0].tangent.x, 1.0f, 1e-5f);
     values.at("truth").set("texels_per_vertex", 260);  // 2,048 texels a triangle: level 4
+    values.at("truth").set("refine_rounds", 0);        // the uniform grid alone (refinement: test_truth_sampling)
     const mesh::Mesh truth = renderer::make_displaced_truth_mesh(scene, values.at("truth"));
     EXPECT_EQ(truth.triangle_count(), 2u * 16u);
     EXPECT_EQ(truth.vertices.size(), 25u) << "the shared diagonal's points are shared: a welded 5x5 grid";

@@ -430,7 +430,8 @@ TEST_F(ViewerBake, BakePanelWhileABakeRunsMatchesGolden) {
 // once it draws, it has taken it.
 TEST_F(ViewerBake, PanesOwnMeshesArePreparedWithTheScene) {
     ViewerOptions o = options_for("plane", {"truth"});
-    o.parameter_overrides = {"truth.texels_per_vertex=600"};  // level 3 on each of the plane's triangles
+    // Level 3 on each of the plane's triangles, not refined (the counts below are the uniform grid's).
+    o.parameter_overrides = {"truth.texels_per_vertex=600", "truth.refine_rounds=0"};
     HeadlessHost host(160, 90);
     Viewer viewer(o, library);
     viewer.edit_settings().debug_view = DebugView(1);
@@ -450,7 +451,8 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
     JobGate gate("pane mesh");
     ViewerOptions o = options_for("plane", {"truth"});
     o.deterministic = false;  // deterministic runs wait for the job (screenshots stay reproducible)
-    o.parameter_overrides = {"truth.texels_per_vertex=600"};  // level 3 per triangle; 350: level 4
+    // Level 3 per triangle, 350: level 4; not refined (the counts below are the uniform grid's).
+    o.parameter_overrides = {"truth.texels_per_vertex=600", "truth.refine_rounds=0"};
     o.job_hook = gate.hook();
     HeadlessHost host(160, 90);
     Viewer viewer(o, library);

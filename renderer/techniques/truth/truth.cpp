@@ -5,6 +5,7 @@
 
 #include "renderer/text_overlay.h"
 
+#include "mesh/edge_refine.h"
 #include "mesh/subdivision.h"
 #include "mesh/tangents.h"
 #include "renderer/pane_budget.h"
@@ -16,6 +17,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <mutex>
+#include <optional>
 
 namespace relief::renderer {
 
@@ -102,7 +106,7 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
         spacing *= std::clamp(std::max(over_memory, over_triangles) * 1.03, 1.03, 4.0);
         recount();
     }
-    plan.triangles = count.triangles;
+    plan.triangles = plan.uniform_triangles = count.triangles;
     plan.vertices = count.vertices;
     plan.bytes = bytes();
     plan.texels_per_vertex = plan.vertices ? plan.texels / double(plan.vertices) : 0.0;
@@ -111,7 +115,11 @@ TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamVa
 
 std::string truth_sampling_note(const TruthSampling& plan) {
     std::string note = count_text(plan.triangles) + " tris, " + format("%.2f texel/vertex", plan.texels_per_vertex);
-    if (!plan.bound.empty()) note += "; " + plan.bound + " binds";
+    if (plan.refine_rounds > 0 && plan.uniform_triangles > 0)
+        note += "; refined x" + std::to_string(plan.refine_rounds) +
+                format(": +%.0f%% tris", 100.0 * (double(plan.triangles) - double(plan.uniform_triangles)) /
+                                             double(plan.uniform_triangles));
+    if (!plan.bound.empty()) note += "; " + plan.bound + (plan.refinement_bound ? " stops refining" : " binds");
     return note;
 }
 
@@ -126,12 +134,45 @@ glm::vec3 rotate_as(glm::vec3 a, glm::vec3 b, glm::vec3 v) {
 }
 }  // namespace
 
-mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& values) {
-    const TruthSampling plan = plan_truth_sampling(scene, values);
+TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& values) {
+    TruthSampling plan = plan_truth_sampling(scene, values);
     // Subdivided as the dense meshes are (TechniqueSceneData::make_mesh: linear, the base's displacement data
     // interpolated), so the truth is the surface tessellation converges to.
     mesh::Mesh m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
     scene.agree_seams(m);
+    // Then finer where the height bends between a triangle's corners more than `refine_tolerance` (in height
+    // units, as the map stores them): a vertex per texel samples every texel, but the GPU's bilinear height has
+    // its kinks and steps between texel centres, which straight edges a texel long cut across. The midpoints are
+    // interpolated as the subdivision's points are (seam data too), so this samples the same surface, finer;
+    // rounds stop before one would leave the budgets the uniform part was fitted to.
+    const std::uint64_t triangle_budget = pane_triangle_budget();
+    const auto over = [&](std::uint64_t triangles, std::uint64_t vertices) {
+        const double memory = double(vertices * kTruthBytesPerVertex + triangles * kTruthBytesPerTriangle) /
+                              double(std::max<std::uint64_t>(plan.memory_budget, 1));
+        return std::pair{memory, triangle_budget ? double(triangles) / double(triangle_budget) : 0.0};
+    };
+    mesh::EdgeRefineOptions refine;
+    refine.max_rounds = values.get_int("refine_rounds");
+    refine.tolerance = values.get_float("refine_tolerance");
+    refine.fits = [&](std::uint64_t triangles, std::uint64_t vertices) {
+        const auto [memory, tris] = over(triangles, vertices);
+        return memory <= 1.0 && tris <= 1.0;
+    };
+    const mesh::EdgeRefineReport refined = mesh::refine_edges(
+        m, [&](const mesh::Vertex& v, const mesh::DisplacementVertex& d) { return scene.displacement_height(v, d); },
+        refine);
+    plan.refine_rounds = refined.rounds;
+    plan.refined_edges = refined.edges_split;
+    plan.triangles = m.triangle_count();
+    plan.vertices = m.vertices.size();
+    plan.bytes = plan.vertices * kTruthBytesPerVertex + plan.triangles * kTruthBytesPerTriangle;
+    plan.texels_per_vertex = plan.vertices ? plan.texels / double(plan.vertices) : 0.0;
+    if (refined.stopped_by_budget && plan.bound.empty()) {
+        const auto [memory, tris] = over(refined.refused_triangles, refined.refused_vertices);
+        plan.bound = memory >= tris ? "memory budget " + std::to_string(values.get_int("memory_mb")) + " MB"
+                                    : "pane budget " + count_text(triangle_budget) + " tris";
+        plan.refinement_bound = true;
+    }
     // The shading normals before displacement (the base's, interpolated) and the facets' own.
     const std::vector<mesh::Vertex> base = m.vertices;
     mesh::compute_vertex_normals(m);
@@ -158,7 +199,7 @@ mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const Para
         m.vertices[i].normal = glm::normalize(rotate_as(base_facet_normal[i], smooth, m.vertices[i].normal));
     }
     m.name = scene.mesh_info.name + ".truth";
-    return m;
+    return {std::move(m), std::move(plan)};
 }
 
 ParamValues truth_values_at_least(const ParamValues& truth_values, std::uint64_t finest_triangles) {
@@ -176,7 +217,10 @@ TechniqueInfo truth_info() {
     i.short_name = "Truth";
     i.explanation =
         "The mesh is subdivided on the CPU until it has about one vertex per height-map texel (each triangle by its "
-        "own area in texels, so a 12-triangle box gets as many vertices as a dense one), and every vertex is moved "
+        "own area in texels, so a 12-triangle box gets as many vertices as a dense one), then refined where the "
+        "height bends between a triangle's corners: an edge whose midpoint height is more than refine_tolerance off "
+        "the mean of its ends is split (both sides of a seam alike, so nothing cracks), which catches the bilinear "
+        "height's kinks and the bricks' edges that straight edges a texel long cut across. Every vertex is moved "
         "along its normal by the height map, p' = p + n*s*(h-1), the same convention every other technique models. "
         "Normals are recomputed from the displaced triangles, so silhouettes, occlusion and shading are those of real "
         "geometry; with shadows on, a shadow map of that same geometry seen from the light darkens what it hides. It "
@@ -208,6 +252,22 @@ TechniqueInfo truth_info() {
          .max = 8192,
          .step = 8,
          .help = "largest CPU size of the mesh while it is made; the label says when it binds"},
+        {.key = "refine_tolerance",
+         .label = "Refine tolerance",
+         .type = ParamType::Float,
+         .default_value = 0.005,
+         .min = 0.001,
+         .max = 1,
+         .step = 0.005,
+         .help = "split an edge where the height at its midpoint is this far (height units, 0..1) from its ends' mean"},
+        {.key = "refine_rounds",
+         .label = "Refine rounds",
+         .type = ParamType::Int,
+         .default_value = 1,
+         .min = 0,
+         .max = 4,
+         .step = 1,
+         .help = "rounds of splitting edges where the height bends (0: one vertex per texel_per_vertex, no more)"},
         {.key = "shadows",
          .label = "Self-shadowing",
          .type = ParamType::Bool,
@@ -335,6 +395,32 @@ private:
     int shadow_size_ = 0;
 };
 
+/// The shadow settings do not change the mesh.
+std::string truth_mesh_key(const ParamValues& v) {
+    std::string key;
+    for (const char* k : {"texels_per_vertex", "min_triangles", "memory_mb", "refine_tolerance", "refine_rounds"})
+        key += format("%.17g,", v.get(k));
+    return key + std::to_string(pane_triangle_budget());
+}
+std::string note_key(const TechniqueSceneData& scene, const ParamValues& v) {
+    return scene.cache_key + "|" + truth_mesh_key(v);
+}
+
+/// The label's note of each mesh made, by the key that makes it: the refinement's counts are known only once the
+/// mesh is made, possibly on another thread (prepare_mesh) and long before draw() asks for the note.
+std::mutex notes_mutex;
+std::map<std::string, std::string> notes;
+void remember_note(const std::string& key, std::string note) {
+    const std::lock_guard lock(notes_mutex);
+    if (notes.size() > 256) notes.clear();  // a few bytes each; only a long viewer session gets here
+    notes[key] = std::move(note);
+}
+std::optional<std::string> remembered_note(const std::string& key) {
+    const std::lock_guard lock(notes_mutex);
+    const auto it = notes.find(key);
+    return it == notes.end() ? std::nullopt : std::optional<std::string>(it->second);
+}
+
 }  // namespace
 
 std::unique_ptr<Technique> make_truth() {
@@ -343,16 +429,14 @@ std::unique_ptr<Technique> make_truth() {
     c.programs = {{.label = "technique.truth", .vertex = kMeshVertexShader, .fragment = "techniques/truth/truth.frag"}};
     c.bindings = {{.key = "shadows", .define = "TRUTH_SHADOWS"}};
     c.make_mesh = [](const TechniqueSceneData& scene, const ParamValues& v) {
-        return make_displaced_truth_mesh(scene, v);
+        TruthMesh made = make_truth_mesh(scene, v);
+        remember_note(note_key(scene, v), truth_sampling_note(made.sampling));
+        return std::move(made.mesh);
     };
-    // The shadow settings do not change the mesh.
-    c.mesh_key = [](const ParamValues& v) {
-        std::string key;
-        for (const char* k : {"texels_per_vertex", "min_triangles", "memory_mb"}) key += format("%.17g,", v.get(k));
-        return key + std::to_string(pane_triangle_budget());
-    };
+    c.mesh_key = truth_mesh_key;
     c.mesh_note = [](const TechniqueSceneData& scene, const ParamValues& v) {
-        return truth_sampling_note(plan_truth_sampling(scene, v));
+        if (std::optional<std::string> note = remembered_note(note_key(scene, v))) return *note;
+        return truth_sampling_note(make_truth_mesh(scene, v).sampling);  // forgotten: made again to say what it is
     };
     return std::make_unique<TruthTechnique>(std::move(c));
 }

@@ -26,20 +26,39 @@ struct TruthSampling {
     std::string bound;                ///< what made it coarser than asked ("memory budget 256 MB"), or ""
     std::vector<int> levels;          ///< per scene triangle (mesh::subdivide_adaptive)
     mesh::TriangleEdges edges;        ///< the scene mesh's edges by position
+    /// The refinement where the height bends (truth.refine_tolerance, .refine_rounds; mesh::refine_edges), made
+    /// on the uniform subdivision within what the budgets leave: its triangles, the rounds made and the edges
+    /// split. The counts above include it once make_truth_mesh has made the mesh.
+    std::uint64_t uniform_triangles = 0;
+    int refine_rounds = 0;
+    std::uint64_t refined_edges = 0;
+    bool refinement_bound = false;  ///< `bound` stopped the refinement (not the uniform subdivision)
 };
+/// The uniform part of the plan: levels and budgets, its counts those of the subdivision before refinement
+/// (cheap: nothing is made). make_truth_mesh reports the mesh made.
 TruthSampling plan_truth_sampling(const TechniqueSceneData& scene, const ParamValues& truth_values);
 /// Bytes per vertex and per triangle TruthSampling::bytes counts.
 inline constexpr std::uint64_t kTruthBytesPerVertex = sizeof(mesh::Vertex) + sizeof(mesh::DisplacementVertex);
 inline constexpr std::uint64_t kTruthBytesPerTriangle = 3 * sizeof(std::uint32_t);
 
-/// The label note: "2.10M tris, 1.00 texel/vertex", plus "; memory budget 256 MB binds" when one does (the
-/// label shows each "; " part on a line of its own).
+/// The label note: "2.10M tris, 1.00 texel/vertex", plus "; refined x2: +8% tris" when the refinement split
+/// edges and "; memory budget 256 MB binds" (or "... stops refining") when a budget does (the label shows each
+/// "; " part on a line of its own).
 std::string truth_sampling_note(const TruthSampling& plan);
 
-/// The scene mesh subdivided as `truth_values` plan (plan_truth_sampling), every vertex moved by the height
-/// convention (shaders/common/height_convention.h) with the scene's heights along the shared displacement
-/// normals, and vertex normals recomputed from the displaced triangles.
-mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& truth_values);
+/// The ground truth's mesh and how it sampled the height map (the counts of this mesh).
+struct TruthMesh {
+    mesh::Mesh mesh;
+    TruthSampling sampling;
+};
+/// The scene mesh subdivided as `truth_values` plan (plan_truth_sampling), refined where the height bends
+/// (mesh::refine_edges on the scene's displacement heights, before any vertex moves), every vertex moved by
+/// the height convention (shaders/common/height_convention.h) with the scene's heights along the shared
+/// displacement normals, and vertex normals recomputed from the displaced triangles.
+TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& truth_values);
+inline mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& truth_values) {
+    return make_truth_mesh(scene, truth_values).mesh;
+}
 inline mesh::Mesh make_displaced_truth_mesh(const TechniqueScene& scene, const ParamValues& truth_values) {
     return make_displaced_truth_mesh(scene.data(), truth_values);
 }
