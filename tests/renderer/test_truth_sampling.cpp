@@ -200,3 +200,28 @@ TEST(TruthSampling, TriangleBudgetStopsRefiningAndSaysSo) {
     EXPECT_NE(note.find("; pane budget "), std::string::npos) << note;
     EXPECT_NE(note.find(" tris stops refining"), std::string::npos) << note;
 }
+
+// The refined truth of a box whose every edge is a UV seam stays closed once displaced: refined triangles meet
+// their unrefined neighbours without T-junctions and the midpoints displace as the subdivision's points do. (The
+// seam edges themselves never bend: their heights are the agreed ones, interpolated; tests/mesh/test_edge_refine
+// splits seams on a height that differs across them.)
+TEST(TruthSampling, RefinedBoxStaysClosedWhenDisplaced) {
+    const auto values = values_with({"scene.map_size=64", "truth.refine_rounds=2"});
+    const renderer::TechniqueSceneData box = renderer::prepare_technique_scene(box12(), values.at("scene"));
+    const renderer::TruthMesh made = renderer::make_truth_mesh(box, values.at("truth"));
+    ASSERT_EQ(made.sampling.refine_rounds, 2);
+    ASSERT_GT(made.mesh.triangle_count(), made.sampling.uniform_triangles);
+    const float tolerance = 1e-5f * glm::length(mesh::compute_bounds(made.mesh).extent());
+    const std::vector<std::uint32_t> group = mesh::position_groups(made.mesh, tolerance);
+    std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed;
+    for (size_t t = 0; t < made.mesh.indices.size(); t += 3)
+        for (size_t k = 0; k < 3; ++k)
+            ++directed[{group[made.mesh.indices[t + k]], group[made.mesh.indices[t + (k + 1) % 3]]}];
+    size_t open = 0, doubled = 0;
+    for (const auto& [edge, uses] : directed) {
+        doubled += uses != 1 ? 1 : 0;
+        open += directed.count({edge.second, edge.first}) == 1 ? 0 : 1;
+    }
+    EXPECT_EQ(open, 0u) << "edges with one side only: cracks or T-junctions";
+    EXPECT_EQ(doubled, 0u);
+}
