@@ -24,7 +24,8 @@ std::uint64_t pair_key(std::uint32_t a, std::uint32_t b) {
 }
 }  // namespace
 
-EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefineOptions& options) {
+EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefineOptions& options,
+                              std::vector<std::uint32_t> positions) {
     EdgeRefineReport report;
     if (options.max_rounds <= 0 || m.indices.size() < 3) return report;
     const bool has_displacement = !m.displacement.empty();
@@ -34,9 +35,14 @@ EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefin
     };
     // Positions as triangle_edges groups them; a midpoint's group is its position edge's, so the midpoints of
     // the two sides of a seam edge are one position too.
-    const float tolerance = 1e-5f * std::max(glm::length(compute_bounds(m).extent()), 1e-20f);
     std::uint32_t groups = 0;
-    std::vector<std::uint32_t> group = position_groups(m, tolerance, &groups);
+    std::vector<std::uint32_t> group = std::move(positions);
+    if (group.size() == m.vertices.size()) {
+        for (std::uint32_t g : group) groups = std::max(groups, g + 1);
+    } else {
+        const float tolerance = 1e-5f * std::max(glm::length(compute_bounds(m).extent()), 1e-20f);
+        group = position_groups(m, tolerance, &groups);
+    }
     std::vector<float> value(m.vertices.size());
     tbb::parallel_for(tbb::blocked_range<size_t>(0, value.size(), 16384), [&](const tbb::blocked_range<size_t>& r) {
         for (size_t i = r.begin(); i != r.end(); ++i)
@@ -54,6 +60,7 @@ EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefin
     std::vector<char> active(m.indices.size() / 3, 1);
     std::vector<std::uint8_t> mask;
     std::vector<char> deviating;  // per triangle corner: its side of the edge to the next corner deviates
+    std::vector<char> touched;    // per position
     std::vector<std::uint32_t> indices;
     std::vector<char> next_active;
     for (int round = 0; round < options.max_rounds; ++round) {
@@ -72,10 +79,13 @@ EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefin
             }
         });
         std::unordered_set<std::uint64_t> split;
+        touched.assign(groups, 0);  // positions at an end of a split edge: the only corners worth looking up
         for (size_t c = 0; c < deviating.size(); ++c)
             if (deviating[c]) {
                 const size_t t = c / 3, k = c % 3;
-                split.insert(pair_key(group[m.indices[3 * t + k]], group[m.indices[3 * t + (k + 1) % 3]]));
+                const std::uint32_t ga = group[m.indices[3 * t + k]], gb = group[m.indices[3 * t + (k + 1) % 3]];
+                split.insert(pair_key(ga, gb));
+                touched[ga] = touched[gb] = 1;
             }
         if (split.empty()) break;
         // 2. What the round would make: a triangle with k split edges becomes k + 1; one midpoint per vertex pair.
@@ -87,7 +97,8 @@ EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefin
             if (!active[t]) continue;
             for (size_t k = 0; k < 3; ++k) {
                 const std::uint32_t a = m.indices[3 * t + k], b = m.indices[3 * t + (k + 1) % 3];
-                if (group[a] == group[b] || !split.count(pair_key(group[a], group[b]))) continue;
+                const std::uint32_t ga = group[a], gb = group[b];
+                if (ga == gb || !touched[ga] || !touched[gb] || !split.count(pair_key(ga, gb))) continue;
                 mask[t] |= std::uint8_t(1u << k);
                 ++new_triangles;
                 const auto [it, inserted] =

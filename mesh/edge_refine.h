@@ -41,6 +41,9 @@ struct EdgeRefineReport {
 /// refined mesh lies on the surface the unrefined one stands for; the two copies of a seam vertex are split
 /// apart, each from its own side's end points. A round evaluates only the triangles the previous round made
 /// (every other edge was evaluated already and its end points have not changed). Deterministic.
-EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefineOptions& options);
+/// `positions`: one position id per vertex when the caller has them (subdivide_adaptive's), else they are found
+/// (position_groups, the costliest step on a mesh of millions).
+EdgeRefineReport refine_edges(Mesh& m, const VertexField& field, const EdgeRefineOptions& options,
+                              std::vector<std::uint32_t> positions = {});
 
 }  // namespace relief::mesh

@@ -4,6 +4,7 @@
 #include "mesh/displacement.h"
 #include "mesh/tangents.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -134,6 +135,7 @@ TriangleEdges triangle_edges(const Mesh& m) {
     const std::vector<std::uint32_t> group = position_groups(m, tolerance);
     std::unordered_map<std::uint64_t, std::uint32_t> ids;
     TriangleEdges e;
+    e.position_of = group;
     e.edge_of.resize(m.indices.size() / 3 * 3);
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
         for (size_t k = 0; k < 3; ++k) {
@@ -177,7 +179,8 @@ AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const s
     return c;
 }
 
-Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels) {
+Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels,
+                        std::vector<std::uint32_t>* positions) {
     Mesh out;
     out.name = in.name;
     out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
@@ -188,18 +191,42 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
     out.vertices.reserve(size_t(count.vertices));
     if (!in.displacement.empty()) out.displacement.reserve(size_t(count.vertices));
     out.indices.reserve(size_t(count.triangles) * 3);
+    // Position ids, when asked for: the base's groups, then each position edge's inner points (edge_offset[E] +
+    // their place from the edge's lower group), then every inner point its own.
+    std::vector<std::uint32_t> edge_offset;
+    std::uint32_t next_position = 0;
+    if (positions) {
+        positions->assign(edges.position_of.begin(), edges.position_of.end());
+        for (std::uint32_t g : edges.position_of) next_position = std::max(next_position, g + 1);
+        edge_offset.resize(el.size());
+        for (size_t i = 0; i < el.size(); ++i) {
+            edge_offset[i] = next_position;
+            next_position += std::uint32_t(el[i] - 1);
+        }
+        positions->reserve(size_t(count.vertices));
+    }
     // The points inside an edge, made once per vertex pair (the two sides of a seam have their own vertices,
     // at the same positions because both split the position edge alike): first index, from the lower vertex.
     std::unordered_map<std::uint64_t, std::uint32_t> edge_first;
-    const auto edge_point = [&](std::uint32_t a, std::uint32_t b, int e, int p) {  // p of e parts from a
+    const auto edge_point = [&](std::uint32_t a, std::uint32_t b, std::uint32_t edge, int e, int p) {  // p of e from a
         if (p == 0) return a;
         if (p == e) return b;
         if (a > b) std::swap(a, b), p = e - p;
         const auto [it, inserted] =
             edge_first.try_emplace((std::uint64_t(a) << 32) | b, std::uint32_t(out.vertices.size()));
         if (inserted)
-            for (int q = 1; q < e; ++q) add_point(in, out, a, b, a, float(e - q) / float(e), float(q) / float(e), 0.0f);
+            for (int q = 1; q < e; ++q) {
+                add_point(in, out, a, b, a, float(e - q) / float(e), float(q) / float(e), 0.0f);
+                if (positions) {
+                    const bool from_a = edges.position_of[a] <= edges.position_of[b];
+                    positions->push_back(edge_offset[edge] + std::uint32_t((from_a ? q : e - q) - 1));
+                }
+            }
         return it->second + std::uint32_t(p - 1);
+    };
+    const auto inner_point = [&](std::uint32_t id) {
+        if (positions) positions->push_back(next_position++);
+        return id;
     };
     std::vector<std::uint32_t> inner, outer;
     for (size_t t = 0; t < levels.size(); ++t) {
@@ -216,10 +243,10 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
         inner.assign(size_t((m + 1) * (m + 2) / 2), 0);
         for (int j = 0; j <= m; ++j)
             for (int i = 0; i + j <= m; ++i) {
-                inner[slot(i, j)] =
+                inner[slot(i, j)] = inner_point(
                     n < 3 ? add_point(in, out, idx[0], idx[1], idx[2], 1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f)
                           : add_point(in, out, idx[0], idx[1], idx[2], float(m - i - j + 1) / float(n),
-                                      float(i + 1) / float(n), float(j + 1) / float(n));
+                                      float(i + 1) / float(n), float(j + 1) / float(n)));
             }
         for (int j = 0; j < m; ++j)
             for (int i = 0; i + j < m; ++i) {
@@ -234,7 +261,8 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
         for (int s = 0; s < 3; ++s) {
             const int parts = e[s];
             outer.clear();
-            for (int p = 0; p <= parts; ++p) outer.push_back(edge_point(idx[s], idx[(s + 1) % 3], parts, p));
+            const std::uint32_t edge = edges.edge_of[3 * t + size_t(s)];
+            for (int p = 0; p <= parts; ++p) outer.push_back(edge_point(idx[s], idx[(s + 1) % 3], edge, parts, p));
             const auto inner_at = [&](int b) {
                 return s == 0 ? inner[slot(b, 0)] : s == 1 ? inner[slot(m - b, b)] : inner[slot(0, m - b)];
             };

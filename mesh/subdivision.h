@@ -29,6 +29,7 @@ Mesh subdivide_triangles(const Mesh& in, int n);
 struct TriangleEdges {
     std::vector<std::uint32_t> edge_of;
     std::uint32_t edge_count = 0;
+    std::vector<std::uint32_t> position_of;  ///< per vertex: its position's id (mesh::position_groups)
 };
 /// Positions closer than 1e-5 of the bounding-box diagonal count as one (as mesh/displacement.h does).
 TriangleEdges triangle_edges(const Mesh& m);
@@ -47,8 +48,10 @@ AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const s
 /// edges, each split into edge_levels(...) equal parts. Neighbours split a shared edge alike whatever their own levels,
 /// so the result has no T-junctions and displacement opens no cracks; a triangle whose level and edge levels are all 1
 /// stays as it is. With equal levels everywhere it has the same triangle count as subdivide_triangles (n² per
-/// triangle).
-Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels);
+/// triangle). `positions`, when given, gets one position id per vertex of the result, the grouping
+/// position_groups would find (the copies of a seam or hard-edge vertex share one) without searching for it.
+Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels,
+                        std::vector<std::uint32_t>* positions = nullptr);
 
 /// The plane with u mirrored on every triangle right of x = 0 (vertices duplicated), so the right half has
 /// tangent.w = -1 (the built-in "mirrored-plane": a test of mirrored tangent frames).

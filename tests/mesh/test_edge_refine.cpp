@@ -133,3 +133,33 @@ TEST(EdgeRefine, BudgetStopsBeforeTheRoundThatWouldExceedIt) {
     EXPECT_GT(report.refused_triangles, limit);
     EXPECT_EQ(plane.triangle_count(), limit);
 }
+
+// subdivide_adaptive's position ids group the result's vertices exactly as position_groups does (the copies of a
+// seam vertex, and of the points on a seam edge, share one), so the refinement given them makes the same mesh.
+TEST(EdgeRefine, AdaptiveSubdivisionsPositionIdsAreThePositionGroups) {
+    const mesh::Mesh box = mesh::make_cube(1.4f, 1, glm::vec2(1.0f));
+    const mesh::TriangleEdges edges = mesh::triangle_edges(box);
+    const std::vector<int> levels = {1, 2, 3, 4, 5, 7, 1, 9, 2, 6, 3, 1};
+    std::vector<std::uint32_t> ids;
+    const mesh::Mesh out = mesh::subdivide_adaptive(box, edges, levels, &ids);
+    ASSERT_EQ(ids.size(), out.vertices.size());
+    const std::vector<std::uint32_t> group =
+        mesh::position_groups(out, 1e-5f * glm::length(mesh::compute_bounds(out).extent()));
+    std::map<std::uint32_t, std::uint32_t> group_of_id, id_of_group;
+    for (size_t i = 0; i < ids.size(); ++i) {
+        EXPECT_EQ(group_of_id.try_emplace(ids[i], group[i]).first->second, group[i]) << "one id, two positions";
+        EXPECT_EQ(id_of_group.try_emplace(group[i], ids[i]).first->second, ids[i]) << "one position, two ids";
+    }
+    const mesh::VertexField field = [](const mesh::Vertex& v, const mesh::DisplacementVertex&) {
+        return 0.5f + 0.5f * std::sin(9.0f * v.uv.x) * std::cos(7.0f * v.uv.y);
+    };
+    mesh::EdgeRefineOptions options;
+    options.max_rounds = 2;
+    options.tolerance = 0.01f;
+    mesh::Mesh found = out, given = out;
+    mesh::refine_edges(found, field, options);
+    mesh::refine_edges(given, field, options, ids);
+    EXPECT_GT(given.triangle_count(), out.triangle_count());
+    EXPECT_EQ(given.indices, found.indices);
+    expect_watertight(given);
+}

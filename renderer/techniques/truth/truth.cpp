@@ -138,7 +138,8 @@ TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& va
     TruthSampling plan = plan_truth_sampling(scene, values);
     // Subdivided as the dense meshes are (TechniqueSceneData::make_mesh: linear, the base's displacement data
     // interpolated), so the truth is the surface tessellation converges to.
-    mesh::Mesh m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels);
+    std::vector<std::uint32_t> positions;  // the refinement's edges by position, without searching a million points
+    mesh::Mesh m = mesh::subdivide_adaptive(scene.cpu_mesh, plan.edges, plan.levels, &positions);
     scene.agree_seams(m);
     // Then finer where the height bends between a triangle's corners more than `refine_tolerance` (in height
     // units, as the map stores them): a vertex per texel samples every texel, but the GPU's bilinear height has
@@ -160,7 +161,7 @@ TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& va
     };
     const mesh::EdgeRefineReport refined = mesh::refine_edges(
         m, [&](const mesh::Vertex& v, const mesh::DisplacementVertex& d) { return scene.displacement_height(v, d); },
-        refine);
+        refine, std::move(positions));
     plan.refine_rounds = refined.rounds;
     plan.refined_edges = refined.edges_split;
     plan.triangles = m.triangle_count();
