@@ -225,3 +225,20 @@ TEST(TruthSampling, RefinedBoxStaysClosedWhenDisplaced) {
     EXPECT_EQ(open, 0u) << "edges with one side only: cracks or T-junctions";
     EXPECT_EQ(doubled, 0u);
 }
+
+// The memory budget holds the refinement back too: at 8 MB the plane's uniform truth at 128² (about 6 MB) fits,
+// its refinement (about 12 MB) does not, so the uniform mesh is drawn and the label says the budget stopped it.
+TEST(TruthSampling, MemoryBudgetStopsRefiningAndSaysSo) {
+    const auto values = values_with({"scene.map_size=128", "truth.memory_mb=8"});
+    const renderer::TechniqueSceneData plane = renderer::prepare_technique_scene("plane", values.at("scene"));
+    const renderer::TruthSampling plan = renderer::plan_truth_sampling(plane, values.at("truth"));
+    ASSERT_TRUE(plan.bound.empty()) << "the uniform part fits: " << plan.bound;
+    const renderer::TruthMesh made = renderer::make_truth_mesh(plane, values.at("truth"));
+    EXPECT_EQ(made.sampling.refine_rounds, 0);
+    EXPECT_EQ(made.mesh.triangle_count(), plan.triangles);
+    EXPECT_LE(made.sampling.bytes, 8u << 20);
+    EXPECT_TRUE(made.sampling.refinement_bound);
+    EXPECT_NE(renderer::truth_sampling_note(made.sampling).find("; memory budget 8 MB stops refining"),
+              std::string::npos)
+        << renderer::truth_sampling_note(made.sampling);
+}
