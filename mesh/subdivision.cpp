@@ -4,6 +4,7 @@
 #include "mesh/displacement.h"
 #include "mesh/tangents.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -13,17 +14,13 @@
 
 namespace relief::mesh {
 
-namespace {
-
-/// The point with barycentric weights (wa, wb, wc) of triangle a, b, c of `in`, appended to `out`: position,
-/// normal, uv and tangent interpolated linearly, and the displacement data when `in` has it. Linear as the
-/// tessellator and the geometry shader interpolate the patch (techniques/tess/tess.tese), so the dense meshes
-/// (VS displacement, the ground truth) displace the same surface as they do: the base mesh's facets, moved
-/// along its interpolated displacement normals. (A Phong-curved subdivision ballooned a 6-triangle pyramid
-/// away from the panes it judged, and opened cracks along hard edges, whose two sides curve differently.)
-std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
-                        float wb, float wc) {
-    const Vertex &va = in.vertices[a], &vb = in.vertices[b], &vc = in.vertices[c];
+// Linear as the tessellator and the geometry shader interpolate the patch (techniques/tess/tess.tese), so the
+// dense meshes (VS displacement, the ground truth) displace the same surface as they do: the base mesh's facets,
+// moved along its interpolated displacement normals. (A Phong-curved subdivision ballooned a 6-triangle pyramid
+// away from the panes it judged, and opened cracks along hard edges, whose two sides curve differently.)
+Vertex interpolate_vertex(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa, float wb,
+                          float wc) {
+    const Vertex &va = m.vertices[a], &vb = m.vertices[b], &vc = m.vertices[c];
     Vertex v;
     v.position = wa * va.position + wb * vb.position + wc * vc.position;
     const glm::vec3 nrm = wa * va.normal + wb * vb.normal + wc * vc.normal;
@@ -31,17 +28,28 @@ std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_
     v.uv = wa * va.uv + wb * vb.uv + wc * vc.uv;
     const glm::vec3 t = wa * glm::vec3(va.tangent) + wb * glm::vec3(vb.tangent) + wc * glm::vec3(vc.tangent);
     v.tangent = glm::vec4(glm::length(t) > 0.0f ? glm::normalize(t) : glm::vec3(va.tangent), va.tangent.w);
-    out.vertices.push_back(v);
-    if (!in.displacement.empty()) {
-        const DisplacementVertex &da = in.displacement[a], &db = in.displacement[b], &dc = in.displacement[c];
-        DisplacementVertex d;
-        // Zero stays zero ("use the vertex normal"), as the shaders' displacement_direction reads it.
-        d.normal = wa * da.normal + wb * db.normal + wc * dc.normal;
-        if (glm::length(d.normal) > 0.0f) d.normal = glm::normalize(d.normal);
-        d.seam_weight = wa * da.seam_weight + wb * db.seam_weight + wc * dc.seam_weight;
-        d.seam_height = wa * da.seam_height + wb * db.seam_height + wc * dc.seam_height;
-        out.displacement.push_back(d);
-    }
+    return v;
+}
+
+DisplacementVertex interpolate_displacement(const Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                                            float wb, float wc) {
+    const DisplacementVertex &da = m.displacement[a], &db = m.displacement[b], &dc = m.displacement[c];
+    DisplacementVertex d;
+    // Zero stays zero ("use the vertex normal"), as the shaders' displacement_direction reads it.
+    d.normal = wa * da.normal + wb * db.normal + wc * dc.normal;
+    if (glm::length(d.normal) > 0.0f) d.normal = glm::normalize(d.normal);
+    d.seam_weight = wa * da.seam_weight + wb * db.seam_weight + wc * dc.seam_weight;
+    d.seam_height = wa * da.seam_height + wb * db.seam_height + wc * dc.seam_height;
+    return d;
+}
+
+namespace {
+
+/// Appends interpolate_vertex / interpolate_displacement at weights (wa, wb, wc) of `in`'s a, b, c to `out`.
+std::uint32_t add_point(const Mesh& in, Mesh& out, std::uint32_t a, std::uint32_t b, std::uint32_t c, float wa,
+                        float wb, float wc) {
+    out.vertices.push_back(interpolate_vertex(in, a, b, c, wa, wb, wc));
+    if (!in.displacement.empty()) out.displacement.push_back(interpolate_displacement(in, a, b, c, wa, wb, wc));
     return std::uint32_t(out.vertices.size() - 1);
 }
 
@@ -67,7 +75,7 @@ Mesh mirror_right_half(const Mesh& plane) {
     return out;
 }
 
-/// Each triangle becomes n² on a barycentric grid (positions Phong-tessellated, attributes interpolated). Points on an
+/// Each triangle becomes n² on a barycentric grid (positions and attributes interpolated linearly). Points on an
 /// original edge are keyed by the edge's vertex indices, so triangles sharing an edge share its new vertices (the
 /// result is welded where the input is) and displacement opens no cracks.
 Mesh subdivide_triangles(const Mesh& in, int n) {
@@ -127,6 +135,7 @@ TriangleEdges triangle_edges(const Mesh& m) {
     const std::vector<std::uint32_t> group = position_groups(m, tolerance);
     std::unordered_map<std::uint64_t, std::uint32_t> ids;
     TriangleEdges e;
+    e.position_of = group;
     e.edge_of.resize(m.indices.size() / 3 * 3);
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
         for (size_t k = 0; k < 3; ++k) {
@@ -170,7 +179,8 @@ AdaptiveCount count_adaptive(const Mesh& in, const TriangleEdges& edges, const s
     return c;
 }
 
-Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels) {
+Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::vector<int>& levels,
+                        std::vector<std::uint32_t>* positions) {
     Mesh out;
     out.name = in.name;
     out.has_normals = in.has_normals, out.has_uvs = in.has_uvs, out.has_tangents = in.has_tangents;
@@ -181,18 +191,42 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
     out.vertices.reserve(size_t(count.vertices));
     if (!in.displacement.empty()) out.displacement.reserve(size_t(count.vertices));
     out.indices.reserve(size_t(count.triangles) * 3);
+    // Position ids, when asked for: the base's groups, then each position edge's inner points (edge_offset[E] +
+    // their place from the edge's lower group), then every inner point its own.
+    std::vector<std::uint32_t> edge_offset;
+    std::uint32_t next_position = 0;
+    if (positions) {
+        positions->assign(edges.position_of.begin(), edges.position_of.end());
+        for (std::uint32_t g : edges.position_of) next_position = std::max(next_position, g + 1);
+        edge_offset.resize(el.size());
+        for (size_t i = 0; i < el.size(); ++i) {
+            edge_offset[i] = next_position;
+            next_position += std::uint32_t(el[i] - 1);
+        }
+        positions->reserve(size_t(count.vertices));
+    }
     // The points inside an edge, made once per vertex pair (the two sides of a seam have their own vertices,
     // at the same positions because both split the position edge alike): first index, from the lower vertex.
     std::unordered_map<std::uint64_t, std::uint32_t> edge_first;
-    const auto edge_point = [&](std::uint32_t a, std::uint32_t b, int e, int p) {  // p of e parts from a
+    const auto edge_point = [&](std::uint32_t a, std::uint32_t b, std::uint32_t edge, int e, int p) {  // p of e from a
         if (p == 0) return a;
         if (p == e) return b;
         if (a > b) std::swap(a, b), p = e - p;
         const auto [it, inserted] =
             edge_first.try_emplace((std::uint64_t(a) << 32) | b, std::uint32_t(out.vertices.size()));
         if (inserted)
-            for (int q = 1; q < e; ++q) add_point(in, out, a, b, a, float(e - q) / float(e), float(q) / float(e), 0.0f);
+            for (int q = 1; q < e; ++q) {
+                add_point(in, out, a, b, a, float(e - q) / float(e), float(q) / float(e), 0.0f);
+                if (positions) {
+                    const bool from_a = edges.position_of[a] <= edges.position_of[b];
+                    positions->push_back(edge_offset[edge] + std::uint32_t((from_a ? q : e - q) - 1));
+                }
+            }
         return it->second + std::uint32_t(p - 1);
+    };
+    const auto inner_point = [&](std::uint32_t id) {
+        if (positions) positions->push_back(next_position++);
+        return id;
     };
     std::vector<std::uint32_t> inner, outer;
     for (size_t t = 0; t < levels.size(); ++t) {
@@ -209,10 +243,10 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
         inner.assign(size_t((m + 1) * (m + 2) / 2), 0);
         for (int j = 0; j <= m; ++j)
             for (int i = 0; i + j <= m; ++i) {
-                inner[slot(i, j)] =
+                inner[slot(i, j)] = inner_point(
                     n < 3 ? add_point(in, out, idx[0], idx[1], idx[2], 1.0f / 3.0f, 1.0f / 3.0f, 1.0f / 3.0f)
                           : add_point(in, out, idx[0], idx[1], idx[2], float(m - i - j + 1) / float(n),
-                                      float(i + 1) / float(n), float(j + 1) / float(n));
+                                      float(i + 1) / float(n), float(j + 1) / float(n)));
             }
         for (int j = 0; j < m; ++j)
             for (int i = 0; i + j < m; ++i) {
@@ -227,7 +261,8 @@ Mesh subdivide_adaptive(const Mesh& in, const TriangleEdges& edges, const std::v
         for (int s = 0; s < 3; ++s) {
             const int parts = e[s];
             outer.clear();
-            for (int p = 0; p <= parts; ++p) outer.push_back(edge_point(idx[s], idx[(s + 1) % 3], parts, p));
+            const std::uint32_t edge = edges.edge_of[3 * t + size_t(s)];
+            for (int p = 0; p <= parts; ++p) outer.push_back(edge_point(idx[s], idx[(s + 1) % 3], edge, parts, p));
             const auto inner_at = [&](int b) {
                 return s == 0 ? inner[slot(b, 0)] : s == 1 ? inner[slot(m - b, b)] : inner[slot(0, m - b)];
             };
