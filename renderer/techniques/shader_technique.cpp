@@ -109,11 +109,17 @@ std::optional<std::string> ShaderTechnique::prepared_mesh_key(const TechniqueSce
     return own_mesh_key(scene.cache_key, values);
 }
 
+const ShaderTechnique::OwnMesh* ShaderTechnique::find_own_mesh(const std::string& key) const {
+    for (const OwnMesh& m : own_meshes_)
+        if (m.key == key) return &m;
+    return nullptr;
+}
+
 std::uint64_t ShaderTechnique::triangles_estimate(const TechniqueScene& scene, const ParamValues& values) const {
     std::uint64_t triangles = scene.gpu_mesh().triangle_count();
     if (config_.make_mesh) {
         const std::string key = own_mesh_key(scene.cache_key(), values);
-        if (own_mesh_ && key == own_mesh_key_) triangles = own_mesh_.triangle_count();
+        if (const OwnMesh* own = find_own_mesh(key)) triangles = own->mesh.triangle_count();
         else {
             if (!scene.has_prepared_mesh(key)) scene.add_prepared_mesh(key, config_.make_mesh(scene.data(), values));
             triangles = scene.data().prepared_meshes.at(key).triangle_count();
@@ -169,14 +175,18 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     const GpuMesh* mesh = &in.scene.gpu_mesh();
     if (config_.make_mesh) {
         const std::string key = own_mesh_key(in.scene.cache_key(), in.params);
-        if (!own_mesh_ || key != own_mesh_key_) {
+        auto it = std::find_if(own_meshes_.begin(), own_meshes_.end(), [&](const OwnMesh& m) { return m.key == key; });
+        if (it == own_meshes_.end()) {
             // Made ahead (prepare_mesh, e.g. on the viewer's scene job) or here.
             std::optional<mesh::Mesh> prepared = in.scene.take_prepared_mesh(key);
-            own_mesh_ = prepared ? GpuMesh(*prepared) : GpuMesh(config_.make_mesh(in.scene.data(), in.params));
-            own_mesh_key_ = key;
-            own_mesh_note_ = config_.mesh_note ? config_.mesh_note(in.scene.data(), in.params) : std::string();
+            OwnMesh made{key, prepared ? GpuMesh(*prepared) : GpuMesh(config_.make_mesh(in.scene.data(), in.params)),
+                         config_.mesh_note ? config_.mesh_note(in.scene.data(), in.params) : std::string()};
+            if (own_meshes_.size() >= kOwnMeshesKept) own_meshes_.pop_back();  // the least recently drawn
+            own_meshes_.insert(own_meshes_.begin(), std::move(made));
+        } else {
+            std::rotate(own_meshes_.begin(), it, it + 1);  // the last drawn first
         }
-        mesh = &own_mesh_;
+        mesh = &own_meshes_.front().mesh;
     }
 
     const double amp = config_.amplification ? config_.amplification(in.params) : 1.0;
@@ -224,7 +234,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     DrawStats stats;
     stats.triangles_submitted = mesh->triangle_count();
     stats.triangles_drawn = std::uint64_t(double(stats.triangles_submitted) * amp + 0.5);
-    if (config_.make_mesh) stats.note = own_mesh_note_;
+    if (config_.make_mesh) stats.note = own_meshes_.front().note;
     return stats;
 }
 

@@ -109,9 +109,17 @@ private:
     std::vector<gl::Program> built_;
     std::vector<ParamUniforms> uniforms_;           ///< per built program
     std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
-    GpuMesh own_mesh_;
-    std::string own_mesh_key_;
-    std::string own_mesh_note_;
+    /// The meshes of its own drawn lately, the last drawn first: two panes of one technique with different
+    /// meshes (VS at two densities, the truth of two scenes) drawn in turn each frame would otherwise remake
+    /// one mesh per draw. At most kOwnMeshesKept.
+    struct OwnMesh {
+        std::string key;
+        GpuMesh mesh;
+        std::string note;
+    };
+    static constexpr size_t kOwnMeshesKept = 4;
+    std::vector<OwnMesh> own_meshes_;
+    const OwnMesh* find_own_mesh(const std::string& key) const;
     std::uint64_t tess_vertex_limit_ = 0;  ///< GlInfo::max_tess_vertices_per_draw at build()
 };
 

@@ -5,7 +5,11 @@
 #include "app/viewer/hosts.h"
 #include "app/viewer/viewer.h"
 #include "core/error.h"
+#include "mesh/primitives.h"
+#include "renderer/comparison.h"
+#include "renderer/render_target.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/techniques/shader_technique.h"
 #include "tests/support/gl_test.h"
 #include "tests/support/test_paths.h"
 
@@ -251,4 +255,38 @@ TEST_F(ViewerLab, BasisAngleViewIsHotReloaded) {
     EXPECT_TRUE(any_message_contains(viewer, "diagnostics.basis_angle: shaders reloaded", MessageLevel::Info));
     host.render(viewer);
     EXPECT_GT(bright(), 2000) << "the rebuilt program draws";
+}
+
+// Two panes of one technique with meshes of their own (VS at two densities, a pane of its own scene values) are
+// drawn in turn every frame, by the viewer and by relief render alike. Each draw found the other's mesh in the
+// technique's one-mesh cache and made its own again on the drawing thread (seen: 3.5 s a frame for two VS panes
+// on the sphere at density 24). The technique keeps the meshes it drew lately.
+TEST_F(ViewerLab, TwoPanesOfOneTechniqueKeepTheirOwnMeshes) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::TechniqueScene scene(mesh::make_plane(2.0f, 4, glm::vec2(1.0f)), values.at("scene"));
+    int meshes_made = 0;
+    renderer::ShaderTechnique::Config c;
+    c.info = renderer::technique_info("vs");
+    c.programs = renderer::make_technique("vs")->programs();
+    c.make_mesh = [&](const renderer::TechniqueSceneData& data, const ParamValues& v) {
+        ++meshes_made;
+        return data.make_mesh(v.get_int("density"));
+    };
+    c.mesh_key = [](const ParamValues& v) { return v.to_string(); };
+    renderer::ShaderTechnique vs(std::move(c));
+    vs.build(library);
+    ParamValues coarse = values.at("vs"), fine = values.at("vs");
+    coarse.set("density", 2);
+    fine.set("density", 8);
+    renderer::RenderTarget target(64, 64, "test.own_meshes");
+    target.bind();
+    std::uint64_t coarse_triangles = 0, fine_triangles = 0;
+    for (int frame = 0; frame < 3; ++frame) {
+        coarse_triangles = renderer::draw_pane(vs, scene, coarse, 64, 64).triangles_drawn;
+        fine_triangles = renderer::draw_pane(vs, scene, fine, 64, 64).triangles_drawn;
+    }
+    EXPECT_EQ(meshes_made, 2) << "one mesh per density, made once (before: one per draw, 6)";
+    EXPECT_EQ(fine_triangles, 16 * coarse_triangles);
+    EXPECT_EQ(vs.triangles_estimate(scene, coarse), coarse_triangles) << "known without making it again";
+    EXPECT_EQ(meshes_made, 2);
 }
