@@ -477,6 +477,9 @@ void draw_pane_labels(const ViewerSettings& settings, const PaneRenderer& panes,
         if (scene.jobs().model_loading()) text += "\nloading " + scene.jobs().model_path() + "...";
         else if (!scene.ready() || scene.preparing()) text += "\npreparing the scene (maps, programs)...";
         else if (!scene.technique_scene()) text += "\n(plain smooth shading: techniques need a mesh with UVs)";
+        else if (!p.scene_key.empty() && !scene.scene_for(p.scene_key))
+            text += scene.variants_preparing() ? "\npreparing this pane's own scene..."
+                                               : "\n(its own scene failed: see messages)";
         const ImVec2 pos(float(v.x) + 6.0f, float(v.y) + 6.0f);
         const ImVec2 size = ImGui::CalcTextSize(text.c_str());
         dl->AddRectFilled(ImVec2(pos.x - 3, pos.y - 2), ImVec2(pos.x + size.x + 3, pos.y + size.y + 2), IM_COL32(0, 0, 0, 150), 3.0f);

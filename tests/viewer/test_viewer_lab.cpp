@@ -18,6 +18,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace relief;
 using namespace relief::viewer;
@@ -159,6 +160,26 @@ TEST_F(ViewerLab, PanesTakeSceneValuesOfTheirOwn) {
     EXPECT_EQ(again.scene().variant_scene_count(), 0u);
 
     EXPECT_THROW(Viewer(options({"pom:bogus=1"}), library), Error);
+}
+
+// Interactive runs make a pane's own scene in the background: the frames go on meanwhile (the pane empty), and
+// it is drawn once made.
+TEST_F(ViewerLab, APanesOwnSceneIsMadeInTheBackground) {
+    HeadlessHost host(192, 96);
+    ViewerOptions o = options({"phong", "bump:heightmap=flat"});
+    o.deterministic = false;
+    o.parameter_overrides = {"scene.map_size=128"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    for (int i = 0; i < 600 && !viewer.complete_frame_drawn(); ++i) {
+        host.render(viewer);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(viewer.complete_frame_drawn());
+    ASSERT_NE(viewer.scene().scene_for(viewer.panes()[1].scene_key), nullptr);
+    host.render(viewer);
+    EXPECT_LT(differing_share(viewer.panes()[0].target.read_rgba8(), viewer.panes()[1].target.read_rgba8()), 0.005)
+        << "bump on the flat height map is Phong";
 }
 
 // Issue 11 item 1 in the viewer: the truth's min_triangles is raised to the finest displacement pane's triangle
