@@ -237,6 +237,12 @@ void Viewer::rebuild_panes() {
     // settings.panes holds "ID" or "ID:KEY=VALUE,...": a technique's first pane draws with the technique's
     // values (its keys go there), each further pane of it with its own, under "id#2", "id#3", ...
     // A pane's scene keys ("pom:scene.height_bits=8") are over the committed scene values: its own scene.
+    // The panes' last triangle estimates stay with the same technique and values (the truth's sampling follows
+    // them: a new pane set must not drop it back for a frame).
+    std::map<std::string, std::uint64_t> estimates;
+    for (const Pane& p : pane_renderer_.panes())
+        if (values_.count(p.values_key))
+            estimates[p.source->id() + " " + values_.at(p.values_key).to_string()] = p.triangles_estimate;
     std::vector<TechniquePane*> sources;
     std::vector<std::string> keys, texts;
     std::map<std::string, int> count;
@@ -266,7 +272,12 @@ void Viewer::rebuild_panes() {
                  ? values_.erase(it)
                  : std::next(it);
     pane_renderer_.set_panes(sources);
-    for (size_t i = 0; i < keys.size(); ++i) pane_renderer_.panes()[i].values_key = keys[i];
+    for (size_t i = 0; i < keys.size(); ++i) {
+        Pane& p = pane_renderer_.panes()[i];
+        p.values_key = keys[i];
+        if (const auto e = estimates.find(p.source->id() + " " + values_.at(keys[i]).to_string()); e != estimates.end())
+            p.triangles_estimate = e->second;
+    }
     settings_.panes = texts;
     sync_pane_texts();
 }
@@ -326,11 +337,17 @@ void Viewer::remove_pane(size_t index) {
 ParamValues Viewer::drawn_values_for(const TechniquePane& t, const std::string& values_key) const {
     // The truth is never coarser than the finest pane beside it (issue 11 item 1, as renderer::render_pane_jobs
     // does): its min_triangles is raised to the largest triangle estimate of the other panes' last draws.
+    // A pane's estimate for its current values where it is known without making a mesh (it draws the scene's
+    // mesh, or its own is prepared), else that of its last draw.
     const ParamValues& values = values_.at(values_key);
     if (!t.info().is_ground_truth) return values;
     std::uint64_t finest = 0;
-    for (const Pane& p : pane_renderer_.panes())
-        if (!p.source->info().is_ground_truth) finest = std::max(finest, p.triangles_estimate);
+    for (const Pane& p : pane_renderer_.panes()) {
+        if (p.source->info().is_ground_truth) continue;
+        const renderer::TechniqueScene* scene = scene_.scene_for(p.scene_key);
+        const std::uint64_t now = scene ? p.source->triangles_estimate(*scene, values_.at(p.values_key)) : 0;
+        finest = std::max(finest, now ? now : p.triangles_estimate);
+    }
     return renderer::truth_values_at_least(values, finest);
 }
 
