@@ -207,6 +207,14 @@ TEST_F(ViewerLab, TruthIsAtLeastAsFineAsTheFinestPane) {
               renderer::default_param_values().at("truth").get("min_triangles"))
         << "the user's values stay as they were";
     ASSERT_TRUE(vs.error.measured) << "the heat map's reference drew with the raised values";
+
+    // Lowering the density lowers the truth with it (the rule follows the panes, not the largest ever seen).
+    viewer.edit_values("vs").set("density", 4);
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    const Pane& vs4 = viewer.panes()[0];
+    EXPECT_EQ(vs4.triangles, 2u * 64 * 64);
+    EXPECT_EQ(viewer.scene().drawn_values().at("truth").get("min_triangles"), double(vs4.triangles_estimate));
+    EXPECT_LT(viewer.panes()[1].triangles, 524288u) << "the truth's own sampling of the 128^2 map again";
 }
 
 // F11 captures a frame with RenderDoc when RenderDoc is in the process; without it, one message says how to
