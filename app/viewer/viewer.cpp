@@ -531,6 +531,10 @@ void Viewer::frame(const FrameInput& in) {
         try {
             renderdoc_->end(path);
             messages_.add(MessageLevel::Info, "saved RenderDoc capture " + path);
+            // RenderDoc's EndFrameCapture reads the default framebuffer for its thumbnail: a headless context has
+            // none, and RenderDoc leaves GL_INVALID_FRAMEBUFFER_OPERATION behind (seen with 1.24 on EGL
+            // surfaceless). That error is RenderDoc's, not the viewer's.
+            while (glGetError() != GL_NO_ERROR) {}
         } catch (const Error& e) {
             messages_.add(MessageLevel::Error, e.what());
         }

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 using namespace relief;
@@ -28,6 +29,11 @@ TEST(LabCapture, RenderDocCaptureHasOneDrawPerPane) {
     ASSERT_TRUE(std::filesystem::exists(rdc));
     const test::CommandResult count =
         test::run_command("/usr/bin/python3 " + std::string(RELIEF_SOURCE_DIR) + "/tests/lab/count_draws.py " + rdc);
+    if (count.exit_code != 0 && count.err.find("cannot replay") != std::string::npos && !std::getenv("DISPLAY"))
+        GTEST_SKIP() << "the capture is written, but RenderDoc's replay needs an X display here: " << count.err;
     ASSERT_EQ(count.exit_code, 0) << count.err;
-    EXPECT_EQ(std::stoi(count.out), 2) << "one draw per pane (Phong, POM)";
+    // The captured frame is renderer::render_pane_jobs with one timed frame: each pane's timed draw and its
+    // image draw, then the truth reference's (seen with RenderDoc 1.24 on Xvfb + llvmpipe: 1536, 1536, 1536,
+    // 1536 and 6291456 indices).
+    EXPECT_EQ(std::stoi(count.out), 2 * 2 + 1) << "two draws per pane (Phong, POM) and the truth's";
 }

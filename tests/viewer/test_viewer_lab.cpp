@@ -11,11 +11,14 @@
 #include "renderer/techniques/registry.h"
 #include "renderer/techniques/shader_technique.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 #include <dlfcn.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -236,6 +239,53 @@ TEST_F(ViewerLab, RenderDocKeyWithoutRenderDocSaysHowToStartIt) {
         any_message_contains(viewer, "RenderDoc not loaded: start the viewer under RenderDoc", MessageLevel::Warning));
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
     EXPECT_FALSE(viewer.request_capture());
+}
+
+// With RenderDoc preloaded (as renderdoccmd / qrenderdoc start a program), F11 writes a capture of the next
+// frame's panes: one draw per pane. The test runs itself again under LD_PRELOAD=librenderdoc.so; skipped where
+// RenderDoc is missing or does not hook the headless context, and the draws are counted where its replay can
+// run (an X display).
+TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
+    const std::string dir = test::output_dir("viewer") + "/renderdoc_key";
+    if (void* lib = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD)) {  // the run under RenderDoc
+        dlclose(lib);
+        HeadlessHost host(160, 90);
+        Viewer viewer(options({"phong", "bump"}), library);
+        viewer.edit_settings().ui_visible = false;
+        host.render(viewer);
+        host.render(viewer);
+        ASSERT_TRUE(viewer.request_capture());
+        host.render(viewer);
+        std::string saved;
+        for (const Message& m : viewer.messages()) {
+            if (m.text.find("did not hook") != std::string::npos) GTEST_SKIP() << m.text;
+            if (m.text.rfind("saved RenderDoc capture ", 0) == 0) saved = m.text.substr(24);
+        }
+        ASSERT_FALSE(saved.empty());
+        EXPECT_TRUE(fs::exists(saved));
+        std::printf("capture: %s\n", fs::absolute(saved).c_str());
+        return;
+    }
+    if (!fs::exists("/usr/lib/librenderdoc.so") && !fs::exists("/lib/librenderdoc.so") &&
+        !fs::exists("/usr/lib/x86_64-linux-gnu/librenderdoc.so"))
+        GTEST_SKIP() << "RenderDoc is not installed (librenderdoc.so)";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string self = fs::read_symlink("/proc/self/exe").string();
+    const test::CommandResult r = test::run_command("cd " + dir + " && env LD_PRELOAD=librenderdoc.so " + self +
+                                                    " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    if (r.out.find("[  SKIPPED ]") != std::string::npos) GTEST_SKIP() << "under RenderDoc: " << r.out;
+    const size_t at = r.out.find("capture: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string rdc = r.out.substr(at + 9, r.out.find('\n', at) - at - 9);
+    ASSERT_TRUE(fs::exists(rdc)) << rdc;
+    if (!std::getenv("DISPLAY"))
+        GTEST_SKIP() << "capture written; RenderDoc's replay needs an X display to count draws";
+    const test::CommandResult count =
+        test::run_command("/usr/bin/python3 " + test::source_dir() + "/tests/lab/count_draws.py " + rdc);
+    ASSERT_EQ(count.exit_code, 0) << count.err;
+    EXPECT_EQ(std::stoi(count.out), 2) << "one draw per pane (Phong, bump): the frame after F11, UI not included";
 }
 
 // The basis-angle debug view is hot-reloaded like the viewer's other programs (before: built once, never again).
