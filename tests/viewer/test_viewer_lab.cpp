@@ -243,8 +243,7 @@ TEST_F(ViewerLab, RenderDocKeyWithoutRenderDocSaysHowToStartIt) {
 
 // With RenderDoc preloaded (as renderdoccmd / qrenderdoc start a program), F11 writes a capture of the next
 // frame's panes: one draw per pane. The test runs itself again under LD_PRELOAD=librenderdoc.so; skipped where
-// RenderDoc is missing or does not hook the headless context, and the draws are counted where its replay can
-// run (an X display).
+// RenderDoc is missing or does not hook the headless context.
 TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
     const std::string dir = test::output_dir("viewer") + "/renderdoc_key";
     if (void* lib = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD)) {  // the run under RenderDoc
@@ -280,12 +279,11 @@ TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
     ASSERT_NE(at, std::string::npos) << r.out;
     const std::string rdc = r.out.substr(at + 9, r.out.find('\n', at) - at - 9);
     ASSERT_TRUE(fs::exists(rdc)) << rdc;
-    if (!std::getenv("DISPLAY"))
-        GTEST_SKIP() << "capture written; RenderDoc's replay needs an X display to count draws";
     const test::CommandResult count =
         test::run_command("/usr/bin/python3 " + test::source_dir() + "/tests/lab/count_draws.py " + rdc);
     ASSERT_EQ(count.exit_code, 0) << count.err;
-    EXPECT_EQ(std::stoi(count.out), 2) << "one draw per pane (Phong, bump): the frame after F11, UI not included";
+    EXPECT_EQ(count.out, "technique.bump.combine0 1\ntechnique.phong 1\n")
+        << "one draw per pane (Phong, bump): the frame after F11, the UI not included";
 }
 
 // The basis-angle debug view is hot-reloaded like the viewer's other programs (before: built once, never again).
