@@ -129,7 +129,7 @@ public:
     ParamValues& edit_values(const std::string& key) { return values_.at(key); }
     /// A pane's scene values by its values key: the base scene's ("scene") with the pane's own scene keys over
     /// them. A pane whose scene values differ from the base scene's draws in a scene of its own (same mesh,
-    /// maps, camera and light). Tests may edit them; call pane_scene_values_changed() after.
+    /// maps, camera and light). The UI and tests may edit them: the next frame shows the edit.
     ParamValues& edit_pane_scene_values(const std::string& key) { return pane_scene_values_.at(key); }
     /// After an edit of the "scene" values (the Scene panel commits so): the panes' own scene keys stay, every
     /// other scene value follows the base scene, which is remade.
