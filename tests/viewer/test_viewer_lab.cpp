@@ -5,15 +5,23 @@
 #include "app/viewer/hosts.h"
 #include "app/viewer/viewer.h"
 #include "core/error.h"
+#include "mesh/primitives.h"
+#include "renderer/comparison.h"
+#include "renderer/render_target.h"
 #include "renderer/techniques/registry.h"
+#include "renderer/techniques/shader_technique.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
 
 #include <dlfcn.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 using namespace relief;
 using namespace relief::viewer;
@@ -157,6 +165,26 @@ TEST_F(ViewerLab, PanesTakeSceneValuesOfTheirOwn) {
     EXPECT_THROW(Viewer(options({"pom:bogus=1"}), library), Error);
 }
 
+// Interactive runs make a pane's own scene in the background: the frames go on meanwhile (the pane empty), and
+// it is drawn once made.
+TEST_F(ViewerLab, APanesOwnSceneIsMadeInTheBackground) {
+    HeadlessHost host(192, 96);
+    ViewerOptions o = options({"phong", "bump:heightmap=flat"});
+    o.deterministic = false;
+    o.parameter_overrides = {"scene.map_size=128"};
+    Viewer viewer(o, library);
+    viewer.edit_settings().ui_visible = false;
+    for (int i = 0; i < 600 && !viewer.complete_frame_drawn(); ++i) {
+        host.render(viewer);
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(viewer.complete_frame_drawn());
+    ASSERT_NE(viewer.scene().scene_for(viewer.panes()[1].scene_key), nullptr);
+    host.render(viewer);
+    EXPECT_LT(differing_share(viewer.panes()[0].target.read_rgba8(), viewer.panes()[1].target.read_rgba8()), 0.005)
+        << "bump on the flat height map is Phong";
+}
+
 // Issue 11 item 1 in the viewer: the truth's min_triangles is raised to the finest displacement pane's triangle
 // estimate (renderer::truth_values_at_least, as relief render does), for the truth pane and the heat map's
 // reference alike. Before: the truth kept its own sampling, coarser than VS at density 32 on a 128^2 map.
@@ -182,6 +210,14 @@ TEST_F(ViewerLab, TruthIsAtLeastAsFineAsTheFinestPane) {
               renderer::default_param_values().at("truth").get("min_triangles"))
         << "the user's values stay as they were";
     ASSERT_TRUE(vs.error.measured) << "the heat map's reference drew with the raised values";
+
+    // Lowering the density lowers the truth with it (the rule follows the panes, not the largest ever seen).
+    viewer.edit_values("vs").set("density", 4);
+    for (int i = 0; i < 3; ++i) host.render(viewer);
+    const Pane& vs4 = viewer.panes()[0];
+    EXPECT_EQ(vs4.triangles, 2u * 64 * 64);
+    EXPECT_EQ(viewer.scene().drawn_values().at("truth").get("min_triangles"), double(vs4.triangles_estimate));
+    EXPECT_LT(viewer.panes()[1].triangles, 524288u) << "the truth's own sampling of the 128^2 map again";
 }
 
 // F11 captures a frame with RenderDoc when RenderDoc is in the process; without it, one message says how to
@@ -203,6 +239,51 @@ TEST_F(ViewerLab, RenderDocKeyWithoutRenderDocSaysHowToStartIt) {
         any_message_contains(viewer, "RenderDoc not loaded: start the viewer under RenderDoc", MessageLevel::Warning));
     for (const Message& m : viewer.messages()) EXPECT_NE(m.level, MessageLevel::Error) << m.text;
     EXPECT_FALSE(viewer.request_capture());
+}
+
+// With RenderDoc preloaded (as renderdoccmd / qrenderdoc start a program), F11 writes a capture of the next
+// frame's panes: one draw per pane. The test runs itself again under LD_PRELOAD=librenderdoc.so; skipped where
+// RenderDoc is missing or does not hook the headless context.
+TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
+    const std::string dir = test::output_dir("viewer") + "/renderdoc_key";
+    if (void* lib = dlopen("librenderdoc.so", RTLD_NOW | RTLD_NOLOAD)) {  // the run under RenderDoc
+        dlclose(lib);
+        HeadlessHost host(160, 90);
+        Viewer viewer(options({"phong", "bump"}), library);
+        viewer.edit_settings().ui_visible = false;
+        host.render(viewer);
+        host.render(viewer);
+        ASSERT_TRUE(viewer.request_capture());
+        host.render(viewer);
+        std::string saved;
+        for (const Message& m : viewer.messages()) {
+            if (m.text.find("did not hook") != std::string::npos) GTEST_SKIP() << m.text;
+            if (m.text.rfind("saved RenderDoc capture ", 0) == 0) saved = m.text.substr(24);
+        }
+        ASSERT_FALSE(saved.empty());
+        EXPECT_TRUE(fs::exists(saved));
+        std::printf("capture: %s\n", fs::absolute(saved).c_str());
+        return;
+    }
+    if (!fs::exists("/usr/lib/librenderdoc.so") && !fs::exists("/lib/librenderdoc.so") &&
+        !fs::exists("/usr/lib/x86_64-linux-gnu/librenderdoc.so"))
+        GTEST_SKIP() << "RenderDoc is not installed (librenderdoc.so)";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string self = fs::read_symlink("/proc/self/exe").string();
+    const test::CommandResult r = test::run_command("cd " + dir + " && env LD_PRELOAD=librenderdoc.so " + self +
+                                                    " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    if (r.out.find("[  SKIPPED ]") != std::string::npos) GTEST_SKIP() << "under RenderDoc: " << r.out;
+    const size_t at = r.out.find("capture: ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string rdc = r.out.substr(at + 9, r.out.find('\n', at) - at - 9);
+    ASSERT_TRUE(fs::exists(rdc)) << rdc;
+    const test::CommandResult count =
+        test::run_command("/usr/bin/python3 " + test::source_dir() + "/tests/lab/count_draws.py " + rdc);
+    ASSERT_EQ(count.exit_code, 0) << count.err;
+    EXPECT_EQ(count.out, "technique.bump.combine0 1\ntechnique.phong 1\n")
+        << "one draw per pane (Phong, bump): the frame after F11, the UI not included";
 }
 
 // The basis-angle debug view is hot-reloaded like the viewer's other programs (before: built once, never again).
@@ -251,4 +332,38 @@ TEST_F(ViewerLab, BasisAngleViewIsHotReloaded) {
     EXPECT_TRUE(any_message_contains(viewer, "diagnostics.basis_angle: shaders reloaded", MessageLevel::Info));
     host.render(viewer);
     EXPECT_GT(bright(), 2000) << "the rebuilt program draws";
+}
+
+// Two panes of one technique with meshes of their own (VS at two densities, a pane of its own scene values) are
+// drawn in turn every frame, by the viewer and by relief render alike. Each draw found the other's mesh in the
+// technique's one-mesh cache and made its own again on the drawing thread (seen: 3.5 s a frame for two VS panes
+// on the sphere at density 24). The technique keeps the meshes it drew lately.
+TEST_F(ViewerLab, TwoPanesOfOneTechniqueKeepTheirOwnMeshes) {
+    std::map<std::string, renderer::ParamValues> values = renderer::default_param_values();
+    renderer::TechniqueScene scene(mesh::make_plane(2.0f, 4, glm::vec2(1.0f)), values.at("scene"));
+    int meshes_made = 0;
+    renderer::ShaderTechnique::Config c;
+    c.info = renderer::technique_info("vs");
+    c.programs = renderer::make_technique("vs")->programs();
+    c.make_mesh = [&](const renderer::TechniqueSceneData& data, const ParamValues& v) {
+        ++meshes_made;
+        return data.make_mesh(v.get_int("density"));
+    };
+    c.mesh_key = [](const ParamValues& v) { return v.to_string(); };
+    renderer::ShaderTechnique vs(std::move(c));
+    vs.build(library);
+    ParamValues coarse = values.at("vs"), fine = values.at("vs");
+    coarse.set("density", 2);
+    fine.set("density", 8);
+    renderer::RenderTarget target(64, 64, "test.own_meshes");
+    target.bind();
+    std::uint64_t coarse_triangles = 0, fine_triangles = 0;
+    for (int frame = 0; frame < 3; ++frame) {
+        coarse_triangles = renderer::draw_pane(vs, scene, coarse, 64, 64).triangles_drawn;
+        fine_triangles = renderer::draw_pane(vs, scene, fine, 64, 64).triangles_drawn;
+    }
+    EXPECT_EQ(meshes_made, 2) << "one mesh per density, made once (before: one per draw, 6)";
+    EXPECT_EQ(fine_triangles, 16 * coarse_triangles);
+    EXPECT_EQ(vs.triangles_estimate(scene, coarse), coarse_triangles) << "known without making it again";
+    EXPECT_EQ(meshes_made, 2);
 }
