@@ -273,6 +273,9 @@ TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
     const std::string self = fs::read_symlink("/proc/self/exe").string();
     const test::CommandResult r = test::run_command("cd " + dir + " && env LD_PRELOAD=librenderdoc.so " + self +
                                                     " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
+    // A sanitizer build's runtime must be the first library loaded, so it refuses the preload.
+    if (r.err.find("ASan runtime does not come first") != std::string::npos)
+        GTEST_SKIP() << "RenderDoc cannot be preloaded into a sanitizer build: " << r.err;
     ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
     if (r.out.find("[  SKIPPED ]") != std::string::npos) GTEST_SKIP() << "under RenderDoc: " << r.out;
     const size_t at = r.out.find("capture: ");
