@@ -195,7 +195,9 @@ void ViewerScene::update_pane_meshes(const std::vector<ShownPane>& shown) {
         std::vector<std::pair<std::string, renderer::TechniqueScene*>> scenes{{"", technique_scene_.get()}};
         for (auto& [key, v] : variants_)
             if (v.scene) scenes.emplace_back(key, v.scene.get());
-        for (auto& [scene_key, scene] : scenes) {
+        for (const auto& entry : scenes) {  // not a structured binding: clang 14 does not capture those in lambdas
+            const std::string& scene_key = entry.first;
+            renderer::TechniqueScene* scene = entry.second;
             std::string prefix = scene->cache_key();
             prefix += '|';
             if (!made || made->key.rfind(prefix, 0) != 0) continue;
