@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "maps/image_compare.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/viewer_panes.h"
 #include "tests/support/test_paths.h"
 
 #include <filesystem>
@@ -21,32 +22,10 @@ protected:
     renderer::ShaderLibrary library{renderer::default_shader_root()};
 };
 
-ViewerOptions options(std::vector<std::string> panes) {
-    ViewerOptions o;
-    o.deterministic = true;
-    o.panes = std::move(panes);
-    o.mesh = "plane";
-    return o;
-}
+using test::differing_share;
 
-std::vector<std::string> labels(const Viewer& v) {
-    std::vector<std::string> out;
-    for (const Pane& p : v.panes()) out.push_back(p.label);
-    return out;
-}
-
-// Share of pixels whose RGB differs by more than 8 codes.
-double differing_share(const maps::Image8& a, const maps::Image8& b) {
-    long n = 0;
-    for (int y = 0; y < a.height; ++y)
-        for (int x = 0; x < a.width; ++x)
-            for (int c = 0; c < 3; ++c)
-                if (std::abs(int(a.at(x, y, c)) - int(b.at(x, y, c))) > 8) {
-                    ++n;
-                    break;
-                }
-    return double(n) / double(a.width * a.height);
-}
+ViewerOptions options(std::vector<std::string> panes) { return test::plane_viewer_options(std::move(panes)); }
+std::vector<std::string> labels(const Viewer& v) { return test::pane_labels(v); }
 
 }  // namespace
 
