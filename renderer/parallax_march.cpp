@@ -118,9 +118,10 @@ public:
         return bilinear_repeat(*maps_.heights, uv);
     }
     float surface_depth(glm::vec2 uv, float d) { return 1.0f - height(uv) + ray_.bend * d * d; }
-    float cone(glm::vec2 uv) {
+    /// cone.frag's one read of the cone map (the texel's height, its cone ratio): the nearest texel's.
+    glm::vec2 cone(glm::vec2 uv) {
         ++fetches;
-        return nearest_repeat(*maps_.cone_ratios, uv);
+        return {nearest_repeat(*maps_.heights, uv), nearest_repeat(*maps_.cone_ratios, uv)};
     }
     int fetches = 0;
 
@@ -234,6 +235,8 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
     const bool cone = id == "cone" || id == "rcone";
     if (!is_parallax_technique(id)) throw relief::Error(id + ": not a parallax-family technique");
     if (cone && !maps.cone_ratios) throw relief::Error(id + ": needs the cone ratios");
+    if (cone && (maps.cone_ratios->width != maps.heights->width || maps.cone_ratios->height != maps.heights->height))
+        throw relief::Error(id + ": the cone ratios are not the heights' size");
     const auto param = [&](const char* key) { return values.find(key) ? int(values.get(key)) : 0; };
     const bool silhouette = values.find("silhouette") && values.get_bool("silhouette");
 
@@ -318,43 +321,40 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
         glm::vec2 at = uv0;
         bool under = false;
         for (int i = 0; i < param("steps"); ++i) {
-            const float sd = read.surface_depth(at, d);
+            const glm::vec2 cone_texel = read.cone(at);
+            const float sd = 1.0f - cone_texel.x + ray.bend * d * d;  // to the cone's apex: the texel's top
             const float gap = sd - d;
             sample(MarchPhase::Cone, d, at, sd);
             if (gap <= 0.0f) {
                 under = true;
                 break;
             }
-            const float c = read.cone(at);
+            const float c = cone_texel.y;
             prev_d = d;
             d = std::min(d + c * gap / (c + ray_ratio), 1.0f);
             at = uv0 + ray.uv_per_depth * d;
             if (d >= 1.0f) break;
         }
         if (id == "rcone") {
-            if (!under) {  // as cone.frag: a ray still above steps to the depth under it
-                const float sd = read.surface_depth(at, d);
-                sample(MarchPhase::Cone, d, at, sd);
-                if (sd - d > 0.0f) {
-                    prev_d = d;
-                    d = std::min(sd, 1.0f);
-                    at = uv0 + ray.uv_per_depth * d;
-                }
-                under = true;
+            // as cone.frag: a ray still above the filtered surface steps to the depth under it
+            const float sd = read.surface_depth(at, d);
+            sample(MarchPhase::Cone, d, at, sd);
+            if (sd - d > 0.0f) {
+                prev_d = d;
+                d = std::min(sd, 1.0f);
             }
-            if (under) {
-                float lo = prev_d, hi = d;
-                for (int i = 0; i < param("refine_steps"); ++i) {
-                    const float mid = 0.5f * (lo + hi);
-                    const glm::vec2 m = uv0 + ray.uv_per_depth * mid;
-                    const float msd = read.surface_depth(m, mid);
-                    sample(MarchPhase::Binary, mid, m, msd);
-                    if (mid >= msd) hi = mid;
-                    else lo = mid;
-                }
-                d = hi;
-                at = uv0 + ray.uv_per_depth * d;
+            under = true;
+            float lo = prev_d, hi = d;
+            for (int i = 0; i < param("refine_steps"); ++i) {
+                const float mid = 0.5f * (lo + hi);
+                const glm::vec2 m = uv0 + ray.uv_per_depth * mid;
+                const float msd = read.surface_depth(m, mid);
+                sample(MarchPhase::Binary, mid, m, msd);
+                if (mid >= msd) hi = mid;
+                else lo = mid;
             }
+            d = hi;
+            at = uv0 + ray.uv_per_depth * d;
         }
         r.crossed = under || d < 1.0f;
         if (silhouette && d >= 1.0f && read.surface_depth(at, d) > 1.0f) r.discarded = true;

@@ -50,7 +50,8 @@ std::optional<MarchFragment> fragment_at_pixel(const mesh::Mesh& mesh, const glm
                                                glm::vec4 camera, glm::vec4 light);
 
 /// The maps a march reads: the scene's quantised heights (row 0 = top = v 1, repeating, bilinear) and, for the
-/// cone methods, the cone ratios (nearest texel, repeating).
+/// cone methods, the cone ratios (the heights' size; nearest texel, repeating, read with that texel's height as
+/// the GPU's two-channel cone map holds them).
 struct MarchMaps {
     const maps::ImageF* heights = nullptr;
     const maps::ImageF* cone_ratios = nullptr;
@@ -67,7 +68,8 @@ enum class MarchPhase {
     Linear,  ///< the layer search (steep, POM, relief), its first sample at the polygon included
     Refine,  ///< POM's line intersection between the last two samples (no read)
     Binary,  ///< relief's and relaxed cone's halvings
-    Cone,    ///< a cone step (a height and a cone-ratio read)
+    Cone,    ///< a cone step (one cone-map read: the nearest texel's height and cone ratio; rcone's last step down: a
+             ///< height read)
     Shadow,  ///< the shadow ray's samples towards the light
 };
 const char* march_phase_name(MarchPhase phase);
@@ -76,7 +78,7 @@ struct MarchSample {
     MarchPhase phase = MarchPhase::Linear;
     float depth = 0.0f;          ///< the ray's depth there, units of s (0 = polygon, 1 = h 0)
     glm::vec2 uv{0.0f};          ///< where it read
-    float surface_depth = 0.0f;  ///< the relief's depth there (1 - h, plus the silhouette bend)
+    float surface_depth = 0.0f;  ///< the relief's depth there (1 - h, plus the silhouette bend; Cone: h the texel's)
 };
 
 /// The ray in the relief layer (parallax_ray()): uv = uv0 + uv_per_depth * depth.

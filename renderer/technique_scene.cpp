@@ -88,17 +88,38 @@ MadeMap make_cone_ratios(const TechniqueSceneData& d, bool relaxed) {
 std::vector<SceneMapKind> scene_map_kinds() {
     return {
         {.need = kNeedsHeight, .name = "height", .texture_unit = RELIEF_TEX_HEIGHT, .sampler = "height_map"},
-        {.need = kNeedsTangentNormal, .name = "tangent_normal", .texture_unit = RELIEF_TEX_NORMAL, .sampler = "normal_map"},
-        {.need = 0, .name = "albedo", .texture_unit = RELIEF_TEX_ALBEDO, .sampler = "albedo_map", .upload = MapUpload::SrgbRgba8},
-        {.need = kNeedsObjectNormal, .name = "object_normal", .texture_unit = RELIEF_TEX_OBJECT_NORMAL,
-         .sampler = "object_normal_map", .lazy = true,
-         .make = [](const TechniqueSceneData& d) {
-             return MadeMap{.codes = bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles)};
-         }},
-        {.need = kNeedsConeMap, .name = "cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
-         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, false); }},
-        {.need = kNeedsRelaxedConeMap, .name = "relaxed_cone", .texture_unit = RELIEF_TEX_CONE, .sampler = "cone_map",
-         .upload = MapUpload::NearestR32F, .lazy = true, .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, true); }},
+        {.need = kNeedsTangentNormal,
+         .name = "tangent_normal",
+         .texture_unit = RELIEF_TEX_NORMAL,
+         .sampler = "normal_map"},
+        {.need = 0,
+         .name = "albedo",
+         .texture_unit = RELIEF_TEX_ALBEDO,
+         .sampler = "albedo_map",
+         .upload = MapUpload::SrgbRgba8},
+        {.need = kNeedsObjectNormal,
+         .name = "object_normal",
+         .texture_unit = RELIEF_TEX_OBJECT_NORMAL,
+         .sampler = "object_normal_map",
+         .lazy = true,
+         .make =
+             [](const TechniqueSceneData& d) {
+                 return MadeMap{.codes = bake_object_normals(d.cpu_mesh, d.tangent_normals, d.mesh_info.uv_tiles)};
+             }},
+        {.need = kNeedsConeMap,
+         .name = "cone",
+         .texture_unit = RELIEF_TEX_CONE,
+         .sampler = "cone_map",
+         .upload = MapUpload::NearestRG32F,
+         .lazy = true,
+         .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, false); }},
+        {.need = kNeedsRelaxedConeMap,
+         .name = "relaxed_cone",
+         .texture_unit = RELIEF_TEX_CONE,
+         .sampler = "cone_map",
+         .upload = MapUpload::NearestRG32F,
+         .lazy = true,
+         .make = [](const TechniqueSceneData& d) { return make_cone_ratios(d, true); }},
     };
 }
 
@@ -172,12 +193,19 @@ gl::Texture upload_rgba8(const maps::Image8& img, std::string_view label, GLenum
     return t;
 }
 
-/// A one-channel float map, never blended (a cone belongs to its texel), repeating.
-gl::Texture upload_values_nearest(const maps::ImageF& r, const std::string& label) {
+/// The heights beside a one-channel float map of their size, (height, value) per texel, never blended, repeating.
+gl::Texture upload_height_and_values_nearest(const maps::ImageF& heights, const maps::ImageF& r,
+                                             const std::string& label) {
+    if (heights.width != r.width || heights.height != r.height)
+        throw Error(label + ": " + std::to_string(r.width) + "x" + std::to_string(r.height) + " values for " +
+                    std::to_string(heights.width) + "x" + std::to_string(heights.height) + " heights");
     gl::Texture t = gl::create_texture(GL_TEXTURE_2D, label);
-    glTextureStorage2D(t.id(), 1, GL_R32F, r.width, r.height);
-    for (int y = 0; y < r.height; ++y)  // bottom row first: v = 1 is the image's top row, as the height map
-        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RED, GL_FLOAT, &r.pixels[r.index(0, y)]);
+    glTextureStorage2D(t.id(), 1, GL_RG32F, r.width, r.height);
+    std::vector<float> row(size_t(r.width) * 2);
+    for (int y = 0; y < r.height; ++y) {  // bottom row first: v = 1 is the image's top row, as the height map
+        for (int x = 0; x < r.width; ++x) row[size_t(x) * 2] = heights.at(x, y), row[size_t(x) * 2 + 1] = r.at(x, y);
+        glTextureSubImage2D(t.id(), 0, 0, r.height - 1 - y, r.width, 1, GL_RG, GL_FLOAT, row.data());
+    }
     glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
@@ -396,7 +424,9 @@ void TechniqueScene::ensure_map(size_t i) const {
     switch (k.upload) {
     case MapUpload::LinearRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR); break;
     case MapUpload::SrgbRgba8: textures_[i] = upload_rgba8(it->second.codes, label, GL_LINEAR, GL_SRGB8_ALPHA8); break;
-    case MapUpload::NearestR32F: textures_[i] = upload_values_nearest(it->second.values, label); break;
+    case MapUpload::NearestRG32F:
+        textures_[i] = upload_height_and_values_nearest(data_.heights, it->second.values, label);
+        break;
     }
 }
 

@@ -50,14 +50,16 @@ struct SceneMaps {
 enum class MapUpload {
     LinearRgba8,  ///< 8-bit codes, linear filtering (normal maps)
     SrgbRgba8,    ///< 8-bit sRGB codes, linear filtering in linear space (colour maps)
-    NearestR32F,  ///< one float per texel, never blended (cone ratios belong to their texel)
+    /// Two floats per texel, never blended: r the scene's quantised height there, g the kind's value (a cone
+    /// map as Policarpo & Oliveira's shader reads it: the cone's apex height and its ratio in one read).
+    NearestRG32F,
 };
 
 /// One map a scene holds beside its heights and tangent-space normals: 8-bit codes or float values, and the
 /// CPU time it took to make (0 when given).
 struct MadeMap {
     maps::Image8 codes{};   ///< MapUpload::LinearRgba8 / SrgbRgba8 kinds
-    maps::ImageF values{};  ///< MapUpload::NearestR32F kinds
+    maps::ImageF values{};  ///< MapUpload::NearestRG32F kinds (one channel, the heights' size)
     double build_ms = 0.0;
 };
 

@@ -33,8 +33,9 @@ TechniqueInfo cone_info() {
         "A cone map stores, for every texel, the widest upward cone from its top that no relief rises into. The "
         "view ray reads it and jumps straight to that cone's boundary: long jumps over open space, short ones near "
         "walls, and it never passes under the surface, so there is no overshoot and no stair-stepping. It closes in "
-        "on the hit from above and never quite reaches it, so the few last steps are spent creeping; the map costs "
-        "a pre-pass (the cone search) and one more texture read per step.";
+        "on the hit from above and never quite reaches it, so the few last steps are spent creeping. The map costs "
+        "a pre-pass (the cone search); it holds each texel's height beside its cone, so a step is one texture read, "
+        "measured to the cone's tip, the top of the nearest texel.";
     i.params = {{.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 24, .min = 1, .max = 256, .step = 1,
                  .help = "cone steps along the view ray"}};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
@@ -53,8 +54,8 @@ TechniqueInfo rcone_info() {
         "surface, but then the crossing lies within the last jump and a short binary search finds it. Like cone "
         "stepping it only creeps towards a floor or along a slope the ray grazes (each jump ends above its cone's "
         "tip), so a ray still above the surface after its steps takes one more, straight down to the depth under "
-        "it, which lands on a flat floor exactly. The price is the cone map's longer pre-pass and two reads per "
-        "step (height and cone).";
+        "it, which lands on a flat floor exactly; that step and the search read the filtered height. The price is "
+        "the cone map's longer pre-pass; a step is one read (the texel's height and its cone, in one map).";
     i.params = {
         {.key = "steps",
          .label = "Cone steps",

@@ -1,8 +1,10 @@
 #version 450 core
 // Cone step mapping (Dummer 2006) and relaxed cone step mapping (Policarpo & Oliveira, GPU Gems 3 ch. 18),
-// variant CONE_RELAXED. Each step reads the height and the cone ratio c (uv per unit of height, nearest
-// texel) under the ray and advances to the cone's boundary: with the ray's uv per unit depth r and the gap g
-// between the ray and the surface below it, the step is c * g / (c + r).
+// variant CONE_RELAXED. Each step makes one read, of the cone map's nearest texel under the ray: its own
+// height and its cone ratio c (uv per unit of height), as Policarpo & Oliveira's shader reads one texture.
+// The cone's apex is that texel's top (maps::cone_ratio_map builds each cone there), so the gap g is measured
+// to it; with the ray's uv per unit depth r, the step to the cone's boundary is c * g / (c + r). The checks
+// after the cone steps (relaxed cone's last step and halvings, the silhouette test) read the bilinear height.
 //   Dummer's cones contain no relief: the ray never passes under the surface and closes in on it from above.
 //   Relaxed cones may contain relief but no second crossing: the ray may step under the surface once, and a
 //   binary search over that last step finds the crossing.
@@ -18,7 +20,7 @@
 #define CONE_RELAXED 0
 #endif
 
-layout(binding = RELIEF_TEX_CONE) uniform sampler2D cone_map;  // r: cone ratio, GL_NEAREST, repeating
+layout(binding = RELIEF_TEX_CONE) uniform sampler2D cone_map;  // r: the texel's height, g: its cone ratio; GL_NEAREST, repeating
 
 uniform int u_cone_steps;
 uniform int u_refine_steps;
@@ -28,15 +30,12 @@ void main() {
     float ray_ratio = length(ray.uv_per_depth);  // uv per unit depth
     float d = 0.0, prev_d = 0.0;
     vec2 uv = fs_in.uv;
-    bool under = false;
     for (int i = 0; i < u_cone_steps; ++i) {
-        float gap = surface_depth(uv, d) - d;  // > 0: the ray is above the surface
-        if (gap <= 0.0) {
-            under = true;
-            break;
-        }
-        float c = texture(cone_map, uv).r;
+        vec2 cone = texture(cone_map, uv).rg;
         g_fetches += 1;
+        float gap = 1.0 - cone.r + g_bend * d * d - d;  // > 0: the ray is above the cone's apex
+        if (gap <= 0.0) break;
+        float c = cone.g;
         prev_d = d;
         d = min(d + c * gap / (c + ray_ratio), 1.0);
         uv = fs_in.uv + ray.uv_per_depth * d;
@@ -44,28 +43,24 @@ void main() {
     }
 #if CONE_RELAXED
     // The last step may have passed under the surface, but only once: halve it towards the crossing. A ray
-    // still above it takes one more step, straight to the depth under it: cone steps close in on a flat floor
-    // only geometrically (each ends above its cone's apex, so never below a floor at the apex's level), and
-    // this step lands on such a floor; under a floor that rises ahead it has passed the crossing, which the
-    // halvings find; above one that falls ahead they return its end, short of the hit as POM's layers are.
-    if (!under) {
-        float sd = surface_depth(uv, d);
-        if (sd - d > 0.0) {
-            prev_d = d;
-            d = min(sd, 1.0);
-            uv = fs_in.uv + ray.uv_per_depth * d;
-        }
-        under = true;
+    // still above the filtered surface takes one more step first, straight to the depth under it: its steps
+    // ran out, or it reached its texel's top (the apex) but not the bilinear height there, which may lie up to
+    // half a texel away. Cone steps close in on a flat floor only geometrically (each ends above its cone's
+    // apex, so never below a floor at the apex's level), and this step lands on such a floor; under a floor
+    // that rises ahead it has passed the crossing, which the halvings find; above one that falls ahead they
+    // return its end, short of the hit as POM's layers are.
+    float sd = surface_depth(uv, d);
+    if (sd - d > 0.0) {
+        prev_d = d;
+        d = min(sd, 1.0);
     }
-    if (under) {
-        float lo = prev_d, hi = d;
-        for (int i = 0; i < u_refine_steps; ++i) {
-            float mid = 0.5 * (lo + hi);
-            if (mid >= surface_depth(fs_in.uv + ray.uv_per_depth * mid, mid)) hi = mid; else lo = mid;
-        }
-        d = hi;
-        uv = fs_in.uv + ray.uv_per_depth * d;
+    float lo = prev_d, hi = d;
+    for (int i = 0; i < u_refine_steps; ++i) {
+        float mid = 0.5 * (lo + hi);
+        if (mid >= surface_depth(fs_in.uv + ray.uv_per_depth * mid, mid)) hi = mid; else lo = mid;
     }
+    d = hi;
+    uv = fs_in.uv + ray.uv_per_depth * d;
 #endif
 #if PARALLAX_SILHOUETTE
     if (d >= 1.0 && surface_depth(uv, d) > 1.0) discard;  // the ray left the relief layer: beyond the silhouette
