@@ -60,7 +60,7 @@ TechniqueInfo rcone_info() {
         {.key = "steps",
          .label = "Cone steps",
          .type = ParamType::Int,
-         .default_value = 16,
+         .default_value = 24,
          .min = 1,
          .max = 256,
          .step = 1,
