@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The inspector's CPU port on its own (renderer/parallax_march.h): the true hit lies on the bilinear height
 // field with no earlier crossing, a converged relief search finds it, the samples are the ones each method
-// takes (counts from its parameters), and the pixel reconstruction misses the background.
+// takes (counts from its parameters; one read per cone step), and the pixel reconstruction misses the background.
 #include "maps/extra_maps.h"
 #include "renderer/parallax_march.h"
 #include "renderer/technique_scene.h"
@@ -170,4 +170,44 @@ TEST(InspectPort, RelaxedConeLandsOnAFloorItWouldOnlyCreepTowards) {
     // Before the last step 138 of 157 landed; after it all but three, which grazed a bevel and still hang above
     // it after their 8 steps (cone steps creep along a slope the ray runs beside too).
     EXPECT_GE(landed, 0.97 * level) << landed << " of the " << level << " rays that meet a level stretch";
+}
+
+TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
+    // cone.frag reads one two-channel texel per cone step (its height and its cone ratio; the cone's apex is
+    // that texel's top), so a pixel's reads are its cone steps, rcone's last step down and halvings, and the
+    // shading's four gradient reads; before, each step read the bilinear height and the cone ratio apart (two).
+    const PlaneScene s;
+    for (const bool relaxed : {false, true}) {
+        const std::string id = relaxed ? "rcone" : "cone";
+        maps::ConeMapOptions o;
+        o.radius = renderer::TechniqueScene::kConeRadius;
+        o.relaxed = relaxed;
+        const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
+        renderer::MarchMaps maps = s.maps;
+        maps.cone_ratios = &cones;
+        const ParamValues values = renderer::default_param_values().at(id);
+        int checked = 0, off_apex = 0;
+        for (int y = 2; y < 72; y += 5)
+            for (int x = 2; x < 96; x += 5) {
+                const auto f = s.at(x, y);
+                if (!f) continue;
+                const renderer::MarchResult r = renderer::march_pixel(id, values, *f, maps);
+                int steps = 0, binary = 0;
+                for (const renderer::MarchSample& m : r.samples)
+                    (m.phase == renderer::MarchPhase::Binary ? binary : steps) += 1;
+                ASSERT_EQ(binary, relaxed ? int(values.get("refine_steps")) : 0) << id << " " << x << "," << y;
+                // rcone's last step down is a Cone sample too (one bilinear read): every sample is one read.
+                EXPECT_EQ(r.fetches, steps + binary + 4) << id << " " << x << "," << y;
+                const int loop_steps = relaxed ? steps - 1 : steps;
+                for (int i = 0; i < loop_steps; ++i) {
+                    const renderer::MarchSample& m = r.samples[size_t(i)];
+                    const float apex = 1.0f - renderer::nearest_repeat(*maps.heights, m.uv);
+                    EXPECT_EQ(m.surface_depth, apex) << id << " " << x << "," << y << " step " << i;
+                    off_apex += std::abs(apex - (1.0f - renderer::bilinear_repeat(*maps.heights, m.uv))) > 1e-4f;
+                }
+                ++checked;
+            }
+        EXPECT_GT(checked, 100) << id;
+        EXPECT_GT(off_apex, 0) << id << ": some steps are off their texel's centre, where the two heights differ";
+    }
 }
