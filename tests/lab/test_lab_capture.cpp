@@ -16,10 +16,11 @@ TEST(LabCapture, RenderDocCaptureHasOneDrawPerPane) {
     const std::string dir = test::output_dir("lab_capture");
     const std::string rdc = dir + "/panes.rdc";
     std::filesystem::remove(rdc);
-    // Preloaded as well, in case RenderDoc hooks only what it sees from the start.
-    const std::string command = "env -u DISPLAY LD_PRELOAD=librenderdoc.so " + test::relief_binary() +
-                                " render --pane phong --pane pom --size 64x32 --quiet --capture " + rdc + " --out " +
-                                dir + "/panes.png";
+    // Preloaded as well, in case RenderDoc hooks only what it sees from the start; ahead of what is preloaded
+    // already (the sanitize preset's GL driver pin, cmake/asan_pin_gl_driver.c), not instead of it.
+    const std::string command =
+        "env -u DISPLAY LD_PRELOAD=\"librenderdoc.so${LD_PRELOAD:+:$LD_PRELOAD}\" " + test::relief_binary() +
+        " render --pane phong --pane pom --size 64x32 --quiet --capture " + rdc + " --out " + dir + "/panes.png";
     const test::CommandResult r = test::run_command(command);
     if (r.exit_code != 0) {
         // The last: a sanitizer build, whose runtime must be the first library loaded, refuses the preload.

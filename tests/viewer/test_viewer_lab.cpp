@@ -250,8 +250,9 @@ TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string self = fs::read_symlink("/proc/self/exe").string();
-    const test::CommandResult r = test::run_command("cd " + dir + " && env LD_PRELOAD=librenderdoc.so " + self +
-                                                    " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
+    const test::CommandResult r =
+        test::run_command("cd " + dir + " && env LD_PRELOAD=\"librenderdoc.so${LD_PRELOAD:+:$LD_PRELOAD}\" " + self +
+                          " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
     // A sanitizer build's runtime must be the first library loaded, so it refuses the preload.
     if (r.err.find("ASan runtime does not come first") != std::string::npos)
         GTEST_SKIP() << "RenderDoc cannot be preloaded into a sanitizer build: " << r.err;
