@@ -250,9 +250,11 @@ TEST_F(ViewerLab, RenderDocKeyCapturesTheNextFrame) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string self = fs::read_symlink("/proc/self/exe").string();
-    const test::CommandResult r =
-        test::run_command("cd " + dir + " && env LD_PRELOAD=\"librenderdoc.so${LD_PRELOAD:+:$LD_PRELOAD}\" " + self +
-                          " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
+    // Without DISPLAY, as `relief render --capture`'s test: the run is headless (EGL) either way, and with a
+    // display RenderDoc's EGL hook opens an X connection it never closes (LeakSanitizer reports it).
+    const test::CommandResult r = test::run_command(
+        "cd " + dir + " && env -u DISPLAY LD_PRELOAD=\"librenderdoc.so${LD_PRELOAD:+:$LD_PRELOAD}\" " + self +
+        " --gtest_filter=ViewerLab.RenderDocKeyCapturesTheNextFrame");
     // A sanitizer build's runtime must be the first library loaded, so it refuses the preload.
     if (r.err.find("ASan runtime does not come first") != std::string::npos)
         GTEST_SKIP() << "RenderDoc cannot be preloaded into a sanitizer build: " << r.err;
