@@ -267,6 +267,18 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
     };
 
     const glm::vec2 uv0 = fragment.uv;
+    // Relief's and relaxed cone's refine_steps halvings of [lo, hi], the crossing between them: the end under it.
+    const auto halve_towards_crossing = [&](float lo, float hi) {
+        for (int i = 0; i < param("refine_steps"); ++i) {
+            const float mid = 0.5f * (lo + hi);
+            const glm::vec2 at = uv0 + ray.uv_per_depth * mid;
+            const float msd = read.surface_depth(at, mid);
+            sample(MarchPhase::Binary, mid, at, msd);
+            if (mid >= msd) hi = mid;
+            else lo = mid;
+        }
+        return hi;
+    };
     float depth_hit = 0.0f;
     glm::vec2 hit_uv = uv0;
     if (id == "parallax") {
@@ -303,16 +315,7 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
             sample(MarchPhase::Refine, depth_hit, uv0 + ray.uv_per_depth * depth_hit,
                    mix(prev_sd, sd, std::clamp(t, 0.0f, 1.0f)));
         } else if (id == "relief") {
-            float lo = prev_d, hi = d;
-            for (int i = 0; i < param("refine_steps"); ++i) {
-                const float mid = 0.5f * (lo + hi);
-                const glm::vec2 at = uv0 + ray.uv_per_depth * mid;
-                const float msd = read.surface_depth(at, mid);
-                sample(MarchPhase::Binary, mid, at, msd);
-                if (mid >= msd) hi = mid;
-                else lo = mid;
-            }
-            depth_hit = hi;
+            depth_hit = halve_towards_crossing(prev_d, d);
         }
         hit_uv = uv0 + ray.uv_per_depth * depth_hit;
     } else {
@@ -344,16 +347,7 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
                 d = std::min(sd, 1.0f);
             }
             under = true;
-            float lo = prev_d, hi = d;
-            for (int i = 0; i < param("refine_steps"); ++i) {
-                const float mid = 0.5f * (lo + hi);
-                const glm::vec2 m = uv0 + ray.uv_per_depth * mid;
-                const float msd = read.surface_depth(m, mid);
-                sample(MarchPhase::Binary, mid, m, msd);
-                if (mid >= msd) hi = mid;
-                else lo = mid;
-            }
-            d = hi;
+            d = halve_towards_crossing(prev_d, d);
             at = uv0 + ray.uv_per_depth * d;
         }
         r.crossed = under || d < 1.0f;
