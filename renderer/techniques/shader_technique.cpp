@@ -59,6 +59,16 @@ ShaderTechnique::ShaderTechnique(Config config) : config_(std::move(config)), ba
             config_.programs.push_back(std::move(d));
         }
     }
+    if (config_.info.maps & kNeedsHeight) {
+        // Twins of every program for packed heights: the twin of program i is at packed_offset_ + i.
+        packed_offset_ = config_.programs.size();
+        for (size_t i = 0; i < packed_offset_; ++i) {
+            ProgramDesc d = config_.programs[i];
+            d.defines.push_back("RELIEF_HEIGHT_PACKED 1");
+            d.label += ".packed";
+            config_.programs.push_back(std::move(d));
+        }
+    }
 }
 
 void ShaderTechnique::expand_variants() {
@@ -146,15 +156,23 @@ std::uint64_t ShaderTechnique::triangles_estimate(const TechniqueScene& scene, c
 }
 
 void ShaderTechnique::build(const ShaderLibrary& shaders) {
+    library_ = shaders;
     built_.clear();
-    uniforms_.clear();
-    scene_uniforms_.clear();
-    for (const ProgramDesc& desc : config_.programs) {
-        built_.push_back(shaders.build(desc));
-        uniforms_.emplace_back(built_.back().id(), config_.bindings);
-        scene_uniforms_.push_back(prepare_scene_program(built_.back().id()));
-    }
+    built_.resize(config_.programs.size());
+    const size_t eager = packed_offset_ > 0 ? packed_offset_ : config_.programs.size();
+    for (size_t i = 0; i < eager; ++i) built_program(i);
     tess_vertex_limit_ = query_gl_info().max_tess_vertices_per_draw;
+}
+
+const ShaderTechnique::BuiltProgram& ShaderTechnique::built_program(size_t index) {
+    std::optional<BuiltProgram>& slot = built_.at(index);
+    if (!slot) {
+        gl::Program program = library_->build(config_.programs.at(index));
+        ParamUniforms uniforms(program.id(), config_.bindings);
+        const SceneProgramUniforms scene_uniforms = prepare_scene_program(program.id());
+        slot = BuiltProgram{std::move(program), std::move(uniforms), scene_uniforms};
+    }
+    return *slot;
 }
 
 std::vector<std::string> ShaderTechnique::inactive_uniforms() const {
@@ -162,7 +180,7 @@ std::vector<std::string> ShaderTechnique::inactive_uniforms() const {
     for (const ParamBinding& b : config_.bindings) {
         if (b.uniform.empty()) continue;
         bool active = false;
-        for (const ParamUniforms& u : uniforms_) active = active || u.location(b.key) >= 0;
+        for (const std::optional<BuiltProgram>& p : built_) active = active || (p && p->uniforms.location(b.key) >= 0);
         if (!active) out.push_back(b.key + " (" + b.uniform + ")");
     }
     return out;
@@ -187,8 +205,10 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     if (built_.empty()) throw Error(config_.info.id + ": draw() before build()");
     const bool wire = in.wire_color.a > 0.0f;
     const bool wire_pass = wire && config_.wire_pass;  // its own program, filled; else polygon line mode
-    const size_t index = program_index(in.params, wire_pass);
-    const GLuint program = built_.at(index).id();
+    const bool packed = packed_offset_ > 0 && in.scene.height_bits() > 16;
+    const size_t index = program_index(in.params, wire_pass) + (packed ? packed_offset_ : 0);
+    const BuiltProgram& built = built_program(index);
+    const GLuint program = built.program.id();
 
     const GpuMesh* mesh = &in.scene.gpu_mesh();
     if (config_.make_mesh) {
@@ -215,8 +235,8 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
                            config_.fetches_per_pixel(in.params), pane_fetch_budget());
     before_draw(in, *mesh, program);
     in.scene.bind_uniforms(in.width, in.height);
-    in.scene.bind_maps(program, config_.info.maps, scene_uniforms_.at(index));
-    uniforms_.at(index).apply(program, in.params);
+    in.scene.bind_maps(program, config_.info.maps, built.scene_uniforms);
+    built.uniforms.apply(program, in.params);
     PipelineState state = config_.state;
     const bool patches = config_.info.mesh_form == MeshForm::Patches;
     if (patches) state.patch_vertices = 3;

@@ -119,9 +119,18 @@ private:
     std::vector<const ParamSpec*> variant_params_;  ///< params with a define, in declaration order
     size_t variant_count_ = 1;                      ///< product of their value counts
     size_t wire_offset_ = 0;  ///< with a wire pass: where the wire twins start in config_.programs (0: none)
-    std::vector<gl::Program> built_;
-    std::vector<ParamUniforms> uniforms_;           ///< per built program
-    std::vector<SceneProgramUniforms> scene_uniforms_;  ///< per built program
+    /// Where the packed-height twins start in config_.programs (0: none, the technique reads no heights).
+    /// A scene whose heights are packed (24/32 bits, surface.glsl's RELIEF_HEIGHT_PACKED) is drawn with them.
+    size_t packed_offset_ = 0;
+    struct BuiltProgram {
+        gl::Program program;
+        ParamUniforms uniforms;
+        SceneProgramUniforms scene_uniforms;
+    };
+    /// Per config_.programs; the packed-height twins are built on first use (most scenes have 16-bit heights).
+    std::vector<std::optional<BuiltProgram>> built_;
+    std::optional<ShaderLibrary> library_;  ///< what build() was given, for the twins built later
+    const BuiltProgram& built_program(size_t index);
     /// The meshes of its own drawn lately, the last drawn first: two panes of one technique with different
     /// meshes (VS at two densities, the truth of two scenes) drawn in turn each frame would otherwise remake
     /// one mesh per draw. At most kOwnMeshesKept.

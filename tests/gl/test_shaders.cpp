@@ -34,6 +34,20 @@ TEST_P(ShaderPrograms, CompilesAndLinks) {
     try {
         const renderer::gl::Program p = lib.build(GetParam());
         EXPECT_NE(p.id(), 0u);
+        // Packed heights (24/32 bits) are read only by the ".packed" twins (surface.glsl, RELIEF_HEIGHT_PACKED):
+        // a branch on u_height_bits in every program, never taken at 16 bits, made llvmpipe's marches 2-4x
+        // slower. So u_height_bits is active in no other program, and in the twins, which read heights (or
+        // are programs too many), but for the fetch-count view's: some of them count reads whose values no
+        // output uses, which the compiler drops.
+        const std::string& label = GetParam().label;
+        const bool packed_twin = label.size() > 7 && label.compare(label.size() - 7, 7, ".packed") == 0;
+        const bool fetch_view = label.find(".fetches") != std::string::npos;
+        const GLint bits = glGetUniformLocation(p.id(), "u_height_bits");
+        if (!packed_twin) {
+            EXPECT_EQ(bits, -1) << label << " has the packed-height path";
+        } else if (!fetch_view) {
+            EXPECT_GE(bits, 0) << label << " reads no heights";
+        }
     } catch (const renderer::ShaderError& e) {
         FAIL() << e.what();
     }

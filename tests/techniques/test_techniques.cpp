@@ -225,7 +225,7 @@ TEST_F(Techniques, EveryBoundUniformIsActiveInSomeVariantOfItsProgram) {
     // The check can fail: a misspelt uniform is reported.
     renderer::ShaderTechnique::Config c;
     c.info = renderer::technique_info("bump");
-    c.programs = renderer::make_technique("bump")->programs();
+    c.programs = {renderer::make_technique("bump")->programs().front()};  // its base program, not its twins
     c.bindings = {{.key = "strength", .uniform = "u_bump_strenght"}};
     renderer::ShaderTechnique misspelt(std::move(c));
     misspelt.build(shaders);

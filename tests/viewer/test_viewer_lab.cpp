@@ -329,7 +329,7 @@ TEST_F(ViewerLab, TwoPanesOfOneTechniqueKeepTheirOwnMeshes) {
     int meshes_made = 0;
     renderer::ShaderTechnique::Config c;
     c.info = renderer::technique_info("vs");
-    c.programs = renderer::make_technique("vs")->programs();
+    c.programs = {renderer::make_technique("vs")->programs().front()};  // its base program, not its twins
     c.make_mesh = [&](const renderer::TechniqueSceneData& data, const ParamValues& v) {
         ++meshes_made;
         return data.make_mesh(v.get_int("density"));

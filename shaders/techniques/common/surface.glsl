@@ -10,6 +10,14 @@ layout(binding = RELIEF_TEX_NORMAL) uniform sampler2D normal_map;
 layout(binding = RELIEF_TEX_OBJECT_NORMAL) uniform sampler2D object_normal_map;
 
 uniform int u_height_bits;    // 8, 16: R8/R16, hardware-filtered; 24, 32: packed RGB(A)8 (seed 3.2), filtered here
+
+// The packed encodings get programs of their own (ShaderTechnique's ".packed" twins, chosen by the scene's
+// height bits) rather than a branch on u_height_bits: llvmpipe pays for the untaken packed branch and its
+// texel fetches on every height read, which made every march 2 to 4 times slower at 16 bits
+// (docs/BENCHMARKS.md, "The packed-height branch").
+#ifndef RELIEF_HEIGHT_PACKED
+#define RELIEF_HEIGHT_PACKED 0
+#endif
 uniform vec2 u_height_size;   // texels of one tile
 uniform vec2 u_uv_tiles;      // the height map repeats this often over the mesh's uv range
 uniform float u_height_scale; // s, world units
@@ -27,13 +35,16 @@ float packed_texel(ivec2 i) {
 
 // h in [0,1] at uv (tiles repeat), bilinear, level 0.
 float height_at(vec2 uv) {
-    if (u_height_bits <= 16) return textureLod(height_map, uv, 0.0).r;
+#if !RELIEF_HEIGHT_PACKED
+    return textureLod(height_map, uv, 0.0).r;
+#else
     vec2 x = uv * u_height_size - 0.5;
     vec2 f = fract(x);
     ivec2 i = ivec2(floor(x));
     float a = mix(packed_texel(i), packed_texel(i + ivec2(1, 0)), f.x);
     float b = mix(packed_texel(i + ivec2(0, 1)), packed_texel(i + ivec2(1, 1)), f.x);
     return mix(a, b, f.y);
+#endif
 }
 
 // Displacement without cracks (mesh/displacement.h): the normal every vertex at a position shares (zero
