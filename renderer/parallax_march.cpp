@@ -28,6 +28,7 @@ const char* march_phase_name(MarchPhase phase) {
         case MarchPhase::Refine: return "refine";
         case MarchPhase::Binary: return "binary";
         case MarchPhase::Cone: return "cone";
+        case MarchPhase::Surface: return "surface";
         case MarchPhase::Shadow: return "shadow";
     }
     return "?";
@@ -320,6 +321,7 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
         hit_uv = uv0 + ray.uv_per_depth * depth_hit;
     } else {
         const float ray_ratio = glm::length(ray.uv_per_depth);
+        const float stop_gap = values.find("stop_gap") ? float(values.get("stop_gap")) : 0.0f;
         float d = 0.0f, prev_d = 0.0f;
         glm::vec2 at = uv0;
         bool under = false;
@@ -328,8 +330,8 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
             const float sd = 1.0f - cone_texel.x + ray.bend * d * d;  // to the cone's apex: the texel's top
             const float gap = sd - d;
             sample(MarchPhase::Cone, d, at, sd);
-            if (gap <= 0.0f) {
-                under = true;
+            if (gap <= stop_gap) {
+                under = gap <= 0.0f;
                 break;
             }
             const float c = cone_texel.y;
@@ -339,15 +341,39 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
             if (d >= 1.0f) break;
         }
         if (id == "rcone") {
-            // as cone.frag: a ray still above the filtered surface steps to the depth under it
+            // as cone.frag: a ray still above the filtered surface steps to the depth under it, then the
+            // refinement: the secant through the bracket's two ends, or the halvings
             const float sd = read.surface_depth(at, d);
-            sample(MarchPhase::Cone, d, at, sd);
-            if (sd - d > 0.0f) {
-                prev_d = d;
-                d = std::min(sd, 1.0f);
+            sample(MarchPhase::Surface, d, at, sd);
+            if (values.get_int("refine") == 1) {
+                float lo = 0.0f, hi = 0.0f, above_lo = 0.0f, above_hi = 0.0f;
+                const auto read_end = [&](float depth) {
+                    const glm::vec2 end = uv0 + ray.uv_per_depth * depth;
+                    const float end_sd = read.surface_depth(end, depth);
+                    sample(MarchPhase::Surface, depth, end, end_sd);
+                    return end_sd - depth;
+                };
+                if (sd - d > 0.0f) {
+                    lo = d, above_lo = sd - d;
+                    hi = std::min(sd, 1.0f);
+                    above_hi = read_end(hi);
+                } else {
+                    hi = d, above_hi = sd - d;
+                    lo = prev_d;
+                    above_lo = read_end(lo);
+                }
+                const float t = above_lo - above_hi > 1e-6f ? above_lo / (above_lo - above_hi) : 1.0f;
+                d = mix(lo, hi, std::clamp(t, 0.0f, 1.0f));
+                sample(MarchPhase::Refine, d, uv0 + ray.uv_per_depth * d,
+                       mix(above_lo + lo, above_hi + hi, std::clamp(t, 0.0f, 1.0f)));
+            } else {
+                if (sd - d > 0.0f) {
+                    prev_d = d;
+                    d = std::min(sd, 1.0f);
+                }
+                d = halve_towards_crossing(prev_d, d);
             }
             under = true;
-            d = halve_towards_crossing(prev_d, d);
             at = uv0 + ray.uv_per_depth * d;
         }
         r.crossed = under || d < 1.0f;
@@ -434,8 +460,8 @@ maps::Image8 cross_section_plot(const MarchResult& r, const CrossSection& c, con
                                 int cell_height) {
     // One series list for both plots, so the legend (the first plot's names) holds for both and a series keeps
     // its colour; what does not apply to a plot is empty there.
-    const MarchPhase phases[] = {MarchPhase::Offset, MarchPhase::Linear, MarchPhase::Refine, MarchPhase::Binary,
-                                 MarchPhase::Cone};
+    const MarchPhase phases[] = {MarchPhase::Offset, MarchPhase::Linear, MarchPhase::Refine,
+                                 MarchPhase::Binary, MarchPhase::Cone,   MarchPhase::Surface};
     const auto series = [](std::string name, std::vector<double> x, std::vector<double> y, PlotStyle style) {
         return PlotSeries{.name = std::move(name), .y = std::move(y), .x = std::move(x), .style = style};
     };

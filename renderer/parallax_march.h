@@ -64,13 +64,13 @@ float bilinear_repeat(const maps::ImageF& image, glm::vec2 uv);
 float nearest_repeat(const maps::ImageF& image, glm::vec2 uv);
 
 enum class MarchPhase {
-    Offset,  ///< offset limiting's one read
-    Linear,  ///< the layer search (steep, POM, relief), its first sample at the polygon included
-    Refine,  ///< POM's line intersection between the last two samples (no read)
-    Binary,  ///< relief's and relaxed cone's halvings
-    Cone,    ///< a cone step (one cone-map read: the nearest texel's height and cone ratio; rcone's last step down: a
-             ///< height read)
-    Shadow,  ///< the shadow ray's samples towards the light
+    Offset,   ///< offset limiting's one read
+    Linear,   ///< the layer search (steep, POM, relief), its first sample at the polygon included
+    Refine,   ///< POM's line intersection between the last two samples (no read)
+    Binary,   ///< relief's and relaxed cone's halvings
+    Cone,     ///< a cone step (one cone-map read: the nearest texel's height and cone ratio)
+    Surface,  ///< a read of the filtered height after the cone steps: rcone's last step down, its secant's other end
+    Shadow,   ///< the shadow ray's samples towards the light
 };
 const char* march_phase_name(MarchPhase phase);
 

@@ -19,6 +19,7 @@ ImU32 phase_color(renderer::MarchPhase phase) {
         case renderer::MarchPhase::Refine: return IM_COL32(250, 210, 60, 255);
         case renderer::MarchPhase::Binary: return IM_COL32(220, 110, 230, 255);
         case renderer::MarchPhase::Cone: return IM_COL32(120, 255, 220, 255);
+        case renderer::MarchPhase::Surface: return IM_COL32(255, 150, 60, 255);
         case renderer::MarchPhase::Shadow: return IM_COL32(60, 160, 120, 255);
     }
     return IM_COL32_WHITE;

@@ -8,6 +8,7 @@
 #include "renderer/techniques/registry.h"
 #include "tests/support/golden.h"
 
+#include <cstdio>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -196,7 +197,7 @@ TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
                 for (const renderer::MarchSample& m : r.samples)
                     (m.phase == renderer::MarchPhase::Binary ? binary : steps) += 1;
                 ASSERT_EQ(binary, relaxed ? int(values.get("refine_steps")) : 0) << id << " " << x << "," << y;
-                // rcone's last step down is a Cone sample too (one bilinear read): every sample is one read.
+                // rcone's last step down is a Surface sample (one bilinear read): every sample is one read.
                 EXPECT_EQ(r.fetches, steps + binary + 4) << id << " " << x << "," << y;
                 const int loop_steps = relaxed ? steps - 1 : steps;
                 for (int i = 0; i < loop_steps; ++i) {
@@ -210,4 +211,75 @@ TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
         EXPECT_GT(checked, 100) << id;
         EXPECT_GT(off_apex, 0) << id << ": some steps are off their texel's centre, where the two heights differ";
     }
+}
+
+TEST(InspectPort, RelaxedConesSecantReadsTheBracketsEndsOnce) {
+    // refine=secant: after the cone steps, one read for the step down and one for the bracket's other end,
+    // then the secant point (a Refine sample, no read) between two ends on either side of the surface.
+    const PlaneScene s;
+    maps::ConeMapOptions o;
+    o.radius = renderer::TechniqueScene::kConeRadius;
+    o.relaxed = true;
+    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
+    renderer::MarchMaps maps = s.maps;
+    maps.cone_ratios = &cones;
+    ParamValues values = renderer::default_param_values().at("rcone");
+    values.set("refine", 1);
+    int checked = 0, close = 0;
+    for (int y = 2; y < 72; y += 5)
+        for (int x = 2; x < 96; x += 5) {
+            const auto f = s.at(x, y);
+            if (!f) continue;
+            const renderer::MarchResult r = renderer::march_pixel("rcone", values, *f, maps);
+            int cone = 0, surface = 0, refine = 0, other = 0;
+            for (const renderer::MarchSample& m : r.samples)
+                (m.phase == renderer::MarchPhase::Cone      ? cone
+                 : m.phase == renderer::MarchPhase::Surface ? surface
+                 : m.phase == renderer::MarchPhase::Refine  ? refine
+                                                            : other) += 1;
+            EXPECT_EQ(surface, 2) << x << "," << y;
+            EXPECT_EQ(refine, 1) << x << "," << y;
+            EXPECT_EQ(other, 0) << x << "," << y;
+            EXPECT_EQ(r.fetches, cone + surface + 4) << x << "," << y;
+            EXPECT_NEAR(r.hit_depth, r.samples.back().depth, 1e-6f);
+            if (r.true_found) close += r.error_texels < 0.5;
+            ++checked;
+        }
+    EXPECT_GT(checked, 100);
+    EXPECT_GE(close, int(0.9 * checked)) << close << " of " << checked << " within half a texel of the true hit";
+}
+
+TEST(InspectPort, ConeStepsStopWithinTheStopGapInsteadOfCreeping) {
+    // Dummer's cones never pass under the surface: without the stop gap a ray spends every step left closing
+    // in geometrically on a hit it never reaches. With it the ray stops within the gap (0.002 of s) above a
+    // texel's top, in far fewer steps, and lands as close.
+    const PlaneScene s;
+    maps::ConeMapOptions o;
+    o.radius = renderer::TechniqueScene::kConeRadius;
+    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
+    renderer::MarchMaps maps = s.maps;
+    maps.cone_ratios = &cones;
+    const ParamValues stopping = renderer::default_param_values().at("cone");
+    ParamValues creeping = stopping;
+    creeping.set("stop_gap", 0.0);
+    double reads_stopping = 0, reads_creeping = 0, error_stopping = 0, error_creeping = 0;
+    int n = 0;
+    for (int y = 2; y < 72; y += 3)
+        for (int x = 2; x < 96; x += 3) {
+            const auto f = s.at(x, y);
+            if (!f) continue;
+            const renderer::MarchResult a = renderer::march_pixel("cone", stopping, *f, maps);
+            const renderer::MarchResult b = renderer::march_pixel("cone", creeping, *f, maps);
+            if (!a.true_found || !b.true_found) continue;
+            reads_stopping += a.fetches - 4, reads_creeping += b.fetches - 4;  // less the shading's 4
+            error_stopping += a.error_texels, error_creeping += b.error_texels;
+            ++n;
+        }
+    ASSERT_GT(n, 300);
+    reads_stopping /= n, reads_creeping /= n, error_stopping /= n, error_creeping /= n;
+    // Measured: 5.7 vs 10.4 cone reads a pixel, mean error 0.307 vs 0.298 texels.
+    std::printf("cone reads per pixel %.2f (stop gap) vs %.2f (none), mean error %.4f vs %.4f texels\n", reads_stopping,
+                reads_creeping, error_stopping, error_creeping);
+    EXPECT_LT(reads_stopping, 0.65 * reads_creeping);
+    EXPECT_LT(error_stopping, error_creeping + 0.05);
 }

@@ -14,15 +14,39 @@ std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed)
     c.programs = {{.label = "technique." + c.info.id, .vertex = kMeshVertexShader, .fragment = "techniques/cone/cone.frag",
                    .defines = {std::string("CONE_RELAXED ") + (relaxed ? "1" : "0")}}};
     c.bindings = {{.key = "steps", .uniform = "u_cone_steps"},
+                  {.key = "stop_gap", .uniform = "u_stop_gap"},
                   {.key = "shadows", .define = "PARALLAX_SHADOWS"},
                   {.key = "shadow_steps", .uniform = "u_shadow_steps"},
                   {.key = "silhouette", .define = "PARALLAX_SILHOUETTE"}};
-    if (relaxed) c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
-    c.fetches_per_pixel = parallax::march_fetches_per_pixel;
+    if (relaxed) {
+        c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
+        c.bindings.push_back({.key = "refine", .define = "RCONE_SECANT"});
+    }
+    // The family's count, with the refinement the values choose: the secant's two reads, or the halvings.
+    c.fetches_per_pixel = [](const ParamValues& v) {
+        if (!v.find("refine")) return parallax::march_fetches_per_pixel(v);
+        ParamValues own = v;
+        if (v.get_int("refine") == 1) own.set("refine_steps", 1);
+        return parallax::march_fetches_per_pixel(own);
+    };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
 
 }  // namespace
+
+/// Both cone techniques' early stop (cone.frag).
+ParamSpec stop_gap_param() {
+    return {.key = "stop_gap",
+            .label = "Stop gap",
+            .type = ParamType::Float,
+            .default_value = 0.002,
+            .min = 0.0,
+            .max = 0.05,
+            .step = 0.001,
+            .help =
+                "stop stepping when the ray is this close above a texel's top (units of the height scale); 0: "
+                "only when it reaches or passes it"};
+}
 
 TechniqueInfo cone_info() {
     TechniqueInfo i;
@@ -33,11 +57,19 @@ TechniqueInfo cone_info() {
         "A cone map stores, for every texel, the widest upward cone from its top that no relief rises into. The "
         "view ray reads it and jumps straight to that cone's boundary: long jumps over open space, short ones near "
         "walls, and it never passes under the surface, so there is no overshoot and no stair-stepping. It closes in "
-        "on the hit from above and never quite reaches it, so the few last steps are spent creeping. The map costs "
+        "on the hit from above and never quite reaches it, so it stops once the ray is within the stop gap above "
+        "the surface instead of creeping on until its steps run out. The map costs "
         "a pre-pass (the cone search); it holds each texel's height beside its cone, so a step is one texture read, "
         "measured to the cone's tip, the top of the nearest texel.";
-    i.params = {{.key = "steps", .label = "Cone steps", .type = ParamType::Int, .default_value = 24, .min = 1, .max = 256, .step = 1,
-                 .help = "cone steps along the view ray"}};
+    i.params = {{.key = "steps",
+                 .label = "Cone steps",
+                 .type = ParamType::Int,
+                 .default_value = 24,
+                 .min = 1,
+                 .max = 256,
+                 .step = 1,
+                 .help = "cone steps along the view ray"},
+                stop_gap_param()};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight | kNeedsConeMap;
     return i;
@@ -54,7 +86,8 @@ TechniqueInfo rcone_info() {
         "surface, but then the crossing lies within the last jump and a short binary search finds it. Like cone "
         "stepping it only creeps towards a floor or along a slope the ray grazes (each jump ends above its cone's "
         "tip), so a ray still above the surface after its steps takes one more, straight down to the depth under "
-        "it, which lands on a flat floor exactly; that step and the search read the filtered height. The price is "
+        "it, which lands on a flat floor exactly; that step and the search read the filtered height. The search "
+        "may be Policarpo's halvings or one secant step, as POM's (cheaper, nearly as exact). The price is "
         "the cone map's longer pre-pass; a step is one read (the texel's height and its cone, in one map).";
     i.params = {
         {.key = "steps",
@@ -72,7 +105,15 @@ TechniqueInfo rcone_info() {
          .min = 0,
          .max = 16,
          .step = 1,
-         .help = "halvings of the last step"},
+         .help = "binary refinement: halvings of the last step"},
+        {.key = "refine",
+         .label = "Refinement",
+         .type = ParamType::Choice,
+         .default_value = 0,
+         .choices = {"binary", "secant"},
+         .help = "binary: halve the last step towards the crossing (Policarpo and Oliveira); secant: one straight line "
+                 "between the last step's ends, two reads, as POM's refinement"},
+        stop_gap_param(),
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight | kNeedsRelaxedConeMap;

@@ -8,6 +8,8 @@
 //   Dummer's cones contain no relief: the ray never passes under the surface and closes in on it from above.
 //   Relaxed cones may contain relief but no second crossing: the ray may step under the surface once, and a
 //   binary search over that last step finds the crossing.
+// Both stop early when the ray is within u_stop_gap (units of s) above a texel's top: Dummer's cones otherwise
+// creep on towards a hit they never reach, spending every remaining step (all 24 at the defaults) on it.
 // The march runs from the polygon (h = 1) down to depth s (h = 0), as the parallax family's (height convention).
 #include "common/lighting.glsl"
 #include "techniques/common/surface.glsl"
@@ -19,11 +21,15 @@
 #ifndef CONE_RELAXED
 #define CONE_RELAXED 0
 #endif
+#ifndef RCONE_SECANT
+#define RCONE_SECANT 0  // relaxed cones' refinement: 0 halvings (Policarpo & Oliveira), 1 one secant step (as POM)
+#endif
 
 layout(binding = RELIEF_TEX_CONE) uniform sampler2D cone_map;  // r: the texel's height, g: its cone ratio; GL_NEAREST, repeating
 
 uniform int u_cone_steps;
 uniform int u_refine_steps;
+uniform float u_stop_gap;
 
 void main() {
     ParallaxRay ray = parallax_ray();
@@ -34,7 +40,7 @@ void main() {
         vec2 cone = texture(cone_map, uv).rg;
         g_fetches += 1;
         float gap = 1.0 - cone.r + g_bend * d * d - d;  // > 0: the ray is above the cone's apex
-        if (gap <= 0.0) break;
+        if (gap <= u_stop_gap) break;
         float c = cone.g;
         prev_d = d;
         d = min(d + c * gap / (c + ray_ratio), 1.0);
@@ -42,14 +48,30 @@ void main() {
         if (d >= 1.0) break;
     }
 #if CONE_RELAXED
-    // The last step may have passed under the surface, but only once: halve it towards the crossing. A ray
-    // still above the filtered surface takes one more step first, straight to the depth under it: its steps
-    // ran out, or it reached its texel's top (the apex) but not the bilinear height there, which may lie up to
-    // half a texel away. Cone steps close in on a flat floor only geometrically (each ends above its cone's
-    // apex, so never below a floor at the apex's level), and this step lands on such a floor; under a floor
-    // that rises ahead it has passed the crossing, which the halvings find; above one that falls ahead they
-    // return its end, short of the hit as POM's layers are.
+    // The last step may have passed under the surface, but only once: the crossing lies in it. A ray still
+    // above the filtered surface takes one more step first, straight to the depth under it: its steps ran
+    // out, or it stopped within the stop gap above its texel's top (the apex) but not at the bilinear height
+    // there, which may lie up to half a texel away. Cone steps close in on a flat floor only geometrically
+    // (each ends above its cone's apex, so never below a floor at the apex's level), and this step lands on
+    // such a floor; under a floor that rises ahead it has passed the crossing, which the refinement finds;
+    // above one that falls ahead the refinement returns its end, short of the hit as POM's layers are.
     float sd = surface_depth(uv, d);
+#if RCONE_SECANT
+    // The bracket's two ends with the ray's height over the surface at each (> 0 above, <= 0 under): the
+    // read just made and one more, then the straight line between them, as POM's refinement.
+    float lo, hi, above_lo, above_hi;
+    if (sd - d > 0.0) {
+        lo = d, above_lo = sd - d;
+        hi = min(sd, 1.0);
+        above_hi = surface_depth(fs_in.uv + ray.uv_per_depth * hi, hi) - hi;
+    } else {
+        hi = d, above_hi = sd - d;
+        lo = prev_d;
+        above_lo = surface_depth(fs_in.uv + ray.uv_per_depth * lo, lo) - lo;
+    }
+    float t = above_lo - above_hi > 1e-6 ? above_lo / (above_lo - above_hi) : 1.0;
+    d = mix(lo, hi, clamp(t, 0.0, 1.0));
+#else
     if (sd - d > 0.0) {
         prev_d = d;
         d = min(sd, 1.0);
@@ -60,6 +82,7 @@ void main() {
         if (mid >= surface_depth(fs_in.uv + ray.uv_per_depth * mid, mid)) hi = mid; else lo = mid;
     }
     d = hi;
+#endif
     uv = fs_in.uv + ray.uv_per_depth * d;
 #endif
 #if PARALLAX_SILHOUETTE
