@@ -23,6 +23,8 @@ public:
 
     /// Builds once; returns ready().
     bool ensure_built();
+    /// ensure_built() has been called (ready() or not).
+    bool built() const { return built_; }
     const renderer::TechniqueInfo& info() const { return info_; }
     const std::string& id() const { return info_.id; }
     bool ready() const { return bool(technique_); }

@@ -53,7 +53,12 @@ renderer::TechniqueSceneData prepare_scene(const SceneJobs::SceneInputs& in, Job
                  : renderer::prepare_technique_scene(in.builtin_name, in.scene_params, in.maps, in.maps_ahead);
     for (const auto& [id, values] : in.pane_values) {
         if (control.cancelled()) throw Cancelled{};
-        std::optional<renderer::Technique::PreparedMesh> m = renderer::make_technique(id)->prepare_mesh(data, values);
+        const std::unique_ptr<renderer::Technique> technique = renderer::make_technique(id);
+        // Once per mesh: two panes may draw one (the truth pane and the heat map's reference).
+        if (const std::optional<std::string> key = technique->prepared_mesh_key(data, values);
+            key && data.prepared_meshes.count(*key))
+            continue;
+        std::optional<renderer::Technique::PreparedMesh> m = technique->prepare_mesh(data, values);
         if (m) data.prepared_meshes[m->key] = std::move(m->mesh);
     }
     return data;

@@ -334,11 +334,14 @@ void Viewer::remove_pane(size_t index) {
     rebuild_panes();
 }
 
-ParamValues Viewer::drawn_values_for(const TechniquePane& t, const std::string& values_key) const {
+ParamValues Viewer::drawn_values_for(const TechniquePane& t, const std::string& values_key, bool* settled) const {
     // The truth is never coarser than the finest pane beside it (issue 11 item 1, as renderer::render_pane_jobs
     // does): its min_triangles is raised to the largest triangle estimate of the other panes' last draws.
     // A pane's estimate for its current values where it is known without making a mesh (it draws the scene's
-    // mesh, or its own is prepared), else that of its last draw.
+    // mesh, or its own is prepared), else that of its last draw. A pane with neither has no scene to estimate in
+    // yet, is not built yet or waits for its own mesh (a failed build or scene counts 0): the raise is not known,
+    // and a truth mesh made meanwhile would be made again once it is (start-up made the truth twice so).
+    if (settled) *settled = true;
     const ParamValues& values = values_.at(values_key);
     if (!t.info().is_ground_truth) return values;
     std::uint64_t finest = 0;
@@ -346,7 +349,10 @@ ParamValues Viewer::drawn_values_for(const TechniquePane& t, const std::string& 
         if (p.source->info().is_ground_truth) continue;
         const renderer::TechniqueScene* scene = scene_.scene_for(p.scene_key);
         const std::uint64_t now = scene ? p.source->triangles_estimate(*scene, values_.at(p.values_key)) : 0;
-        finest = std::max(finest, now ? now : p.triangles_estimate);
+        const std::uint64_t estimate = now ? now : p.triangles_estimate;
+        const bool pending = scene_.scene_pending(p.scene_key) || !p.source->built() || (scene && p.source->ready());
+        if (!estimate && settled && pending) *settled = false;
+        finest = std::max(finest, estimate);
     }
     return renderer::truth_values_at_least(values, finest);
 }
@@ -357,7 +363,7 @@ std::vector<ShownPane> Viewer::shown_techniques() const {
         ShownPane s;
         s.technique = p.source;
         s.values_key = p.values_key;
-        s.values = drawn_values_for(*p.source, p.values_key);
+        s.values = drawn_values_for(*p.source, p.values_key, &s.values_settled);
         s.scene_key = p.scene_key;
         if (!p.scene_key.empty()) s.scene_values = pane_scene_values_.at(p.values_key);
         shown.push_back(std::move(s));
@@ -367,7 +373,7 @@ std::vector<ShownPane> Viewer::shown_techniques() const {
         ShownPane s;
         s.technique = truth;
         s.values_key = truth->id();
-        s.values = drawn_values_for(*truth, truth->id());
+        s.values = drawn_values_for(*truth, truth->id(), &s.values_settled);
         shown.push_back(std::move(s));
     }
     return shown;
@@ -493,6 +499,10 @@ void Viewer::frame(const FrameInput& in) {
     if (settings_.panes != synced_panes_) rebuild_panes();
     else sync_pane_texts();                               // this frame's labels show the panel's edits
     if (!first_frame) scene_.update(shown_techniques());  // a change made in the panels (deterministic: shown at once)
+    // The panes' programs before the values their meshes are made for: the truth's raise needs the other
+    // panes' estimates (update_pane_meshes builds every shown pane anyway, in order).
+    if (scene_.technique_scene())
+        for (Pane& p : pane_renderer_.panes()) p.source->ensure_built();
     scene_.update_pane_meshes(shown_techniques());
 
     const renderer::SceneView view = scene_view();

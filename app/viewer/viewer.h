@@ -161,7 +161,8 @@ public:
 private:
     std::vector<ShownPane> shown_techniques() const;  ///< the panes (in order), then the heat map's truth
     /// The values `values_key`'s pane of technique `t` draws with: the truth's raised to the finest pane's.
-    ParamValues drawn_values_for(const TechniquePane& t, const std::string& values_key) const;
+    /// `settled` (may be null): false while that raise is not known yet (ShownPane::values_settled).
+    ParamValues drawn_values_for(const TechniquePane& t, const std::string& values_key, bool* settled) const;
     void load_map(MapSlot kind, const std::string& path);  ///< into its slot, remembered in the settings
     renderer::SceneView scene_view() const;
 

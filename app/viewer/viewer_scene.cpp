@@ -81,7 +81,7 @@ SceneJobs::SceneInputs ViewerScene::scene_inputs(const ParamValues& scene_values
     inputs.maps_ahead = renderer::kNeedsNoMaps;
     for (const ShownPane& p : panes) {
         inputs.maps_ahead |= p.technique->info().maps;
-        inputs.pane_values.emplace_back(p.technique->id(), p.values);
+        if (p.values_settled) inputs.pane_values.emplace_back(p.technique->id(), p.values);
     }
     if (!mesh_is_builtin_) inputs.model = std::make_shared<const mesh::Mesh>(mesh_);
     inputs.builtin_name = ctx_.mesh_name;
@@ -213,7 +213,7 @@ void ViewerScene::update_pane_meshes(const std::vector<ShownPane>& shown) {
     }
     for (const ShownPane& p : shown) {
         TechniquePane* t = p.technique;
-        if (!t->ensure_built()) continue;
+        if (!t->ensure_built() || !p.values_settled) continue;
         const renderer::TechniqueScene* scene = scene_for(p.scene_key);
         if (!scene) continue;  // its own scene is still being made
         const std::string& id = t->id();

@@ -28,6 +28,10 @@ struct ShownPane {
     /// What it draws with: Context::values at values_key, except that the ground truth's min_triangles is raised
     /// to the finest displacement pane's triangles (renderer::truth_values_at_least, as relief render does).
     ParamValues values;
+    /// False while `values` wait on what is not known yet: the truth's raise before every other pane's triangle
+    /// estimate is (at start-up: no scene to estimate in, programs not built). Its own mesh is not made for
+    /// them, neither with the scene nor alone; the pane waits for the values it will keep.
+    bool values_settled = true;
     /// "": the base scene (the "scene" values). Else the text of the pane's own scene values (`scene_values`):
     /// it draws in a scene of its own, made from the base scene's mesh and maps, shared by every pane whose scene
     /// values are the same (as renderer::VariantPaneSet does).
@@ -80,6 +84,10 @@ public:
     /// The scene a pane of ShownPane::scene_key draws in: the base scene for "", else the pane's own (null
     /// until it is first made, or when it failed).
     renderer::TechniqueScene* scene_for(const std::string& scene_key) const;
+    /// That scene has not been made yet (scene_for null for now; after a failed preparation it is null for good).
+    bool scene_pending(const std::string& scene_key) const {
+        return scene_key.empty() ? !ready_ : !variants_.count(scene_key);
+    }
     /// The panes' own scenes now held (the base scene not counted).
     size_t variant_scene_count() const { return variants_.size(); }
     /// A scene of a pane's own is being made.

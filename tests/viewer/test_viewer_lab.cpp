@@ -10,10 +10,11 @@
 #include "renderer/render_target.h"
 #include "renderer/techniques/registry.h"
 #include "renderer/techniques/shader_technique.h"
+#include "renderer/techniques/truth/truth.h"
 #include "tests/support/gl_test.h"
-#include "tests/support/viewer_panes.h"
 #include "tests/support/run_command.h"
 #include "tests/support/test_paths.h"
+#include "tests/support/viewer_panes.h"
 
 #include <dlfcn.h>
 
@@ -197,6 +198,42 @@ TEST_F(ViewerLab, TruthIsAtLeastAsFineAsTheFinestPane) {
     EXPECT_EQ(vs4.triangles, 2u * 64 * 64);
     EXPECT_EQ(viewer.scene().drawn_values().at("truth").get("min_triangles"), double(vs4.triangles_estimate));
     EXPECT_LT(viewer.panes()[1].triangles, 524288u) << "the truth's own sampling of the 128^2 map again";
+}
+
+// The truth's mesh is made once at start-up, with the raised min_triangles, whether the viewer waits for its jobs
+// or not and with the heat map's reference beside the truth pane. Before: the first scene job made it before any
+// pane had an estimate (min_triangles as the user set it), and the raise made it again a frame later; with the
+// heat map the scene job made it once for the pane and once more for the reference.
+TEST_F(ViewerLab, StartUpMakesTheTruthMeshOnce) {
+    for (const bool waits : {true, false})
+        for (const bool heat_map : {false, true}) {
+            SCOPED_TRACE(std::string(waits ? "waiting for the jobs" : "jobs in the background") +
+                         (heat_map ? ", heat map" : ""));
+            HeadlessHost host(192, 96);
+            ViewerOptions o = options({"vs:density=8", "truth"});
+            o.deterministic = waits;
+            o.parameter_overrides = {"scene.map_size=64", "truth.refine_rounds=0"};
+            const std::uint64_t before = renderer::truth_meshes_made();
+            Viewer viewer(o, library);
+            viewer.edit_settings().ui_visible = false;
+            viewer.edit_settings().error_heat_map = heat_map;  // its reference draws the truth pane's mesh too
+            for (int i = 0;
+                 i < 3000 && (i < 4 || viewer.busy() || viewer.scene().preparing() || !viewer.complete_frame_drawn());
+                 ++i) {
+                host.render(viewer);
+                if (!waits) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            }
+            for (int i = 0; i < 3; ++i) host.render(viewer);  // a raise after the panes' first draws would show here
+            ASSERT_TRUE(viewer.complete_frame_drawn());
+            ASSERT_FALSE(viewer.busy());
+            const Pane &vs = viewer.panes()[0], &truth = viewer.panes()[1];
+            ASSERT_GT(vs.triangles_estimate, 0u);
+            EXPECT_EQ(viewer.scene().drawn_values().at("truth").get("min_triangles"), double(vs.triangles_estimate))
+                << "drawn with the raise";
+            EXPECT_GE(truth.triangles, vs.triangles);
+            EXPECT_EQ(vs.error.measured, heat_map);
+            EXPECT_EQ(renderer::truth_meshes_made() - before, 1u) << "one truth mesh made at start-up";
+        }
 }
 
 // F11 captures a frame with RenderDoc when RenderDoc is in the process; without it, one message says how to

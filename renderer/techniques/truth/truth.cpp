@@ -15,6 +15,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -132,9 +133,14 @@ glm::vec3 rotate_as(glm::vec3 a, glm::vec3 b, glm::vec3 v) {
     if (d <= -0.999f) return v;
     return v * d + glm::cross(c, v) + c * (glm::dot(c, v) / (1.0f + d));
 }
+
+std::atomic<std::uint64_t> meshes_made{0};  ///< truth_meshes_made()
 }  // namespace
 
+std::uint64_t truth_meshes_made() { return meshes_made.load(); }
+
 TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& values) {
+    ++meshes_made;
     TruthSampling plan = plan_truth_sampling(scene, values);
     // Subdivided as the dense meshes are (TechniqueSceneData::make_mesh: linear, the base's displacement data
     // interpolated), so the truth is the surface tessellation converges to.

@@ -56,6 +56,9 @@ struct TruthMesh {
 /// the height convention (shaders/common/height_convention.h) with the scene's heights along the shared
 /// displacement normals, and vertex normals recomputed from the displaced triangles.
 TruthMesh make_truth_mesh(const TechniqueSceneData& scene, const ParamValues& truth_values);
+/// How many truth meshes make_truth_mesh has made in this process (any thread): the viewer's tests count the
+/// meshes a start-up makes with it.
+std::uint64_t truth_meshes_made();
 inline mesh::Mesh make_displaced_truth_mesh(const TechniqueSceneData& scene, const ParamValues& truth_values) {
     return make_truth_mesh(scene, truth_values).mesh;
 }
