@@ -29,10 +29,11 @@
 
 namespace relief::viewer {
 
-/// One shown pane.
-/// The wireframe overlay's colour (sRGB), for the base mesh and for the triangles a technique generated.
-inline constexpr glm::vec3 kWireframeColor{0.95f, 0.85f, 0.25f};
+/// The wireframe overlay's colour (sRGB), for the base mesh and for the triangles a technique generated: the one
+/// `relief render --wireframe` draws with.
+inline constexpr glm::vec3 kWireframeColor = renderer::kPaneWireColor;
 
+/// One shown pane.
 struct Pane {
     TechniquePane* source = nullptr;
     /// Its values in PaneFrame::drawn_values: the technique id, "id#2", "id#3" for the copies of a technique.
