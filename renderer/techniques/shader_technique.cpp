@@ -170,7 +170,8 @@ const ShaderTechnique::BuiltProgram& ShaderTechnique::built_program(size_t index
         gl::Program program = library_->build(config_.programs.at(index));
         ParamUniforms uniforms(program.id(), config_.bindings);
         const SceneProgramUniforms scene_uniforms = prepare_scene_program(program.id());
-        slot = BuiltProgram{std::move(program), std::move(uniforms), scene_uniforms};
+        const GLint wire_color = glGetUniformLocation(program.id(), "u_wire_color");
+        slot = BuiltProgram{std::move(program), std::move(uniforms), scene_uniforms, wire_color};
     }
     return *slot;
 }
@@ -251,8 +252,7 @@ DrawStats ShaderTechnique::draw(const DrawInputs& in) {
     }
     glUseProgram(program);
     // Set on every draw: a program keeps its uniforms, and the next picture must not come out as lines' colour.
-    glUniform4f(glGetUniformLocation(program, "u_wire_color"), in.wire_color.r, in.wire_color.g, in.wire_color.b,
-                in.wire_color.a);
+    glUniform4f(built.wire_color, in.wire_color.r, in.wire_color.g, in.wire_color.b, in.wire_color.a);
     if (patches && tess_vertex_limit_ > 0) {
         // Split so no draw generates more vertices than the driver indexes (see GlInfo).
         const double level = config_.max_patch_level ? config_.max_patch_level(in.params) : 64.0;

@@ -126,6 +126,7 @@ private:
         gl::Program program;
         ParamUniforms uniforms;
         SceneProgramUniforms scene_uniforms;
+        GLint wire_color = -1;  ///< u_wire_color (-1: not active there)
     };
     /// Per config_.programs; the packed-height twins are built on first use (most scenes have 16-bit heights).
     std::vector<std::optional<BuiltProgram>> built_;
