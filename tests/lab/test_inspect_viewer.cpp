@@ -8,6 +8,7 @@
 #include "maps/image_io.h"
 #include "shaders/techniques/common/fetch_view.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/pixel_counts.h"
 #include "tests/support/test_paths.h"
 
 using namespace relief;
@@ -110,11 +111,8 @@ TEST_F(InspectViewer, FetchCountViewColoursEachPixelByTheShadersReads) {
                                                        x, y, frame.camera_position, frame.light_vector);
             if (!f) continue;
             const int n = renderer::march_pixel("pom", viewer.edit_values("pom"), *f, maps).fetches;
-            const glm::vec3 c = shader::fetch_ramp_srgb(float(n)) * 255.0f;
-            bool close = true;
-            for (int k = 0; k < 3; ++k) close &= std::abs(float(img.at(x, y, k)) - c[k]) <= 3.0f;
             ++checked;
-            matching += close;
+            matching += test::pixel_near(img, x, y, shader::fetch_ramp_srgb(float(n)) * 255.0f, 3.0f);
             distinct += n != last;
             last = n;
         }

@@ -10,9 +10,7 @@
 #include "renderer/shader_loader.h"
 #include "renderer/techniques/registry.h"
 #include "tests/support/gl_test.h"
-
-#include <algorithm>
-#include <cmath>
+#include "tests/support/pixel_counts.h"
 
 using namespace relief;
 
@@ -22,33 +20,16 @@ class TechniqueWireframe : public test::GlTest {};
 
 constexpr int kSize = 128;
 
-bool is_wire(const maps::Image8& img, int x, int y) {
-    for (int c = 0; c < 3; ++c)
-        if (std::abs(int(img.at(x, y, c)) - int(std::lround(renderer::kPaneWireColor[c] * 255.0f))) > 2) return false;
-    return true;
-}
+/// The wire colour's codes, matched within 2 codes per channel.
+const glm::vec3 kWire = test::srgb_codes(renderer::kPaneWireColor);
+constexpr float kWireTolerance = 2.0f;
 
 /// Runs of wire pixels along row y strictly inside the covered span (the quad's own border edges left out).
-int inner_wire_runs(const maps::Image8& img, int y) {
-    int first = -1, last = -1;
-    for (int x = 0; x < img.width; ++x)
-        if (img.at(x, y, 3) > 0) first = first < 0 ? x : first, last = x;
-    int runs = 0;
-    bool in_run = true;  // a run touching the span's start is the border edge
-    for (int x = first; x <= last && first >= 0; ++x) {
-        const bool wire = is_wire(img, x, y);
-        if (wire && !in_run) ++runs;
-        in_run = wire;
-    }
-    return std::max(runs - (in_run ? 1 : 0), 0);  // a run reaching the span's end is the other border edge
-}
+int inner_wire_runs(const maps::Image8& img, int y) { return test::inner_line_runs(img, y, kWire, kWireTolerance); }
 
 /// Wire pixels where the picture shows the background (alpha 0).
 int wire_over_background(const maps::Image8& img) {
-    int n = 0;
-    for (int y = 0; y < img.height; ++y)
-        for (int x = 0; x < img.width; ++x) n += img.at(x, y, 3) == 0 && is_wire(img, x, y);
-    return n;
+    return test::count_pixels_near_over_background(img, kWire, kWireTolerance);
 }
 
 }  // namespace
@@ -119,9 +100,7 @@ TEST_F(TechniqueWireframe, LinesLieOnTheDisplacedSurface) {
     o.wire_color = glm::vec4(renderer::kPaneWireColor, 1.0f);
     const renderer::PaneSet lined = renderer::render_pane_jobs(jobs, renderer::PaneJob{}, o);
     for (size_t i = 0; i < ids.size(); ++i) {
-        int wire = 0;
-        for (int y = 0; y < kSize; ++y)
-            for (int x = 0; x < kSize; ++x) wire += is_wire(lined.panes[i].image, x, y);
+        const int wire = test::count_pixels_near(lined.panes[i].image, kWire, kWireTolerance);
         EXPECT_GT(wire, kSize * kSize / 10) << ids[i] << ": its lines are drawn";
         EXPECT_EQ(wire_over_background(lined.panes[i].image), 0) << ids[i] << ": lines only on the displaced surface";
     }

@@ -5,10 +5,9 @@
 #include "app/viewer/hosts.h"
 #include "app/viewer/viewer.h"
 #include "tests/support/gl_test.h"
+#include "tests/support/pixel_counts.h"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
 
 using namespace relief;
 using namespace relief::viewer;
@@ -22,14 +21,7 @@ protected:
 
 /// Pixels of `image` inside [x0, x1) with the wireframe colour (within 2 codes per channel).
 int wire_pixels(const maps::Image8& image, int x0, int x1) {
-    const int r = int(std::lround(kWireframeColor.r * 255.0f)), g = int(std::lround(kWireframeColor.g * 255.0f)),
-              b = int(std::lround(kWireframeColor.b * 255.0f));
-    int n = 0;
-    for (int y = 0; y < image.height; ++y)
-        for (int x = x0; x < x1; ++x)
-            n += std::abs(image.at(x, y, 0) - r) <= 2 && std::abs(image.at(x, y, 1) - g) <= 2 &&
-                 std::abs(image.at(x, y, 2) - b) <= 2;
-    return n;
+    return test::count_pixels_near(image, test::srgb_codes(kWireframeColor), 2.0f, x0, x1);
 }
 
 }  // namespace
