@@ -5,7 +5,7 @@ relief_add_library(relief_viewer
   SOURCES viewer/cameras.cpp viewer/view_cameras.cpp viewer/map_slots.cpp viewer/settings.cpp viewer/frame_stats.cpp viewer/hot_program.cpp
           viewer/map_textures.cpp viewer/map_generator.cpp viewer/param_controls.cpp viewer/pane_source.cpp viewer/viewer.cpp viewer/viewer_ui.cpp viewer/scene_jobs.cpp viewer/viewer_scene.cpp viewer/pane_renderer.cpp viewer/basis_angle_pane.cpp
           viewer/bake_jobs.cpp viewer/bake_panel.cpp viewer/inspector_panel.cpp
-          viewer/headless_host.cpp viewer/window_loop.cpp
+          viewer/imgui_context.cpp viewer/headless_host.cpp viewer/window_loop.cpp
   DEPS relief_renderer relief_maps relief_mesh relief_bake PkgConfig::IMGUI glfw nlohmann_json::nlohmann_json Threads::Threads)
 relief_add_library(relief_app_lib
   SOURCES

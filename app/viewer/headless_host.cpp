@@ -9,40 +9,18 @@
 namespace relief::viewer {
 
 struct HeadlessHost::Impl {
-    ImGuiContext* context = nullptr;
+    ViewerImGuiContext imgui;  // the OpenGL3 backend only: no window, no GLFW
     renderer::RenderTarget target;
 };
 
-void apply_viewer_style() {
-    ImGui::StyleColorsDark();
-    ImGuiStyle& style = ImGui::GetStyle();
-    style.WindowRounding = 0.0f;
-    style.FrameRounding = 3.0f;
-    style.GrabRounding = 3.0f;
-    style.WindowBorderSize = 0.0f;
-    style.ItemSpacing = ImVec2(6.0f, 5.0f);
-    style.Colors[ImGuiCol_WindowBg] = ImVec4(0.09f, 0.10f, 0.12f, 0.97f);
-    style.Colors[ImGuiCol_Header] = ImVec4(0.20f, 0.30f, 0.45f, 0.85f);
-}
-
 HeadlessHost::HeadlessHost(int width, int height) : width_(width), height_(height), impl_(std::make_unique<Impl>()) {
-    IMGUI_CHECKVERSION();
-    impl_->context = ImGui::CreateContext();
-    ImGui::SetCurrentContext(impl_->context);
-    ImGui::GetIO().IniFilename = nullptr;  // settings live in the viewer's JSON, not imgui.ini
-    apply_viewer_style();
-    ImGui_ImplOpenGL3_Init("#version 450");
     impl_->target = renderer::RenderTarget(width, height, "viewer.headless");
 }
 
-HeadlessHost::~HeadlessHost() {
-    ImGui::SetCurrentContext(impl_->context);
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui::DestroyContext(impl_->context);
-}
+HeadlessHost::~HeadlessHost() = default;
 
 maps::Image8 HeadlessHost::render(Viewer& viewer, FrameInput input) {
-    ImGui::SetCurrentContext(impl_->context);
+    impl_->imgui.make_current();
     ImGuiIO& io = ImGui::GetIO();
     io.DisplaySize = ImVec2(float(width_), float(height_));
     io.DeltaTime = float(input.dt_seconds > 0 ? input.dt_seconds : 1.0 / 60.0);
@@ -64,7 +42,7 @@ maps::Image8 HeadlessHost::render(Viewer& viewer, FrameInput input) {
 }
 
 void HeadlessHost::render_minimised(Viewer& viewer) {
-    ImGui::SetCurrentContext(impl_->context);
+    impl_->imgui.make_current();
     ImGui::GetIO().DisplaySize = ImVec2(0.0f, 0.0f);
     ImGui::GetIO().DeltaTime = 1.0f / 60.0f;
     ImGui_ImplOpenGL3_NewFrame();

@@ -12,6 +12,9 @@
 #include <optional>
 #include <string>
 
+struct GLFWwindow;
+struct ImGuiContext;
+
 namespace relief::viewer {
 
 struct WindowRunOptions {
@@ -53,5 +56,22 @@ private:
 
 /// Relief's ImGui look (dark, rounded, readable at 1280x720); both hosts use it.
 void apply_viewer_style();
+
+/// The ImGui context of a host, set up alike for both: IMGUI_CHECKVERSION, no imgui.ini (the settings live in
+/// the viewer's JSON), apply_viewer_style, the OpenGL3 backend (GLSL 450) and, given a window, the GLFW backend
+/// for its input. Current once made; the backends are shut down with it. Needs a current GL context.
+class ViewerImGuiContext {
+public:
+    explicit ViewerImGuiContext(GLFWwindow* window = nullptr);
+    ~ViewerImGuiContext();
+    ViewerImGuiContext(const ViewerImGuiContext&) = delete;
+    ViewerImGuiContext& operator=(const ViewerImGuiContext&) = delete;
+    /// Makes it ImGui's current context (a test may hold several hosts).
+    void make_current() const;
+
+private:
+    ImGuiContext* context_ = nullptr;
+    GLFWwindow* window_ = nullptr;
+};
 
 }  // namespace relief::viewer

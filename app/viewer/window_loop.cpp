@@ -42,29 +42,6 @@ std::string timestamped_screenshot_path() {
     return name;
 }
 
-// ImGui's backends are global per ImGui context; this keeps their setup and teardown paired.
-class ImGuiWindowBackends {
-public:
-    explicit ImGuiWindowBackends(GLFWwindow* window) {
-        IMGUI_CHECKVERSION();
-        context_ = ImGui::CreateContext();
-        ImGui::GetIO().IniFilename = nullptr;  // settings live in the viewer's JSON, not imgui.ini
-        apply_viewer_style();
-        ImGui_ImplGlfw_InitForOpenGL(window, true);
-        ImGui_ImplOpenGL3_Init("#version 450");
-    }
-    ~ImGuiWindowBackends() {
-        ImGui_ImplOpenGL3_Shutdown();
-        ImGui_ImplGlfw_Shutdown();
-        ImGui::DestroyContext(context_);
-    }
-    ImGuiWindowBackends(const ImGuiWindowBackends&) = delete;
-    ImGuiWindowBackends& operator=(const ImGuiWindowBackends&) = delete;
-
-private:
-    ImGuiContext* context_ = nullptr;
-};
-
 }  // namespace
 
 int run_viewer_window(const WindowRunOptions& options) {
@@ -85,7 +62,7 @@ int run_viewer_window(const WindowRunOptions& options) {
     DropBox drops;
     glfwSetWindowUserPointer(window, &drops);
     glfwSetDropCallback(window, on_drop);
-    ImGuiWindowBackends backends(window);
+    const ViewerImGuiContext imgui(window);
 
     const renderer::ShaderLibrary library{renderer::default_shader_root()};
     ViewerOptions viewer_options = options.viewer;
