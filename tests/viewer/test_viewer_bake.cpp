@@ -15,6 +15,7 @@
 #include "tests/support/test_paths.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <filesystem>
@@ -57,11 +58,18 @@ public:
         std::lock_guard lock(mutex_);
         return held_;
     }
+    /// Waits until `n` jobs have reached the hook: a job's thread may get there well after the frame that started
+    /// it (a loaded machine), so held() right after some frames could still miss it. False after a minute.
+    bool wait_until_held(int n) {
+        std::unique_lock lock(mutex_);
+        return changed_.wait_for(lock, std::chrono::minutes(1), [&] { return held_ >= n; });
+    }
     std::function<void(const std::string&)> hook() {
         return [this](const std::string& job) {
             if (job != job_) return;
             std::unique_lock lock(mutex_);
             ++held_;
+            changed_.notify_all();
             changed_.wait(lock, [this] { return open_; });
         };
     }
@@ -362,6 +370,7 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
         EXPECT_EQ(viewer.settings().mesh, "sphere");
         old_scene_is_drawn("loading");
     }
+    ASSERT_TRUE(model_gate.wait_until_held(1)) << "the load reaches its gate";
     EXPECT_EQ(model_gate.held(), 1);
     model_gate.open();
     pump(host, viewer, [&] { return viewer.scene().jobs().model_loading(); });
@@ -371,6 +380,7 @@ TEST_F(ViewerBake, ModelAndSceneArePreparedInTheBackgroundWhileTheOldOneIsDrawn)
         EXPECT_TRUE(viewer.scene().preparing());
         old_scene_is_drawn("preparing");
     }
+    ASSERT_TRUE(scene_gate.wait_until_held(2)) << "the new mesh's preparation reaches its gate";
     EXPECT_EQ(scene_gate.held(), 2);
     scene_gate.open();
     pump(host, viewer, [&] { return viewer.scene().preparing(); });
@@ -473,6 +483,7 @@ TEST_F(ViewerBake, ChangingAPanesOwnMeshIsPreparedInTheBackground) {
         EXPECT_TRUE(viewer.busy());
         EXPECT_EQ(viewer.last_frame_triangles(), at_3) << "the previous mesh is drawn meanwhile";
     }
+    ASSERT_TRUE(gate.wait_until_held(1)) << "the mesh job reaches its gate";
     EXPECT_EQ(gate.held(), 1) << "one job, however many frames ask";
     gate.open();
     pump(host, viewer, [&] { return viewer.scene().jobs().pane_mesh_preparing(); });
