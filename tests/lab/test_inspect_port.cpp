@@ -22,6 +22,16 @@ struct PlaneScene {
         renderer::prepare_technique_scene("plane", renderer::default_param_values().at("scene"));
     shader::FrameUniforms frame = renderer::make_frame_uniforms(data.view, 96, 72);
     renderer::MarchMaps maps{.heights = &data.heights, .height_scale = data.view.height_scale};
+    /// `maps` with the scene's cone map (Dummer's or relaxed, as TechniqueScene makes it), held in `cones`.
+    renderer::MarchMaps with_cones(bool relaxed, maps::ImageF& cones) const {
+        maps::ConeMapOptions o;
+        o.radius = renderer::TechniqueScene::kConeRadius;
+        o.relaxed = relaxed;
+        cones = maps::cone_ratio_map(data.heights, o);
+        renderer::MarchMaps m = maps;
+        m.cone_ratios = &cones;
+        return m;
+    }
     std::optional<renderer::MarchFragment> at(int x, int y) const {
         return renderer::fragment_at_pixel(data.cpu_mesh, data.view.model, frame.view_projection, 96, 72, x, y,
                                            frame.camera_position, frame.light_vector);
@@ -140,12 +150,8 @@ TEST(InspectPort, RelaxedConeLandsOnAFloorItWouldOnlyCreepTowards) {
     // down to the depth under the ray (cone.frag), lands there. Rays whose true hit is on a level stretch of
     // the bricks' mortar or tops must find it within 0.01 texels, with few (8) steps.
     const PlaneScene s;
-    maps::ConeMapOptions o;
-    o.radius = renderer::TechniqueScene::kConeRadius;
-    o.relaxed = true;
-    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
-    renderer::MarchMaps maps = s.maps;
-    maps.cone_ratios = &cones;
+    maps::ImageF cones;
+    const renderer::MarchMaps maps = s.with_cones(true, cones);
     ParamValues values = renderer::default_param_values().at("rcone");
     values.set("steps", 8);
     const glm::vec2 texel(1.0f / float(s.data.heights.width), 1.0f / float(s.data.heights.height));
@@ -180,12 +186,8 @@ TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
     const PlaneScene s;
     for (const bool relaxed : {false, true}) {
         const std::string id = relaxed ? "rcone" : "cone";
-        maps::ConeMapOptions o;
-        o.radius = renderer::TechniqueScene::kConeRadius;
-        o.relaxed = relaxed;
-        const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
-        renderer::MarchMaps maps = s.maps;
-        maps.cone_ratios = &cones;
+        maps::ImageF cones;
+        const renderer::MarchMaps maps = s.with_cones(relaxed, cones);
         const ParamValues values = renderer::default_param_values().at(id);
         int checked = 0, off_apex = 0;
         for (int y = 2; y < 72; y += 5)
@@ -217,12 +219,8 @@ TEST(InspectPort, RelaxedConesSecantReadsTheBracketsEndsOnce) {
     // refine=secant: after the cone steps, one read for the step down and one for the bracket's other end,
     // then the secant point (a Refine sample, no read) between two ends on either side of the surface.
     const PlaneScene s;
-    maps::ConeMapOptions o;
-    o.radius = renderer::TechniqueScene::kConeRadius;
-    o.relaxed = true;
-    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
-    renderer::MarchMaps maps = s.maps;
-    maps.cone_ratios = &cones;
+    maps::ImageF cones;
+    const renderer::MarchMaps maps = s.with_cones(true, cones);
     ParamValues values = renderer::default_param_values().at("rcone");
     values.set("refine", 1);
     int checked = 0, close = 0;
@@ -254,11 +252,8 @@ TEST(InspectPort, ConeStepsStopWithinTheStopGapInsteadOfCreeping) {
     // in geometrically on a hit it never reaches. With it the ray stops within the gap (0.002 of s) above a
     // texel's top, in far fewer steps, and lands as close.
     const PlaneScene s;
-    maps::ConeMapOptions o;
-    o.radius = renderer::TechniqueScene::kConeRadius;
-    const maps::ImageF cones = maps::cone_ratio_map(s.data.heights, o);
-    renderer::MarchMaps maps = s.maps;
-    maps.cone_ratios = &cones;
+    maps::ImageF cones;
+    const renderer::MarchMaps maps = s.with_cones(false, cones);
     const ParamValues stopping = renderer::default_param_values().at("cone");
     ParamValues creeping = stopping;
     creeping.set("stop_gap", 0.0);

@@ -34,6 +34,20 @@ std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed)
 
 }  // namespace
 
+namespace {
+
+/// Both cone techniques' step limit.
+ParamSpec cone_steps_param(const char* help) {
+    return {.key = "steps",
+            .label = "Cone steps",
+            .type = ParamType::Int,
+            .default_value = 24,
+            .min = 1,
+            .max = 256,
+            .step = 1,
+            .help = help};
+}
+
 /// Both cone techniques' early stop (cone.frag).
 ParamSpec stop_gap_param() {
     return {.key = "stop_gap",
@@ -48,6 +62,8 @@ ParamSpec stop_gap_param() {
                 "only when it reaches or passes it"};
 }
 
+}  // namespace
+
 TechniqueInfo cone_info() {
     TechniqueInfo i;
     i.id = "cone";
@@ -61,15 +77,7 @@ TechniqueInfo cone_info() {
         "the surface instead of creeping on until its steps run out. The map costs "
         "a pre-pass (the cone search); it holds each texel's height beside its cone, so a step is one texture read, "
         "measured to the cone's tip, the top of the nearest texel.";
-    i.params = {{.key = "steps",
-                 .label = "Cone steps",
-                 .type = ParamType::Int,
-                 .default_value = 24,
-                 .min = 1,
-                 .max = 256,
-                 .step = 1,
-                 .help = "cone steps along the view ray"},
-                stop_gap_param()};
+    i.params = {cone_steps_param("cone steps along the view ray"), stop_gap_param()};
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);
     i.maps = kNeedsHeight | kNeedsConeMap;
     return i;
@@ -90,14 +98,7 @@ TechniqueInfo rcone_info() {
         "may be Policarpo's halvings or one secant step, as POM's (cheaper, nearly as exact). The price is "
         "the cone map's longer pre-pass; a step is one read (the texel's height and its cone, in one map).";
     i.params = {
-        {.key = "steps",
-         .label = "Cone steps",
-         .type = ParamType::Int,
-         .default_value = 24,
-         .min = 1,
-         .max = 256,
-         .step = 1,
-         .help = "relaxed cone steps along the view ray"},
+        cone_steps_param("relaxed cone steps along the view ray"),
         {.key = "refine_steps",
          .label = "Binary steps",
          .type = ParamType::Int,
