@@ -341,35 +341,37 @@ MarchResult march_pixel(const std::string& id, const ParamValues& values, const 
             if (d >= 1.0f) break;
         }
         if (id == "rcone") {
-            // as cone.frag: a ray still above the filtered surface steps to the depth under it, then the
-            // refinement: the secant through the bracket's two ends, or the halvings
-            const float sd = read.surface_depth(at, d);
-            sample(MarchPhase::Surface, d, at, sd);
+            // as cone.frag: a ray still above the filtered surface steps to the depth under it, up to step_downs
+            // times (each after the first reads where it lands), then the refinement: the secant through the
+            // bracket's two ends, or the halvings
+            const int step_downs = param("step_downs");
+            const auto read_at = [&](float depth) {  // the surface's depth under the ray at `depth`
+                const glm::vec2 p = uv0 + ray.uv_per_depth * depth;
+                const float p_sd = read.surface_depth(p, depth);
+                sample(MarchPhase::Surface, depth, p, p_sd);
+                return p_sd;
+            };
+            float sd = read_at(d);
             if (values.get_int("refine") == 1) {
-                float lo = 0.0f, hi = 0.0f, above_lo = 0.0f, above_hi = 0.0f;
-                const auto read_end = [&](float depth) {
-                    const glm::vec2 end = uv0 + ray.uv_per_depth * depth;
-                    const float end_sd = read.surface_depth(end, depth);
-                    sample(MarchPhase::Surface, depth, end, end_sd);
-                    return end_sd - depth;
-                };
-                if (sd - d > 0.0f) {
-                    lo = d, above_lo = sd - d;
+                // the ray's height over the surface at the bracket's ends: > 0 above, <= 0 under
+                float lo = prev_d, hi = d, above_lo = 0.0f, above_hi = sd - d;
+                bool lo_read = false;
+                for (int k = 0; k < step_downs && above_hi > 0.0f; ++k) {
+                    lo = hi, above_lo = above_hi, lo_read = true;
                     hi = std::min(sd, 1.0f);
-                    above_hi = read_end(hi);
-                } else {
-                    hi = d, above_hi = sd - d;
-                    lo = prev_d;
-                    above_lo = read_end(lo);
+                    sd = read_at(hi);
+                    above_hi = sd - hi;
                 }
+                if (!lo_read) above_lo = read_at(lo) - lo;
                 const float t = above_lo - above_hi > 1e-6f ? above_lo / (above_lo - above_hi) : 1.0f;
                 d = mix(lo, hi, std::clamp(t, 0.0f, 1.0f));
                 sample(MarchPhase::Refine, d, uv0 + ray.uv_per_depth * d,
                        mix(above_lo + lo, above_hi + hi, std::clamp(t, 0.0f, 1.0f)));
             } else {
-                if (sd - d > 0.0f) {
+                for (int k = 0; k < step_downs && sd - d > 0.0f; ++k) {
                     prev_d = d;
                     d = std::min(sd, 1.0f);
+                    if (k + 1 < step_downs) sd = read_at(d);
                 }
                 d = halve_towards_crossing(prev_d, d);
             }

@@ -132,20 +132,24 @@ TEST_F(Inspect, AgreementHoldsWithShadowsSilhouettesAndFewSteps) {
     EXPECT_LE(a.coverage_mismatch, 3) << "pixels the GPU discards and the port keeps, or the reverse (rim only)";
 }
 
-TEST_F(Inspect, RelaxedConesSecantRefinementAgreesWithTheCpuPort) {
+TEST_F(Inspect, RelaxedConesSecantRefinementAndStepDownsAgreeWithTheCpuPort) {
     // rcone's other refinement (refine=secant: the step down's read, the bracket's other end, one secant), on
-    // both meshes and with few cone steps, where the bracket is longest.
-    auto values = renderer::default_param_values().at("rcone");
-    values.set("refine", 1);
-    for (const int steps : {24, 3})
-        for (const char* mesh_name : {"plane", "sphere"}) {
-            values.set("steps", steps);
-            const Agreement a = measure(mesh_name, "rcone", values, 96, 72);
-            SCOPED_TRACE(std::string(mesh_name) + " steps " + std::to_string(steps));
-            ASSERT_GT(a.pixels, 100);
-            EXPECT_EQ(a.coverage_mismatch, 0);
-            EXPECT_GE(a.close, int(0.97 * a.pixels)) << a.close << " of " << a.pixels;
-            EXPECT_LT(a.worst, kWorstTexels);
-            EXPECT_GE(a.fetches_equal, int(0.75 * a.pixels)) << a.fetches_equal << " of " << a.pixels;
-        }
+    // both meshes and with few cone steps, where the bracket is longest; and three step downs with either
+    // refinement.
+    struct Case {
+        const char* mesh;
+        int refine, steps, step_downs;
+    };
+    for (const Case c : {Case{"plane", 1, 24, 1}, Case{"sphere", 1, 24, 1}, Case{"plane", 1, 3, 1},
+                         Case{"sphere", 1, 3, 1}, Case{"plane", 1, 24, 3}, Case{"plane", 0, 24, 3}}) {
+        auto values = renderer::default_param_values().at("rcone");
+        values.set("refine", c.refine), values.set("steps", c.steps), values.set("step_downs", c.step_downs);
+        const Agreement a = measure(c.mesh, "rcone", values, 96, 72);
+        SCOPED_TRACE(std::string(c.mesh) + " " + values.to_string());
+        ASSERT_GT(a.pixels, 100);
+        EXPECT_EQ(a.coverage_mismatch, 0);
+        EXPECT_GE(a.close, int(0.97 * a.pixels)) << a.close << " of " << a.pixels;
+        EXPECT_LT(a.worst, kWorstTexels);
+        EXPECT_GE(a.fetches_equal, int(0.75 * a.pixels)) << a.fetches_equal << " of " << a.pixels;
+    }
 }

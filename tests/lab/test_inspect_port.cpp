@@ -278,3 +278,35 @@ TEST(InspectPort, ConeStepsStopWithinTheStopGapInsteadOfCreeping) {
     EXPECT_LT(reads_stopping, 0.65 * reads_creeping);
     EXPECT_LT(error_stopping, error_creeping + 0.05);
 }
+
+TEST(InspectPort, RelaxedConesStepDownsBringRaysOverAFallingFloorDown) {
+    // One step down leaves a ray above a floor that falls ahead of it, short of the hit; more step downs
+    // (each one more read) bring it down. Measured on this pane, every pixel: mean error 0.040 texels at one
+    // step down, 0.025 at four; rays ending more than half a texel short of their hit 48 and 3.
+    const PlaneScene s;
+    maps::ImageF cones;
+    const renderer::MarchMaps maps = s.with_cones(true, cones);
+    const auto measure = [&](int step_downs, int& short_rays) {
+        ParamValues values = renderer::default_param_values().at("rcone");
+        values.set("step_downs", step_downs);
+        double sum = 0;
+        int n = 0;
+        short_rays = 0;
+        for (int y = 1; y < 72; ++y)
+            for (int x = 1; x < 96; ++x) {
+                const auto f = s.at(x, y);
+                if (!f) continue;
+                const renderer::MarchResult r = renderer::march_pixel("rcone", values, *f, maps);
+                if (!r.true_found) continue;
+                sum += r.error_texels, ++n;
+                short_rays += r.error_texels > 0.5 && r.hit_depth < r.true_depth;
+            }
+        return sum / std::max(n, 1);
+    };
+    int short_one = 0, short_four = 0;
+    const double one = measure(1, short_one), four = measure(4, short_four);
+    std::printf("mean error %.4f texels at one step down, %.4f at four; short rays %d and %d\n", one, four, short_one,
+                short_four);
+    EXPECT_LT(four, 0.75 * one);
+    EXPECT_LT(short_four * 4, short_one);
+}

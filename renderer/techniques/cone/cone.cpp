@@ -4,6 +4,8 @@
 // (TechniqueScene, maps::cone_ratio_map).
 #include "renderer/techniques/parallax/family.h"
 
+#include <algorithm>
+
 namespace relief::renderer {
 
 namespace {
@@ -21,13 +23,15 @@ std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed)
     if (relaxed) {
         c.bindings.push_back({.key = "refine_steps", .uniform = "u_refine_steps"});
         c.bindings.push_back({.key = "refine", .define = "RCONE_SECANT"});
+        c.bindings.push_back({.key = "step_downs", .uniform = "u_step_downs"});
     }
-    // The family's count, with the refinement the values choose: the secant's two reads, or the halvings.
+    // The family's count, with the refinement the values choose (the secant's bracket end, or the halvings)
+    // and the step downs' reads.
     c.fetches_per_pixel = [](const ParamValues& v) {
         if (!v.find("refine")) return parallax::march_fetches_per_pixel(v);
         ParamValues own = v;
         if (v.get_int("refine") == 1) own.set("refine_steps", 1);
-        return parallax::march_fetches_per_pixel(own);
+        return parallax::march_fetches_per_pixel(own) + std::max(v.get("step_downs"), 0.0);
     };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
@@ -114,6 +118,15 @@ TechniqueInfo rcone_info() {
          .choices = {"binary", "secant"},
          .help = "binary: halve the last step towards the crossing (Policarpo and Oliveira); secant: one straight line "
                  "between the last step's ends, two reads, as POM's refinement"},
+        {.key = "step_downs",
+         .label = "Step downs",
+         .type = ParamType::Int,
+         .default_value = 1,
+         .min = 0,
+         .max = 8,
+         .step = 1,
+         .help = "steps straight down to the filtered surface after the cone steps while the ray is above it, each "
+                 "after the first one more read: over a floor that falls ahead one leaves the ray short of the hit"},
         stop_gap_param(),
     };
     for (const ParamSpec& p : parallax::option_params()) i.params.push_back(p);

@@ -30,6 +30,7 @@ layout(binding = RELIEF_TEX_CONE) uniform sampler2D cone_map;  // r: the texel's
 uniform int u_cone_steps;
 uniform int u_refine_steps;
 uniform float u_stop_gap;
+uniform int u_step_downs;
 
 void main() {
     ParallaxRay ray = parallax_ray();
@@ -54,27 +55,30 @@ void main() {
     // there, which may lie up to half a texel away. Cone steps close in on a flat floor only geometrically
     // (each ends above its cone's apex, so never below a floor at the apex's level), and this step lands on
     // such a floor; under a floor that rises ahead it has passed the crossing, which the refinement finds;
-    // above one that falls ahead the refinement returns its end, short of the hit as POM's layers are.
+    // above one that falls ahead it is still above, so up to u_step_downs such steps are taken (each after
+    // the first reads where it lands); a ray above even after them ends there, short of the hit as POM's
+    // layers may.
     float sd = surface_depth(uv, d);
 #if RCONE_SECANT
     // The bracket's two ends with the ray's height over the surface at each (> 0 above, <= 0 under): the
-    // read just made and one more, then the straight line between them, as POM's refinement.
-    float lo, hi, above_lo, above_hi;
-    if (sd - d > 0.0) {
-        lo = d, above_lo = sd - d;
+    // reads just made and, where no step down was taken, one at the last cone step's start; then the
+    // straight line between them, as POM's refinement.
+    float lo = prev_d, hi = d, above_lo = 0.0, above_hi = sd - d;
+    bool lo_read = false;
+    for (int k = 0; k < u_step_downs && above_hi > 0.0; ++k) {
+        lo = hi, above_lo = above_hi, lo_read = true;
         hi = min(sd, 1.0);
-        above_hi = surface_depth(fs_in.uv + ray.uv_per_depth * hi, hi) - hi;
-    } else {
-        hi = d, above_hi = sd - d;
-        lo = prev_d;
-        above_lo = surface_depth(fs_in.uv + ray.uv_per_depth * lo, lo) - lo;
+        sd = surface_depth(fs_in.uv + ray.uv_per_depth * hi, hi);
+        above_hi = sd - hi;
     }
+    if (!lo_read) above_lo = surface_depth(fs_in.uv + ray.uv_per_depth * lo, lo) - lo;
     float t = above_lo - above_hi > 1e-6 ? above_lo / (above_lo - above_hi) : 1.0;
     d = mix(lo, hi, clamp(t, 0.0, 1.0));
 #else
-    if (sd - d > 0.0) {
+    for (int k = 0; k < u_step_downs && sd - d > 0.0; ++k) {
         prev_d = d;
         d = min(sd, 1.0);
+        if (k + 1 < u_step_downs) sd = surface_depth(fs_in.uv + ray.uv_per_depth * d, d);
     }
     float lo = prev_d, hi = d;
     for (int i = 0; i < u_refine_steps; ++i) {
