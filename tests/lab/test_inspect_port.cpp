@@ -199,13 +199,12 @@ TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
                 for (const renderer::MarchSample& m : r.samples)
                     (m.phase == renderer::MarchPhase::Binary ? binary : steps) += 1;
                 ASSERT_EQ(binary, relaxed ? int(values.get("refine_steps")) : 0) << id << " " << x << "," << y;
-                // rcone's last step down is a Surface sample (one bilinear read): every sample is one read.
+                // rcone's step downs are Surface samples (one bilinear read each): every sample is one read.
                 EXPECT_EQ(r.fetches, steps + binary + 4) << id << " " << x << "," << y;
-                const int loop_steps = relaxed ? steps - 1 : steps;
-                for (int i = 0; i < loop_steps; ++i) {
-                    const renderer::MarchSample& m = r.samples[size_t(i)];
+                for (const renderer::MarchSample& m : r.samples) {
+                    if (m.phase != renderer::MarchPhase::Cone) continue;
                     const float apex = 1.0f - renderer::nearest_repeat(*maps.heights, m.uv);
-                    EXPECT_EQ(m.surface_depth, apex) << id << " " << x << "," << y << " step " << i;
+                    EXPECT_EQ(m.surface_depth, apex) << id << " " << x << "," << y << " step at depth " << m.depth;
                     off_apex += std::abs(apex - (1.0f - renderer::bilinear_repeat(*maps.heights, m.uv))) > 1e-4f;
                 }
                 ++checked;
@@ -216,13 +215,14 @@ TEST(InspectPort, ConeStepsMakeOneReadEachMeasuredToTheNearestTexelsTop) {
 }
 
 TEST(InspectPort, RelaxedConesSecantReadsTheBracketsEndsOnce) {
-    // refine=secant: after the cone steps, one read for the step down and one for the bracket's other end,
-    // then the secant point (a Refine sample, no read) between two ends on either side of the surface.
+    // refine=secant with one step down: after the cone steps, one read for the step down and one for the
+    // bracket's other end, then the secant point (a Refine sample, no read) between two ends on either side
+    // of the surface.
     const PlaneScene s;
     maps::ImageF cones;
     const renderer::MarchMaps maps = s.with_cones(true, cones);
     ParamValues values = renderer::default_param_values().at("rcone");
-    values.set("refine", 1);
+    values.set("refine", 1), values.set("step_downs", 1);
     int checked = 0, close = 0;
     for (int y = 2; y < 72; y += 5)
         for (int x = 2; x < 96; x += 5) {

@@ -121,7 +121,7 @@ TechniqueInfo rcone_info() {
         {.key = "step_downs",
          .label = "Step downs",
          .type = ParamType::Int,
-         .default_value = 1,
+         .default_value = 4,
          .min = 0,
          .max = 8,
          .step = 1,
