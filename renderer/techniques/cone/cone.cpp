@@ -28,17 +28,13 @@ std::unique_ptr<Technique> make_cone_technique(TechniqueInfo info, bool relaxed)
     // The family's count, with the refinement the values choose (the secant's bracket end, or the halvings)
     // and the step downs' reads.
     c.fetches_per_pixel = [](const ParamValues& v) {
-        if (!v.find("refine")) return parallax::march_fetches_per_pixel(v);
-        ParamValues own = v;
-        if (v.get_int("refine") == 1) own.set("refine_steps", 1);
-        return parallax::march_fetches_per_pixel(own) + std::max(v.get("step_downs"), 0.0);
+        double reads = parallax::march_fetches_per_pixel(v);
+        if (!v.find("refine")) return reads;
+        if (v.get_int("refine") == 1) reads += 1.0 - v.get("refine_steps");  // one bracket end, no halvings
+        return reads + std::max(v.get("step_downs"), 0.0);
     };
     return std::make_unique<ShaderTechnique>(std::move(c));
 }
-
-}  // namespace
-
-namespace {
 
 /// Both cone techniques' step limit.
 ParamSpec cone_steps_param(const char* help) {
@@ -98,7 +94,8 @@ TechniqueInfo rcone_info() {
         "surface, but then the crossing lies within the last jump and a short binary search finds it. Like cone "
         "stepping it only creeps towards a floor or along a slope the ray grazes (each jump ends above its cone's "
         "tip), so a ray still above the surface after its steps takes one more, straight down to the depth under "
-        "it, which lands on a flat floor exactly; that step and the search read the filtered height. The search "
+        "it, which lands on a flat floor exactly (over a floor that falls ahead it is still above, so it steps down "
+        "again, up to the step downs' count); those steps and the search read the filtered height. The search "
         "may be Policarpo's halvings or one secant step, as POM's (cheaper, nearly as exact). The price is "
         "the cone map's longer pre-pass; a step is one read (the texel's height and its cone, in one map).";
     i.params = {
